@@ -1,0 +1,12 @@
+# Warnings apply to our own code only; third-party includes are SYSTEM.
+function(sonopath_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-deprecated-declarations)
+endfunction()
+
+# PCL's imported targets are plain lists of include dirs and libraries; wrap them in one SYSTEM target.
+if(NOT TARGET sonopath_pcl)
+  add_library(sonopath_pcl INTERFACE)
+  target_include_directories(sonopath_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(sonopath_pcl INTERFACE pcl_common pcl_io pcl_search pcl_kdtree pcl_surface)
+  target_compile_definitions(sonopath_pcl INTERFACE ${PCL_DEFINITIONS})
+endif()

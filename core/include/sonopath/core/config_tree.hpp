@@ -1,0 +1,51 @@
+#pragma once
+// One YAML configuration for the whole system, with command-line overrides ("a.b.c=value").
+// Set-up code only: lookups throw ConfigError naming the source file, the key and the offending value.
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sonopath::core {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class ConfigTree {
+ public:
+  ConfigTree();  // empty tree: every lookup falls back to its default
+  ~ConfigTree();
+  ConfigTree(const ConfigTree&);
+  ConfigTree& operator=(const ConfigTree&);
+  ConfigTree(ConfigTree&&) noexcept;
+  ConfigTree& operator=(ConfigTree&&) noexcept;
+
+  static ConfigTree fromFile(const std::string& path);
+  static ConfigTree fromString(const std::string& yaml, const std::string& source_name);
+
+  // "perception.mls.search_radius_m=0.02"; the value is parsed as YAML (so lists "[1,2,3]" work).
+  void applyOverride(const std::string& assignment);
+
+  bool has(const std::string& dotted_key) const;
+  double getDouble(const std::string& dotted_key, double fallback) const;
+  int getInt(const std::string& dotted_key, int fallback) const;
+  bool getBool(const std::string& dotted_key, bool fallback) const;
+  std::string getString(const std::string& dotted_key, const std::string& fallback) const;
+  std::optional<std::vector<double>> getDoubles(const std::string& dotted_key) const;
+
+  // A positive number, or ConfigError.
+  double getPositive(const std::string& dotted_key, double fallback) const;
+
+  const std::string& source() const { return source_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string source_;
+};
+
+}  // namespace sonopath::core

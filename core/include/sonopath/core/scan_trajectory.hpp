@@ -1,0 +1,25 @@
+#pragma once
+// One perception result: the scan frame and the probe trajectory of one camera frame. The schema of
+// trajectory.json (docs/formats.md) is this struct.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sonopath/core/probe_pose.hpp"
+#include "sonopath/core/scan_frame.hpp"
+
+namespace sonopath::core {
+
+struct ScanTrajectory {
+  int index = 0;
+  std::int64_t timestamp_usec = 0;
+  bool valid = false;
+  std::string reason;  // why the frame is invalid; empty when valid
+  ScanFrame frame;
+  std::vector<Eigen::Vector3d> skin_points_m;  // on the skin, ordered from the neck base upward
+  std::vector<Eigen::Vector3d> normals;        // unit, pointing into the neck
+  std::vector<ProbePose> poses;                // desired probe poses, under the skin
+};
+
+}  // namespace sonopath::core

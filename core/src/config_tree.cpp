@@ -1,0 +1,162 @@
+#include "sonopath/core/config_tree.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace sonopath::core {
+
+struct ConfigTree::Impl {
+  YAML::Node root = YAML::Node(YAML::NodeType::Map);
+};
+
+namespace {
+
+std::vector<std::string> splitKey(const std::string& dotted) {
+  std::vector<std::string> parts;
+  std::stringstream ss(dotted);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (part.empty()) throw ConfigError("config key '" + dotted + "' has an empty component");
+    parts.push_back(part);
+  }
+  if (parts.empty()) throw ConfigError("empty config key");
+  return parts;
+}
+
+// Read-only walk; returns an undefined node when a component is missing.
+YAML::Node lookup(const YAML::Node& root, const std::string& dotted) {
+  YAML::Node node = YAML::Clone(root);
+  for (const auto& part : splitKey(dotted)) {
+    if (!node.IsMap() || !node[part]) return YAML::Node(YAML::NodeType::Undefined);
+    node = node[part];
+  }
+  return node;
+}
+
+}  // namespace
+
+ConfigTree::ConfigTree() : impl_(std::make_unique<Impl>()), source_("<defaults>") {}
+ConfigTree::~ConfigTree() = default;
+ConfigTree::ConfigTree(const ConfigTree& other)
+    : impl_(std::make_unique<Impl>(Impl{YAML::Clone(other.impl_->root)})), source_(other.source_) {}
+ConfigTree& ConfigTree::operator=(const ConfigTree& other) {
+  if (this != &other) {
+    impl_ = std::make_unique<Impl>(Impl{YAML::Clone(other.impl_->root)});
+    source_ = other.source_;
+  }
+  return *this;
+}
+ConfigTree::ConfigTree(ConfigTree&&) noexcept = default;
+ConfigTree& ConfigTree::operator=(ConfigTree&&) noexcept = default;
+
+ConfigTree ConfigTree::fromString(const std::string& yaml, const std::string& source_name) {
+  ConfigTree tree;
+  tree.source_ = source_name;
+  try {
+    YAML::Node root = YAML::Load(yaml);
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) throw ConfigError(source_name + ": top level must be a mapping");
+    tree.impl_->root = root;
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source_name + ": invalid YAML: " + e.what());
+  }
+  return tree;
+}
+
+ConfigTree ConfigTree::fromFile(const std::string& path) {
+  ConfigTree tree;
+  tree.source_ = path;
+  try {
+    YAML::Node root = YAML::LoadFile(path);
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) throw ConfigError(path + ": top level must be a mapping");
+    tree.impl_->root = root;
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path + ": cannot open config file");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": invalid YAML: " + e.what());
+  }
+  return tree;
+}
+
+void ConfigTree::applyOverride(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("override '" + assignment + "' is not of the form key=value");
+  const auto parts = splitKey(assignment.substr(0, eq));
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("override '" + assignment + "': value is not valid YAML: " + e.what());
+  }
+  // yaml-cpp nodes are handles: walking by assignment mutates the tree in place.
+  YAML::Node node = impl_->root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!node[parts[i]] || !node[parts[i]].IsMap()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    node = node[parts[i]];
+  }
+  node[parts.back()] = value;
+}
+
+bool ConfigTree::has(const std::string& dotted_key) const {
+  return lookup(impl_->root, dotted_key).IsDefined();
+}
+
+namespace {
+template <typename T>
+T scalarAs(const YAML::Node& node, const std::string& source, const std::string& key, const char* kind) {
+  if (!node.IsScalar()) throw ConfigError(source + ": key '" + key + "' must be a " + kind);
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(source + ": key '" + key + "' must be a " + kind + ", got '" + node.Scalar() + "'");
+  }
+}
+}  // namespace
+
+double ConfigTree::getDouble(const std::string& key, double fallback) const {
+  const auto node = lookup(impl_->root, key);
+  if (!node.IsDefined()) return fallback;
+  const double v = scalarAs<double>(node, source_, key, "number");
+  if (!std::isfinite(v)) throw ConfigError(source_ + ": key '" + key + "' must be finite");
+  return v;
+}
+
+double ConfigTree::getPositive(const std::string& key, double fallback) const {
+  const double v = getDouble(key, fallback);
+  if (!(v > 0.0)) throw ConfigError(source_ + ": key '" + key + "' must be positive, got " + std::to_string(v));
+  return v;
+}
+
+int ConfigTree::getInt(const std::string& key, int fallback) const {
+  const auto node = lookup(impl_->root, key);
+  return node.IsDefined() ? scalarAs<int>(node, source_, key, "whole number") : fallback;
+}
+
+bool ConfigTree::getBool(const std::string& key, bool fallback) const {
+  const auto node = lookup(impl_->root, key);
+  return node.IsDefined() ? scalarAs<bool>(node, source_, key, "boolean") : fallback;
+}
+
+std::string ConfigTree::getString(const std::string& key, const std::string& fallback) const {
+  const auto node = lookup(impl_->root, key);
+  return node.IsDefined() ? scalarAs<std::string>(node, source_, key, "string") : fallback;
+}
+
+std::optional<std::vector<double>> ConfigTree::getDoubles(const std::string& key) const {
+  const auto node = lookup(impl_->root, key);
+  if (!node.IsDefined()) return std::nullopt;
+  if (!node.IsSequence()) throw ConfigError(source_ + ": key '" + key + "' must be a list of numbers");
+  std::vector<double> out;
+  for (const auto& item : node) {
+    const double v = scalarAs<double>(item, source_, key, "list of numbers");
+    if (!std::isfinite(v)) throw ConfigError(source_ + ": key '" + key + "' has a non-finite entry");
+    out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace sonopath::core

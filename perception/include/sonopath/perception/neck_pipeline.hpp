@@ -1,0 +1,55 @@
+#pragma once
+// The reference perception pipeline, one frame at a time (paper "3D Vision"): patient → filtered scan frame →
+// cylinder crop → PCL MLS → CGAL surface ∩ XY plane → trajectory. A frame that cannot give a trustworthy
+// trajectory is marked invalid with a reason, never given a wrong one.
+
+#include <memory>
+#include <vector>
+
+#include "sonopath/core/scan_trajectory.hpp"
+#include "sonopath/perception/camera_intrinsics.hpp"
+#include "sonopath/perception/cylinder_crop.hpp"
+#include "sonopath/perception/mls_smoother.hpp"
+#include "sonopath/perception/patient_selector.hpp"
+#include "sonopath/perception/perception_config.hpp"
+#include "sonopath/perception/ray_table.hpp"
+#include "sonopath/perception/recording.hpp"
+#include "sonopath/perception/scan_frame_estimator.hpp"
+#include "sonopath/perception/surface_slicer.hpp"
+
+namespace sonopath::perception {
+
+// Wall time per stage, milliseconds.
+struct StageTimes {
+  double frame_ms = 0, crop_ms = 0, mls_ms = 0, surface_ms = 0, trajectory_ms = 0;
+  double total_ms = 0;
+};
+
+struct FrameResult {
+  core::ScanTrajectory trajectory;
+  BodyRoles roles;
+  std::vector<Eigen::Vector3d> other_hands_m;
+  std::optional<CylinderCrop> crop;      // what was segmented, for pictures
+  Cloud::Ptr neck_raw;
+  NormalCloud::Ptr neck_smoothed;
+  SurfaceSlice slice;
+  double fit_rms_m = 0;
+  StageTimes times;
+};
+
+class NeckPipeline {
+ public:
+  NeckPipeline(const PerceptionConfig& config, const CameraIntrinsics& intrinsics, const RecordingConfig& recording);
+  FrameResult process(const RecordingFrame& frame);
+  const PerceptionConfig& config() const { return config_; }
+
+ private:
+  PerceptionConfig config_;
+  CameraIntrinsics intrinsics_;
+  RayTable rays_;
+  RecordingConfig recording_;
+  ScanFrameEstimator estimator_;
+  MlsSmoother mls_;
+};
+
+}  // namespace sonopath::perception

@@ -1,0 +1,25 @@
+#pragma once
+// Which tracked body is the patient, and which are the others (the doctor): a_h uses the others' hands.
+
+#include <optional>
+#include <vector>
+
+#include "sonopath/perception/body.hpp"
+#include "sonopath/perception/perception_config.hpp"
+
+namespace sonopath::perception {
+
+struct BodyRoles {
+  std::optional<std::size_t> patient;  // index into the frame's bodies
+  std::vector<std::size_t> others;
+};
+
+// With a configured body id, that body (or none when it is absent). Otherwise the body whose NECK is nearest
+// the scan region, or nearest the optical axis when no region is configured.
+BodyRoles selectPatient(const std::vector<Body>& bodies, const std::optional<int>& patient_body_id,
+                        const PerceptionConfig& config);
+
+// Hand, hand-tip and thumb joints of every non-patient body, for a_h.
+std::vector<Eigen::Vector3d> otherHands(const std::vector<Body>& bodies, const BodyRoles& roles);
+
+}  // namespace sonopath::perception

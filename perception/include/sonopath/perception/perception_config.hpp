@@ -1,0 +1,49 @@
+#pragma once
+// Perception settings: section "perception" of data/config/default.yaml (docs/configuration.md).
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "sonopath/core/config_tree.hpp"
+
+namespace sonopath::perception {
+
+struct PerceptionConfig {
+  // Patient choice when recording.yaml names none: the body whose NECK is nearest scan_region_m (camera
+  // frame), or, without one, nearest the optical axis.
+  std::optional<Eigen::Vector3d> scan_region_m;
+
+  // Scan frame: y points at alpha_artery from the facing direction (paper: π/3).
+  double artery_angle_rad = 1.0471975511965976;
+  // Joint filter (alpha-beta, steady-state Kalman for constant velocity): measurement noise per axis and the
+  // acceleration the filter expects; together they set how much jitter is removed and how much a turn lags.
+  double joint_noise_m = 0.008;
+  double joint_accel_mps2 = 1.0;
+  double filter_reset_s = 0.5;  // a gap longer than this restarts the filter
+
+  // Cylinder fixed to the skeleton, in scan-frame coordinates (x along NECK→HEAD).
+  double crop_radius_m = 0.10;
+  double crop_x_min_m = -0.03;
+  double crop_x_max_m = 0.12;
+  double hand_exclusion_m = 0.07;  // points this close to a hand joint are not neck
+
+  // PCL MovingLeastSquares.
+  double mls_radius_m = 0.02;
+  int mls_order = 2;
+
+  // Trajectory (paper-notes: its own extent, inside the a_p > a_pt band).
+  double traj_x_start_m = 0.0;
+  double traj_x_end_m = 0.08;
+  int traj_points = 100;
+  double depth_under_skin_m = 0.03;
+  int normal_neighbours = 30;
+
+  // Validity.
+  int min_neck_points = 400;
+  double max_surface_gap_m = 0.006;  // skin point farther than this from any measured point → occluded
+  double max_fit_rms_m = 0.004;      // MLS projection residual
+
+  static PerceptionConfig fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
+};
+
+}  // namespace sonopath::perception

@@ -1,0 +1,30 @@
+#pragma once
+// recording.yaml: per-recording settings other tools write. Every key is optional.
+//   depth_mode: NFOV_UNBINNED | NFOV_2X2BINNED | WFOV_2X2BINNED | WFOV_UNBINNED   (default NFOV_UNBINNED)
+//   artery_side: left | right                 (the patient's side to scan; default right)
+//   patient_body_id: N                        (default: chosen by the scene, see PatientSelector)
+//   camera_to_base: {rotation: [9, row-major], translation: [3, m]}
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+
+#include "sonopath/perception/depth_mode.hpp"
+
+namespace sonopath::perception {
+
+enum class ArterySide { kLeft, kRight };
+
+struct RecordingConfig {
+  DepthMode depth_mode = DepthMode::kNfovUnbinned;
+  ArterySide artery_side = ArterySide::kRight;
+  std::optional<int> patient_body_id;
+  std::optional<Eigen::Isometry3d> camera_to_base;
+
+  static RecordingConfig fromFile(const std::string& path);  // throws InputError
+  void writeFile(const std::string& path) const;
+};
+
+std::string toString(ArterySide side);
+
+}  // namespace sonopath::perception

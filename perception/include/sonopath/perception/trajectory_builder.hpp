@@ -1,0 +1,28 @@
+#pragma once
+// From the slice polylines to the probe trajectory: keep the +y branch (toward the artery), resample it at N
+// evenly spaced x in [x_start, x_end] of the scan frame, take inward unit normals from the MLS normals around
+// each skin point, and place the desired probe poses depth_under_skin below the skin.
+
+#include <string>
+#include <vector>
+
+#include "sonopath/core/probe_pose.hpp"
+#include "sonopath/core/scan_frame.hpp"
+#include "sonopath/perception/mls_smoother.hpp"
+#include "sonopath/perception/perception_config.hpp"
+#include "sonopath/perception/surface_slicer.hpp"
+
+namespace sonopath::perception {
+
+struct BuiltTrajectory {
+  bool valid = false;
+  std::string reason;  // set when invalid
+  std::vector<Eigen::Vector3d> skin_points_m;
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<core::ProbePose> poses;
+};
+
+BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& smoothed, const core::ScanFrame& frame,
+                                const PerceptionConfig& config);
+
+}  // namespace sonopath::perception

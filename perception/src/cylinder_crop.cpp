@@ -1,0 +1,65 @@
+#include "sonopath/perception/cylinder_crop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sonopath::perception {
+
+bool CylinderCrop::contains(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d l = frame.toLocal(p);
+  if (l.x() < x_min_m || l.x() > x_max_m || l.y() * l.y() + l.z() * l.z() > radius_m * radius_m) return false;
+  for (const auto& e : exclusions_m)
+    if ((p - e).squaredNorm() < exclusion_radius_m * exclusion_radius_m) return false;
+  return true;
+}
+
+cv::Rect CylinderCrop::imageBounds(const CameraIntrinsics& intr) const {
+  // The box around the cylinder, sampled densely enough that distortion cannot bend its image past the samples.
+  constexpr int kSteps = 6;
+  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+  bool any = false, clipped = false;
+  for (int i = 0; i <= kSteps; ++i)
+    for (int j = 0; j <= kSteps; ++j)
+      for (int k = 0; k <= kSteps; ++k) {
+        const Eigen::Vector3d local(x_min_m + (x_max_m - x_min_m) * i / kSteps, radius_m * (2.0 * j / kSteps - 1),
+                                    radius_m * (2.0 * k / kSteps - 1));
+        const auto px = intr.project(frame.toParent(local));
+        if (!px) {
+          clipped = true;
+          continue;
+        }
+        any = true;
+        u0 = std::min(u0, px->x()), v0 = std::min(v0, px->y());
+        u1 = std::max(u1, px->x()), v1 = std::max(v1, px->y());
+      }
+  const cv::Rect image(0, 0, intr.width(), intr.height());
+  if (!any) return {};
+  if (clipped) return image;  // part of the box is behind the camera or off the lens model: search everything
+  constexpr int kMargin = 2;
+  const int x0 = static_cast<int>(std::floor(u0)) - kMargin, y0 = static_cast<int>(std::floor(v0)) - kMargin;
+  const int x1 = static_cast<int>(std::ceil(u1)) + kMargin, y1 = static_cast<int>(std::ceil(v1)) + kMargin;
+  return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) & image;
+}
+
+Cloud::Ptr CylinderCrop::apply(const cv::Mat& depth_mm, const RayTable& rays, const CameraIntrinsics& intr) const {
+  auto out = std::make_shared<Cloud>();
+  const cv::Rect roi = imageBounds(intr);
+  for (int v = roi.y; v < roi.y + roi.height; ++v) {
+    const auto* row = depth_mm.ptr<std::uint16_t>(v);
+    for (int u = roi.x; u < roi.x + roi.width; ++u) {
+      if (row[u] == 0 || !rays.valid(u, v)) continue;
+      const Eigen::Vector3f p = rays.point(u, v, 1e-3f * static_cast<float>(row[u]));
+      if (contains(p.cast<double>())) out->emplace_back(p.x(), p.y(), p.z());
+    }
+  }
+  return out;
+}
+
+Cloud::Ptr CylinderCrop::apply(const Cloud& cloud) const {
+  auto out = std::make_shared<Cloud>();
+  for (const auto& p : cloud.points)
+    if (contains(Eigen::Vector3d(p.x, p.y, p.z))) out->push_back(p);
+  return out;
+}
+
+}  // namespace sonopath::perception

@@ -1,0 +1,41 @@
+#include "sonopath/perception/joint_filter.hpp"
+
+#include <cmath>
+
+namespace sonopath::perception {
+
+JointFilter::JointFilter(double noise_m, double accel_mps2, double reset_s, double dt)
+    : noise_m_(noise_m), accel_mps2_(accel_mps2), reset_s_(reset_s) {
+  // Kalata 1984: tracking index λ = σ_a·dt²/σ_m gives the optimal steady-state α, β.
+  const double lambda = accel_mps2_ * dt * dt / noise_m_;
+  const double r = (4.0 + lambda - std::sqrt(8.0 * lambda + lambda * lambda)) / 4.0;
+  alpha_ = 1.0 - r * r;
+  beta_ = 2.0 * (2.0 - alpha_) - 4.0 * std::sqrt(1.0 - alpha_);
+}
+
+Body JointFilter::update(const Body& measured, std::int64_t timestamp_usec) {
+  const double dt = 1e-6 * static_cast<double>(timestamp_usec - last_usec_);
+  if (!initialised_ || measured.id != body_id_ || dt <= 0.0 || dt > reset_s_) {
+    for (int j = 0; j < kJointCount; ++j) {
+      pos_[static_cast<std::size_t>(j)] = measured.joints_m[static_cast<std::size_t>(j)];
+      vel_[static_cast<std::size_t>(j)].setZero();
+    }
+    initialised_ = true;
+    body_id_ = measured.id;
+    last_usec_ = timestamp_usec;
+    return measured;
+  }
+  Body out;
+  out.id = measured.id;
+  for (std::size_t j = 0; j < static_cast<std::size_t>(kJointCount); ++j) {
+    const Eigen::Vector3d predicted = pos_[j] + vel_[j] * dt;
+    const Eigen::Vector3d residual = measured.joints_m[j] - predicted;
+    pos_[j] = predicted + alpha_ * residual;
+    vel_[j] += (beta_ / dt) * residual;
+    out.joints_m[j] = pos_[j];
+  }
+  last_usec_ = timestamp_usec;
+  return out;
+}
+
+}  // namespace sonopath::perception

@@ -1,0 +1,46 @@
+#include "sonopath/perception/perception_config.hpp"
+
+#include <cmath>
+
+namespace sonopath::perception {
+
+PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
+  PerceptionConfig c;
+  const std::string p = "perception.";
+  if (const auto region = t.getDoubles(p + "scan_region_m")) {
+    if (region->size() != 3) throw core::ConfigError(t.source() + ": perception.scan_region_m must hold 3 numbers");
+    c.scan_region_m = Eigen::Vector3d((*region)[0], (*region)[1], (*region)[2]);
+  }
+  c.artery_angle_rad = t.getDouble(p + "artery_angle_rad", c.artery_angle_rad);
+  c.joint_noise_m = t.getPositive(p + "joint_filter.noise_m", c.joint_noise_m);
+  c.joint_accel_mps2 = t.getPositive(p + "joint_filter.accel_mps2", c.joint_accel_mps2);
+  c.filter_reset_s = t.getPositive(p + "joint_filter.reset_s", c.filter_reset_s);
+  c.crop_radius_m = t.getPositive(p + "crop.radius_m", c.crop_radius_m);
+  c.crop_x_min_m = t.getDouble(p + "crop.x_min_m", c.crop_x_min_m);
+  c.crop_x_max_m = t.getDouble(p + "crop.x_max_m", c.crop_x_max_m);
+  c.hand_exclusion_m = t.getDouble(p + "crop.hand_exclusion_m", c.hand_exclusion_m);
+  c.mls_radius_m = t.getPositive(p + "mls.search_radius_m", c.mls_radius_m);
+  c.mls_order = t.getInt(p + "mls.polynomial_order", c.mls_order);
+  c.traj_x_start_m = t.getDouble(p + "trajectory.x_start_m", c.traj_x_start_m);
+  c.traj_x_end_m = t.getDouble(p + "trajectory.x_end_m", c.traj_x_end_m);
+  c.traj_points = t.getInt(p + "trajectory.points", c.traj_points);
+  c.depth_under_skin_m = t.getDouble(p + "trajectory.depth_under_skin_m", c.depth_under_skin_m);
+  c.normal_neighbours = t.getInt(p + "trajectory.normal_neighbours", c.normal_neighbours);
+  c.min_neck_points = t.getInt(p + "validity.min_neck_points", c.min_neck_points);
+  c.max_surface_gap_m = t.getPositive(p + "validity.max_surface_gap_m", c.max_surface_gap_m);
+  c.max_fit_rms_m = t.getPositive(p + "validity.max_fit_rms_m", c.max_fit_rms_m);
+
+  const auto bad = [&](const std::string& what) { throw core::ConfigError(t.source() + ": perception: " + what); };
+  if (!(c.crop_x_min_m < c.crop_x_max_m)) bad("crop.x_min_m must be below crop.x_max_m");
+  if (!(c.traj_x_start_m < c.traj_x_end_m)) bad("trajectory.x_start_m must be below trajectory.x_end_m");
+  if (c.traj_x_start_m < c.crop_x_min_m || c.traj_x_end_m > c.crop_x_max_m)
+    bad("the trajectory extent must lie inside the crop cylinder's extent");
+  if (c.traj_points < 2) bad("trajectory.points must be at least 2");
+  if (c.mls_order < 0 || c.mls_order > 4) bad("mls.polynomial_order must be 0..4");
+  if (c.normal_neighbours < 3) bad("trajectory.normal_neighbours must be at least 3");
+  if (c.min_neck_points < 10) bad("validity.min_neck_points must be at least 10");
+  if (!(std::abs(c.artery_angle_rad) < M_PI)) bad("artery_angle_rad must be within (-pi, pi)");
+  return c;
+}
+
+}  // namespace sonopath::perception

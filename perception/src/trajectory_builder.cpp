@@ -1,0 +1,103 @@
+#include "sonopath/perception/trajectory_builder.hpp"
+
+#include <pcl/kdtree/kdtree_flann.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sonopath::perception {
+
+namespace {
+
+std::string mm(double m) {
+  std::ostringstream s;
+  s.precision(1);
+  s << std::fixed << m * 1e3 << " mm";
+  return s.str();
+}
+
+// The skin point of the +y branch at scan-frame abscissa x: of all slice segments crossing x on the +y side,
+// the one nearest the axis (anything farther out, e.g. a hand, lies on top of the skin).
+std::optional<Eigen::Vector3d> branchPointAt(const std::vector<std::vector<Eigen::Vector3d>>& local_lines, double x) {
+  double best_y = std::numeric_limits<double>::infinity();
+  std::optional<Eigen::Vector3d> best;
+  for (const auto& line : local_lines)
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const auto& a = line[i];
+      const auto& b = line[i + 1];
+      if ((a.x() - x) * (b.x() - x) > 0 || a.x() == b.x()) continue;
+      const double t = (x - a.x()) / (b.x() - a.x());
+      const Eigen::Vector3d p = a + t * (b - a);
+      if (p.y() > 0 && p.y() < best_y) {
+        best_y = p.y();
+        best = p;
+      }
+    }
+  return best;
+}
+
+}  // namespace
+
+BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& smoothed, const core::ScanFrame& frame,
+                                const PerceptionConfig& c) {
+  BuiltTrajectory out;
+  if (slice.polylines_m.empty() || smoothed.empty()) {
+    out.reason = "surface slice is empty";
+    return out;
+  }
+  std::vector<std::vector<Eigen::Vector3d>> local;
+  for (const auto& line : slice.polylines_m) {
+    std::vector<Eigen::Vector3d> l;
+    for (const auto& p : line) l.push_back(frame.toLocal(p));
+    local.push_back(std::move(l));
+  }
+  auto cloud = std::make_shared<NormalCloud>(smoothed);
+  pcl::KdTreeFLANN<pcl::PointNormal> tree;
+  tree.setInputCloud(cloud);
+  const auto k = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(c.normal_neighbours), cloud->size()));
+  std::vector<int> idx(static_cast<std::size_t>(k));
+  std::vector<float> d2(static_cast<std::size_t>(k));
+
+  const Eigen::Vector3d axis = frame.rotation.col(0);
+  for (int i = 0; i < c.traj_points; ++i) {
+    const double x = c.traj_x_start_m + (c.traj_x_end_m - c.traj_x_start_m) * i / (c.traj_points - 1);
+    const auto local_point = branchPointAt(local, x);
+    if (!local_point) {
+      out.reason = "surface slice does not reach x = " + mm(x) + " on the artery side";
+      return out;
+    }
+    const Eigen::Vector3d skin = frame.toParent(*local_point);
+    pcl::PointNormal q;
+    q.getVector3fMap() = skin.cast<float>();
+    if (tree.nearestKSearch(q, k, idx, d2) < 1) {
+      out.reason = "no smoothed points near the trajectory";
+      return out;
+    }
+    if (std::sqrt(d2[0]) > c.max_surface_gap_m) {
+      out.reason = "neck occluded: no measured surface within " + mm(c.max_surface_gap_m) + " of x = " + mm(x) +
+                   " (nearest " + mm(std::sqrt(d2[0])) + ")";
+      return out;
+    }
+    // Inward = toward the neck axis. Orient each MLS normal before averaging (their signs are arbitrary).
+    const Eigen::Vector3d to_axis = frame.toParent({local_point->x(), 0, 0}) - skin;
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (int j : idx) {
+      Eigen::Vector3d nj = cloud->points[static_cast<std::size_t>(j)].getNormalVector3fMap().cast<double>();
+      if (!nj.allFinite()) continue;
+      n += nj.dot(to_axis) < 0 ? -nj : nj;
+    }
+    if (!(n.norm() > 1e-9)) {
+      out.reason = "no surface normal at x = " + mm(x);
+      return out;
+    }
+    n.normalize();
+    out.skin_points_m.push_back(skin);
+    out.normals.push_back(n);
+    out.poses.push_back(core::probePoseAt(skin, n, axis, c.depth_under_skin_m));
+  }
+  out.valid = true;
+  return out;
+}
+
+}  // namespace sonopath::perception

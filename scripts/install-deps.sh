@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs every Debian package sonopath needs (build, tests, demo). Idempotent: re-running is a no-op.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config clang-format git
+  libeigen3-dev libpcl-dev libcgal-dev libopencv-dev
+  libyaml-cpp-dev nlohmann-json3-dev
+  libmujoco-dev libosmesa6-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
