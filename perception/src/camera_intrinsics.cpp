@@ -46,7 +46,7 @@ Eigen::Vector2d CameraIntrinsics::distort(const Eigen::Vector2d& xy, Eigen::Matr
 std::optional<Eigen::Vector2d> CameraIntrinsics::project(const Eigen::Vector3d& p) const {
   if (!(p.z() > 0)) return std::nullopt;
   const Eigen::Vector2d xy(p.x() / p.z(), p.y() / p.z());
-  if (xy.squaredNorm() > d_.metric_radius * d_.metric_radius) return std::nullopt;
+  if (outsideMetricRadius(xy)) return std::nullopt;
   const Eigen::Vector2d xd = distort(xy, nullptr);
   return Eigen::Vector2d(fx_ * xd.x() + cx_, fy_ * xd.y() + cy_);
 }
@@ -67,7 +67,7 @@ std::optional<Eigen::Vector2d> CameraIntrinsics::unprojectToRay(const Eigen::Vec
   }
   Eigen::Matrix2d jac;
   if ((distort(xy, &jac) - target).norm() > 1e-9 || !(jac.determinant() > 1e-9)) return std::nullopt;
-  if (xy.squaredNorm() > d_.metric_radius * d_.metric_radius) return std::nullopt;
+  if (outsideMetricRadius(xy)) return std::nullopt;
   return xy;
 }
 

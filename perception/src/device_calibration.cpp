@@ -45,7 +45,7 @@ CameraCalibration parseCamera(const json& cam, const std::string& src, const std
   r.codx = p[10], r.cody = p[11], r.p2 = p[12], r.p1 = p[13];
   if (!(r.fx > 0 && r.fy > 0)) fail(src, where + ": focal lengths must be positive");
   const json& mr = need(cam, "MetricRadius", src, where);
-  if (!mr.is_number() || !(mr.get<double>() > 0)) fail(src, where + ".MetricRadius must be a positive number");
+  if (!mr.is_number() || !(mr.get<double>() >= 0)) fail(src, where + ".MetricRadius must be a non-negative number");
   r.metric_radius = mr.get<double>();
   c.sensor_width = need(cam, "SensorWidth", src, where).get<int>();
   c.sensor_height = need(cam, "SensorHeight", src, where).get<int>();

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace sonopath::perception {
@@ -17,24 +18,18 @@ std::string mm(double m) {
   return s.str();
 }
 
-// The skin point of the +y branch at scan-frame abscissa x: of all slice segments crossing x on the +y side,
-// the one nearest the axis (anything farther out, e.g. a hand, lies on top of the skin).
-std::optional<Eigen::Vector3d> branchPointAt(const std::vector<std::vector<Eigen::Vector3d>>& local_lines, double x) {
-  double best_y = std::numeric_limits<double>::infinity();
-  std::optional<Eigen::Vector3d> best;
+// Candidate skin points at scan-frame abscissa x: every slice segment crossing x on the +y side.
+std::vector<Eigen::Vector3d> branchCandidates(const std::vector<std::vector<Eigen::Vector3d>>& local_lines, double x) {
+  std::vector<Eigen::Vector3d> out;
   for (const auto& line : local_lines)
     for (std::size_t i = 0; i + 1 < line.size(); ++i) {
       const auto& a = line[i];
       const auto& b = line[i + 1];
       if ((a.x() - x) * (b.x() - x) > 0 || a.x() == b.x()) continue;
-      const double t = (x - a.x()) / (b.x() - a.x());
-      const Eigen::Vector3d p = a + t * (b - a);
-      if (p.y() > 0 && p.y() < best_y) {
-        best_y = p.y();
-        best = p;
-      }
+      const Eigen::Vector3d p = a + (x - a.x()) / (b.x() - a.x()) * (b - a);
+      if (p.y() > 0) out.push_back(p);
     }
-  return best;
+  return out;
 }
 
 }  // namespace
@@ -62,23 +57,28 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
   const Eigen::Vector3d axis = frame.rotation.col(0);
   for (int i = 0; i < c.traj_points; ++i) {
     const double x = c.traj_x_start_m + (c.traj_x_end_m - c.traj_x_start_m) * i / (c.traj_points - 1);
-    const auto local_point = branchPointAt(local, x);
+    // The reconstruction may bridge gaps with triangles that no measurement supports (under the chin, across
+    // a hole): of the crossings, take the one closest to the measured surface.
+    std::optional<Eigen::Vector3d> local_point;
+    float gap2 = std::numeric_limits<float>::infinity();
+    for (const auto& cand : branchCandidates(local, x)) {
+      pcl::PointNormal q;
+      q.getVector3fMap() = frame.toParent(cand).cast<float>();
+      if (tree.nearestKSearch(q, 1, idx, d2) > 0 && d2[0] < gap2) gap2 = d2[0], local_point = cand;
+    }
     if (!local_point) {
       out.reason = "surface slice does not reach x = " + mm(x) + " on the artery side";
+      return out;
+    }
+    if (std::sqrt(gap2) > c.max_surface_gap_m) {
+      out.reason = "neck occluded: no measured surface within " + mm(c.max_surface_gap_m) + " of x = " + mm(x) +
+                   " (nearest " + mm(std::sqrt(gap2)) + ")";
       return out;
     }
     const Eigen::Vector3d skin = frame.toParent(*local_point);
     pcl::PointNormal q;
     q.getVector3fMap() = skin.cast<float>();
-    if (tree.nearestKSearch(q, k, idx, d2) < 1) {
-      out.reason = "no smoothed points near the trajectory";
-      return out;
-    }
-    if (std::sqrt(d2[0]) > c.max_surface_gap_m) {
-      out.reason = "neck occluded: no measured surface within " + mm(c.max_surface_gap_m) + " of x = " + mm(x) +
-                   " (nearest " + mm(std::sqrt(d2[0])) + ")";
-      return out;
-    }
+    tree.nearestKSearch(q, k, idx, d2);
     // Inward = toward the neck axis. Orient each MLS normal before averaging (their signs are arbitrary).
     const Eigen::Vector3d to_axis = frame.toParent({local_point->x(), 0, 0}) - skin;
     Eigen::Vector3d n = Eigen::Vector3d::Zero();

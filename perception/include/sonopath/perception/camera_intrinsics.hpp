@@ -17,7 +17,7 @@ struct RawBrownConrady {
   double cx = 0, cy = 0, fx = 0, fy = 0;
   double k1 = 0, k2 = 0, k3 = 0, k4 = 0, k5 = 0, k6 = 0;
   double codx = 0, cody = 0, p2 = 0, p1 = 0;
-  double metric_radius = 0;  // normalised image-plane radius beyond which the model is not valid
+  double metric_radius = 0;  // normalised radius beyond which the model is invalid; 0 = no limit
 };
 
 class CameraIntrinsics {
@@ -47,6 +47,10 @@ class CameraIntrinsics {
  private:
   // Normalised undistorted (x, y) → normalised distorted (x_d, y_d), with its Jacobian.
   Eigen::Vector2d distort(const Eigen::Vector2d& xy, Eigen::Matrix2d* jacobian) const;
+  // A metric radius of 0 (as colour cameras store) means no limit.
+  bool outsideMetricRadius(const Eigen::Vector2d& xy) const {
+    return d_.metric_radius > 0 && xy.squaredNorm() > d_.metric_radius * d_.metric_radius;
+  }
 
   RawBrownConrady d_;
   int width_ = 0, height_ = 0;

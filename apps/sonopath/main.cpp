@@ -1,0 +1,227 @@
+// sonopath: the command-line tool. Exit codes: 0 success, 2 bad input or usage, 1 internal error.
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "figures.hpp"
+#include "progress_bar.hpp"
+#include "sonopath/core/config_tree.hpp"
+#include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/sim/scenario.hpp"
+#include "sonopath/sim/synthetic_recording.hpp"
+#include "sonopath/sim/trajectory_evaluation.hpp"
+
+namespace fs = std::filesystem;
+using namespace sonopath;
+
+namespace {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+constexpr const char* kUsage = R"(usage:
+  sonopath synth --scenario NAME --out DIR [--seed S] [--frames N] [--side left|right] [--calibration FILE]
+  sonopath process RECORDING --out DIR [--config FILE] [--set key=value]...
+  sonopath evaluate DIR --truth RECORDING/ground_truth.json
+scenarios: )";
+
+// Positional arguments and --key value options; --set may repeat.
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options;
+  std::vector<std::string> sets;
+
+  Args(int argc, char** argv, int first, const std::vector<std::string>& known) {
+    for (int i = first; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a.rfind("--", 0) != 0) {
+        positional.push_back(a);
+        continue;
+      }
+      const std::string key = a.substr(2);
+      if (std::find(known.begin(), known.end(), key) == known.end()) throw UsageError("unknown option " + a);
+      if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
+      if (key == "set")
+        sets.push_back(argv[++i]);
+      else
+        options[key] = argv[++i];
+    }
+  }
+  std::optional<std::string> get(const std::string& key) const {
+    const auto it = options.find(key);
+    return it == options.end() ? std::nullopt : std::optional<std::string>(it->second);
+  }
+  std::string need(const std::string& key) const {
+    if (auto v = get(key)) return *v;
+    throw UsageError("missing --" + key);
+  }
+};
+
+long toInteger(const std::string& text, const std::string& what) {
+  try {
+    std::size_t used = 0;
+    const long v = std::stol(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(what + " must be a whole number, got '" + text + "'");
+}
+
+std::string dataDir() {
+  if (const char* env = std::getenv("SONOPATH_DATA_DIR")) return env;
+  return SONOPATH_DATA_DIR;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int synth(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"scenario", "out", "seed", "frames", "side", "calibration"});
+  sim::SynthOptions o;
+  o.scenario = args.need("scenario");
+  o.out_dir = args.need("out");
+  o.calibration_path =
+      args.get("calibration").value_or(dataDir() + "/calibration/azure-kinect-calibration-001514394512.json");
+  if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
+  if (auto f = args.get("frames")) o.max_frames = static_cast<int>(toInteger(*f, "--frames"));
+  if (auto side = args.get("side")) {
+    if (*side != "left" && *side != "right") throw UsageError("--side must be left or right");
+    o.side = *side == "left" ? perception::ArterySide::kLeft : perception::ArterySide::kRight;
+  }
+  try {
+    sim::scenarioByName(o.scenario);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  apps::ProgressBar bar("synth " + o.scenario);
+  const auto summary = sim::writeSyntheticRecording(o, [&](int done, int total) { bar.update(done, total); });
+  std::cout << "wrote " << summary.frames << " frames to " << o.out_dir << " (" << summary.occluded_frames
+            << " with the trajectory occluded, " << summary.absent_frames << " without the patient)\n";
+  return 0;
+}
+
+int process(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"out", "config", "set"});
+  if (args.positional.size() != 1) throw UsageError("process takes one RECORDING");
+  const std::string out = args.need("out");
+  auto tree = core::ConfigTree::fromFile(args.get("config").value_or(dataDir() + "/config/default.yaml"));
+  for (const auto& s : args.sets) tree.applyOverride(s);
+  const auto config = perception::PerceptionConfig::fromConfig(tree);
+
+  const auto recording = perception::openRecording(args.positional[0]);
+  const auto intrinsics = recording->depthIntrinsics();
+  perception::NeckPipeline pipeline(config, intrinsics, recording->config());
+  fs::create_directories(out);
+
+  std::vector<core::ScanTrajectory> trajectories;
+  std::vector<double> total, frame_ms, crop, mls, surface, traj;
+  std::map<std::string, int> reasons;
+  std::optional<perception::FrameResult> shown;
+  std::optional<perception::RecordingFrame> shown_frame;
+  std::optional<perception::FrameResult> first_result;
+  std::optional<perception::RecordingFrame> first_frame;
+  const int n = recording->frameCount();
+  {
+    apps::ProgressBar bar("process");
+    for (int i = 0; i < n; ++i) {
+      auto frame = recording->frame(i);
+      auto r = pipeline.process(frame);
+      trajectories.push_back(r.trajectory);
+      total.push_back(r.times.total_ms);
+      frame_ms.push_back(r.times.frame_ms), crop.push_back(r.times.crop_ms), mls.push_back(r.times.mls_ms);
+      surface.push_back(r.times.surface_ms), traj.push_back(r.times.trajectory_ms);
+      if (!r.trajectory.valid) ++reasons[r.trajectory.reason.substr(0, r.trajectory.reason.find(':'))];
+      // Pictures (a) and (b) show the first valid frame (or the first frame when none is valid).
+      if (!first_result) first_result = r, first_frame = frame;
+      if (!shown && r.trajectory.valid) shown = r, shown_frame = std::move(frame);
+      bar.update(i + 1, n);
+    }
+  }
+  if (!shown) shown = first_result, shown_frame = first_frame;
+
+  perception::writeTrajectoryJson((fs::path(out) / "trajectory.json").string(), trajectories);
+  const int valid = static_cast<int>(std::count_if(trajectories.begin(), trajectories.end(), [](auto& t) { return t.valid; }));
+  nlohmann::json summary = {{"recording", args.positional[0]},
+                            {"frames", n},
+                            {"valid_frames", valid},
+                            {"median_ms_per_frame", median(total)},
+                            {"stage_median_ms",
+                             {{"scan_frame", median(frame_ms)},
+                              {"cylinder_crop", median(crop)},
+                              {"mls", median(mls)},
+                              {"surface_and_slice", median(surface)},
+                              {"trajectory", median(traj)}}},
+                            {"invalid_reasons", reasons},
+                            {"config", args.get("config").value_or(dataDir() + "/config/default.yaml")},
+                            {"overrides", args.sets}};
+  std::ofstream(fs::path(out) / "summary.json") << summary.dump(2) << '\n';
+
+  if (shown) {
+    apps::drawDepthOverlay((fs::path(out) / "depth_overlay.png").string(), *shown_frame, *shown, intrinsics);
+    apps::drawNeckCloud((fs::path(out) / "neck_cloud.png").string(), *shown);
+    apps::drawTrajectoriesOverTime((fs::path(out) / "trajectories_over_time.png").string(), trajectories, *shown,
+                                   intrinsics);
+  }
+  std::cout << valid << " of " << n << " frames valid; median " << median(total) << " ms per frame; wrote " << out
+            << "/{trajectory.json,summary.json,depth_overlay.png,neck_cloud.png,trajectories_over_time.png}\n";
+  return 0;
+}
+
+int evaluate(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"truth"});
+  if (args.positional.size() != 1) throw UsageError("evaluate takes one output DIR");
+  const auto dir = fs::path(args.positional[0]);
+  const auto est = perception::readTrajectoryJson((dir / "trajectory.json").string());
+  const auto truth = sim::GroundTruth::fromFile(args.need("truth"));
+  const auto report = sim::evaluateTrajectories(est, truth);
+  std::cout << report.toText();
+  std::ofstream(dir / "evaluation.json") << report.toJson() << '\n';
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string cmd = argc > 1 ? argv[1] : "";
+  try {
+    if (cmd == "synth") return synth(argc, argv);
+    if (cmd == "process") return process(argc, argv);
+    if (cmd == "evaluate") return evaluate(argc, argv);
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+      std::cout << kUsage;
+      for (const auto& s : sim::scenarioNames()) std::cout << s << ' ';
+      std::cout << '\n';
+      return 0;
+    }
+    throw UsageError(cmd.empty() ? "no command" : "unknown command '" + cmd + "'");
+  } catch (const UsageError& e) {
+    std::cerr << "sonopath: " << e.what() << "\n" << kUsage;
+    for (const auto& s : sim::scenarioNames()) std::cerr << s << ' ';
+    std::cerr << '\n';
+    return 2;
+  } catch (const perception::InputError& e) {
+    std::cerr << "sonopath: error: " << e.what() << '\n';
+    return 2;
+  } catch (const core::ConfigError& e) {
+    std::cerr << "sonopath: config error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sonopath: internal error: " << e.what() << '\n';
+    return 1;
+  }
+}

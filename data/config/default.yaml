@@ -1,0 +1,42 @@
+# sonopath: one configuration for the whole system. Units SI. Override any key from the CLI:
+#   sonopath process REC --out DIR --set perception.mls.search_radius_m=0.015
+#
+# Paper table task2_params (navigation/control consume these in later modules).
+task:
+  r_h_m: 0.2            # a_h radius
+  r_p_m: 0.15           # a_p radius
+  x_top_m: 0.10         # a_p region, along the scan frame's x
+  x_bottom_m: -0.02
+  epsilon_m: 0.05
+  f0_N: 12.5            # the table's "f_z"
+  T_s: 30.0
+  T_rec_s: 8.0
+  a_ht: 0.8
+  a_ft: 0.5
+  a_pt: 0.9
+  N: 100
+
+perception:
+  artery_angle_rad: 1.0471975511965976   # α_artery = π/3
+  joint_filter:
+    noise_m: 0.008      # skeleton jitter per axis (1σ)
+    accel_mps2: 1.0     # acceleration the filter follows without lag
+    reset_s: 0.5
+  crop:                 # cylinder about NECK→HEAD, scan-frame coordinates
+    radius_m: 0.10
+    x_min_m: -0.03
+    x_max_m: 0.12
+    hand_exclusion_m: 0.07
+  mls:
+    search_radius_m: 0.02
+    polynomial_order: 2
+  trajectory:           # extent inside the a_p > a_pt band (reference/paper-notes.md), not x_bottom..x_top
+    x_start_m: 0.0
+    x_end_m: 0.08
+    points: 100         # = task.N
+    depth_under_skin_m: 0.03
+    normal_neighbours: 30
+  validity:
+    min_neck_points: 400
+    max_surface_gap_m: 0.006
+    max_fit_rms_m: 0.004

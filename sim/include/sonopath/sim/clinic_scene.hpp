@@ -1,0 +1,72 @@
+#pragma once
+// The MuJoCo world shared by the synthetic recordings and the closed-loop simulator: a seated patient with an
+// elliptic-cylinder neck, a doctor whose hand moves, walls and floor. People are posed kinematically
+// (mj_kinematics); body-tracking joints are MuJoCo sites named after the k4abt joints.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+#include "sonopath/perception/body.hpp"
+#include "sonopath/sim/patient_shape.hpp"
+#include "sonopath/sim/people_pose.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace sonopath::sim {
+
+// The neck surface truth: elliptic cylinder (x/b)² + (y/a)² = 1 in `pose`'s frame, z in [z_min, z_max].
+struct NeckSurface {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // world ← neck (origin at NECK, z up the neck)
+  double semi_lateral_m = 0, semi_ap_m = 0;                // a along local y, b along local x
+  double z_min_m = 0, z_max_m = 0;
+
+  // Distance from a point to the (infinite) cylinder surface, and the inward unit normal at the closest point.
+  double distance(const Eigen::Vector3d& p_world, Eigen::Vector3d* inward_normal = nullptr) const;
+  // Where the ray from `origin` (inside) along `dir` leaves the surface; nullopt if it does not.
+  std::optional<Eigen::Vector3d> exitPoint(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
+};
+
+class ClinicScene {
+ public:
+  static constexpr int kPatientBodyId = 1;
+  static constexpr int kDoctorBodyId = 2;
+
+  explicit ClinicScene(const PatientShape& shape = {});
+  ~ClinicScene();
+  ClinicScene(const ClinicScene&) = delete;
+  ClinicScene& operator=(const ClinicScene&) = delete;
+
+  void setPose(const PeoplePose& pose);
+  const PeoplePose& pose() const { return pose_; }
+
+  // Joint positions of a person in the frame `frame_from_world` maps into (e.g. the camera).
+  perception::Body patientJoints(const Eigen::Isometry3d& frame_from_world) const;
+  perception::Body doctorJoints(const Eigen::Isometry3d& frame_from_world) const;
+  NeckSurface neckSurface() const;                 // world frame
+  Eigen::Isometry3d headPose() const;              // world ← head (x forward, z up)
+  // Distance along dir (any length; result in units of |dir|) to the first surface, or -1; geom id out.
+  double castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, int* geom) const;
+  bool isNeckGeom(int geom) const { return geom == neck_geom_; }
+  // World position the camera looks at by default (slightly above NECK at rest).
+  Eigen::Vector3d restNeck() const { return rest_neck_; }
+
+  const mjModel_* model() const { return model_; }
+  mjData_* data() const { return data_; }
+  const std::string& mjcf() const { return mjcf_; }
+
+ private:
+  perception::Body joints(const std::string& prefix, int id, const Eigen::Isometry3d& frame_from_world) const;
+  int qposAddress(const char* joint) const;
+
+  PatientShape shape_;
+  PeoplePose pose_;
+  std::string mjcf_;
+  mjModel_* model_ = nullptr;
+  mjData_* data_ = nullptr;
+  int neck_geom_ = -1;
+  Eigen::Vector3d rest_neck_;
+};
+
+}  // namespace sonopath::sim

@@ -1,0 +1,37 @@
+#pragma once
+// `sonopath evaluate`: a perception run (trajectory.json) against the synthetic recording's ground truth.
+
+#include <string>
+#include <vector>
+
+#include "sonopath/core/scan_trajectory.hpp"
+#include "sonopath/sim/ground_truth.hpp"
+
+namespace sonopath::sim {
+
+struct Spread {
+  double median = 0, p95 = 0, max = 0;
+};
+
+struct EvaluationReport {
+  int frames = 0;
+  int truth_visible_frames = 0;   // patient present and trajectory in view
+  int valid_frames = 0;
+  int valid_visible_frames = 0;   // valid where the truth is visible
+  int false_valid_frames = 0;     // valid although the patient is absent or the trajectory hidden: must be 0
+  double skin_rms_mm = 0;         // skin points to the true surface
+  double skin_max_mm = 0;
+  Spread normal_error_deg;        // estimated normal vs the true surface normal at the closest point
+  Spread origin_error_mm;         // scan-frame origin vs the true NECK joint
+  Spread x_axis_error_deg;
+  Spread y_axis_error_deg;
+  Spread pose_error_mm;           // desired probe positions vs the true ones, point by point
+
+  std::string toJson() const;
+  std::string toText() const;
+};
+
+// Frames are matched by index. Throws perception::InputError when the two do not belong together.
+EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& estimated, const GroundTruth& truth);
+
+}  // namespace sonopath::sim

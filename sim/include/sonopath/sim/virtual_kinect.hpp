@@ -1,0 +1,48 @@
+#pragma once
+// A virtual Azure Kinect depth camera: casts MuJoCo rays (mj_ray) through the real lens model's per-pixel rays
+// (Brown–Conrady, so the distortion is in the image exactly as a real device has it) and adds the sensor's
+// errors: noise σ = sigma_at_1m·(Z / 1 m)², rounding to whole mm, dropped pixels at grazing angles, and no
+// return outside the mode's operating range. Chosen over the OpenGL renderer because rays give exact depth
+// through a distorted lens with no resampling.
+
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+#include <random>
+
+#include "sonopath/perception/ray_table.hpp"
+#include "sonopath/sim/clinic_scene.hpp"
+
+namespace sonopath::sim {
+
+struct DepthNoise {
+  double sigma_at_1m_m = 0.0015;
+  double min_range_m = 0.5;   // NFOV operating range
+  double max_range_m = 3.86;
+  double grazing_cos_drop = 0.15;  // |cos| of the incidence angle below which a pixel never returns
+  double grazing_cos_keep = 0.35;  // above which it always does (linear in between)
+};
+
+class VirtualKinect {
+ public:
+  VirtualKinect(const perception::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& world_from_camera,
+                const DepthNoise& noise = {});
+
+  // 16-bit depth in mm, 0 = no return. Noise is drawn from rng; pass noise-free = true for the clean image.
+  cv::Mat render(const ClinicScene& scene, std::mt19937_64& rng, bool noise_free = false) const;
+  // True if the camera sees `p_world` itself (nothing in front of it).
+  bool sees(const ClinicScene& scene, const Eigen::Vector3d& p_world, double tolerance_m = 0.003) const;
+
+  const Eigen::Isometry3d& worldFromCamera() const { return world_from_camera_; }
+  const perception::CameraIntrinsics& intrinsics() const { return intrinsics_; }
+
+  // A camera at `eye` looking at `target`, Kinect axes (+X right, +Y down, +Z forward), world z up.
+  static Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
+
+ private:
+  perception::CameraIntrinsics intrinsics_;
+  perception::RayTable rays_;
+  Eigen::Isometry3d world_from_camera_;
+  DepthNoise noise_;
+};
+
+}  // namespace sonopath::sim

@@ -1,0 +1,298 @@
+#include "sonopath/sim/clinic_scene.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace sonopath::sim {
+
+using perception::kJointCount;
+using perception::kJointNames;
+
+namespace {
+
+struct V3 {
+  double x, y, z;
+};
+using SiteMap = std::map<std::string, V3>;
+
+// Seated patient, body frame at the pelvis (x forward, y left, z up). Head and neck joints live on their own
+// bodies below. Left side listed; the right side mirrors y.
+const SiteMap kPatientTorso = {
+    {"PELVIS", {0, 0, 0}},         {"SPINE_NAVEL", {0, 0, 0.22}},      {"SPINE_CHEST", {0, 0, 0.45}},
+    {"CLAVICLE_LEFT", {0.02, 0.045, 0.69}}, {"SHOULDER_LEFT", {-0.01, 0.18, 0.67}}, {"ELBOW_LEFT", {0.02, 0.21, 0.40}},
+    {"WRIST_LEFT", {0.26, 0.19, 0.30}},     {"HAND_LEFT", {0.33, 0.17, 0.30}},      {"HANDTIP_LEFT", {0.40, 0.16, 0.30}},
+    {"THUMB_LEFT", {0.32, 0.13, 0.33}},     {"HIP_LEFT", {0, 0.09, 0}},             {"KNEE_LEFT", {0.44, 0.10, 0.02}},
+    {"ANKLE_LEFT", {0.46, 0.10, -0.42}},    {"FOOT_LEFT", {0.58, 0.10, -0.50}}};
+const SiteMap kHead = {{"HEAD", {0, 0, 0.07}},          {"NOSE", {0.105, 0, 0.085}},
+                       {"EYE_LEFT", {0.085, 0.032, 0.11}}, {"EAR_LEFT", {0.0, 0.077, 0.085}}};
+// Standing doctor, body frame at the pelvis facing the patient. The right hand is its own body.
+const SiteMap kDoctorBody = {
+    {"PELVIS", {0, 0, 0}},          {"SPINE_NAVEL", {0, 0, 0.2}},     {"SPINE_CHEST", {0, 0, 0.42}},
+    {"NECK", {0, 0, 0.62}},         {"CLAVICLE_LEFT", {0.02, 0.045, 0.58}}, {"SHOULDER_LEFT", {-0.01, 0.19, 0.55}},
+    {"ELBOW_LEFT", {0.02, 0.21, 0.27}}, {"WRIST_LEFT", {0.05, 0.22, 0.02}}, {"HAND_LEFT", {0.06, 0.22, -0.06}},
+    {"HANDTIP_LEFT", {0.07, 0.22, -0.13}}, {"THUMB_LEFT", {0.09, 0.20, -0.04}}, {"HIP_LEFT", {0, 0.09, 0}},
+    {"KNEE_LEFT", {0.02, 0.10, -0.45}}, {"ANKLE_LEFT", {0, 0.10, -0.88}}, {"FOOT_LEFT", {0.1, 0.10, -0.93}},
+    {"HEAD", {0, 0, 0.82}},         {"NOSE", {0.10, 0, 0.84}},        {"EYE_LEFT", {0.08, 0.03, 0.87}},
+    {"EAR_LEFT", {0, 0.075, 0.84}}, {"ELBOW_RIGHT", {0.12, -0.22, 0.32}}};
+const SiteMap kDoctorHand = {{"WRIST_RIGHT", {0, 0, 0.08}},
+                             {"HAND_RIGHT", {0, 0, 0}},
+                             {"HANDTIP_RIGHT", {0, 0, -0.08}},
+                             {"THUMB_RIGHT", {0.04, 0, 0.02}}};
+
+// Adds the mirrored _RIGHT entry of every _LEFT one not already present.
+SiteMap mirrored(const SiteMap& left) {
+  SiteMap out = left;
+  for (const auto& [name, p] : left) {
+    const auto pos = name.find("_LEFT");
+    if (pos == std::string::npos) continue;
+    const auto right = name.substr(0, pos) + "_RIGHT";
+    if (!out.count(right)) out[right] = {p.x, -p.y, p.z};
+  }
+  return out;
+}
+
+std::string v(const V3& p) {
+  std::ostringstream s;
+  s << p.x << ' ' << p.y << ' ' << p.z;
+  return s.str();
+}
+
+void sites(std::ostringstream& x, const std::string& prefix, const SiteMap& map) {
+  for (const auto& [name, p] : map) x << "<site name='" << prefix << name << "' pos='" << v(p) << "' size='0.005'/>\n";
+}
+
+void capsule(std::ostringstream& x, const SiteMap& map, const char* a, const char* b, double r) {
+  x << "<geom type='capsule' fromto='" << v(map.at(a)) << ' ' << v(map.at(b)) << "' size='" << r << "'/>\n";
+}
+
+void limbs(std::ostringstream& x, const SiteMap& m, bool right_arm) {
+  for (const char* side : {"LEFT", "RIGHT"}) {
+    const std::string s = side;
+    const auto n = [&](const char* j) { return std::string(j) + "_" + s; };
+    capsule(x, m, n("CLAVICLE").c_str(), n("SHOULDER").c_str(), 0.035);
+    capsule(x, m, n("SHOULDER").c_str(), n("ELBOW").c_str(), 0.045);
+    if (s == "LEFT" || right_arm) {
+      capsule(x, m, n("ELBOW").c_str(), n("WRIST").c_str(), 0.035);
+      capsule(x, m, n("WRIST").c_str(), n("HANDTIP").c_str(), 0.025);
+    }
+    capsule(x, m, n("HIP").c_str(), n("KNEE").c_str(), 0.075);
+    capsule(x, m, n("KNEE").c_str(), n("ANKLE").c_str(), 0.05);
+  }
+}
+
+std::string neckMesh(const PatientShape& s) {
+  constexpr int kSegments = 96;
+  std::ostringstream vert, face;
+  for (double z : {s.neck_bottom_m, s.neck_top_m})
+    for (int i = 0; i < kSegments; ++i) {
+      const double t = 2 * M_PI * i / kSegments;
+      vert << s.neck_semi_ap_m * std::cos(t) << ' ' << s.neck_semi_lateral_m * std::sin(t) << ' ' << z << ' ';
+    }
+  vert << "0 0 " << s.neck_bottom_m << " 0 0 " << s.neck_top_m;
+  const int bc = 2 * kSegments, tc = bc + 1;
+  for (int i = 0; i < kSegments; ++i) {
+    const int j = (i + 1) % kSegments;
+    // Counter-clockwise seen from outside.
+    face << i << ' ' << j << ' ' << kSegments + j << ' ' << i << ' ' << kSegments + j << ' ' << kSegments + i << ' ';
+    face << tc << ' ' << kSegments + i << ' ' << kSegments + j << ' ' << bc << ' ' << j << ' ' << i << ' ';
+  }
+  return "<mesh name='neck' vertex='" + vert.str() + "' face='" + face.str() + "'/>";
+}
+
+constexpr const char* kInertial = "<inertial pos='0 0 0' mass='1' diaginertia='0.01 0.01 0.01'/>\n";
+
+std::string buildMjcf(const PatientShape& shape) {
+  const SiteMap torso = mirrored(kPatientTorso), head = mirrored(kHead);
+  SiteMap doctor = mirrored(kDoctorBody);
+  for (const auto& [name, p] : kDoctorHand) doctor.erase(name);  // the right hand is its own body
+  std::ostringstream x;
+  x << "<mujoco model='sonopath_clinic'>\n<compiler angle='radian' inertiafromgeom='false'/>\n";
+  x << "<asset>" << neckMesh(shape) << "</asset>\n<worldbody>\n";
+  x << "<geom name='floor' type='plane' size='4 4 0.1'/>\n";
+  x << "<geom name='back_wall' type='plane' pos='-1.3 0 1.5' zaxis='1 0 0' size='4 4 0.1'/>\n";
+  x << "<geom name='side_wall' type='plane' pos='0 2.2 1.5' zaxis='0 -1 0' size='4 4 0.1'/>\n";
+  x << "<geom name='seat' type='box' pos='0.05 0 0.47' size='0.22 0.24 0.03'/>\n";
+  // Patient: seated, pelvis 0.55 m above the floor.
+  x << "<body name='patient' pos='0 0 0.55'>\n" << kInertial;
+  x << "<joint name='px' type='slide' axis='1 0 0'/><joint name='py' type='slide' axis='0 1 0'/>"
+       "<joint name='pz' type='slide' axis='0 0 1'/>"
+       "<joint name='lean_fwd' type='hinge' axis='0 1 0'/><joint name='lean_side' type='hinge' axis='-1 0 0'/>\n";
+  x << "<geom type='ellipsoid' pos='0 0 0.40' size='0.11 0.17 0.31'/>\n";
+  limbs(x, torso, true);
+  sites(x, "patient_", torso);
+  x << "<body name='neck' pos='0 0 0.75'>\n" << kInertial;
+  x << "<joint name='neck_tilt' type='hinge' axis='0 1 0'/><joint name='neck_twist' type='hinge' axis='0 0 1'/>\n";
+  x << "<geom name='neck' type='mesh' mesh='neck'/>\n<site name='patient_NECK' pos='0 0 0' size='0.005'/>\n";
+  x << "<body name='head' pos='0 0 " << shape.neck_top_m << "'>\n" << kInertial;
+  x << "<joint name='head_yaw' type='hinge' axis='0 0 1'/><joint name='head_nod' type='hinge' axis='0 1 0'/>\n";
+  x << "<geom type='ellipsoid' pos='0.015 0 0.085' size='0.095 0.075 0.11'/>\n";
+  x << "<geom type='ellipsoid' pos='0.06 0 0.0' size='0.05 0.045 0.035'/>\n";  // jaw
+  sites(x, "patient_", head);
+  x << "</body>\n</body>\n</body>\n";
+  // Doctor: standing at the patient's left, facing the patient (local x → world −y).
+  x << "<body name='doctor' pos='0.30 0.80 0.95' quat='0.70710678 0 0 -0.70710678'>\n" << kInertial;
+  x << "<joint name='doctor_z' type='slide' axis='0 0 1'/>\n";
+  x << "<geom type='ellipsoid' pos='0 0 0.30' size='0.12 0.18 0.32'/>\n";
+  x << "<geom type='ellipsoid' pos='0.01 0 0.84' size='0.095 0.075 0.11'/>\n";
+  limbs(x, doctor, false);
+  sites(x, "doctor_", doctor);
+  x << "</body>\n";
+  x << "<body name='doctor_hand'>\n" << kInertial;
+  x << "<joint name='hx' type='slide' axis='1 0 0'/><joint name='hy' type='slide' axis='0 1 0'/>"
+       "<joint name='hz' type='slide' axis='0 0 1'/>\n";
+  x << "<geom type='box' size='0.045 0.015 0.055'/>\n";
+  x << "<geom type='capsule' fromto='0 0 0.06 0 0 0.11' size='0.03'/>\n";
+  sites(x, "doctor_", kDoctorHand);
+  x << "</body>\n</worldbody>\n</mujoco>\n";
+  return x.str();
+}
+
+Eigen::Vector3d vec(const mjtNum* p) { return {p[0], p[1], p[2]}; }
+
+}  // namespace
+
+ClinicScene::ClinicScene(const PatientShape& shape) : shape_(shape), mjcf_(buildMjcf(shape)) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "clinic.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(mjcf_.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot create the virtual scene file");
+  const int idx = mj_findFileVFS(vfs.get(), name);
+  std::copy(mjcf_.begin(), mjcf_.end(), static_cast<char*>(vfs->filedata[idx]));
+  char error[1000] = "";
+  model_ = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (!model_) throw std::runtime_error(std::string("MuJoCo: cannot compile the clinic scene: ") + error);
+  data_ = mj_makeData(model_);
+  neck_geom_ = mj_name2id(model_, mjOBJ_GEOM, "neck");
+  setPose(PeoplePose{});
+  rest_neck_ = vec(data_->site_xpos + 3 * mj_name2id(model_, mjOBJ_SITE, "patient_NECK"));
+}
+
+ClinicScene::~ClinicScene() {
+  if (data_) mj_deleteData(data_);
+  if (model_) mj_deleteModel(model_);
+}
+
+int ClinicScene::qposAddress(const char* joint) const {
+  const int id = mj_name2id(model_, mjOBJ_JOINT, joint);
+  if (id < 0) throw std::logic_error(std::string("clinic scene has no joint ") + joint);
+  return model_->jnt_qposadr[id];
+}
+
+void ClinicScene::setPose(const PeoplePose& p) {
+  pose_ = p;
+  auto q = [&](const char* j) -> mjtNum& { return data_->qpos[qposAddress(j)]; };
+  // An absent person is moved far below the floor: out of every ray's way.
+  constexpr double kAway = -50.0;
+  q("px") = p.patient_offset_m.x();
+  q("py") = p.patient_offset_m.y();
+  q("pz") = p.patient_offset_m.z() + (p.patient_present ? 0.0 : kAway);
+  q("lean_fwd") = p.lean_forward_rad;
+  q("lean_side") = p.lean_side_rad;
+  q("neck_tilt") = p.neck_tilt_rad;
+  q("neck_twist") = shape_.neck_twist_share * p.head_yaw_rad;
+  q("head_yaw") = (1.0 - shape_.neck_twist_share) * p.head_yaw_rad;
+  q("head_nod") = p.head_nod_rad;
+  q("doctor_z") = p.doctor_present ? 0.0 : kAway;
+  q("hx") = p.doctor_hand_m.x();
+  q("hy") = p.doctor_hand_m.y();
+  q("hz") = p.doctor_hand_m.z() + (p.doctor_present ? 0.0 : kAway);
+  mj_kinematics(model_, data_);
+}
+
+perception::Body ClinicScene::joints(const std::string& prefix, int id, const Eigen::Isometry3d& f) const {
+  perception::Body b;
+  b.id = id;
+  for (int j = 0; j < kJointCount; ++j) {
+    const std::string name = prefix + std::string(kJointNames[static_cast<std::size_t>(j)]);
+    const int s = mj_name2id(model_, mjOBJ_SITE, name.c_str());
+    if (s < 0) throw std::logic_error("clinic scene has no site " + name);
+    b.joints_m[static_cast<std::size_t>(j)] = f * vec(data_->site_xpos + 3 * s);
+  }
+  return b;
+}
+
+perception::Body ClinicScene::patientJoints(const Eigen::Isometry3d& f) const {
+  return joints("patient_", kPatientBodyId, f);
+}
+perception::Body ClinicScene::doctorJoints(const Eigen::Isometry3d& f) const {
+  return joints("doctor_", kDoctorBodyId, f);
+}
+
+namespace {
+Eigen::Isometry3d bodyPose(const mjModel* m, const mjData* d, const char* name) {
+  const int b = mj_name2id(m, mjOBJ_BODY, name);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = vec(d->xpos + 3 * b);
+  t.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b);
+  return t;
+}
+}  // namespace
+
+NeckSurface ClinicScene::neckSurface() const {
+  NeckSurface s;
+  s.pose = bodyPose(model_, data_, "neck");
+  s.semi_lateral_m = shape_.neck_semi_lateral_m;
+  s.semi_ap_m = shape_.neck_semi_ap_m;
+  s.z_min_m = shape_.neck_bottom_m;
+  s.z_max_m = shape_.neck_top_m;
+  return s;
+}
+
+Eigen::Isometry3d ClinicScene::headPose() const { return bodyPose(model_, data_, "head"); }
+
+double ClinicScene::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, int* geom) const {
+  int g = -1;
+  const double t = mj_ray(model_, data_, origin.data(), dir.data(), nullptr, 1, -1, &g);
+  if (geom) *geom = g;
+  return t;
+}
+
+double NeckSurface::distance(const Eigen::Vector3d& p_world, Eigen::Vector3d* inward_normal) const {
+  const Eigen::Vector3d l = pose.inverse() * p_world;
+  const double a = semi_ap_m, b = semi_lateral_m;  // ellipse x = a cos t, y = b sin t
+  // Closest point on the ellipse: coarse scan, then Newton on the angle.
+  double best_t = 0, best_d = 1e9;
+  for (int i = 0; i < 720; ++i) {
+    const double t = 2 * M_PI * i / 720;
+    const double d = std::hypot(a * std::cos(t) - l.x(), b * std::sin(t) - l.y());
+    if (d < best_d) best_d = d, best_t = t;
+  }
+  double t = best_t;
+  for (int it = 0; it < 20; ++it) {
+    const double c = std::cos(t), s = std::sin(t);
+    // f(t) = d/dt ½|e(t) − q|² = (a c − qx)(−a s) + (b s − qy)(b c)
+    const double f = (a * c - l.x()) * (-a * s) + (b * s - l.y()) * (b * c);
+    const double df = (a * a - b * b) * (s * s - c * c) + l.x() * a * c + l.y() * b * s;
+    if (std::abs(df) < 1e-15) break;
+    t -= f / df;
+  }
+  const Eigen::Vector2d e(a * std::cos(t), b * std::sin(t));
+  if (inward_normal) {
+    const Eigen::Vector3d outward(e.x() / (a * a), e.y() / (b * b), 0);
+    *inward_normal = -(pose.linear() * outward.normalized());
+  }
+  return (e - l.head<2>()).norm();
+}
+
+std::optional<Eigen::Vector3d> NeckSurface::exitPoint(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const {
+  const Eigen::Isometry3d inv = pose.inverse();
+  const Eigen::Vector3d o = inv * origin, d = inv.linear() * dir;
+  const double a = semi_ap_m, b = semi_lateral_m;
+  const double qa = d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b);
+  const double qb = 2 * (o.x() * d.x() / (a * a) + o.y() * d.y() / (b * b));
+  const double qc = o.x() * o.x() / (a * a) + o.y() * o.y() / (b * b) - 1;
+  const double disc = qb * qb - 4 * qa * qc;
+  if (qa <= 0 || disc < 0) return std::nullopt;
+  const double t = (-qb + std::sqrt(disc)) / (2 * qa);
+  if (t <= 0) return std::nullopt;
+  return origin + t * dir;
+}
+
+}  // namespace sonopath::sim

@@ -1,0 +1,88 @@
+#include "sonopath/sim/scenario.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sonopath::sim {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// 0 → 1 → 0 over [t0, t1] with zero velocity at both ends.
+double bump(double t, double t0, double t1) {
+  if (t <= t0 || t >= t1) return 0.0;
+  return 0.5 * (1.0 - std::cos(2 * M_PI * (t - t0) / (t1 - t0)));
+}
+
+// Light breathing sway every recording has: a person never sits perfectly still.
+PeoplePose breathing(double t) {
+  PeoplePose p;
+  p.patient_offset_m = Eigen::Vector3d(0.003 * std::sin(2 * M_PI * t / 4.0), 0, 0.002 * std::sin(2 * M_PI * t / 4.0));
+  return p;
+}
+
+// The doctor's hand sweeping in front of the patient's right neck and away again over [t0, t1].
+Eigen::Vector3d handPass(double t, double t0, double t1) {
+  const Eigen::Vector3d rest(0.25, 0.45, 1.05), over_neck(0.10, -0.10, 1.36);
+  return rest + bump(t, t0, t1) * (over_neck - rest) * 1.0;
+}
+
+std::vector<Scenario> all() {
+  std::vector<Scenario> s;
+  s.push_back({"static", "patient sits still (breathing only), doctor at rest", 1.0, 30, breathing});
+  s.push_back({"head_turn", "head turns to +40° and -40° and back (4 s period)", 4.0, 30, [](double t) {
+                 auto p = breathing(t);
+                 p.head_yaw_rad = 40 * kDeg * std::sin(2 * M_PI * t / 4.0);
+                 return p;
+               }});
+  s.push_back({"tilt", "patient tilts the head forward by 20° and back", 3.0, 30, [](double t) {
+                 auto p = breathing(t);
+                 p.neck_tilt_rad = 20 * kDeg * bump(t, 0.0, 3.0);
+                 return p;
+               }});
+  s.push_back({"sway", "whole-body sway: 4 cm sideways, 6° lean", 3.0, 30, [](double t) {
+                 auto p = breathing(t);
+                 const double s = std::sin(2 * M_PI * t / 3.0);
+                 p.patient_offset_m += Eigen::Vector3d(0.01 * s, 0.04 * s, 0);
+                 p.lean_side_rad = 6 * kDeg * s;
+                 p.lean_forward_rad = 3 * kDeg * s;
+                 return p;
+               }});
+  s.push_back({"occlusion", "the doctor's hand passes in front of the neck", 2.0, 30, [](double t) {
+                 auto p = breathing(t);
+                 p.doctor_hand_m = handPass(t, 0.3, 1.7);
+                 return p;
+               }});
+  s.push_back({"patient_leaves", "the patient is gone (stood up) for the middle third", 1.5, 30, [](double t) {
+                 auto p = breathing(t);
+                 p.patient_present = t < 0.5 || t >= 1.0;
+                 return p;
+               }});
+  s.push_back({"restless", "head turn, sway and a passing hand, at 5 fps (the bundled sample)", 8.0, 5, [](double t) {
+                 auto p = breathing(t);
+                 p.head_yaw_rad = 40 * kDeg * std::sin(2 * M_PI * t / 5.0) * (t < 5.0 ? 1.0 : 0.0);
+                 p.patient_offset_m.y() += 0.02 * std::sin(2 * M_PI * t / 8.0);
+                 p.doctor_hand_m = handPass(t, 5.2, 7.0);
+                 return p;
+               }});
+  return s;
+}
+
+}  // namespace
+
+Scenario scenarioByName(const std::string& name) {
+  for (auto& s : all())
+    if (s.name == name) return s;
+  std::string known;
+  for (const auto& n : scenarioNames()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown scenario '" + name + "' (known: " + known + ")");
+}
+
+std::vector<std::string> scenarioNames() {
+  std::vector<std::string> names;
+  for (const auto& s : all()) names.push_back(s.name);
+  return names;
+}
+
+}  // namespace sonopath::sim

@@ -1,0 +1,90 @@
+#include "sonopath/sim/synthetic_recording.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+
+#include "sonopath/perception/body_tracking_json.hpp"
+#include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/perception/input_error.hpp"
+#include "sonopath/sim/ground_truth.hpp"
+#include "sonopath/sim/scenario.hpp"
+
+namespace fs = std::filesystem;
+
+namespace sonopath::sim {
+
+SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<void(int, int)>& progress) {
+  const Scenario scenario = scenarioByName(o.scenario);
+  const auto calibration = perception::DeviceCalibration::fromFile(o.calibration_path);
+  perception::RecordingConfig rec;
+  rec.artery_side = o.side;
+  rec.patient_body_id = ClinicScene::kPatientBodyId;
+  const auto intrinsics = calibration.depthIntrinsics(rec.depth_mode);
+
+  ClinicScene scene;
+  const double az = o.side == perception::ArterySide::kRight ? -o.camera_azimuth_rad : o.camera_azimuth_rad;
+  const Eigen::Vector3d neck = scene.restNeck();
+  const Eigen::Vector3d eye =
+      neck + Eigen::Vector3d(o.camera_distance_m * std::cos(az), o.camera_distance_m * std::sin(az), o.camera_height_m);
+  const VirtualKinect camera(intrinsics, VirtualKinect::lookAt(eye, neck + Eigen::Vector3d(0, 0, 0.04)), o.depth_noise);
+  const Eigen::Isometry3d cam_from_world = camera.worldFromCamera().inverse();
+
+  fs::create_directories(fs::path(o.out_dir) / "depth");
+  fs::copy_file(o.calibration_path, fs::path(o.out_dir) / "calibration.json", fs::copy_options::overwrite_existing);
+  rec.writeFile((fs::path(o.out_dir) / "recording.yaml").string());
+
+  int frames = static_cast<int>(std::floor(scenario.duration_s * scenario.fps + 1e-9));
+  if (o.max_frames > 0) frames = std::min(frames, o.max_frames);
+  std::mt19937_64 rng(o.seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const auto jitter = [&](perception::Body b) {
+    for (auto& p : b.joints_m) p += o.joint_noise_m * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+    return b;
+  };
+
+  GroundTruth truth;
+  truth.scenario = scenario.name;
+  truth.settings.side = o.side;
+  truth.joint_noise_m = o.joint_noise_m;
+  std::vector<perception::BodyFrame> bodies;
+  SynthSummary summary;
+  constexpr std::int64_t kStartUsec = 1'000'000;  // device clock of the first frame
+  for (int i = 0; i < frames; ++i) {
+    const double t = i / scenario.fps;
+    scene.setPose(scenario.pose(t));
+    const cv::Mat depth = camera.render(scene, rng);
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.png", i);
+    const auto png = (fs::path(o.out_dir) / "depth" / name).string();
+    if (!cv::imwrite(png, depth)) throw perception::InputError(png + ": cannot write depth image");
+
+    perception::BodyFrame bf;
+    bf.frame_id = i;
+    bf.timestamp_usec = kStartUsec + static_cast<std::int64_t>(std::llround(t * 1e6));
+    if (scene.pose().patient_present) bf.bodies.push_back(jitter(scene.patientJoints(cam_from_world)));
+    if (scene.pose().doctor_present) bf.bodies.push_back(jitter(scene.doctorJoints(cam_from_world)));
+    bodies.push_back(bf);
+
+    TruthFrame tf = truthFromScene(scene, cam_from_world, truth.settings);
+    tf.index = i;
+    tf.timestamp_usec = bf.timestamp_usec;
+    tf.trajectory.index = i;
+    tf.trajectory.timestamp_usec = bf.timestamp_usec;
+    tf.trajectory_visible = tf.patient_present && tf.trajectory.valid;
+    for (const auto& p : tf.trajectory.skin_points_m)
+      if (tf.trajectory_visible && !camera.sees(scene, camera.worldFromCamera() * p)) tf.trajectory_visible = false;
+    summary.absent_frames += tf.patient_present ? 0 : 1;
+    summary.occluded_frames += tf.patient_present && !tf.trajectory_visible ? 1 : 0;
+    truth.frames.push_back(std::move(tf));
+    if (progress) progress(i + 1, frames);
+  }
+  perception::writeBodyTrackingJson((fs::path(o.out_dir) / "body_tracking.json").string(), bodies,
+                                    "sonopath synth --scenario " + scenario.name);
+  truth.writeFile((fs::path(o.out_dir) / "ground_truth.json").string());
+  summary.frames = frames;
+  return summary;
+}
+
+}  // namespace sonopath::sim

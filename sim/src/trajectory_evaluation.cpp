@@ -1,0 +1,111 @@
+#include "sonopath/sim/trajectory_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sonopath/perception/input_error.hpp"
+
+namespace sonopath::sim {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+Spread spread(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) { return v[static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)))]; };
+  return {at(0.5), at(0.95), v.back()};
+}
+
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
+}
+
+nlohmann::json toJson(const Spread& s) { return {{"median", s.median}, {"p95", s.p95}, {"max", s.max}}; }
+
+}  // namespace
+
+EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& est, const GroundTruth& truth) {
+  if (est.size() != truth.frames.size())
+    throw perception::InputError("trajectory has " + std::to_string(est.size()) + " frames but the ground truth has " +
+                                 std::to_string(truth.frames.size()));
+  EvaluationReport r;
+  r.frames = static_cast<int>(est.size());
+  std::vector<double> normal, origin, xaxis, yaxis, pose;
+  double sum2 = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    const auto& e = est[i];
+    const auto& t = truth.frames[i];
+    if (e.index != t.index) throw perception::InputError("frame " + std::to_string(i) + ": indices differ");
+    const bool visible = t.patient_present && t.trajectory_visible;
+    r.truth_visible_frames += visible;
+    r.valid_frames += e.valid;
+    if (!e.valid) continue;
+    if (!visible) {
+      ++r.false_valid_frames;
+      continue;
+    }
+    ++r.valid_visible_frames;
+    origin.push_back(1e3 * (e.frame.origin_m - t.patient.joint(perception::JointId::kNeck)).norm());
+    xaxis.push_back(angleDeg(e.frame.rotation.col(0), t.trajectory.frame.rotation.col(0)));
+    yaxis.push_back(angleDeg(e.frame.rotation.col(1), t.trajectory.frame.rotation.col(1)));
+    for (std::size_t k = 0; k < e.skin_points_m.size(); ++k) {
+      Eigen::Vector3d true_normal;
+      const double d = t.neck.distance(e.skin_points_m[k], &true_normal);
+      sum2 += d * d;
+      ++n;
+      r.skin_max_mm = std::max(r.skin_max_mm, 1e3 * d);
+      normal.push_back(angleDeg(e.normals[k], true_normal));
+    }
+    if (e.poses.size() == t.trajectory.poses.size())
+      for (std::size_t k = 0; k < e.poses.size(); ++k)
+        pose.push_back(1e3 * (e.poses[k].position_m - t.trajectory.poses[k].position_m).norm());
+  }
+  r.skin_rms_mm = n ? 1e3 * std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
+  r.normal_error_deg = spread(normal);
+  r.origin_error_mm = spread(origin);
+  r.x_axis_error_deg = spread(xaxis);
+  r.y_axis_error_deg = spread(yaxis);
+  r.pose_error_mm = spread(pose);
+  return r;
+}
+
+std::string EvaluationReport::toJson() const {
+  nlohmann::json j = {{"frames", frames},
+                      {"truth_visible_frames", truth_visible_frames},
+                      {"valid_frames", valid_frames},
+                      {"valid_visible_frames", valid_visible_frames},
+                      {"false_valid_frames", false_valid_frames},
+                      {"skin_rms_mm", skin_rms_mm},
+                      {"skin_max_mm", skin_max_mm},
+                      {"normal_error_deg", sim::toJson(normal_error_deg)},
+                      {"origin_error_mm", sim::toJson(origin_error_mm)},
+                      {"x_axis_error_deg", sim::toJson(x_axis_error_deg)},
+                      {"y_axis_error_deg", sim::toJson(y_axis_error_deg)},
+                      {"pose_error_mm", sim::toJson(pose_error_mm)}};
+  return j.dump(2);
+}
+
+std::string EvaluationReport::toText() const {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
+  const auto row = [&](const char* name, const Spread& v, const char* unit) {
+    s << "  " << name << ": median " << v.median << ", p95 " << v.p95 << ", max " << v.max << ' ' << unit << '\n';
+  };
+  s << "frames " << frames << ", truth visible " << truth_visible_frames << ", valid " << valid_frames
+    << " (on visible " << valid_visible_frames << ", false valid " << false_valid_frames << ")\n";
+  s << "  skin to true surface: RMS " << skin_rms_mm << " mm, max " << skin_max_mm << " mm\n";
+  row("normal error", normal_error_deg, "deg");
+  row("origin error", origin_error_mm, "mm");
+  row("x-axis error", x_axis_error_deg, "deg");
+  row("y-axis error", y_axis_error_deg, "deg");
+  row("probe position error", pose_error_mm, "mm");
+  return s.str();
+}
+
+}  // namespace sonopath::sim
