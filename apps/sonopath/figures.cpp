@@ -33,8 +33,16 @@ cv::Scalar timeColour(double s) {  // 0..1 → colormap
   return cv::Scalar(v[0], v[1], v[2]);
 }
 
-// Orthographic view: `rows` of `view` are the screen right, screen down and depth directions.
+// Orthographic view looking along `forward` with `up` up the screen (a proper rotation: no mirror images).
 struct Ortho {
+  Ortho(const Eigen::Vector3d& forward, const Eigen::Vector3d& up, const Eigen::Vector3d& c, double scale, cv::Point off)
+      : centre(c), px_per_m(scale), offset(off) {
+    const Eigen::Vector3d f = forward.normalized();
+    const Eigen::Vector3d right = f.cross(up).normalized();
+    view.row(0) = right.transpose();
+    view.row(1) = f.cross(right).transpose();
+    view.row(2) = f.transpose();
+  }
   Eigen::Matrix3d view;
   Eigen::Vector3d centre;
   double px_per_m;
@@ -164,20 +172,13 @@ void drawNeckCloud(const std::string& path, const perception::FrameResult& r) {
   const auto& f = r.trajectory.frame;
   const Eigen::Vector3d centre = f.toParent({0.04, 0, 0});
   constexpr double kScale = 2600;  // px per m
-  // Side view: looking at the scan site from outside (along −y), neck axis up.
-  Eigen::Matrix3d side;
-  side.row(0) = f.rotation.col(2).transpose();
-  side.row(1) = -f.rotation.col(0).transpose();
-  side.row(2) = -f.rotation.col(1).transpose();
-  // Top view: down the neck (along −x), face of the frame's y–z plane.
-  Eigen::Matrix3d top;
-  top.row(0) = f.rotation.col(2).transpose();
-  top.row(1) = -f.rotation.col(1).transpose();
-  top.row(2) = -f.rotation.col(0).transpose();
+  const Eigen::Vector3d x = f.rotation.col(0), y = f.rotation.col(1);
   cv::Mat left = img(cv::Rect(0, 0, kPanel, kPanel)), right = img(cv::Rect(kPanel, 0, kPanel, kPanel));
-  drawCloudPanel(left, Ortho{side, centre, kScale, {kPanel / 2, kPanel / 2}}, r,
+  // Side view: at the scan site from outside (along −y), neck axis up. Top view: down the neck, y up.
+  drawCloudPanel(left, Ortho(-y, x, centre, kScale, {kPanel / 2, kPanel / 2}), r,
                  "side view (toward the artery, neck axis up)");
-  drawCloudPanel(right, Ortho{top, f.origin_m, kScale, {kPanel / 2, kPanel / 2}}, r, "top view (down the neck)");
+  drawCloudPanel(right, Ortho(-x, y, f.origin_m, kScale, {kPanel / 2, kPanel / 2}), r,
+                 "top view (down the neck, y up)");
   label(img, "red: skin trajectory, magenta: probe 3 cm under the skin, orange: inward normals; 1 cm = 26 px",
         {10, kPanel - 12}, 0.45);
   save(path, img);
@@ -206,13 +207,8 @@ void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::S
   for (const auto* f : valid) x += f->frame.rotation.col(0), o += f->frame.origin_m;
   x.normalize();
   o /= static_cast<double>(valid.size());
-  const Eigen::Vector3d right = (Eigen::Vector3d::UnitZ().cross(x)).normalized();  // camera depth axis ⊥ x
-  Eigen::Matrix3d top;
-  top.row(0) = right.transpose();
-  top.row(1) = x.cross(right).transpose();
-  top.row(2) = -x.transpose();
   cv::Mat left = img(cv::Rect(0, 0, kPanel, kPanel));
-  const Ortho ortho{top, o, 2600, {kPanel / 2, kPanel / 2}};
+  const Ortho ortho(-x, o, o, 2600, {kPanel / 2, kPanel / 2});  // down the neck, the camera at the bottom
   if (reference.neck_smoothed)
     for (const auto& p : reference.neck_smoothed->points)
       cv::circle(left, ortho(p.getVector3fMap().cast<double>()), 1, kGrey, -1);
@@ -223,7 +219,7 @@ void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::S
     cv::line(left, ortho(f->frame.origin_m), ortho(f->frame.origin_m + 0.05 * f->frame.rotation.col(1)), colourOf(*f), 1,
              cv::LINE_AA);
   }
-  label(left, "top view down the neck: scan y-axes and trajectories", {10, 22}, 0.5);
+  label(left, "top view down the neck (camera below): scan y-axes, trajectories", {10, 22}, 0.5);
 
   // Camera view, zoomed on the neck.
   cv::Mat cam = img(cv::Rect(kPanel, 0, kPanel, kPanel));

@@ -25,12 +25,16 @@ std::vector<std::string> splitKey(const std::string& dotted) {
   return parts;
 }
 
-// Read-only walk; returns an undefined node when a component is missing.
+// Read-only walk; returns an undefined node when a component is missing. yaml-cpp's operator= assigns
+// through a node handle, so the walk rebinds with reset().
 YAML::Node lookup(const YAML::Node& root, const std::string& dotted) {
-  YAML::Node node = YAML::Clone(root);
+  YAML::Node node;
+  node.reset(root);
   for (const auto& part : splitKey(dotted)) {
-    if (!node.IsMap() || !node[part]) return YAML::Node(YAML::NodeType::Undefined);
-    node = node[part];
+    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node child = node[part];
+    if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    node.reset(child);
   }
   return node;
 }
@@ -92,11 +96,12 @@ void ConfigTree::applyOverride(const std::string& assignment) {
   } catch (const YAML::Exception& e) {
     throw ConfigError("override '" + assignment + "': value is not valid YAML: " + e.what());
   }
-  // yaml-cpp nodes are handles: walking by assignment mutates the tree in place.
-  YAML::Node node = impl_->root;
+  YAML::Node node;
+  node.reset(impl_->root);
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     if (!node[parts[i]] || !node[parts[i]].IsMap()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    node = node[parts[i]];
+    YAML::Node child = node[parts[i]];
+    node.reset(child);
   }
   node[parts.back()] = value;
 }

@@ -56,6 +56,9 @@ FrameResult NeckPipeline::process(const RecordingFrame& frame) {
   r.times.frame_ms = watch.lapMs();
   if (!scan_frame) return finish("degenerate skeleton: cannot build the scan frame");
   t.frame = *scan_frame;
+  if (!estimator_.settled())
+    return finish("scan frame settling: " + std::to_string(config_.filter_settle_frames) +
+                  " frames after the patient appeared are needed to filter the joints");
 
   CylinderCrop crop;
   crop.frame = *scan_frame;

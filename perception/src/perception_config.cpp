@@ -15,6 +15,7 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   c.joint_noise_m = t.getPositive(p + "joint_filter.noise_m", c.joint_noise_m);
   c.joint_accel_mps2 = t.getPositive(p + "joint_filter.accel_mps2", c.joint_accel_mps2);
   c.filter_reset_s = t.getPositive(p + "joint_filter.reset_s", c.filter_reset_s);
+  c.filter_settle_frames = t.getInt(p + "joint_filter.settle_frames", c.filter_settle_frames);
   c.crop_radius_m = t.getPositive(p + "crop.radius_m", c.crop_radius_m);
   c.crop_x_min_m = t.getDouble(p + "crop.x_min_m", c.crop_x_min_m);
   c.crop_x_max_m = t.getDouble(p + "crop.x_max_m", c.crop_x_max_m);
@@ -35,6 +36,7 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   if (!(c.traj_x_start_m < c.traj_x_end_m)) bad("trajectory.x_start_m must be below trajectory.x_end_m");
   if (c.traj_x_start_m < c.crop_x_min_m || c.traj_x_end_m > c.crop_x_max_m)
     bad("the trajectory extent must lie inside the crop cylinder's extent");
+  if (c.filter_settle_frames < 1) bad("joint_filter.settle_frames must be at least 1");
   if (c.traj_points < 2) bad("trajectory.points must be at least 2");
   if (c.mls_order < 0 || c.mls_order > 4) bad("mls.polynomial_order must be 0..4");
   if (c.normal_neighbours < 3) bad("trajectory.normal_neighbours must be at least 3");

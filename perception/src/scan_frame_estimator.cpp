@@ -50,7 +50,8 @@ std::optional<core::ScanFrame> scanFrameFromJoints(const Body& b, ArterySide sid
 ScanFrameEstimator::ScanFrameEstimator(const PerceptionConfig& c, ArterySide side)
     : filter_(c.joint_noise_m, c.joint_accel_mps2, c.filter_reset_s),
       side_(side),
-      artery_angle_rad_(c.artery_angle_rad) {}
+      artery_angle_rad_(c.artery_angle_rad),
+      settle_frames_(c.filter_settle_frames) {}
 
 std::optional<core::ScanFrame> ScanFrameEstimator::update(const Body& patient, std::int64_t timestamp_usec) {
   filtered_ = filter_.update(patient, timestamp_usec);

@@ -246,6 +246,7 @@ NeckSurface ClinicScene::neckSurface() const {
 }
 
 Eigen::Isometry3d ClinicScene::headPose() const { return bodyPose(model_, data_, "head"); }
+Eigen::Isometry3d ClinicScene::torsoPose() const { return bodyPose(model_, data_, "patient"); }
 
 double ClinicScene::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, int* geom) const {
   int g = -1;

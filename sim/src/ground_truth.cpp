@@ -31,8 +31,9 @@ TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& cam
   f.rotation.col(0) = x;
   f.rotation.col(1) = y.normalized();
   f.rotation.col(2) = x.cross(f.rotation.col(1));
-  const Eigen::Vector3d body_fwd = (cam_from_world.linear() * scene.neckSurface().pose.linear()).col(0);
-  f.head_angle_rad = std::atan2(body_fwd.cross(face).dot(x), body_fwd.dot(face));
+  const Eigen::Vector3d torso_fwd = (cam_from_world.linear() * scene.torsoPose().linear()).col(0);
+  const Eigen::Vector3d body = (torso_fwd - torso_fwd.dot(x) * x).normalized();
+  f.head_angle_rad = std::atan2(body.cross(face).dot(x), body.dot(face));
 
   t.trajectory.valid = true;
   for (int i = 0; i < s.points; ++i) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -24,6 +25,29 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
 }
 
+// The delay τ (ms) minimising Σ (est(t) − truth(t − τ))², truth interpolated linearly.
+double bestLagMs(const std::vector<double>& t, const std::vector<double>& est, const std::vector<double>& truth) {
+  if (t.size() < 3) return 0.0;
+  const auto truthAt = [&](double time) {
+    if (time <= t.front()) return truth.front();
+    if (time >= t.back()) return truth.back();
+    const auto it = std::upper_bound(t.begin(), t.end(), time);
+    const auto i = static_cast<std::size_t>(it - t.begin());
+    const double w = (time - t[i - 1]) / (t[i] - t[i - 1]);
+    return truth[i - 1] + w * (truth[i] - truth[i - 1]);
+  };
+  double best = 0, best_cost = std::numeric_limits<double>::infinity();
+  for (int lag = -300; lag <= 300; ++lag) {
+    double cost = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double d = est[i] - truthAt(t[i] - 1e-3 * lag);
+      cost += d * d;
+    }
+    if (cost < best_cost) best_cost = cost, best = lag;
+  }
+  return best;
+}
+
 nlohmann::json toJson(const Spread& s) { return {{"median", s.median}, {"p95", s.p95}, {"max", s.max}}; }
 
 }  // namespace
@@ -34,7 +58,7 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
                                  std::to_string(truth.frames.size()));
   EvaluationReport r;
   r.frames = static_cast<int>(est.size());
-  std::vector<double> normal, origin, xaxis, yaxis, pose;
+  std::vector<double> normal, origin, xaxis, yaxis, pose, times, est_head, true_head;
   double sum2 = 0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < est.size(); ++i) {
@@ -50,6 +74,9 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
       continue;
     }
     ++r.valid_visible_frames;
+    times.push_back(1e-6 * static_cast<double>(e.timestamp_usec));
+    est_head.push_back(e.frame.head_angle_rad * kRadToDeg);
+    true_head.push_back(t.trajectory.frame.head_angle_rad * kRadToDeg);
     origin.push_back(1e3 * (e.frame.origin_m - t.patient.joint(perception::JointId::kNeck)).norm());
     xaxis.push_back(angleDeg(e.frame.rotation.col(0), t.trajectory.frame.rotation.col(0)));
     yaxis.push_back(angleDeg(e.frame.rotation.col(1), t.trajectory.frame.rotation.col(1)));
@@ -71,6 +98,12 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
   r.x_axis_error_deg = spread(xaxis);
   r.y_axis_error_deg = spread(yaxis);
   r.pose_error_mm = spread(pose);
+  double head2 = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) head2 += (est_head[i] - true_head[i]) * (est_head[i] - true_head[i]);
+  r.head_angle_rms_deg = times.empty() ? 0.0 : std::sqrt(head2 / static_cast<double>(times.size()));
+  if (!true_head.empty() && *std::max_element(true_head.begin(), true_head.end()) -
+                                   *std::min_element(true_head.begin(), true_head.end()) >= 10.0)
+    r.head_angle_lag_ms = bestLagMs(times, est_head, true_head);
   return r;
 }
 
@@ -86,7 +119,9 @@ std::string EvaluationReport::toJson() const {
                       {"origin_error_mm", sim::toJson(origin_error_mm)},
                       {"x_axis_error_deg", sim::toJson(x_axis_error_deg)},
                       {"y_axis_error_deg", sim::toJson(y_axis_error_deg)},
-                      {"pose_error_mm", sim::toJson(pose_error_mm)}};
+                      {"pose_error_mm", sim::toJson(pose_error_mm)},
+                      {"head_angle_rms_deg", head_angle_rms_deg},
+                      {"head_angle_lag_ms", head_angle_lag_ms ? nlohmann::json(*head_angle_lag_ms) : nlohmann::json()}};
   return j.dump(2);
 }
 
@@ -105,6 +140,8 @@ std::string EvaluationReport::toText() const {
   row("x-axis error", x_axis_error_deg, "deg");
   row("y-axis error", y_axis_error_deg, "deg");
   row("probe position error", pose_error_mm, "mm");
+  s << "  head angle: RMS error " << head_angle_rms_deg << " deg, lag "
+    << (head_angle_lag_ms ? std::to_string(*head_angle_lag_ms) + " ms" : std::string("n/a (head still)")) << '\n';
   return s.str();
 }
 

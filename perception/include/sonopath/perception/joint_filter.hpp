@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 
 #include "sonopath/perception/body.hpp"
 
@@ -13,19 +14,21 @@ namespace sonopath::perception {
 class JointFilter {
  public:
   // noise_m: joint jitter (per axis, 1σ); accel_mps2: the acceleration the motion may have; reset_s: a gap
-  // between updates longer than this restarts the filter; nominal_dt_s sets the gains.
-  JointFilter(double noise_m, double accel_mps2, double reset_s, double nominal_dt_s = 1.0 / 30.0);
+  // between updates longer than this restarts the filter. The gains follow the actual frame interval.
+  JointFilter(double noise_m, double accel_mps2, double reset_s);
 
   // Filters all joints of one body; returns the filtered body (same id).
   Body update(const Body& measured, std::int64_t timestamp_usec);
   void reset() { initialised_ = false; }
 
-  double alpha() const { return alpha_; }
-  double beta() const { return beta_; }
+  // Steady-state (α, β) for a frame interval.
+  std::pair<double, double> gains(double dt_s) const;
+  // Updates since the last (re)start; 0 before the first.
+  int updatesSinceReset() const { return updates_; }
 
  private:
   double noise_m_, accel_mps2_, reset_s_;
-  double alpha_, beta_;
+  int updates_ = 0;
   bool initialised_ = false;
   int body_id_ = -1;
   std::int64_t last_usec_ = 0;

@@ -18,8 +18,9 @@ struct PerceptionConfig {
   // Joint filter (alpha-beta, steady-state Kalman for constant velocity): measurement noise per axis and the
   // acceleration the filter expects; together they set how much jitter is removed and how much a turn lags.
   double joint_noise_m = 0.008;
-  double joint_accel_mps2 = 1.0;
+  double joint_accel_mps2 = 0.5;
   double filter_reset_s = 0.5;  // a gap longer than this restarts the filter
+  int filter_settle_frames = 5; // frames after a (re)start that are invalid while the filter converges
 
   // Cylinder fixed to the skeleton, in scan-frame coordinates (x along NECK→HEAD).
   double crop_radius_m = 0.10;

@@ -29,11 +29,14 @@ class ScanFrameEstimator {
   // The filtered joints of the last update.
   const Body& filtered() const { return filtered_; }
   void reset() { filter_.reset(); }
+  // False for the first settle_frames updates after a (re)start: the filtered frame is still converging.
+  bool settled() const { return filter_.updatesSinceReset() >= settle_frames_; }
 
  private:
   JointFilter filter_;
   ArterySide side_;
   double artery_angle_rad_;
+  int settle_frames_;
   Body filtered_;
 };
 

@@ -46,6 +46,7 @@ class ClinicScene {
   perception::Body doctorJoints(const Eigen::Isometry3d& frame_from_world) const;
   NeckSurface neckSurface() const;                 // world frame
   Eigen::Isometry3d headPose() const;              // world ← head (x forward, z up)
+  Eigen::Isometry3d torsoPose() const;             // world ← patient torso (pelvis)
   // Distance along dir (any length; result in units of |dir|) to the first surface, or -1; geom id out.
   double castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, int* geom) const;
   bool isNeckGeom(int geom) const { return geom == neck_geom_; }

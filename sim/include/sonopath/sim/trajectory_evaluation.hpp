@@ -1,6 +1,7 @@
 #pragma once
 // `sonopath evaluate`: a perception run (trajectory.json) against the synthetic recording's ground truth.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct EvaluationReport {
   Spread x_axis_error_deg;
   Spread y_axis_error_deg;
   Spread pose_error_mm;           // desired probe positions vs the true ones, point by point
+  // Head angle α_head: RMS error, and the delay (estimate behind truth) that best explains the estimate,
+  // searched over ±300 ms; only when the true head angle spans at least 10°.
+  double head_angle_rms_deg = 0;
+  std::optional<double> head_angle_lag_ms;
 
   std::string toJson() const;
   std::string toText() const;
