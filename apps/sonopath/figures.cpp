@@ -203,8 +203,9 @@ void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::S
   };
 
   // Top view down the mean neck axis, centred on the mean origin.
+  // Centred between the neck axis and the skin so both the origins and the trajectories are in view.
   Eigen::Vector3d x = Eigen::Vector3d::Zero(), o = Eigen::Vector3d::Zero();
-  for (const auto* f : valid) x += f->frame.rotation.col(0), o += f->frame.origin_m;
+  for (const auto* f : valid) x += f->frame.rotation.col(0), o += 0.5 * (f->frame.origin_m + f->skin_points_m.front());
   x.normalize();
   o /= static_cast<double>(valid.size());
   cv::Mat left = img(cv::Rect(0, 0, kPanel, kPanel));
@@ -219,16 +220,17 @@ void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::S
     cv::line(left, ortho(f->frame.origin_m), ortho(f->frame.origin_m + 0.05 * f->frame.rotation.col(1)), colourOf(*f), 1,
              cv::LINE_AA);
   }
-  label(left, "top view down the neck (camera below): scan y-axes, trajectories", {10, 22}, 0.5);
+  label(left, "down the neck (camera below): y-axes, trajectories", {10, 22}, 0.5);
 
-  // Camera view, zoomed on the neck.
+  // Camera view, zoomed so the neck cylinder fills the panel.
   cv::Mat cam = img(cv::Rect(kPanel, 0, kPanel, kPanel));
-  const auto centre_px = intr.project(o);
-  const double zoom = 3.0;
+  const cv::Rect roi = reference.crop ? reference.crop->imageBounds(intr) : cv::Rect(0, 0, intr.width(), intr.height());
+  const double zoom = 0.9 * kPanel / std::max(1, std::max(roi.width, roi.height));
+  const cv::Point2d roi_centre(roi.x + 0.5 * roi.width, roi.y + 0.5 * roi.height);
   const auto toPanel = [&](const Eigen::Vector3d& p) -> std::optional<cv::Point2d> {
     const auto px = intr.project(p);
-    if (!px || !centre_px) return std::nullopt;
-    return cv::Point2d(kPanel / 2 + zoom * (px->x() - centre_px->x()), kPanel / 2 + zoom * (px->y() - centre_px->y()));
+    if (!px) return std::nullopt;
+    return cv::Point2d(kPanel / 2 + zoom * (px->x() - roi_centre.x), kPanel / 2 + zoom * (px->y() - roi_centre.y));
   };
   if (reference.neck_raw)
     for (const auto& p : reference.neck_raw->points)
@@ -239,7 +241,9 @@ void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::S
       if (auto q = toPanel(p)) pts.push_back(*q);
     polyline(cam, pts, colourOf(*f), 2);
   }
-  label(cam, "camera view (x3): trajectories on the neck", {10, 22}, 0.5);
+  char zoom_text[64];
+  std::snprintf(zoom_text, sizeof zoom_text, "camera view (x%.1f): trajectories on the neck", zoom);
+  label(cam, zoom_text, {10, 22}, 0.5);
 
   // Colour bar: time.
   for (int i = 0; i < 2 * kPanel - 40; ++i)

@@ -33,7 +33,8 @@ class UsageError : public std::runtime_error {
 
 constexpr const char* kUsage = R"(usage:
   sonopath synth --scenario NAME --out DIR [--seed S] [--frames N] [--side left|right] [--calibration FILE]
-  sonopath process RECORDING --out DIR [--config FILE] [--set key=value]...
+                 [--depth-mode NFOV_UNBINNED|NFOV_2X2BINNED|WFOV_2X2BINNED|WFOV_UNBINNED]
+  sonopath process RECORDING --out DIR [--config FILE] [--set key=value]... [--show-frame I]
   sonopath evaluate DIR --truth RECORDING/ground_truth.json
 scenarios: )";
 
@@ -91,7 +92,7 @@ double median(std::vector<double> v) {
 }
 
 int synth(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"scenario", "out", "seed", "frames", "side", "calibration"});
+  const Args args(argc, argv, 2, {"scenario", "out", "seed", "frames", "side", "calibration", "depth-mode"});
   sim::SynthOptions o;
   o.scenario = args.need("scenario");
   o.out_dir = args.need("out");
@@ -103,6 +104,7 @@ int synth(int argc, char** argv) {
     if (*side != "left" && *side != "right") throw UsageError("--side must be left or right");
     o.side = *side == "left" ? perception::ArterySide::kLeft : perception::ArterySide::kRight;
   }
+  if (auto mode = args.get("depth-mode")) o.depth_mode = perception::depthModeFromString(*mode);
   try {
     sim::scenarioByName(o.scenario);
   } catch (const std::invalid_argument& e) {
@@ -116,7 +118,7 @@ int synth(int argc, char** argv) {
 }
 
 int process(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"out", "config", "set"});
+  const Args args(argc, argv, 2, {"out", "config", "set", "show-frame"});
   if (args.positional.size() != 1) throw UsageError("process takes one RECORDING");
   const std::string out = args.need("out");
   auto tree = core::ConfigTree::fromFile(args.get("config").value_or(dataDir() + "/config/default.yaml"));
@@ -136,6 +138,11 @@ int process(int argc, char** argv) {
   std::optional<perception::FrameResult> first_result;
   std::optional<perception::RecordingFrame> first_frame;
   const int n = recording->frameCount();
+  std::optional<long> show_frame;
+  if (auto f = args.get("show-frame")) {
+    show_frame = toInteger(*f, "--show-frame");
+    if (*show_frame < 0 || *show_frame >= n) throw UsageError("--show-frame must be in 0.." + std::to_string(n - 1));
+  }
   {
     apps::ProgressBar bar("process");
     for (int i = 0; i < n; ++i) {
@@ -146,9 +153,9 @@ int process(int argc, char** argv) {
       frame_ms.push_back(r.times.frame_ms), crop.push_back(r.times.crop_ms), mls.push_back(r.times.mls_ms);
       surface.push_back(r.times.surface_ms), traj.push_back(r.times.trajectory_ms);
       if (!r.trajectory.valid) ++reasons[r.trajectory.reason.substr(0, r.trajectory.reason.find(':'))];
-      // Pictures (a) and (b) show the first valid frame (or the first frame when none is valid).
+      // Pictures (a) and (b) show --show-frame, else the first valid frame (else the first frame).
       if (!first_result) first_result = r, first_frame = frame;
-      if (!shown && r.trajectory.valid) shown = r, shown_frame = std::move(frame);
+      if (show_frame ? i == *show_frame : !shown && r.trajectory.valid) shown = r, shown_frame = std::move(frame);
       bar.update(i + 1, n);
     }
   }

@@ -18,6 +18,20 @@ DepthModeGeometry geometry(DepthMode mode) {
   return {1024, 1024, 192, 180, 640, 576};
 }
 
+std::pair<double, double> operatingRangeM(DepthMode mode) {
+  switch (mode) {
+    case DepthMode::kNfovUnbinned:
+      return {0.5, 3.86};
+    case DepthMode::kNfov2x2Binned:
+      return {0.5, 5.46};
+    case DepthMode::kWfov2x2Binned:
+      return {0.25, 2.88};
+    case DepthMode::kWfovUnbinned:
+      return {0.25, 2.21};
+  }
+  return {0.5, 3.86};
+}
+
 std::string toString(DepthMode mode) {
   switch (mode) {
     case DepthMode::kNfovUnbinned:

@@ -38,7 +38,7 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
                                 const PerceptionConfig& c) {
   BuiltTrajectory out;
   if (slice.polylines_m.empty() || smoothed.empty()) {
-    out.reason = "surface slice is empty";
+    out.reason = "artery side not in view: the scan plane does not cut the measured neck surface";
     return out;
   }
   std::vector<std::vector<Eigen::Vector3d>> local;
@@ -67,7 +67,7 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
       if (tree.nearestKSearch(q, 1, idx, d2) > 0 && d2[0] < gap2) gap2 = d2[0], local_point = cand;
     }
     if (!local_point) {
-      out.reason = "surface slice does not reach x = " + mm(x) + " on the artery side";
+      out.reason = "artery side not in view: the scan plane does not cut the measured surface at x = " + mm(x);
       return out;
     }
     if (std::sqrt(gap2) > c.max_surface_gap_m) {

@@ -59,11 +59,11 @@ std::vector<Scenario> all() {
                  p.patient_present = t < 0.5 || t >= 1.0;
                  return p;
                }});
-  s.push_back({"restless", "head turn, sway and a passing hand, at 5 fps (the bundled sample)", 8.0, 5, [](double t) {
+  s.push_back({"restless", "head turn, sway and a passing hand, at 15 fps (the bundled sample)", 4.0, 15, [](double t) {
                  auto p = breathing(t);
-                 p.head_yaw_rad = 40 * kDeg * std::sin(2 * M_PI * t / 5.0) * (t < 5.0 ? 1.0 : 0.0);
-                 p.patient_offset_m.y() += 0.02 * std::sin(2 * M_PI * t / 8.0);
-                 p.doctor_hand_m = handPass(t, 5.2, 7.0);
+                 p.head_yaw_rad = 40 * kDeg * std::sin(2 * M_PI * t / 3.0) * (t < 3.0 ? 1.0 : 0.0);
+                 p.patient_offset_m.y() += 0.02 * std::sin(2 * M_PI * t / 4.0);
+                 p.doctor_hand_m = handPass(t, 2.9, 4.0);
                  return p;
                }});
   return s;

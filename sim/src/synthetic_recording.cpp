@@ -20,6 +20,7 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
   const auto calibration = perception::DeviceCalibration::fromFile(o.calibration_path);
   perception::RecordingConfig rec;
   rec.artery_side = o.side;
+  rec.depth_mode = o.depth_mode;
   rec.patient_body_id = ClinicScene::kPatientBodyId;
   const auto intrinsics = calibration.depthIntrinsics(rec.depth_mode);
 
@@ -28,7 +29,7 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
   const Eigen::Vector3d neck = scene.restNeck();
   const Eigen::Vector3d eye =
       neck + Eigen::Vector3d(o.camera_distance_m * std::cos(az), o.camera_distance_m * std::sin(az), o.camera_height_m);
-  const VirtualKinect camera(intrinsics, VirtualKinect::lookAt(eye, neck + Eigen::Vector3d(0, 0, 0.04)), o.depth_noise);
+  const VirtualKinect camera(intrinsics, rec.depth_mode, VirtualKinect::lookAt(eye, neck + Eigen::Vector3d(0, 0, 0.04)), o.depth_noise);
   const Eigen::Isometry3d cam_from_world = camera.worldFromCamera().inverse();
 
   fs::create_directories(fs::path(o.out_dir) / "depth");
@@ -58,7 +59,7 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
     char name[32];
     std::snprintf(name, sizeof name, "%06d.png", i);
     const auto png = (fs::path(o.out_dir) / "depth" / name).string();
-    if (!cv::imwrite(png, depth)) throw perception::InputError(png + ": cannot write depth image");
+    if (!cv::imwrite(png, depth, {cv::IMWRITE_PNG_COMPRESSION, 9})) throw perception::InputError(png + ": cannot write depth image");
 
     perception::BodyFrame bf;
     bf.frame_id = i;
@@ -73,8 +74,10 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
     tf.trajectory.index = i;
     tf.trajectory.timestamp_usec = bf.timestamp_usec;
     tf.trajectory_visible = tf.patient_present && tf.trajectory.valid;
-    for (const auto& p : tf.trajectory.skin_points_m)
-      if (tf.trajectory_visible && !camera.sees(scene, camera.worldFromCamera() * p)) tf.trajectory_visible = false;
+    const auto& world_from_cam = camera.worldFromCamera();
+    for (std::size_t k = 0; k < tf.trajectory.skin_points_m.size() && tf.trajectory_visible; ++k)
+      tf.trajectory_visible = camera.measures(scene, world_from_cam * tf.trajectory.skin_points_m[k],
+                                              world_from_cam.linear() * tf.trajectory.normals[k]);
     summary.absent_frames += tf.patient_present ? 0 : 1;
     summary.occluded_frames += tf.patient_present && !tf.trajectory_visible ? 1 : 0;
     truth.frames.push_back(std::move(tf));

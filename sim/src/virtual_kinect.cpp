@@ -6,9 +6,13 @@
 
 namespace sonopath::sim {
 
-VirtualKinect::VirtualKinect(const perception::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& world_from_camera,
-                             const DepthNoise& noise)
-    : intrinsics_(intrinsics), rays_(intrinsics), world_from_camera_(world_from_camera), noise_(noise) {}
+VirtualKinect::VirtualKinect(const perception::CameraIntrinsics& intrinsics, perception::DepthMode mode,
+                             const Eigen::Isometry3d& world_from_camera, const DepthNoise& noise)
+    : intrinsics_(intrinsics),
+      rays_(intrinsics),
+      world_from_camera_(world_from_camera),
+      noise_(noise),
+      range_m_(perception::operatingRangeM(mode)) {}
 
 Eigen::Isometry3d VirtualKinect::lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
   const Eigen::Vector3d z = (target - eye).normalized();
@@ -53,7 +57,7 @@ cv::Mat VirtualKinect::render(const ClinicScene& scene, std::mt19937_64& rng, bo
       if (zf <= 0) continue;
       double z = zf;
       if (!noise_free) {
-        if (z < noise_.min_range_m || z > noise_.max_range_m) continue;
+        if (z < range_m_.first || z > range_m_.second) continue;
         // Incidence from the clean depth's local surface normal (central differences of 3-D points).
         if (u > 0 && v > 0 && u + 1 < w && v + 1 < h) {
           const float zl = z_m.at<float>(v, u - 1), zr = z_m.at<float>(v, u + 1);
@@ -76,9 +80,11 @@ cv::Mat VirtualKinect::render(const ClinicScene& scene, std::mt19937_64& rng, bo
   return out;
 }
 
-bool VirtualKinect::sees(const ClinicScene& scene, const Eigen::Vector3d& p, double tol) const {
+bool VirtualKinect::measures(const ClinicScene& scene, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                             double tol) const {
   const Eigen::Vector3d eye = world_from_camera_.translation();
   const Eigen::Vector3d dir = p - eye;
+  if (std::abs(n.normalized().dot(dir.normalized())) < noise_.grazing_cos_keep) return false;
   const double t = scene.castRay(eye, dir, nullptr);  // in units of |dir|: 1 means the point itself
   return t > 0 && std::abs(t - 1.0) * dir.norm() < tol;
 }

@@ -3,6 +3,7 @@
 // (the SDK's mode-specific calibration: scale, then crop).
 
 #include <string>
+#include <utility>
 
 namespace sonopath::perception {
 
@@ -18,6 +19,8 @@ struct DepthModeGeometry {
 };
 
 DepthModeGeometry geometry(DepthMode mode);
+// The mode's specified operating range (hardware specification), metres: {min, max}.
+std::pair<double, double> operatingRangeM(DepthMode mode);
 std::string toString(DepthMode mode);
 // Accepts the k4arecorder / K4A_DEPTH_MODE spelling ("NFOV_UNBINNED", ...). Throws InputError otherwise.
 DepthMode depthModeFromString(const std::string& name);

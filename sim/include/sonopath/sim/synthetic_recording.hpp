@@ -19,6 +19,7 @@ struct SynthOptions {
   double joint_noise_m = 0.007;  // per axis, 1σ: ≈ 12 mm RMS per joint, the paper's "less than 15 mm"
   DepthNoise depth_noise;
   perception::ArterySide side = perception::ArterySide::kRight;
+  perception::DepthMode depth_mode = perception::DepthMode::kNfovUnbinned;
   double camera_distance_m = 0.85;      // from the neck
   double camera_azimuth_rad = 0.61;     // toward the scanned side, from straight ahead
   double camera_height_m = 0.12;        // above the neck

@@ -2,7 +2,7 @@
 // A virtual Azure Kinect depth camera: casts MuJoCo rays (mj_ray) through the real lens model's per-pixel rays
 // (Brown–Conrady, so the distortion is in the image exactly as a real device has it) and adds the sensor's
 // errors: noise σ = sigma_at_1m·(Z / 1 m)², rounding to whole mm, dropped pixels at grazing angles, and no
-// return outside the mode's operating range. Chosen over the OpenGL renderer because rays give exact depth
+// return outside the depth mode's operating range. Chosen over the OpenGL renderer because rays give exact depth
 // through a distorted lens with no resampling.
 
 #include <Eigen/Geometry>
@@ -16,21 +16,21 @@ namespace sonopath::sim {
 
 struct DepthNoise {
   double sigma_at_1m_m = 0.0015;
-  double min_range_m = 0.5;   // NFOV operating range
-  double max_range_m = 3.86;
   double grazing_cos_drop = 0.15;  // |cos| of the incidence angle below which a pixel never returns
   double grazing_cos_keep = 0.35;  // above which it always does (linear in between)
 };
 
 class VirtualKinect {
  public:
-  VirtualKinect(const perception::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& world_from_camera,
-                const DepthNoise& noise = {});
+  VirtualKinect(const perception::CameraIntrinsics& intrinsics, perception::DepthMode mode,
+                const Eigen::Isometry3d& world_from_camera, const DepthNoise& noise = {});
 
   // 16-bit depth in mm, 0 = no return. Noise is drawn from rng; pass noise-free = true for the clean image.
   cv::Mat render(const ClinicScene& scene, std::mt19937_64& rng, bool noise_free = false) const;
-  // True if the camera sees `p_world` itself (nothing in front of it).
-  bool sees(const ClinicScene& scene, const Eigen::Vector3d& p_world, double tolerance_m = 0.003) const;
+  // True if the camera measures the surface point `p_world` with normal `normal_world`: nothing in front of
+  // it, and not so grazing that the sensor may drop it.
+  bool measures(const ClinicScene& scene, const Eigen::Vector3d& p_world, const Eigen::Vector3d& normal_world,
+                double tolerance_m = 0.003) const;
 
   const Eigen::Isometry3d& worldFromCamera() const { return world_from_camera_; }
   const perception::CameraIntrinsics& intrinsics() const { return intrinsics_; }
@@ -43,6 +43,7 @@ class VirtualKinect {
   perception::RayTable rays_;
   Eigen::Isometry3d world_from_camera_;
   DepthNoise noise_;
+  std::pair<double, double> range_m_;
 };
 
 }  // namespace sonopath::sim
