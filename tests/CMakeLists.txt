@@ -1,0 +1,56 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(OpenCV 4 REQUIRED COMPONENTS calib3d)
+
+# Paths the tests read, configured rather than hard-coded.
+configure_file(support/test_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.hpp @ONLY)
+
+function(sonopath_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  sonopath_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+sonopath_test(core_tests SOURCES core/config_tree_test.cpp LIBS sonopath::core LABELS unit)
+
+sonopath_test(perception_tests
+  SOURCES
+    perception/body_tracking_json_test.cpp
+    perception/camera_intrinsics_test.cpp
+    perception/cylinder_crop_test.cpp
+    perception/device_calibration_test.cpp
+    perception/directory_recording_test.cpp
+    perception/joint_filter_test.cpp
+    perception/mls_smoother_test.cpp
+    perception/patient_selector_test.cpp
+    perception/perception_config_test.cpp
+    perception/scan_frame_estimator_test.cpp
+    perception/surface_slicer_test.cpp
+    perception/trajectory_json_test.cpp
+    support/recording_fixture.cpp
+  LIBS sonopath::perception opencv_imgcodecs opencv_calib3d
+  LABELS unit)
+
+sonopath_test(sim_tests
+  SOURCES sim/clinic_scene_test.cpp sim/virtual_kinect_test.cpp sim/trajectory_evaluation_test.cpp
+  LIBS sonopath::sim
+  LABELS unit)
+
+sonopath_test(acceptance_tests
+  SOURCES acceptance/synthetic_accuracy_test.cpp
+  LIBS sonopath::sim sonopath::perception
+  LABELS acceptance)
+
+# The CLI as a user runs it: exit codes, messages, outputs. The binary reaches the test as an argument.
+add_executable(cli_tests apps/cli_test.cpp support/recording_fixture.cpp)
+target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(cli_tests PRIVATE sonopath::perception opencv_imgcodecs nlohmann_json::nlohmann_json GTest::gtest)
+sonopath_warnings(cli_tests)
+gtest_discover_tests(cli_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+sonopath_test(navigation_tests SOURCES navigation/weighting_factors_test.cpp LIBS sonopath::navigation LABELS unit)
+sonopath_test(control_tests SOURCES control/latest_value_buffer_test.cpp LIBS sonopath::control Threads::Threads
+  LABELS unit)

@@ -20,7 +20,8 @@ void save(const std::string& path, const cv::Mat& img) {
   if (!cv::imwrite(path, img)) throw perception::InputError(path + ": cannot write picture");
 }
 
-void label(cv::Mat& img, const std::string& text, cv::Point at, double scale = 0.5, cv::Scalar colour = kWhite) {
+void label(cv::Mat& img, const std::string& text, cv::Point at, double scale = 0.5,
+           cv::Scalar colour = kWhite) {
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
@@ -35,7 +36,8 @@ cv::Scalar timeColour(double s) {  // 0..1 → colormap
 
 // Orthographic view looking along `forward` with `up` up the screen (a proper rotation: no mirror images).
 struct Ortho {
-  Ortho(const Eigen::Vector3d& forward, const Eigen::Vector3d& up, const Eigen::Vector3d& c, double scale, cv::Point off)
+  Ortho(const Eigen::Vector3d& forward, const Eigen::Vector3d& up, const Eigen::Vector3d& c, double scale,
+        cv::Point off)
       : centre(c), px_per_m(scale), offset(off) {
     const Eigen::Vector3d f = forward.normalized();
     const Eigen::Vector3d right = f.cross(up).normalized();
@@ -55,7 +57,8 @@ struct Ortho {
 };
 
 void polyline(cv::Mat& img, const std::vector<cv::Point2d>& pts, cv::Scalar c, int thickness) {
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) cv::line(img, pts[i], pts[i + 1], c, thickness, cv::LINE_AA);
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    cv::line(img, pts[i], pts[i + 1], c, thickness, cv::LINE_AA);
 }
 
 void drawAxes(cv::Mat& img, const Ortho& o, const core::ScanFrame& f, double len) {
@@ -68,7 +71,8 @@ void drawAxes(cv::Mat& img, const Ortho& o, const core::ScanFrame& f, double len
   }
 }
 
-void drawCloudPanel(cv::Mat& img, const Ortho& o, const perception::FrameResult& r, const std::string& title) {
+void drawCloudPanel(cv::Mat& img, const Ortho& o, const perception::FrameResult& r,
+                    const std::string& title) {
   // Shade by depth along the view so the surface's shape reads.
   double dmin = 1e9, dmax = -1e9;
   for (const auto& p : r.neck_smoothed->points) {
@@ -126,7 +130,8 @@ void drawDepthOverlay(const std::string& path, const perception::RecordingFrame&
       if (a) cv::circle(img, *a, 2, c, -1, cv::LINE_AA);
     }
     if (const auto head = project(body.joint(JointId::kHead)))
-      label(img, (patient ? "patient " : "other ") + std::to_string(body.id), *head + cv::Point2d(8, -8), 0.45, c);
+      label(img, (patient ? "patient " : "other ") + std::to_string(body.id), *head + cv::Point2d(8, -8),
+            0.45, c);
   }
   if (r.crop) {
     // Cylinder outline: end rings and four generatrices.
@@ -155,7 +160,9 @@ void drawDepthOverlay(const std::string& path, const perception::RecordingFrame&
       if (auto q = project(p)) skin.push_back(*q);
     polyline(img, skin, kRed, 2);
   }
-  label(img, "frame " + std::to_string(t.index) + (t.valid ? ": trajectory (red), neck cylinder (yellow)" : ": " + t.reason),
+  label(img,
+        "frame " + std::to_string(t.index) +
+            (t.valid ? ": trajectory (red), neck cylinder (yellow)" : ": " + t.reason),
         {8, 20}, 0.45);
   label(img, "depth 0.4 m (blue) .. 2.9 m (red); black = no return", {8, intr.height() - 10}, 0.45);
   save(path, img);
@@ -185,7 +192,8 @@ void drawNeckCloud(const std::string& path, const perception::FrameResult& r) {
 }
 
 void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::ScanTrajectory>& frames,
-                              const perception::FrameResult& reference, const perception::CameraIntrinsics& intr) {
+                              const perception::FrameResult& reference,
+                              const perception::CameraIntrinsics& intr) {
   constexpr int kPanel = 520;
   cv::Mat img(kPanel + 60, 2 * kPanel, CV_8UC3, cv::Scalar(30, 30, 30));
   std::vector<const core::ScanTrajectory*> valid;
@@ -205,7 +213,8 @@ void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::S
   // Top view down the mean neck axis, centred on the mean origin.
   // Centred between the neck axis and the skin so both the origins and the trajectories are in view.
   Eigen::Vector3d x = Eigen::Vector3d::Zero(), o = Eigen::Vector3d::Zero();
-  for (const auto* f : valid) x += f->frame.rotation.col(0), o += 0.5 * (f->frame.origin_m + f->skin_points_m.front());
+  for (const auto* f : valid)
+    x += f->frame.rotation.col(0), o += 0.5 * (f->frame.origin_m + f->skin_points_m.front());
   x.normalize();
   o /= static_cast<double>(valid.size());
   cv::Mat left = img(cv::Rect(0, 0, kPanel, kPanel));
@@ -217,20 +226,22 @@ void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::S
     std::vector<cv::Point2d> pts;
     for (const auto& p : f->skin_points_m) pts.push_back(ortho(p));
     polyline(left, pts, colourOf(*f), 2);
-    cv::line(left, ortho(f->frame.origin_m), ortho(f->frame.origin_m + 0.05 * f->frame.rotation.col(1)), colourOf(*f), 1,
-             cv::LINE_AA);
+    cv::line(left, ortho(f->frame.origin_m), ortho(f->frame.origin_m + 0.05 * f->frame.rotation.col(1)),
+             colourOf(*f), 1, cv::LINE_AA);
   }
   label(left, "down the neck (camera below): y-axes, trajectories", {10, 22}, 0.5);
 
   // Camera view, zoomed so the neck cylinder fills the panel.
   cv::Mat cam = img(cv::Rect(kPanel, 0, kPanel, kPanel));
-  const cv::Rect roi = reference.crop ? reference.crop->imageBounds(intr) : cv::Rect(0, 0, intr.width(), intr.height());
+  const cv::Rect roi =
+      reference.crop ? reference.crop->imageBounds(intr) : cv::Rect(0, 0, intr.width(), intr.height());
   const double zoom = 0.9 * kPanel / std::max(1, std::max(roi.width, roi.height));
   const cv::Point2d roi_centre(roi.x + 0.5 * roi.width, roi.y + 0.5 * roi.height);
   const auto toPanel = [&](const Eigen::Vector3d& p) -> std::optional<cv::Point2d> {
     const auto px = intr.project(p);
     if (!px) return std::nullopt;
-    return cv::Point2d(kPanel / 2 + zoom * (px->x() - roi_centre.x), kPanel / 2 + zoom * (px->y() - roi_centre.y));
+    return cv::Point2d(kPanel / 2 + zoom * (px->x() - roi_centre.x),
+                       kPanel / 2 + zoom * (px->y() - roi_centre.y));
   };
   if (reference.neck_raw)
     for (const auto& p : reference.neck_raw->points)

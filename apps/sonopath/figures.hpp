@@ -15,6 +15,7 @@ void drawDepthOverlay(const std::string& path, const perception::RecordingFrame&
 void drawNeckCloud(const std::string& path, const perception::FrameResult& result);
 // (c) The trajectories of all valid frames over time, on the neck: top view and camera view.
 void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::ScanTrajectory>& frames,
-                              const perception::FrameResult& reference, const perception::CameraIntrinsics& intrinsics);
+                              const perception::FrameResult& reference,
+                              const perception::CameraIntrinsics& intrinsics);
 
 }  // namespace sonopath::apps

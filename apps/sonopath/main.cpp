@@ -80,8 +80,16 @@ long toInteger(const std::string& text, const std::string& what) {
   throw UsageError(what + " must be a whole number, got '" + text + "'");
 }
 
+// Data (config, calibration): $SONOPATH_DATA_DIR, else the installed share/sonopath next to the binary, else
+// the source tree the binary was built from.
 std::string dataDir() {
   if (const char* env = std::getenv("SONOPATH_DATA_DIR")) return env;
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path().parent_path() / "share" / "sonopath";
+    if (fs::exists(installed / "config" / "default.yaml")) return installed.string();
+  }
   return SONOPATH_DATA_DIR;
 }
 
@@ -141,7 +149,8 @@ int process(int argc, char** argv) {
   std::optional<long> show_frame;
   if (auto f = args.get("show-frame")) {
     show_frame = toInteger(*f, "--show-frame");
-    if (*show_frame < 0 || *show_frame >= n) throw UsageError("--show-frame must be in 0.." + std::to_string(n - 1));
+    if (*show_frame < 0 || *show_frame >= n)
+      throw UsageError("--show-frame must be in 0.." + std::to_string(n - 1));
   }
   {
     apps::ProgressBar bar("process");
@@ -155,14 +164,16 @@ int process(int argc, char** argv) {
       if (!r.trajectory.valid) ++reasons[r.trajectory.reason.substr(0, r.trajectory.reason.find(':'))];
       // Pictures (a) and (b) show --show-frame, else the first valid frame (else the first frame).
       if (!first_result) first_result = r, first_frame = frame;
-      if (show_frame ? i == *show_frame : !shown && r.trajectory.valid) shown = r, shown_frame = std::move(frame);
+      if (show_frame ? i == *show_frame : !shown && r.trajectory.valid)
+        shown = r, shown_frame = std::move(frame);
       bar.update(i + 1, n);
     }
   }
   if (!shown) shown = first_result, shown_frame = first_frame;
 
   perception::writeTrajectoryJson((fs::path(out) / "trajectory.json").string(), trajectories);
-  const int valid = static_cast<int>(std::count_if(trajectories.begin(), trajectories.end(), [](auto& t) { return t.valid; }));
+  const int valid = static_cast<int>(
+      std::count_if(trajectories.begin(), trajectories.end(), [](auto& t) { return t.valid; }));
   nlohmann::json summary = {{"recording", args.positional[0]},
                             {"frames", n},
                             {"valid_frames", valid},
@@ -181,11 +192,12 @@ int process(int argc, char** argv) {
   if (shown) {
     apps::drawDepthOverlay((fs::path(out) / "depth_overlay.png").string(), *shown_frame, *shown, intrinsics);
     apps::drawNeckCloud((fs::path(out) / "neck_cloud.png").string(), *shown);
-    apps::drawTrajectoriesOverTime((fs::path(out) / "trajectories_over_time.png").string(), trajectories, *shown,
-                                   intrinsics);
+    apps::drawTrajectoriesOverTime((fs::path(out) / "trajectories_over_time.png").string(), trajectories,
+                                   *shown, intrinsics);
   }
-  std::cout << valid << " of " << n << " frames valid; median " << median(total) << " ms per frame; wrote " << out
-            << "/{trajectory.json,summary.json,depth_overlay.png,neck_cloud.png,trajectories_over_time.png}\n";
+  std::cout
+      << valid << " of " << n << " frames valid; median " << median(total) << " ms per frame; wrote " << out
+      << "/{trajectory.json,summary.json,depth_overlay.png,neck_cloud.png,trajectories_over_time.png}\n";
   return 0;
 }
 

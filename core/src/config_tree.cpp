@@ -132,7 +132,8 @@ double ConfigTree::getDouble(const std::string& key, double fallback) const {
 
 double ConfigTree::getPositive(const std::string& key, double fallback) const {
   const double v = getDouble(key, fallback);
-  if (!(v > 0.0)) throw ConfigError(source_ + ": key '" + key + "' must be positive, got " + std::to_string(v));
+  if (!(v > 0.0))
+    throw ConfigError(source_ + ": key '" + key + "' must be positive, got " + std::to_string(v));
   return v;
 }
 

@@ -62,7 +62,7 @@ std::vector<BodyFrame> readBodyTrackingJson(const std::string& path) {
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers out of range such as 1e999
     fail(path, std::string("malformed JSON (") + e.what() + ")");
   }
   const json& frames = field(doc, "frames", path, "top level");
@@ -116,7 +116,8 @@ void writeBodyTrackingJson(const std::string& path, const std::vector<BodyFrame>
       json jb;
       jb["body_id"] = b.id;
       jb["joint_positions"] = json::array();
-      for (const auto& p : b.joints_m) jb["joint_positions"].push_back({p.x() * 1e3, p.y() * 1e3, p.z() * 1e3});
+      for (const auto& p : b.joints_m)
+        jb["joint_positions"].push_back({p.x() * 1e3, p.y() * 1e3, p.z() * 1e3});
       jf["bodies"].push_back(std::move(jb));
     }
     doc["frames"].push_back(std::move(jf));

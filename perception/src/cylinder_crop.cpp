@@ -14,15 +14,16 @@ bool CylinderCrop::contains(const Eigen::Vector3d& p) const {
 }
 
 cv::Rect CylinderCrop::imageBounds(const CameraIntrinsics& intr) const {
-  // The box around the cylinder, sampled densely enough that distortion cannot bend its image past the samples.
+  // The box around the cylinder, sampled densely enough that distortion cannot bend its image past the
+  // samples.
   constexpr int kSteps = 6;
   double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
   bool any = false, clipped = false;
   for (int i = 0; i <= kSteps; ++i)
     for (int j = 0; j <= kSteps; ++j)
       for (int k = 0; k <= kSteps; ++k) {
-        const Eigen::Vector3d local(x_min_m + (x_max_m - x_min_m) * i / kSteps, radius_m * (2.0 * j / kSteps - 1),
-                                    radius_m * (2.0 * k / kSteps - 1));
+        const Eigen::Vector3d local(x_min_m + (x_max_m - x_min_m) * i / kSteps,
+                                    radius_m * (2.0 * j / kSteps - 1), radius_m * (2.0 * k / kSteps - 1));
         const auto px = intr.project(frame.toParent(local));
         if (!px) {
           clipped = true;
@@ -41,7 +42,8 @@ cv::Rect CylinderCrop::imageBounds(const CameraIntrinsics& intr) const {
   return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) & image;
 }
 
-Cloud::Ptr CylinderCrop::apply(const cv::Mat& depth_mm, const RayTable& rays, const CameraIntrinsics& intr) const {
+Cloud::Ptr CylinderCrop::apply(const cv::Mat& depth_mm, const RayTable& rays,
+                               const CameraIntrinsics& intr) const {
   auto out = std::make_shared<Cloud>();
   const cv::Rect roi = imageBounds(intr);
   for (int v = roi.y; v < roi.y + roi.height; ++v) {

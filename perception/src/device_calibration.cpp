@@ -13,19 +13,23 @@ using nlohmann::json;
 
 namespace {
 
-[[noreturn]] void fail(const std::string& src, const std::string& what) { throw InputError(src + ": " + what); }
+[[noreturn]] void fail(const std::string& src, const std::string& what) {
+  throw InputError(src + ": " + what);
+}
 
 const json& need(const json& obj, const char* key, const std::string& src, const std::string& where) {
   if (!obj.is_object() || !obj.contains(key)) fail(src, where + ": missing field \"" + key + "\"");
   return obj.at(key);
 }
 
-std::vector<double> numbers(const json& v, std::size_t count, const std::string& src, const std::string& where) {
+std::vector<double> numbers(const json& v, std::size_t count, const std::string& src,
+                            const std::string& where) {
   if (!v.is_array() || v.size() != count)
     fail(src, where + " must be an array of " + std::to_string(count) + " numbers");
   std::vector<double> out;
   for (const auto& x : v) {
-    if (!x.is_number() || !std::isfinite(x.get<double>())) fail(src, where + " holds a non-finite or non-number");
+    if (!x.is_number() || !std::isfinite(x.get<double>()))
+      fail(src, where + " holds a non-finite or non-number");
     out.push_back(x.get<double>());
   }
   return out;
@@ -45,7 +49,8 @@ CameraCalibration parseCamera(const json& cam, const std::string& src, const std
   r.codx = p[10], r.cody = p[11], r.p2 = p[12], r.p1 = p[13];
   if (!(r.fx > 0 && r.fy > 0)) fail(src, where + ": focal lengths must be positive");
   const json& mr = need(cam, "MetricRadius", src, where);
-  if (!mr.is_number() || !(mr.get<double>() >= 0)) fail(src, where + ".MetricRadius must be a non-negative number");
+  if (!mr.is_number() || !(mr.get<double>() >= 0))
+    fail(src, where + ".MetricRadius must be a non-negative number");
   r.metric_radius = mr.get<double>();
   c.sensor_width = need(cam, "SensorWidth", src, where).get<int>();
   c.sensor_height = need(cam, "SensorHeight", src, where).get<int>();

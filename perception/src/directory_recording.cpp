@@ -38,7 +38,8 @@ DirectoryRecording::DirectoryRecording(const std::string& dir) : dir_(dir) {
   const auto calib = root / "calibration.json";
   if (!fs::exists(calib)) throw InputError(calib.string() + ": missing (the factory calibration)");
   calibration_ = DeviceCalibration::fromFile(calib.string());
-  if (const auto yaml = root / "recording.yaml"; fs::exists(yaml)) config_ = RecordingConfig::fromFile(yaml.string());
+  if (const auto yaml = root / "recording.yaml"; fs::exists(yaml))
+    config_ = RecordingConfig::fromFile(yaml.string());
   const auto body = root / "body_tracking.json";
   if (!fs::exists(body)) throw InputError(body.string() + ": missing (the body-tracking output)");
   bodies_ = readBodyTrackingJson(body.string());

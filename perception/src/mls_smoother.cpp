@@ -24,7 +24,8 @@ MlsResult MlsSmoother::smooth(const Cloud& input) const {
   mls.setUpsamplingMethod(pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointNormal>::NONE);
   mls.process(*result.cloud);
 
-  // Points with too few neighbours are dropped, so pair outputs with inputs through the corresponding indices.
+  // Points with too few neighbours are dropped, so pair outputs with inputs through the corresponding
+  // indices.
   const auto idx = mls.getCorrespondingIndices();
   double sum = 0.0;
   std::size_t n = 0;

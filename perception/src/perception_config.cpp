@@ -8,12 +8,14 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   PerceptionConfig c;
   const std::string p = "perception.";
   if (const auto region = t.getDoubles(p + "scan_region_m")) {
-    if (region->size() != 3) throw core::ConfigError(t.source() + ": perception.scan_region_m must hold 3 numbers");
+    if (region->size() != 3)
+      throw core::ConfigError(t.source() + ": perception.scan_region_m must hold 3 numbers");
     c.scan_region_m = Eigen::Vector3d((*region)[0], (*region)[1], (*region)[2]);
   }
   c.artery_angle_rad = t.getDouble(p + "artery_angle_rad", c.artery_angle_rad);
   c.joint_noise_m = t.getPositive(p + "joint_filter.noise_m", c.joint_noise_m);
-  c.joint_accel_mps2 = t.getPositive(p + "joint_filter.accel_mps2", c.joint_accel_mps2);
+  c.axis_accel_mps2 = t.getPositive(p + "joint_filter.axis_accel_mps2", c.axis_accel_mps2);
+  c.face_accel_mps2 = t.getPositive(p + "joint_filter.face_accel_mps2", c.face_accel_mps2);
   c.filter_reset_s = t.getPositive(p + "joint_filter.reset_s", c.filter_reset_s);
   c.filter_settle_frames = t.getInt(p + "joint_filter.settle_frames", c.filter_settle_frames);
   c.crop_radius_m = t.getPositive(p + "crop.radius_m", c.crop_radius_m);
@@ -31,7 +33,9 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   c.max_surface_gap_m = t.getPositive(p + "validity.max_surface_gap_m", c.max_surface_gap_m);
   c.max_fit_rms_m = t.getPositive(p + "validity.max_fit_rms_m", c.max_fit_rms_m);
 
-  const auto bad = [&](const std::string& what) { throw core::ConfigError(t.source() + ": perception: " + what); };
+  const auto bad = [&](const std::string& what) {
+    throw core::ConfigError(t.source() + ": perception: " + what);
+  };
   if (!(c.crop_x_min_m < c.crop_x_max_m)) bad("crop.x_min_m must be below crop.x_max_m");
   if (!(c.traj_x_start_m < c.traj_x_end_m)) bad("trajectory.x_start_m must be below trajectory.x_end_m");
   if (c.traj_x_start_m < c.crop_x_min_m || c.traj_x_end_m > c.crop_x_max_m)

@@ -17,6 +17,8 @@ RayTable::RayTable(const CameraIntrinsics& intr)
       }
 }
 
-int RayTable::validCount() const { return static_cast<int>(std::count(valid_.begin(), valid_.end(), 1)); }
+int RayTable::validCount() const {
+  return static_cast<int>(std::count(valid_.begin(), valid_.end(), 1));
+}
 
 }  // namespace sonopath::perception

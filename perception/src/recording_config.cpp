@@ -9,7 +9,9 @@
 
 namespace sonopath::perception {
 
-std::string toString(ArterySide side) { return side == ArterySide::kLeft ? "left" : "right"; }
+std::string toString(ArterySide side) {
+  return side == ArterySide::kLeft ? "left" : "right";
+}
 
 RecordingConfig RecordingConfig::fromFile(const std::string& path) {
   try {

@@ -30,13 +30,15 @@ std::optional<core::ScanFrame> scanFrameFromJoints(const Body& b, ArterySide sid
   const auto f_face = perpendicular(face_mid - ear_mid, x);
   const auto f_ears = perpendicular(x.cross(b.joint(JointId::kEarRight) - b.joint(JointId::kEarLeft)), x);
   if (!f_face && !f_ears) return std::nullopt;
-  const Eigen::Vector3d f_sum = (f_face ? *f_face : Eigen::Vector3d::Zero()) + (f_ears ? *f_ears : Eigen::Vector3d::Zero());
+  const Eigen::Vector3d f_sum =
+      (f_face ? *f_face : Eigen::Vector3d::Zero()) + (f_ears ? *f_ears : Eigen::Vector3d::Zero());
   const auto f = perpendicular(f_sum, x);
   if (!f) return std::nullopt;
 
   core::ScanFrame frame;
   frame.origin_m = neck;
-  if (const auto t = perpendicular(x.cross(b.joint(JointId::kClavicleRight) - b.joint(JointId::kClavicleLeft)), x))
+  if (const auto t =
+          perpendicular(x.cross(b.joint(JointId::kClavicleRight) - b.joint(JointId::kClavicleLeft)), x))
     frame.head_angle_rad = std::atan2(t->cross(*f).dot(x), t->dot(*f));
   // f × x points to the patient's right (x up, f forward).
   const double s = side == ArterySide::kRight ? 1.0 : -1.0;
@@ -48,13 +50,18 @@ std::optional<core::ScanFrame> scanFrameFromJoints(const Body& b, ArterySide sid
 }
 
 ScanFrameEstimator::ScanFrameEstimator(const PerceptionConfig& c, ArterySide side)
-    : filter_(c.joint_noise_m, c.joint_accel_mps2, c.filter_reset_s),
+    : axis_filter_(c.joint_noise_m, c.axis_accel_mps2, c.filter_reset_s),
+      face_filter_(c.joint_noise_m, c.face_accel_mps2, c.filter_reset_s),
       side_(side),
       artery_angle_rad_(c.artery_angle_rad),
       settle_frames_(c.filter_settle_frames) {}
 
 std::optional<core::ScanFrame> ScanFrameEstimator::update(const Body& patient, std::int64_t timestamp_usec) {
-  filtered_ = filter_.update(patient, timestamp_usec);
+  filtered_ = axis_filter_.update(patient, timestamp_usec);
+  const Body face = face_filter_.update(patient, timestamp_usec);
+  for (auto j :
+       {JointId::kNose, JointId::kEyeLeft, JointId::kEyeRight, JointId::kEarLeft, JointId::kEarRight})
+    filtered_.joint(j) = face.joint(j);
   return scanFrameFromJoints(filtered_, side_, artery_angle_rad_);
 }
 

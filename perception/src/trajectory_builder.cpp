@@ -19,7 +19,8 @@ std::string mm(double m) {
 }
 
 // Candidate skin points at scan-frame abscissa x: every slice segment crossing x on the +y side.
-std::vector<Eigen::Vector3d> branchCandidates(const std::vector<std::vector<Eigen::Vector3d>>& local_lines, double x) {
+std::vector<Eigen::Vector3d> branchCandidates(const std::vector<std::vector<Eigen::Vector3d>>& local_lines,
+                                              double x) {
   std::vector<Eigen::Vector3d> out;
   for (const auto& line : local_lines)
     for (std::size_t i = 0; i + 1 < line.size(); ++i) {
@@ -34,8 +35,8 @@ std::vector<Eigen::Vector3d> branchCandidates(const std::vector<std::vector<Eige
 
 }  // namespace
 
-BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& smoothed, const core::ScanFrame& frame,
-                                const PerceptionConfig& c) {
+BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& smoothed,
+                                const core::ScanFrame& frame, const PerceptionConfig& c) {
   BuiltTrajectory out;
   if (slice.polylines_m.empty() || smoothed.empty()) {
     out.reason = "artery side not in view: the scan plane does not cut the measured neck surface";
@@ -50,7 +51,8 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
   auto cloud = std::make_shared<NormalCloud>(smoothed);
   pcl::KdTreeFLANN<pcl::PointNormal> tree;
   tree.setInputCloud(cloud);
-  const auto k = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(c.normal_neighbours), cloud->size()));
+  const auto k =
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(c.normal_neighbours), cloud->size()));
   std::vector<int> idx(static_cast<std::size_t>(k));
   std::vector<float> d2(static_cast<std::size_t>(k));
 
@@ -67,12 +69,13 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
       if (tree.nearestKSearch(q, 1, idx, d2) > 0 && d2[0] < gap2) gap2 = d2[0], local_point = cand;
     }
     if (!local_point) {
-      out.reason = "artery side not in view: the scan plane does not cut the measured surface at x = " + mm(x);
+      out.reason =
+          "artery side not in view: the scan plane does not cut the measured surface at x = " + mm(x);
       return out;
     }
     if (std::sqrt(gap2) > c.max_surface_gap_m) {
-      out.reason = "neck occluded: no measured surface within " + mm(c.max_surface_gap_m) + " of x = " + mm(x) +
-                   " (nearest " + mm(std::sqrt(gap2)) + ")";
+      out.reason = "neck occluded: no measured surface within " + mm(c.max_surface_gap_m) +
+                   " of x = " + mm(x) + " (nearest " + mm(std::sqrt(gap2)) + ")";
       return out;
     }
     const Eigen::Vector3d skin = frame.toParent(*local_point);

@@ -11,7 +11,9 @@ using nlohmann::json;
 
 namespace {
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vec(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
 
 Eigen::Vector3d toVec(const json& j, const std::string& path, const std::string& where) {
   if (!j.is_array() || j.size() != 3) throw InputError(path + ": " + where + " must be [x, y, z]");
@@ -33,7 +35,8 @@ void writeTrajectoryJson(const std::string& path, const std::vector<core::ScanTr
     jf["reason"] = f.reason;
     json rot = json::array();
     for (int i = 0; i < 9; ++i) rot.push_back(f.frame.rotation(i / 3, i % 3));
-    jf["scan_frame"] = {{"origin", vec(f.frame.origin_m)}, {"rotation", rot}, {"head_angle_rad", f.frame.head_angle_rad}};
+    jf["scan_frame"] = {
+        {"origin", vec(f.frame.origin_m)}, {"rotation", rot}, {"head_angle_rad", f.frame.head_angle_rad}};
     jf["skin_points"] = json::array();
     jf["normals"] = json::array();
     jf["poses"] = json::array();
@@ -66,8 +69,10 @@ std::vector<core::ScanTrajectory> readTrajectoryJson(const std::string& path) {
       const auto& sf = jf.at("scan_frame");
       f.frame.origin_m = toVec(sf.at("origin"), path, "scan_frame.origin");
       const auto& rot = sf.at("rotation");
-      if (!rot.is_array() || rot.size() != 9) throw InputError(path + ": scan_frame.rotation must hold 9 numbers");
-      for (int i = 0; i < 9; ++i) f.frame.rotation(i / 3, i % 3) = rot[static_cast<std::size_t>(i)].get<double>();
+      if (!rot.is_array() || rot.size() != 9)
+        throw InputError(path + ": scan_frame.rotation must hold 9 numbers");
+      for (int i = 0; i < 9; ++i)
+        f.frame.rotation(i / 3, i % 3) = rot[static_cast<std::size_t>(i)].get<double>();
       f.frame.head_angle_rad = sf.value("head_angle_rad", 0.0);
       for (const auto& p : jf.at("skin_points")) f.skin_points_m.push_back(toVec(p, path, "skin_points[]"));
       for (const auto& n : jf.at("normals")) f.normals.push_back(toVec(n, path, "normals[]"));
@@ -75,8 +80,8 @@ std::vector<core::ScanTrajectory> readTrajectoryJson(const std::string& path) {
         core::ProbePose pose;
         pose.position_m = toVec(p.at("position"), path, "poses[].position");
         const auto& q = p.at("quaternion");
-        pose.orientation = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(),
-                                              q.at(3).get<double>());
+        pose.orientation = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(),
+                                              q.at(2).get<double>(), q.at(3).get<double>());
         f.poses.push_back(pose);
       }
       out.push_back(std::move(f));

@@ -22,23 +22,45 @@ using SiteMap = std::map<std::string, V3>;
 
 // Seated patient, body frame at the pelvis (x forward, y left, z up). Head and neck joints live on their own
 // bodies below. Left side listed; the right side mirrors y.
-const SiteMap kPatientTorso = {
-    {"PELVIS", {0, 0, 0}},         {"SPINE_NAVEL", {0, 0, 0.22}},      {"SPINE_CHEST", {0, 0, 0.45}},
-    {"CLAVICLE_LEFT", {0.02, 0.045, 0.69}}, {"SHOULDER_LEFT", {-0.01, 0.18, 0.67}}, {"ELBOW_LEFT", {0.02, 0.21, 0.40}},
-    {"WRIST_LEFT", {0.26, 0.19, 0.30}},     {"HAND_LEFT", {0.33, 0.17, 0.30}},      {"HANDTIP_LEFT", {0.40, 0.16, 0.30}},
-    {"THUMB_LEFT", {0.32, 0.13, 0.33}},     {"HIP_LEFT", {0, 0.09, 0}},             {"KNEE_LEFT", {0.44, 0.10, 0.02}},
-    {"ANKLE_LEFT", {0.46, 0.10, -0.42}},    {"FOOT_LEFT", {0.58, 0.10, -0.50}}};
-const SiteMap kHead = {{"HEAD", {0, 0, 0.07}},          {"NOSE", {0.105, 0, 0.085}},
-                       {"EYE_LEFT", {0.085, 0.032, 0.11}}, {"EAR_LEFT", {0.0, 0.077, 0.085}}};
+const SiteMap kPatientTorso = {{"PELVIS", {0, 0, 0}},
+                               {"SPINE_NAVEL", {0, 0, 0.22}},
+                               {"SPINE_CHEST", {0, 0, 0.45}},
+                               {"CLAVICLE_LEFT", {0.02, 0.045, 0.69}},
+                               {"SHOULDER_LEFT", {-0.01, 0.18, 0.67}},
+                               {"ELBOW_LEFT", {0.02, 0.21, 0.40}},
+                               {"WRIST_LEFT", {0.26, 0.19, 0.30}},
+                               {"HAND_LEFT", {0.33, 0.17, 0.30}},
+                               {"HANDTIP_LEFT", {0.40, 0.16, 0.30}},
+                               {"THUMB_LEFT", {0.32, 0.13, 0.33}},
+                               {"HIP_LEFT", {0, 0.09, 0}},
+                               {"KNEE_LEFT", {0.44, 0.10, 0.02}},
+                               {"ANKLE_LEFT", {0.46, 0.10, -0.42}},
+                               {"FOOT_LEFT", {0.58, 0.10, -0.50}}};
+const SiteMap kHead = {{"HEAD", {0, 0, 0.07}},
+                       {"NOSE", {0.105, 0, 0.085}},
+                       {"EYE_LEFT", {0.085, 0.032, 0.11}},
+                       {"EAR_LEFT", {0.0, 0.077, 0.085}}};
 // Standing doctor, body frame at the pelvis facing the patient. The right hand is its own body.
-const SiteMap kDoctorBody = {
-    {"PELVIS", {0, 0, 0}},          {"SPINE_NAVEL", {0, 0, 0.2}},     {"SPINE_CHEST", {0, 0, 0.42}},
-    {"NECK", {0, 0, 0.62}},         {"CLAVICLE_LEFT", {0.02, 0.045, 0.58}}, {"SHOULDER_LEFT", {-0.01, 0.19, 0.55}},
-    {"ELBOW_LEFT", {0.02, 0.21, 0.27}}, {"WRIST_LEFT", {0.05, 0.22, 0.02}}, {"HAND_LEFT", {0.06, 0.22, -0.06}},
-    {"HANDTIP_LEFT", {0.07, 0.22, -0.13}}, {"THUMB_LEFT", {0.09, 0.20, -0.04}}, {"HIP_LEFT", {0, 0.09, 0}},
-    {"KNEE_LEFT", {0.02, 0.10, -0.45}}, {"ANKLE_LEFT", {0, 0.10, -0.88}}, {"FOOT_LEFT", {0.1, 0.10, -0.93}},
-    {"HEAD", {0, 0, 0.82}},         {"NOSE", {0.10, 0, 0.84}},        {"EYE_LEFT", {0.08, 0.03, 0.87}},
-    {"EAR_LEFT", {0, 0.075, 0.84}}, {"ELBOW_RIGHT", {0.12, -0.22, 0.32}}};
+const SiteMap kDoctorBody = {{"PELVIS", {0, 0, 0}},
+                             {"SPINE_NAVEL", {0, 0, 0.2}},
+                             {"SPINE_CHEST", {0, 0, 0.42}},
+                             {"NECK", {0, 0, 0.62}},
+                             {"CLAVICLE_LEFT", {0.02, 0.045, 0.58}},
+                             {"SHOULDER_LEFT", {-0.01, 0.19, 0.55}},
+                             {"ELBOW_LEFT", {0.02, 0.21, 0.27}},
+                             {"WRIST_LEFT", {0.05, 0.22, 0.02}},
+                             {"HAND_LEFT", {0.06, 0.22, -0.06}},
+                             {"HANDTIP_LEFT", {0.07, 0.22, -0.13}},
+                             {"THUMB_LEFT", {0.09, 0.20, -0.04}},
+                             {"HIP_LEFT", {0, 0.09, 0}},
+                             {"KNEE_LEFT", {0.02, 0.10, -0.45}},
+                             {"ANKLE_LEFT", {0, 0.10, -0.88}},
+                             {"FOOT_LEFT", {0.1, 0.10, -0.93}},
+                             {"HEAD", {0, 0, 0.82}},
+                             {"NOSE", {0.10, 0, 0.84}},
+                             {"EYE_LEFT", {0.08, 0.03, 0.87}},
+                             {"EAR_LEFT", {0, 0.075, 0.84}},
+                             {"ELBOW_RIGHT", {0.12, -0.22, 0.32}}};
 const SiteMap kDoctorHand = {{"WRIST_RIGHT", {0, 0, 0.08}},
                              {"HAND_RIGHT", {0, 0, 0}},
                              {"HANDTIP_RIGHT", {0, 0, -0.08}},
@@ -63,7 +85,8 @@ std::string v(const V3& p) {
 }
 
 void sites(std::ostringstream& x, const std::string& prefix, const SiteMap& map) {
-  for (const auto& [name, p] : map) x << "<site name='" << prefix << name << "' pos='" << v(p) << "' size='0.005'/>\n";
+  for (const auto& [name, p] : map)
+    x << "<site name='" << prefix << name << "' pos='" << v(p) << "' size='0.005'/>\n";
 }
 
 void capsule(std::ostringstream& x, const SiteMap& map, const char* a, const char* b, double r) {
@@ -98,7 +121,8 @@ std::string neckMesh(const PatientShape& s) {
   for (int i = 0; i < kSegments; ++i) {
     const int j = (i + 1) % kSegments;
     // Counter-clockwise seen from outside.
-    face << i << ' ' << j << ' ' << kSegments + j << ' ' << i << ' ' << kSegments + j << ' ' << kSegments + i << ' ';
+    face << i << ' ' << j << ' ' << kSegments + j << ' ' << i << ' ' << kSegments + j << ' ' << kSegments + i
+         << ' ';
     face << tc << ' ' << kSegments + i << ' ' << kSegments + j << ' ' << bc << ' ' << j << ' ' << i << ' ';
   }
   return "<mesh name='neck' vertex='" + vert.str() + "' face='" + face.str() + "'/>";
@@ -121,15 +145,18 @@ std::string buildMjcf(const PatientShape& shape) {
   x << "<body name='patient' pos='0 0 0.55'>\n" << kInertial;
   x << "<joint name='px' type='slide' axis='1 0 0'/><joint name='py' type='slide' axis='0 1 0'/>"
        "<joint name='pz' type='slide' axis='0 0 1'/>"
-       "<joint name='lean_fwd' type='hinge' axis='0 1 0'/><joint name='lean_side' type='hinge' axis='-1 0 0'/>\n";
+       "<joint name='lean_fwd' type='hinge' axis='0 1 0'/><joint name='lean_side' type='hinge' axis='-1 0 "
+       "0'/>\n";
   x << "<geom type='ellipsoid' pos='0 0 0.40' size='0.11 0.17 0.31'/>\n";
   limbs(x, torso, true);
   sites(x, "patient_", torso);
   x << "<body name='neck' pos='0 0 0.75'>\n" << kInertial;
-  x << "<joint name='neck_tilt' type='hinge' axis='0 1 0'/><joint name='neck_twist' type='hinge' axis='0 0 1'/>\n";
+  x << "<joint name='neck_tilt' type='hinge' axis='0 1 0'/><joint name='neck_twist' type='hinge' axis='0 0 "
+       "1'/>\n";
   x << "<geom name='neck' type='mesh' mesh='neck'/>\n<site name='patient_NECK' pos='0 0 0' size='0.005'/>\n";
   x << "<body name='head' pos='0 0 " << shape.neck_top_m << "'>\n" << kInertial;
-  x << "<joint name='head_yaw' type='hinge' axis='0 0 1'/><joint name='head_nod' type='hinge' axis='0 1 0'/>\n";
+  x << "<joint name='head_yaw' type='hinge' axis='0 0 1'/><joint name='head_nod' type='hinge' axis='0 1 "
+       "0'/>\n";
   x << "<geom type='ellipsoid' pos='0.015 0 0.085' size='0.095 0.075 0.11'/>\n";
   x << "<geom type='ellipsoid' pos='0.06 0 0.0' size='0.05 0.045 0.035'/>\n";  // jaw
   sites(x, "patient_", head);
@@ -152,7 +179,9 @@ std::string buildMjcf(const PatientShape& shape) {
   return x.str();
 }
 
-Eigen::Vector3d vec(const mjtNum* p) { return {p[0], p[1], p[2]}; }
+Eigen::Vector3d vec(const mjtNum* p) {
+  return {p[0], p[1], p[2]};
+}
 
 }  // namespace
 
@@ -245,8 +274,12 @@ NeckSurface ClinicScene::neckSurface() const {
   return s;
 }
 
-Eigen::Isometry3d ClinicScene::headPose() const { return bodyPose(model_, data_, "head"); }
-Eigen::Isometry3d ClinicScene::torsoPose() const { return bodyPose(model_, data_, "patient"); }
+Eigen::Isometry3d ClinicScene::headPose() const {
+  return bodyPose(model_, data_, "head");
+}
+Eigen::Isometry3d ClinicScene::torsoPose() const {
+  return bodyPose(model_, data_, "patient");
+}
 
 double ClinicScene::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, int* geom) const {
   int g = -1;
@@ -282,7 +315,8 @@ double NeckSurface::distance(const Eigen::Vector3d& p_world, Eigen::Vector3d* in
   return (e - l.head<2>()).norm();
 }
 
-std::optional<Eigen::Vector3d> NeckSurface::exitPoint(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const {
+std::optional<Eigen::Vector3d> NeckSurface::exitPoint(const Eigen::Vector3d& origin,
+                                                      const Eigen::Vector3d& dir) const {
   const Eigen::Isometry3d inv = pose.inverse();
   const Eigen::Vector3d o = inv * origin, d = inv.linear() * dir;
   const double a = semi_ap_m, b = semi_lateral_m;

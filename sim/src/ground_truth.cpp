@@ -11,7 +11,8 @@ namespace sonopath::sim {
 using nlohmann::json;
 using perception::JointId;
 
-TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& cam_from_world, const TruthSettings& s) {
+TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& cam_from_world,
+                          const TruthSettings& s) {
   TruthFrame t;
   t.patient_present = scene.pose().patient_present;
   t.patient = scene.patientJoints(cam_from_world);
@@ -26,7 +27,8 @@ TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& cam
   const Eigen::Vector3d head_fwd = (cam_from_world.linear() * scene.headPose().linear()).col(0);
   const Eigen::Vector3d face = (head_fwd - head_fwd.dot(x) * x).normalized();
   const double sign = s.side == perception::ArterySide::kRight ? 1.0 : -1.0;
-  const Eigen::Vector3d y = std::cos(s.artery_angle_rad) * face + sign * std::sin(s.artery_angle_rad) * face.cross(x);
+  const Eigen::Vector3d y =
+      std::cos(s.artery_angle_rad) * face + sign * std::sin(s.artery_angle_rad) * face.cross(x);
   f.origin_m = neck;
   f.rotation.col(0) = x;
   f.rotation.col(1) = y.normalized();
@@ -55,8 +57,12 @@ TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& cam
 
 namespace {
 
-json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3d toVec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+json vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+Eigen::Vector3d toVec(const json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
 json mat(const Eigen::Matrix3d& m) {
   json r = json::array();
   for (int i = 0; i < 9; ++i) r.push_back(m(i / 3, i % 3));
@@ -99,7 +105,8 @@ void GroundTruth::writeFile(const std::string& path) const {
                           {"z_min_m", f.neck.z_min_m},
                           {"z_max_m", f.neck.z_max_m}};
     const auto& t = f.trajectory;
-    jf["scan_frame"] = {{"origin", vec(t.frame.origin_m)}, {"rotation", mat(t.frame.rotation)},
+    jf["scan_frame"] = {{"origin", vec(t.frame.origin_m)},
+                        {"rotation", mat(t.frame.rotation)},
                         {"head_angle_rad", t.frame.head_angle_rad}};
     jf["skin_points"] = json::array();
     jf["normals"] = json::array();
@@ -127,7 +134,7 @@ GroundTruth GroundTruth::fromFile(const std::string& path) {
     gt.joint_noise_m = doc.value("joint_noise_m", 0.0);
     const auto& s = doc.at("settings");
     gt.settings.side = s.at("artery_side").get<std::string>() == "left" ? perception::ArterySide::kLeft
-                                                                         : perception::ArterySide::kRight;
+                                                                        : perception::ArterySide::kRight;
     gt.settings.artery_angle_rad = s.at("artery_angle_rad").get<double>();
     gt.settings.x_start_m = s.at("x_start_m").get<double>();
     gt.settings.x_end_m = s.at("x_end_m").get<double>();
@@ -160,8 +167,9 @@ GroundTruth GroundTruth::fromFile(const std::string& path) {
       for (const auto& p : jf.at("normals")) t.normals.push_back(toVec(p));
       for (const auto& p : jf.at("poses")) {
         const auto& q = p.at("quaternion");
-        t.poses.push_back({toVec(p.at("position")), Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(),
-                                                                       q.at(2).get<double>(), q.at(3).get<double>())});
+        t.poses.push_back(
+            {toVec(p.at("position")), Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(),
+                                                         q.at(2).get<double>(), q.at(3).get<double>())});
       }
       t.valid = !t.skin_points_m.empty();
       gt.frames.push_back(std::move(f));

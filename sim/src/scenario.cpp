@@ -18,7 +18,8 @@ double bump(double t, double t0, double t1) {
 // Light breathing sway every recording has: a person never sits perfectly still.
 PeoplePose breathing(double t) {
   PeoplePose p;
-  p.patient_offset_m = Eigen::Vector3d(0.003 * std::sin(2 * M_PI * t / 4.0), 0, 0.002 * std::sin(2 * M_PI * t / 4.0));
+  p.patient_offset_m =
+      Eigen::Vector3d(0.003 * std::sin(2 * M_PI * t / 4.0), 0, 0.002 * std::sin(2 * M_PI * t / 4.0));
   return p;
 }
 
@@ -41,12 +42,14 @@ std::vector<Scenario> all() {
                  p.neck_tilt_rad = 20 * kDeg * bump(t, 0.0, 3.0);
                  return p;
                }});
-  s.push_back({"sway", "whole-body sway: 4 cm sideways, 6° lean", 3.0, 30, [](double t) {
+  // A seated patient sways a few centimetres: the neck base moves ≈ ±6 cm at a 4 s period.
+  s.push_back({"sway", "whole-body sway: 2 cm sideways and a 3° lean (neck ±6 cm), 4 s period", 4.0, 30,
+               [](double t) {
                  auto p = breathing(t);
-                 const double s = std::sin(2 * M_PI * t / 3.0);
-                 p.patient_offset_m += Eigen::Vector3d(0.01 * s, 0.04 * s, 0);
-                 p.lean_side_rad = 6 * kDeg * s;
-                 p.lean_forward_rad = 3 * kDeg * s;
+                 const double s = std::sin(2 * M_PI * t / 4.0);
+                 p.patient_offset_m += Eigen::Vector3d(0.01 * s, 0.02 * s, 0);
+                 p.lean_side_rad = 3 * kDeg * s;
+                 p.lean_forward_rad = 2 * kDeg * s;
                  return p;
                }});
   s.push_back({"occlusion", "the doctor's hand passes in front of the neck", 2.0, 30, [](double t) {
@@ -54,12 +57,14 @@ std::vector<Scenario> all() {
                  p.doctor_hand_m = handPass(t, 0.3, 1.7);
                  return p;
                }});
-  s.push_back({"patient_leaves", "the patient is gone (stood up) for the middle third", 1.5, 30, [](double t) {
-                 auto p = breathing(t);
-                 p.patient_present = t < 0.5 || t >= 1.0;
-                 return p;
-               }});
-  s.push_back({"restless", "head turn, sway and a passing hand, at 15 fps (the bundled sample)", 4.0, 15, [](double t) {
+  s.push_back(
+      {"patient_leaves", "the patient is gone (stood up) for the middle third", 1.5, 30, [](double t) {
+         auto p = breathing(t);
+         p.patient_present = t < 0.5 || t >= 1.0;
+         return p;
+       }});
+  s.push_back({"restless", "head turn, sway and a passing hand, at 15 fps (the bundled sample)", 4.0, 15,
+               [](double t) {
                  auto p = breathing(t);
                  p.head_yaw_rad = 40 * kDeg * std::sin(2 * M_PI * t / 3.0) * (t < 3.0 ? 1.0 : 0.0);
                  p.patient_offset_m.y() += 0.02 * std::sin(2 * M_PI * t / 4.0);

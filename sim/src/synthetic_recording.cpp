@@ -27,13 +27,15 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
   ClinicScene scene;
   const double az = o.side == perception::ArterySide::kRight ? -o.camera_azimuth_rad : o.camera_azimuth_rad;
   const Eigen::Vector3d neck = scene.restNeck();
-  const Eigen::Vector3d eye =
-      neck + Eigen::Vector3d(o.camera_distance_m * std::cos(az), o.camera_distance_m * std::sin(az), o.camera_height_m);
-  const VirtualKinect camera(intrinsics, rec.depth_mode, VirtualKinect::lookAt(eye, neck + Eigen::Vector3d(0, 0, 0.04)), o.depth_noise);
+  const Eigen::Vector3d eye = neck + Eigen::Vector3d(o.camera_distance_m * std::cos(az),
+                                                     o.camera_distance_m * std::sin(az), o.camera_height_m);
+  const VirtualKinect camera(intrinsics, rec.depth_mode,
+                             VirtualKinect::lookAt(eye, neck + Eigen::Vector3d(0, 0, 0.04)), o.depth_noise);
   const Eigen::Isometry3d cam_from_world = camera.worldFromCamera().inverse();
 
   fs::create_directories(fs::path(o.out_dir) / "depth");
-  fs::copy_file(o.calibration_path, fs::path(o.out_dir) / "calibration.json", fs::copy_options::overwrite_existing);
+  fs::copy_file(o.calibration_path, fs::path(o.out_dir) / "calibration.json",
+                fs::copy_options::overwrite_existing);
   rec.writeFile((fs::path(o.out_dir) / "recording.yaml").string());
 
   int frames = static_cast<int>(std::floor(scenario.duration_s * scenario.fps + 1e-9));
@@ -59,7 +61,8 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
     char name[32];
     std::snprintf(name, sizeof name, "%06d.png", i);
     const auto png = (fs::path(o.out_dir) / "depth" / name).string();
-    if (!cv::imwrite(png, depth, {cv::IMWRITE_PNG_COMPRESSION, 9})) throw perception::InputError(png + ": cannot write depth image");
+    if (!cv::imwrite(png, depth, {cv::IMWRITE_PNG_COMPRESSION, 9}))
+      throw perception::InputError(png + ": cannot write depth image");
 
     perception::BodyFrame bf;
     bf.frame_id = i;

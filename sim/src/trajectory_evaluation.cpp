@@ -17,7 +17,9 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 Spread spread(std::vector<double> v) {
   if (v.empty()) return {};
   std::sort(v.begin(), v.end());
-  const auto at = [&](double q) { return v[static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)))]; };
+  const auto at = [&](double q) {
+    return v[static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)))];
+  };
   return {at(0.5), at(0.95), v.back()};
 }
 
@@ -26,7 +28,8 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 // The delay τ (ms) minimising Σ (est(t) − truth(t − τ))², truth interpolated linearly.
-double bestLagMs(const std::vector<double>& t, const std::vector<double>& est, const std::vector<double>& truth) {
+double bestLagMs(const std::vector<double>& t, const std::vector<double>& est,
+                 const std::vector<double>& truth) {
   if (t.size() < 3) return 0.0;
   const auto truthAt = [&](double time) {
     if (time <= t.front()) return truth.front();
@@ -48,14 +51,17 @@ double bestLagMs(const std::vector<double>& t, const std::vector<double>& est, c
   return best;
 }
 
-nlohmann::json toJson(const Spread& s) { return {{"median", s.median}, {"p95", s.p95}, {"max", s.max}}; }
+nlohmann::json toJson(const Spread& s) {
+  return {{"median", s.median}, {"p95", s.p95}, {"max", s.max}};
+}
 
 }  // namespace
 
-EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& est, const GroundTruth& truth) {
+EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& est,
+                                      const GroundTruth& truth) {
   if (est.size() != truth.frames.size())
-    throw perception::InputError("trajectory has " + std::to_string(est.size()) + " frames but the ground truth has " +
-                                 std::to_string(truth.frames.size()));
+    throw perception::InputError("trajectory has " + std::to_string(est.size()) +
+                                 " frames but the ground truth has " + std::to_string(truth.frames.size()));
   EvaluationReport r;
   r.frames = static_cast<int>(est.size());
   std::vector<double> normal, origin, xaxis, yaxis, pose, times, est_head, true_head;
@@ -99,29 +105,32 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
   r.y_axis_error_deg = spread(yaxis);
   r.pose_error_mm = spread(pose);
   double head2 = 0;
-  for (std::size_t i = 0; i < times.size(); ++i) head2 += (est_head[i] - true_head[i]) * (est_head[i] - true_head[i]);
+  for (std::size_t i = 0; i < times.size(); ++i)
+    head2 += (est_head[i] - true_head[i]) * (est_head[i] - true_head[i]);
   r.head_angle_rms_deg = times.empty() ? 0.0 : std::sqrt(head2 / static_cast<double>(times.size()));
   if (!true_head.empty() && *std::max_element(true_head.begin(), true_head.end()) -
-                                   *std::min_element(true_head.begin(), true_head.end()) >= 10.0)
+                                    *std::min_element(true_head.begin(), true_head.end()) >=
+                                10.0)
     r.head_angle_lag_ms = bestLagMs(times, est_head, true_head);
   return r;
 }
 
 std::string EvaluationReport::toJson() const {
-  nlohmann::json j = {{"frames", frames},
-                      {"truth_visible_frames", truth_visible_frames},
-                      {"valid_frames", valid_frames},
-                      {"valid_visible_frames", valid_visible_frames},
-                      {"false_valid_frames", false_valid_frames},
-                      {"skin_rms_mm", skin_rms_mm},
-                      {"skin_max_mm", skin_max_mm},
-                      {"normal_error_deg", sim::toJson(normal_error_deg)},
-                      {"origin_error_mm", sim::toJson(origin_error_mm)},
-                      {"x_axis_error_deg", sim::toJson(x_axis_error_deg)},
-                      {"y_axis_error_deg", sim::toJson(y_axis_error_deg)},
-                      {"pose_error_mm", sim::toJson(pose_error_mm)},
-                      {"head_angle_rms_deg", head_angle_rms_deg},
-                      {"head_angle_lag_ms", head_angle_lag_ms ? nlohmann::json(*head_angle_lag_ms) : nlohmann::json()}};
+  nlohmann::json j = {
+      {"frames", frames},
+      {"truth_visible_frames", truth_visible_frames},
+      {"valid_frames", valid_frames},
+      {"valid_visible_frames", valid_visible_frames},
+      {"false_valid_frames", false_valid_frames},
+      {"skin_rms_mm", skin_rms_mm},
+      {"skin_max_mm", skin_max_mm},
+      {"normal_error_deg", sim::toJson(normal_error_deg)},
+      {"origin_error_mm", sim::toJson(origin_error_mm)},
+      {"x_axis_error_deg", sim::toJson(x_axis_error_deg)},
+      {"y_axis_error_deg", sim::toJson(y_axis_error_deg)},
+      {"pose_error_mm", sim::toJson(pose_error_mm)},
+      {"head_angle_rms_deg", head_angle_rms_deg},
+      {"head_angle_lag_ms", head_angle_lag_ms ? nlohmann::json(*head_angle_lag_ms) : nlohmann::json()}};
   return j.dump(2);
 }
 
@@ -130,7 +139,8 @@ std::string EvaluationReport::toText() const {
   s.setf(std::ios::fixed);
   s.precision(2);
   const auto row = [&](const char* name, const Spread& v, const char* unit) {
-    s << "  " << name << ": median " << v.median << ", p95 " << v.p95 << ", max " << v.max << ' ' << unit << '\n';
+    s << "  " << name << ": median " << v.median << ", p95 " << v.p95 << ", max " << v.max << ' ' << unit
+      << '\n';
   };
   s << "frames " << frames << ", truth visible " << truth_visible_frames << ", valid " << valid_frames
     << " (on visible " << valid_visible_frames << ", false valid " << false_valid_frames << ")\n";
@@ -141,7 +151,8 @@ std::string EvaluationReport::toText() const {
   row("y-axis error", y_axis_error_deg, "deg");
   row("probe position error", pose_error_mm, "mm");
   s << "  head angle: RMS error " << head_angle_rms_deg << " deg, lag "
-    << (head_angle_lag_ms ? std::to_string(*head_angle_lag_ms) + " ms" : std::string("n/a (head still)")) << '\n';
+    << (head_angle_lag_ms ? std::to_string(*head_angle_lag_ms) + " ms" : std::string("n/a (head still)"))
+    << '\n';
   return s.str();
 }
 

@@ -68,7 +68,8 @@ cv::Mat VirtualKinect::render(const ClinicScene& scene, std::mt19937_64& rng, bo
             const Eigen::Vector3f n = dx.cross(dy).normalized();
             const Eigen::Vector3f view = rays_.point(u, v, zf).normalized();
             const double c = std::abs(n.dot(view));
-            const double keep = (c - noise_.grazing_cos_drop) / (noise_.grazing_cos_keep - noise_.grazing_cos_drop);
+            const double keep =
+                (c - noise_.grazing_cos_drop) / (noise_.grazing_cos_keep - noise_.grazing_cos_drop);
             if (!(uniform(rng) < keep)) continue;
           }
         }

@@ -1,6 +1,7 @@
 #pragma once
-// The scan reference frame (paper, section "3D Vision"): origin at the NECK joint, x toward HEAD (the cervical
-// spine), y toward the carotid artery, z = x × y. Expressed in the frame it was measured in (depth camera).
+// The scan reference frame (paper, section "3D Vision"): origin at the NECK joint, x toward HEAD (the
+// cervical spine), y toward the carotid artery, z = x × y. Expressed in the frame it was measured in (depth
+// camera).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,6 +1,7 @@
 #pragma once
-// The Body Tracking SDK offline_processor JSON: {"frames":[{"bodies":[{"body_id","joint_positions" (32×[x,y,z]
-// mm)}],"frame_id","num_bodies","timestamp_usec"}],"joint_names",...}. Orientations are accepted and ignored.
+// The Body Tracking SDK offline_processor JSON: {"frames":[{"bodies":[{"body_id","joint_positions"
+// (32×[x,y,z] mm)}],"frame_id","num_bodies","timestamp_usec"}],"joint_names",...}. Orientations are accepted
+// and ignored.
 
 #include <string>
 #include <vector>

@@ -22,7 +22,9 @@ struct DeviceCalibration {
   std::optional<CameraCalibration> colour;
   std::string serial;
 
-  CameraIntrinsics depthIntrinsics(DepthMode mode) const { return CameraIntrinsics::fromRaw(depth.intrinsics, mode); }
+  CameraIntrinsics depthIntrinsics(DepthMode mode) const {
+    return CameraIntrinsics::fromRaw(depth.intrinsics, mode);
+  }
 
   // Throw InputError naming the source and the field.
   static DeviceCalibration fromFile(const std::string& path);

@@ -19,7 +19,10 @@ class JointFilter {
 
   // Filters all joints of one body; returns the filtered body (same id).
   Body update(const Body& measured, std::int64_t timestamp_usec);
-  void reset() { initialised_ = false; }
+  void reset() {
+    initialised_ = false;
+    updates_ = 0;
+  }
 
   // Steady-state (α, β) for a frame interval.
   std::pair<double, double> gains(double dt_s) const;

@@ -29,7 +29,7 @@ struct FrameResult {
   core::ScanTrajectory trajectory;
   BodyRoles roles;
   std::vector<Eigen::Vector3d> other_hands_m;
-  std::optional<CylinderCrop> crop;      // what was segmented, for pictures
+  std::optional<CylinderCrop> crop;  // what was segmented, for pictures
   Cloud::Ptr neck_raw;
   NormalCloud::Ptr neck_smoothed;
   SurfaceSlice slice;
@@ -39,7 +39,8 @@ struct FrameResult {
 
 class NeckPipeline {
  public:
-  NeckPipeline(const PerceptionConfig& config, const CameraIntrinsics& intrinsics, const RecordingConfig& recording);
+  NeckPipeline(const PerceptionConfig& config, const CameraIntrinsics& intrinsics,
+               const RecordingConfig& recording);
   FrameResult process(const RecordingFrame& frame);
   const PerceptionConfig& config() const { return config_; }
 

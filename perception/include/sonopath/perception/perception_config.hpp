@@ -16,11 +16,14 @@ struct PerceptionConfig {
   // Scan frame: y points at alpha_artery from the facing direction (paper: π/3).
   double artery_angle_rad = 1.0471975511965976;
   // Joint filter (alpha-beta, steady-state Kalman for constant velocity): measurement noise per axis and the
-  // acceleration the filter expects; together they set how much jitter is removed and how much a turn lags.
+  // acceleration the filter expects; together they set how much jitter is removed and how much motion lags.
+  // The axis joints (NECK, HEAD, CLAVICLEs: x-axis and torso) move slowly with the body and are smoothed
+  // harder; a head turn moves only the face joints (NOSE, EYEs, EARs), which must follow it quickly.
   double joint_noise_m = 0.008;
-  double joint_accel_mps2 = 0.5;
-  double filter_reset_s = 0.5;  // a gap longer than this restarts the filter
-  int filter_settle_frames = 5; // frames after a (re)start that are invalid while the filter converges
+  double axis_accel_mps2 = 0.2;
+  double face_accel_mps2 = 0.5;
+  double filter_reset_s = 0.5;   // a gap longer than this restarts the filter
+  int filter_settle_frames = 5;  // frames after a (re)start that are invalid while the filter converges
 
   // Cylinder fixed to the skeleton, in scan-frame coordinates (x along NECK→HEAD).
   double crop_radius_m = 0.10;

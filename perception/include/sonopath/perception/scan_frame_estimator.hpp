@@ -19,21 +19,27 @@
 namespace sonopath::perception {
 
 // nullopt when the joints are degenerate (HEAD on NECK, facing along the spine).
-std::optional<core::ScanFrame> scanFrameFromJoints(const Body& body, ArterySide side, double artery_angle_rad);
+std::optional<core::ScanFrame> scanFrameFromJoints(const Body& body, ArterySide side,
+                                                   double artery_angle_rad);
 
-// Filters the patient's joints over time, then builds the frame.
+// Filters the patient's joints over time (axis and face joints with their own dynamics, see
+// PerceptionConfig), then builds the frame.
 class ScanFrameEstimator {
  public:
   ScanFrameEstimator(const PerceptionConfig& config, ArterySide side);
   std::optional<core::ScanFrame> update(const Body& patient, std::int64_t timestamp_usec);
   // The filtered joints of the last update.
   const Body& filtered() const { return filtered_; }
-  void reset() { filter_.reset(); }
+  void reset() {
+    axis_filter_.reset();
+    face_filter_.reset();
+  }
   // False for the first settle_frames updates after a (re)start: the filtered frame is still converging.
-  bool settled() const { return filter_.updatesSinceReset() >= settle_frames_; }
+  bool settled() const { return axis_filter_.updatesSinceReset() >= settle_frames_; }
 
  private:
-  JointFilter filter_;
+  JointFilter axis_filter_;
+  JointFilter face_filter_;
   ArterySide side_;
   double artery_angle_rad_;
   int settle_frames_;

@@ -22,7 +22,7 @@ struct BuiltTrajectory {
   std::vector<core::ProbePose> poses;
 };
 
-BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& smoothed, const core::ScanFrame& frame,
-                                const PerceptionConfig& config);
+BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& smoothed,
+                                const core::ScanFrame& frame, const PerceptionConfig& config);
 
 }  // namespace sonopath::perception

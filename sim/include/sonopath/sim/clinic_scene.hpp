@@ -22,7 +22,8 @@ struct NeckSurface {
   double semi_lateral_m = 0, semi_ap_m = 0;                // a along local y, b along local x
   double z_min_m = 0, z_max_m = 0;
 
-  // Distance from a point to the (infinite) cylinder surface, and the inward unit normal at the closest point.
+  // Distance from a point to the (infinite) cylinder surface, and the inward unit normal at the closest
+  // point.
   double distance(const Eigen::Vector3d& p_world, Eigen::Vector3d* inward_normal = nullptr) const;
   // Where the ray from `origin` (inside) along `dir` leaves the surface; nullopt if it does not.
   std::optional<Eigen::Vector3d> exitPoint(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
@@ -44,9 +45,9 @@ class ClinicScene {
   // Joint positions of a person in the frame `frame_from_world` maps into (e.g. the camera).
   perception::Body patientJoints(const Eigen::Isometry3d& frame_from_world) const;
   perception::Body doctorJoints(const Eigen::Isometry3d& frame_from_world) const;
-  NeckSurface neckSurface() const;                 // world frame
-  Eigen::Isometry3d headPose() const;              // world ← head (x forward, z up)
-  Eigen::Isometry3d torsoPose() const;             // world ← patient torso (pelvis)
+  NeckSurface neckSurface() const;      // world frame
+  Eigen::Isometry3d headPose() const;   // world ← head (x forward, z up)
+  Eigen::Isometry3d torsoPose() const;  // world ← patient torso (pelvis)
   // Distance along dir (any length; result in units of |dir|) to the first surface, or -1; geom id out.
   double castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, int* geom) const;
   bool isNeckGeom(int geom) const { return geom == neck_geom_; }

@@ -16,17 +16,17 @@ struct Spread {
 
 struct EvaluationReport {
   int frames = 0;
-  int truth_visible_frames = 0;   // patient present and trajectory in view
+  int truth_visible_frames = 0;  // patient present and trajectory in view
   int valid_frames = 0;
-  int valid_visible_frames = 0;   // valid where the truth is visible
-  int false_valid_frames = 0;     // valid although the patient is absent or the trajectory hidden: must be 0
-  double skin_rms_mm = 0;         // skin points to the true surface
+  int valid_visible_frames = 0;  // valid where the truth is visible
+  int false_valid_frames = 0;    // valid although the patient is absent or the trajectory hidden: must be 0
+  double skin_rms_mm = 0;        // skin points to the true surface
   double skin_max_mm = 0;
-  Spread normal_error_deg;        // estimated normal vs the true surface normal at the closest point
-  Spread origin_error_mm;         // scan-frame origin vs the true NECK joint
+  Spread normal_error_deg;  // estimated normal vs the true surface normal at the closest point
+  Spread origin_error_mm;   // scan-frame origin vs the true NECK joint
   Spread x_axis_error_deg;
   Spread y_axis_error_deg;
-  Spread pose_error_mm;           // desired probe positions vs the true ones, point by point
+  Spread pose_error_mm;  // desired probe positions vs the true ones, point by point
   // Head angle α_head: RMS error, and the delay (estimate behind truth) that best explains the estimate,
   // searched over ±300 ms; only when the true head angle spans at least 10°.
   double head_angle_rms_deg = 0;
@@ -37,6 +37,7 @@ struct EvaluationReport {
 };
 
 // Frames are matched by index. Throws perception::InputError when the two do not belong together.
-EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& estimated, const GroundTruth& truth);
+EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& estimated,
+                                      const GroundTruth& truth);
 
 }  // namespace sonopath::sim

@@ -1,0 +1,124 @@
+// Acceptance on synthetic recordings rendered here with the real calibration's lens, depth noise and joint
+// noise: the reference pipeline against the ground truth of the scene (not against itself).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/sim/synthetic_recording.hpp"
+#include "sonopath/sim/trajectory_evaluation.hpp"
+#include "test_paths.hpp"
+
+using namespace sonopath;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  sim::EvaluationReport report;
+  std::vector<core::ScanTrajectory> trajectories;
+  sim::GroundTruth truth;
+};
+
+Run runScenario(const std::string& scenario, std::uint64_t seed, bool configured_patient = true) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("sonopath-acceptance-" + scenario + "-" + std::to_string(seed));
+  fs::remove_all(dir);
+  sim::SynthOptions o;
+  o.scenario = scenario;
+  o.out_dir = dir.string();
+  o.calibration_path = test::kCalibrationFile;
+  o.seed = seed;
+  sim::writeSyntheticRecording(o);
+
+  const auto recording = perception::openRecording(dir.string());
+  auto rec_config = recording->config();
+  if (!configured_patient) rec_config.patient_body_id.reset();
+  const auto config = perception::PerceptionConfig::fromConfig(
+      core::ConfigTree::fromFile(std::string(test::kDataDir) + "/config/default.yaml"));
+  perception::NeckPipeline pipeline(config, recording->depthIntrinsics(), rec_config);
+  Run run;
+  for (int i = 0; i < recording->frameCount(); ++i)
+    run.trajectories.push_back(pipeline.process(recording->frame(i)).trajectory);
+  run.truth = sim::GroundTruth::fromFile((dir / "ground_truth.json").string());
+  run.report = sim::evaluateTrajectories(run.trajectories, run.truth);
+  fs::remove_all(dir);
+  return run;
+}
+
+// The accuracy figures, on every valid frame.
+void expectAccurate(const sim::EvaluationReport& r) {
+  EXPECT_EQ(r.false_valid_frames, 0) << r.toText();
+  EXPECT_LE(r.skin_rms_mm, 1.5) << r.toText();
+  EXPECT_LE(r.skin_max_mm, 5.0) << r.toText();
+  EXPECT_LE(r.normal_error_deg.median, 5.0) << r.toText();
+  EXPECT_LE(r.origin_error_mm.max, 20.0) << r.toText();
+  EXPECT_LE(r.x_axis_error_deg.max, 5.0) << r.toText();
+}
+
+// Most frames whose trajectory is in view give one (a few settle or sit at the edge of the view).
+void expectMostlyValid(const sim::EvaluationReport& r, double share) {
+  EXPECT_GE(r.valid_visible_frames, share * r.truth_visible_frames) << r.toText();
+}
+
+}  // namespace
+
+TEST(SyntheticAccuracy, StillPatient) {
+  const auto run = runScenario("static", 11);
+  expectAccurate(run.report);
+  expectMostlyValid(run.report, 0.8);
+}
+
+TEST(SyntheticAccuracy, StillPatientChosenWithoutABodyId) {
+  const auto run = runScenario("static", 12, false);
+  expectAccurate(run.report);  // the doctor is in view; the default choice must still be the patient
+  expectMostlyValid(run.report, 0.8);
+}
+
+TEST(SyntheticAccuracy, HeadTurnIsFollowedWithinOneHundredMilliseconds) {
+  const auto run = runScenario("head_turn", 13);
+  expectAccurate(run.report);
+  expectMostlyValid(run.report, 0.8);
+  ASSERT_TRUE(run.report.head_angle_lag_ms.has_value());
+  EXPECT_LE(std::abs(*run.report.head_angle_lag_ms), 100.0) << run.report.toText();
+  EXPECT_LE(run.report.head_angle_rms_deg, 8.0) << run.report.toText();
+}
+
+TEST(SyntheticAccuracy, ForwardTilt) {
+  const auto run = runScenario("tilt", 14);
+  expectAccurate(run.report);
+  expectMostlyValid(run.report, 0.8);
+}
+
+TEST(SyntheticAccuracy, WholeBodySway) {
+  const auto run = runScenario("sway", 15);
+  expectAccurate(run.report);
+  expectMostlyValid(run.report, 0.8);
+}
+
+TEST(SyntheticAccuracy, HandOcclusionIsInvalidWithAReason) {
+  const auto run = runScenario("occlusion", 16);
+  expectAccurate(run.report);
+  int hidden = 0;
+  for (std::size_t i = 0; i < run.trajectories.size(); ++i) {
+    if (run.truth.frames[i].trajectory_visible) continue;
+    ++hidden;
+    EXPECT_FALSE(run.trajectories[i].valid) << "frame " << i;
+    EXPECT_FALSE(run.trajectories[i].reason.empty()) << "frame " << i;
+  }
+  EXPECT_GT(hidden, 3);  // the scenario does hide the trajectory
+}
+
+TEST(SyntheticAccuracy, MissingPatientIsInvalidWithReasonNoPatient) {
+  const auto run = runScenario("patient_leaves", 17);
+  expectAccurate(run.report);
+  int absent = 0;
+  for (std::size_t i = 0; i < run.trajectories.size(); ++i) {
+    if (run.truth.frames[i].patient_present) continue;
+    ++absent;
+    EXPECT_FALSE(run.trajectories[i].valid);
+    EXPECT_EQ(run.trajectories[i].reason, "no patient");
+  }
+  EXPECT_GT(absent, 10);
+}

@@ -1,0 +1,104 @@
+// The sonopath binary as users run it. Its path arrives as the first argument (CTest passes it).
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "recording_fixture.hpp"
+#include "test_paths.hpp"
+
+namespace fs = std::filesystem;
+using sonopath::test::TempDir;
+
+namespace {
+
+std::string g_binary;
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  if (g_binary.empty()) {
+    ADD_FAILURE() << "pass the path of the sonopath binary as the first argument";
+    return {-1, ""};
+  }
+  const std::string cmd = g_binary + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (pipe && std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  auto r = run("");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("usage"), std::string::npos);
+  EXPECT_EQ(run("frobnicate").code, 2);
+  EXPECT_EQ(run("process").code, 2);
+  EXPECT_EQ(run("synth --scenario nope --out /tmp/x").code, 2);
+  EXPECT_EQ(run("process /tmp --out /tmp/y --bogus 1").code, 2);
+  EXPECT_EQ(run("--help").code, 0);
+}
+
+TEST(Cli, BadRecordingExitsWithTwoAndNamesTheFile) {
+  TempDir dir;
+  sonopath::test::writeMinimalRecording(dir.path() / "rec");
+  cv::imwrite((dir.path() / "rec" / "depth" / "000000.png").string(),
+              cv::Mat(576, 640, CV_8U, cv::Scalar(1)));
+  const auto r = run("process " + (dir.path() / "rec").string() + " --out " + (dir.path() / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("000000.png"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("16-bit"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "trajectory.json"));  // nothing half-written
+  const auto missing =
+      run("process " + (dir.path() / "nothing").string() + " --out " + (dir.path() / "out").string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.output.find("does not exist"), std::string::npos);
+}
+
+TEST(Cli, BadConfigExitsWithTwo) {
+  TempDir dir;
+  sonopath::test::writeMinimalRecording(dir.path() / "rec");
+  const auto r = run("process " + (dir.path() / "rec").string() + " --out " + (dir.path() / "out").string() +
+                     " --set perception.mls.search_radius_m=-1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("search_radius_m"), std::string::npos) << r.output;
+}
+
+TEST(Cli, SynthProcessEvaluateEndToEnd) {
+  TempDir dir;
+  const auto rec = (dir.path() / "rec").string(), out = (dir.path() / "out").string();
+  auto r = run("synth --scenario static --frames 8 --seed 3 --out " + rec);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run("process " + rec + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"trajectory.json", "summary.json", "depth_overlay.png", "neck_cloud.png",
+                        "trajectories_over_time.png"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  const auto summary = nlohmann::json::parse(sonopath::test::readText(fs::path(out) / "summary.json"));
+  EXPECT_EQ(summary["frames"], 8);
+  EXPECT_GE(summary["valid_frames"].get<int>(), 3);  // 5 settle
+  EXPECT_GT(summary["median_ms_per_frame"].get<double>(), 0.0);
+  EXPECT_TRUE(summary["stage_median_ms"].contains("mls"));
+  EXPECT_EQ(cv::imread((fs::path(out) / "neck_cloud.png").string()).cols, 1040);
+  r = run("evaluate " + out + " --truth " + rec + "/ground_truth.json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("skin to true surface"), std::string::npos);
+  EXPECT_TRUE(fs::exists(fs::path(out) / "evaluation.json"));
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  if (argc > 1) g_binary = argv[1];  // absent while CTest only lists the tests
+  return RUN_ALL_TESTS();
+}

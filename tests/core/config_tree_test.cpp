@@ -1,0 +1,56 @@
+#include "sonopath/core/config_tree.hpp"
+
+#include <gtest/gtest.h>
+
+using sonopath::core::ConfigError;
+using sonopath::core::ConfigTree;
+
+TEST(ConfigTree, ReadsNestedKeysAndFallsBack) {
+  const auto t = ConfigTree::fromString("a:\n  b: 2.5\n  n: 3\n  s: hi\n  l: [1, 2, 3]\n", "test.yaml");
+  EXPECT_DOUBLE_EQ(t.getDouble("a.b", 0), 2.5);
+  EXPECT_EQ(t.getInt("a.n", 0), 3);
+  EXPECT_EQ(t.getString("a.s", ""), "hi");
+  EXPECT_EQ(*t.getDoubles("a.l"), (std::vector<double>{1, 2, 3}));
+  EXPECT_DOUBLE_EQ(t.getDouble("a.missing", 7.0), 7.0);
+  EXPECT_FALSE(t.has("x.y"));
+  EXPECT_TRUE(t.has("a.b"));
+}
+
+TEST(ConfigTree, LookupsDoNotChangeTheTree) {
+  // yaml-cpp's operator= writes through node handles: a careless walk would overwrite "a" with "a.b".
+  const auto t = ConfigTree::fromString("a:\n  b: 1\n  c: 2\n", "test.yaml");
+  EXPECT_EQ(t.getInt("a.b", 0), 1);
+  EXPECT_EQ(t.getInt("a.c", 0), 2);
+  EXPECT_EQ(t.getInt("a.b", 0), 1);
+}
+
+TEST(ConfigTree, OverridesReplaceAndCreateKeys) {
+  auto t = ConfigTree::fromString("a:\n  b: 1\n  c: 2\n", "test.yaml");
+  t.applyOverride("a.b=5");
+  t.applyOverride("x.y.z=[4, 5]");
+  EXPECT_EQ(t.getInt("a.b", 0), 5);
+  EXPECT_EQ(t.getInt("a.c", 0), 2);  // siblings survive
+  EXPECT_EQ(t.getDoubles("x.y.z")->size(), 2u);
+}
+
+TEST(ConfigTree, ErrorsNameTheSourceKeyAndValue) {
+  auto t = ConfigTree::fromString("a:\n  b: text\n", "my.yaml");
+  try {
+    t.getDouble("a.b", 0);
+    FAIL();
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("my.yaml"), std::string::npos);
+    EXPECT_NE(m.find("a.b"), std::string::npos);
+    EXPECT_NE(m.find("text"), std::string::npos);
+  }
+  EXPECT_THROW(t.applyOverride("novalue"), ConfigError);
+  EXPECT_THROW(t.applyOverride("a..b=1"), ConfigError);
+  EXPECT_THROW(ConfigTree::fromString("- 1\n- 2\n", "list.yaml"), ConfigError);
+  EXPECT_THROW(ConfigTree::fromString("a: [1, 2\n", "broken.yaml"), ConfigError);
+  EXPECT_THROW(ConfigTree::fromFile("/nonexistent/sonopath.yaml"), ConfigError);
+  t.applyOverride("p=-1");
+  EXPECT_THROW(t.getPositive("p", 1.0), ConfigError);
+  t.applyOverride("q=.nan");
+  EXPECT_THROW(t.getDouble("q", 1.0), ConfigError);
+}

@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "recording_fixture.hpp"
+#include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/recording.hpp"
+
+using namespace sonopath::perception;
+using sonopath::test::TempDir;
+using sonopath::test::writeMinimalRecording;
+using sonopath::test::writeText;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Opens the recording and reads every frame; returns the error message (empty when all went well).
+std::string openAndRead(const fs::path& dir) {
+  try {
+    const auto rec = openRecording(dir.string());
+    for (int i = 0; i < rec->frameCount(); ++i) rec->frame(i);
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+
+#define EXPECT_MESSAGE(msg, needle) EXPECT_NE((msg).find(needle), std::string::npos) << (msg)
+
+}  // namespace
+
+TEST(DirectoryRecording, ReadsAValidRecording) {
+  TempDir dir;
+  writeMinimalRecording(dir.path(), 3);
+  const auto rec = openRecording(dir.path().string());
+  ASSERT_EQ(rec->frameCount(), 3);
+  const auto f = rec->frame(2);
+  EXPECT_EQ(f.depth_mm.cols, 640);
+  EXPECT_EQ(f.depth_mm.type(), CV_16UC1);
+  EXPECT_EQ(f.timestamp_usec, 1000 + 2 * 33333);
+  EXPECT_EQ(rec->config().artery_side, ArterySide::kRight);
+  EXPECT_NEAR(rec->depthIntrinsics().fx(), 504.608, 1e-3);
+}
+
+TEST(DirectoryRecording, MissingDirectory) {
+  EXPECT_MESSAGE(openAndRead("/nonexistent/rec"), "does not exist");
+}
+
+TEST(DirectoryRecording, MissingCalibration) {
+  TempDir dir;
+  writeMinimalRecording(dir.path());
+  fs::remove(dir.path() / "calibration.json");
+  EXPECT_MESSAGE(openAndRead(dir.path()), "calibration.json: missing");
+}
+
+TEST(DirectoryRecording, MissingBodyTracking) {
+  TempDir dir;
+  writeMinimalRecording(dir.path());
+  fs::remove(dir.path() / "body_tracking.json");
+  EXPECT_MESSAGE(openAndRead(dir.path()), "body_tracking.json: missing");
+}
+
+TEST(DirectoryRecording, NoFrameFolder) {
+  TempDir dir;
+  writeMinimalRecording(dir.path());
+  fs::remove_all(dir.path() / "depth");
+  EXPECT_MESSAGE(openAndRead(dir.path()), "neither a depth/ nor a clouds/");
+}
+
+TEST(DirectoryRecording, EightBitPng) {
+  TempDir dir;
+  writeMinimalRecording(dir.path());
+  cv::imwrite((dir.path() / "depth" / "000001.png").string(), cv::Mat(576, 640, CV_8U, cv::Scalar(9)));
+  const auto msg = openAndRead(dir.path());
+  EXPECT_MESSAGE(msg, "000001.png");
+  EXPECT_MESSAGE(msg, "16-bit");
+}
+
+TEST(DirectoryRecording, WrongImageSizeForTheMode) {
+  TempDir dir;
+  writeMinimalRecording(dir.path());
+  cv::imwrite((dir.path() / "depth" / "000000.png").string(), cv::Mat(288, 320, CV_16U, cv::Scalar(9)));
+  EXPECT_MESSAGE(openAndRead(dir.path()), "320x288 but NFOV_UNBINNED is 640x576");
+}
+
+TEST(DirectoryRecording, TruncatedPng) {
+  TempDir dir;
+  writeMinimalRecording(dir.path());
+  const auto file = dir.path() / "depth" / "000000.png";
+  const auto bytes = sonopath::test::readText(file);
+  writeText(file, bytes.substr(0, bytes.size() / 3));
+  EXPECT_MESSAGE(openAndRead(dir.path()), "cannot decode");
+}
+
+TEST(DirectoryRecording, MismatchedFrameCounts) {
+  TempDir dir;
+  writeMinimalRecording(dir.path(), 2);
+  cv::imwrite((dir.path() / "depth" / "000002.png").string(), cv::Mat(576, 640, CV_16U, cv::Scalar(9)));
+  EXPECT_MESSAGE(openAndRead(dir.path()), "3 depth images but body_tracking.json has 2 frames");
+}
+
+TEST(DirectoryRecording, BadRecordingYaml) {
+  TempDir dir;
+  writeMinimalRecording(dir.path());
+  writeText(dir.path() / "recording.yaml", "depth_mode: NFOV_HUGE\n");
+  EXPECT_MESSAGE(openAndRead(dir.path()), "unknown depth mode 'NFOV_HUGE'");
+  writeText(dir.path() / "recording.yaml", "artery_side: middle\n");
+  EXPECT_MESSAGE(openAndRead(dir.path()), "artery_side must be 'left' or 'right'");
+  writeText(dir.path() / "recording.yaml",
+            "camera_to_base: {rotation: [1,0,0, 0,2,0, 0,0,1], translation: [0,0,0]}\n");
+  EXPECT_MESSAGE(openAndRead(dir.path()), "not a rotation matrix");
+  writeText(dir.path() / "recording.yaml", "depth_mode: [\n");
+  EXPECT_MESSAGE(openAndRead(dir.path()), "invalid YAML");
+}
+
+TEST(DirectoryRecording, ReadsRecordingYaml) {
+  TempDir dir;
+  writeMinimalRecording(dir.path());
+  writeText(dir.path() / "recording.yaml",
+            "depth_mode: NFOV_UNBINNED\nartery_side: left\npatient_body_id: 4\n"
+            "camera_to_base: {rotation: [0,-1,0, 1,0,0, 0,0,1], translation: [0.1, 0.2, 0.3]}\n");
+  const auto rec = openRecording(dir.path().string());
+  EXPECT_EQ(rec->config().artery_side, ArterySide::kLeft);
+  EXPECT_EQ(rec->config().patient_body_id, 4);
+  ASSERT_TRUE(rec->config().camera_to_base.has_value());
+  EXPECT_NEAR(rec->config().camera_to_base->translation().z(), 0.3, 1e-12);
+  EXPECT_NEAR(rec->config().camera_to_base->linear()(0, 1), -1.0, 1e-12);
+}
+
+TEST(DirectoryRecording, PointCloudRecording) {
+  TempDir dir;
+  writeMinimalRecording(dir.path(), 1);
+  fs::remove_all(dir.path() / "depth");
+  fs::create_directories(dir.path() / "clouds");
+  writeText(dir.path() / "clouds" / "000000.pcd",
+            "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n"
+            "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n0.1 0.2 1.0\nnan nan nan\n0.3 0.1 1.2\n");
+  const auto rec = openRecording(dir.path().string());
+  const auto f = rec->frame(0);
+  EXPECT_TRUE(f.depth_mm.empty());
+  ASSERT_TRUE(f.cloud_m);
+  EXPECT_EQ(f.cloud_m->size(), 2u);  // the NaN "no return" point is dropped
+}

@@ -1,0 +1,36 @@
+#include "sonopath/perception/perception_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_paths.hpp"
+
+using namespace sonopath;
+
+TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
+  const auto tree = core::ConfigTree::fromFile(std::string(test::kDataDir) + "/config/default.yaml");
+  const auto c = perception::PerceptionConfig::fromConfig(tree);
+  const perception::PerceptionConfig builtin;
+  EXPECT_DOUBLE_EQ(c.artery_angle_rad, M_PI / 3);  // α_artery
+  EXPECT_EQ(c.traj_points, tree.getInt("task.N", 0));
+  EXPECT_DOUBLE_EQ(c.depth_under_skin_m, 0.03);  // x_d 3 cm under the skin
+  // The trajectory lies inside the a_p > a_pt band (paper-notes), inside [x_bottom, x_top].
+  EXPECT_GE(c.traj_x_start_m, tree.getDouble("task.x_bottom_m", 1));
+  EXPECT_LE(c.traj_x_end_m, tree.getDouble("task.x_top_m", -1));
+  EXPECT_DOUBLE_EQ(c.traj_x_start_m, 0.0);
+  EXPECT_DOUBLE_EQ(c.traj_x_end_m, 0.08);
+  EXPECT_DOUBLE_EQ(c.mls_radius_m, builtin.mls_radius_m);
+  EXPECT_DOUBLE_EQ(c.axis_accel_mps2, builtin.axis_accel_mps2);
+  EXPECT_DOUBLE_EQ(c.face_accel_mps2, builtin.face_accel_mps2);
+  EXPECT_EQ(c.filter_settle_frames, builtin.filter_settle_frames);
+}
+
+TEST(PerceptionConfig, RejectsInconsistentSettings) {
+  auto t = core::ConfigTree::fromString("perception:\n  trajectory:\n    x_start_m: 0.09\n", "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString("perception:\n  mls:\n    search_radius_m: 0\n", "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString("perception:\n  trajectory:\n    x_end_m: 0.5\n", "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);  // beyond the crop
+  t = core::ConfigTree::fromString("perception:\n  scan_region_m: [1, 2]\n", "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+}

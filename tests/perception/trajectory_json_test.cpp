@@ -1,0 +1,51 @@
+#include "sonopath/perception/trajectory_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "recording_fixture.hpp"
+#include "sonopath/perception/input_error.hpp"
+
+using namespace sonopath;
+
+TEST(TrajectoryJson, SchemaAndRoundTrip) {
+  test::TempDir dir;
+  core::ScanTrajectory valid;
+  valid.index = 0;
+  valid.timestamp_usec = 1000;
+  valid.valid = true;
+  valid.frame.origin_m = {0.1, 0.2, 0.9};
+  valid.frame.rotation = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  valid.skin_points_m = {{0, 0, 1}, {0, 0.01, 1}};
+  valid.normals = {{0, 0, 1}, {0, 0, 1}};
+  valid.poses = {core::probePoseAt({0, 0, 1}, {0, 0, 1}, {0, -1, 0}, 0.03),
+                 core::probePoseAt({0, 0.01, 1}, {0, 0, 1}, {0, -1, 0}, 0.03)};
+  core::ScanTrajectory invalid;
+  invalid.index = 1;
+  invalid.timestamp_usec = 34333;
+  invalid.reason = "no patient";
+  const auto file = (dir.path() / "trajectory.json").string();
+  perception::writeTrajectoryJson(file, {valid, invalid});
+
+  const auto doc = nlohmann::json::parse(test::readText(file));
+  EXPECT_EQ(doc["units"], "m");
+  EXPECT_EQ(doc["frame"], "depth_camera");
+  const auto& f0 = doc["frames"][0];
+  for (const char* key :
+       {"index", "timestamp_usec", "valid", "reason", "scan_frame", "skin_points", "normals", "poses"})
+    EXPECT_TRUE(f0.contains(key)) << key;
+  EXPECT_EQ(f0["scan_frame"]["rotation"].size(), 9u);
+  // Row-major, columns are the axes: element [1] is row 0, column 1.
+  EXPECT_DOUBLE_EQ(f0["scan_frame"]["rotation"][1].get<double>(), valid.frame.rotation(0, 1));
+  EXPECT_EQ(f0["poses"][0]["quaternion"].size(), 4u);
+  EXPECT_EQ(doc["frames"][1]["reason"], "no patient");
+
+  const auto back = perception::readTrajectoryJson(file);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_TRUE(back[0].frame.rotation.isApprox(valid.frame.rotation, 1e-12));
+  EXPECT_TRUE(back[0].poses[1].orientation.isApprox(valid.poses[1].orientation, 1e-12));
+  EXPECT_FALSE(back[1].valid);
+  EXPECT_THROW(perception::readTrajectoryJson((dir.path() / "missing.json").string()),
+               perception::InputError);
+}
