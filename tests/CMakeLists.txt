@@ -39,10 +39,12 @@ sonopath_test(sim_tests
   LIBS sonopath::sim
   LABELS unit)
 
-sonopath_test(acceptance_tests
-  SOURCES acceptance/synthetic_accuracy_test.cpp
-  LIBS sonopath::sim sonopath::perception
-  LABELS acceptance)
+# The slowest tests: COST makes CTest start them first so that -j keeps both cores busy.
+add_executable(acceptance_tests acceptance/synthetic_accuracy_test.cpp)
+target_include_directories(acceptance_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(acceptance_tests PRIVATE sonopath::sim sonopath::perception GTest::gtest GTest::gtest_main)
+sonopath_warnings(acceptance_tests)
+gtest_discover_tests(acceptance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance COST 1000 TIMEOUT 900)
 
 # The CLI as a user runs it: exit codes, messages, outputs. The binary reaches the test as an argument.
 add_executable(cli_tests apps/cli_test.cpp support/recording_fixture.cpp)

@@ -107,6 +107,8 @@ void drawCloudPanel(cv::Mat& img, const Ortho& o, const perception::FrameResult&
 
 void drawDepthOverlay(const std::string& path, const perception::RecordingFrame& frame,
                       const perception::FrameResult& r, const perception::CameraIntrinsics& intr) {
+  // Binned modes are small: draw at an integer zoom so that the picture is at least 640 px wide.
+  const int zoom = std::max(1, (640 + intr.width() - 1) / intr.width());
   cv::Mat img(intr.height(), intr.width(), CV_8UC3, cv::Scalar(0, 0, 0));
   if (!frame.depth_mm.empty()) {
     cv::Mat scaled;
@@ -114,10 +116,11 @@ void drawDepthOverlay(const std::string& path, const perception::RecordingFrame&
     cv::applyColorMap(scaled, img, cv::COLORMAP_TURBO);
     img.setTo(cv::Scalar(0, 0, 0), frame.depth_mm == 0);
   }
+  cv::resize(img, img, {}, zoom, zoom, cv::INTER_NEAREST);
   const auto project = [&](const Eigen::Vector3d& p) -> std::optional<cv::Point2d> {
     const auto px = intr.project(p);
     if (!px) return std::nullopt;
-    return cv::Point2d(px->x(), px->y());
+    return cv::Point2d((px->x() + 0.5) * zoom - 0.5, (px->y() + 0.5) * zoom - 0.5);  // pixel centres
   };
   for (std::size_t b = 0; b < frame.bodies.size(); ++b) {
     const bool patient = r.roles.patient && *r.roles.patient == b;
@@ -164,7 +167,7 @@ void drawDepthOverlay(const std::string& path, const perception::RecordingFrame&
         "frame " + std::to_string(t.index) +
             (t.valid ? ": trajectory (red), neck cylinder (yellow)" : ": " + t.reason),
         {8, 20}, 0.45);
-  label(img, "depth 0.4 m (blue) .. 2.9 m (red); black = no return", {8, intr.height() - 10}, 0.45);
+  label(img, "depth 0.4 m (blue) .. 2.9 m (red); black = no return", {8, img.rows - 10}, 0.45);
   save(path, img);
 }
 

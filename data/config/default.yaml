@@ -20,7 +20,7 @@ perception:
   artery_angle_rad: 1.0471975511965976   # α_artery = π/3
   joint_filter:
     noise_m: 0.008      # skeleton jitter per axis (1σ)
-    axis_accel_mps2: 0.2  # NECK, HEAD, CLAVICLEs: lower smooths more and lags more
+    axis_accel_mps2: 0.1  # NECK, HEAD, CLAVICLEs: lower smooths more and lags more
     face_accel_mps2: 0.5  # NOSE, EYEs, EARs: follow a head turn (≈ 30 ms behind a 63°/s turn)
     reset_s: 0.5        # a gap this long restarts the filter
     settle_frames: 5    # frames after a (re)start marked invalid while the filter converges

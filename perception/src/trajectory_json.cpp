@@ -50,7 +50,7 @@ void writeTrajectoryJson(const std::string& path, const std::vector<core::ScanTr
   }
   std::ofstream out(path);
   if (!out) throw InputError(path + ": cannot write trajectory file");
-  out << doc.dump(1) << '\n';
+  out << doc.dump() << '\n';
 }
 
 std::vector<core::ScanTrajectory> readTrajectoryJson(const std::string& path) {

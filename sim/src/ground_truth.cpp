@@ -121,7 +121,7 @@ void GroundTruth::writeFile(const std::string& path) const {
   }
   std::ofstream out(path);
   if (!out) throw perception::InputError(path + ": cannot write ground truth");
-  out << doc.dump(1) << '\n';
+  out << doc.dump() << '\n';
 }
 
 GroundTruth GroundTruth::fromFile(const std::string& path) {

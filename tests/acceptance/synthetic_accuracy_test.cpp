@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iostream>
 
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
@@ -43,6 +44,7 @@ Run runScenario(const std::string& scenario, std::uint64_t seed, bool configured
     run.trajectories.push_back(pipeline.process(recording->frame(i)).trajectory);
   run.truth = sim::GroundTruth::fromFile((dir / "ground_truth.json").string());
   run.report = sim::evaluateTrajectories(run.trajectories, run.truth);
+  std::cout << scenario << " (seed " << seed << "): " << run.report.toText();  // the figures, in the test log
   fs::remove_all(dir);
   return run;
 }

@@ -16,8 +16,8 @@ TEST(WeightingFactors, HandFactor) {
   EXPECT_NEAR(handFactor(0.1, p), 1.0 / (1.0 + std::pow(0.5, 6)), 1e-12);  // 0.985
   EXPECT_DOUBLE_EQ(handFactor(0.2, p), 0.5);
   EXPECT_NEAR(handFactor(0.3, p), 1.0 / (1.0 + std::pow(1.5, 6)), 1e-12);  // 0.081
-  EXPECT_GE(handFactor(0.159, p), 0.8);  // a_ht = 0.8 ⇔ within 0.159 m (paper-notes)
-  EXPECT_LT(handFactor(0.160, p), 0.8);
+  EXPECT_GE(handFactor(0.1587, p), 0.8);  // a_ht = 0.8 ⇔ within 0.2·0.25^(1/6) = 0.1587 m
+  EXPECT_LT(handFactor(0.1588, p), 0.8);
 }
 
 TEST(WeightingFactors, PositionFactor) {

@@ -20,7 +20,7 @@ struct PerceptionConfig {
   // The axis joints (NECK, HEAD, CLAVICLEs: x-axis and torso) move slowly with the body and are smoothed
   // harder; a head turn moves only the face joints (NOSE, EYEs, EARs), which must follow it quickly.
   double joint_noise_m = 0.008;
-  double axis_accel_mps2 = 0.2;
+  double axis_accel_mps2 = 0.1;
   double face_accel_mps2 = 0.5;
   double filter_reset_s = 0.5;   // a gap longer than this restarts the filter
   int filter_settle_frames = 5;  // frames after a (re)start that are invalid while the filter converges
