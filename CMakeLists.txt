@@ -15,7 +15,7 @@ option(SONOPATH_BUILD_APPS "Build the sonopath command-line tool" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SonopathDependencies)
-include(SonopathWarnings)
+include(SonopathTargets)
 
 add_subdirectory(core)
 add_subdirectory(perception)

@@ -1,4 +1,4 @@
-add_library(sonopath_perception
+sonopath_module(perception
   src/body_tracking_json.cpp
   src/camera_intrinsics.cpp
   src/cylinder_crop.cpp
@@ -17,15 +17,10 @@ add_library(sonopath_perception
   src/trajectory_builder.cpp
   src/trajectory_json.cpp
 )
-add_library(sonopath::perception ALIAS sonopath_perception)
-set_target_properties(sonopath_perception PROPERTIES EXPORT_NAME perception OUTPUT_NAME sonopath_perception)
-target_include_directories(sonopath_perception PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
 target_include_directories(sonopath_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(sonopath_perception
   PUBLIC sonopath::core Eigen3::Eigen sonopath_pcl opencv_core
-  PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json CGAL::CGAL)
-sonopath_warnings(sonopath_perception)
+  PUBLIC nlohmann_json::nlohmann_json  # trajectory_json.hpp hands out json values
+  PRIVATE opencv_imgcodecs CGAL::CGAL)
 # Boost.Graph inside CGAL trips GCC 12's -Wmaybe-uninitialized in its own templates.
 set_source_files_properties(src/surface_slicer.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -93,6 +93,11 @@ std::string dataDir() {
   return SONOPATH_DATA_DIR;
 }
 
+void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  if (!(out << text << '\n')) throw perception::InputError(file.string() + ": cannot write");
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -129,7 +134,8 @@ int process(int argc, char** argv) {
   const Args args(argc, argv, 2, {"out", "config", "set", "show-frame"});
   if (args.positional.size() != 1) throw UsageError("process takes one RECORDING");
   const std::string out = args.need("out");
-  auto tree = core::ConfigTree::fromFile(args.get("config").value_or(dataDir() + "/config/default.yaml"));
+  const std::string config_path = args.get("config").value_or(dataDir() + "/config/default.yaml");
+  auto tree = core::ConfigTree::fromFile(config_path);
   for (const auto& s : args.sets) tree.applyOverride(s);
   const auto config = perception::PerceptionConfig::fromConfig(tree);
 
@@ -141,10 +147,9 @@ int process(int argc, char** argv) {
   std::vector<core::ScanTrajectory> trajectories;
   std::vector<double> total, frame_ms, crop, mls, surface, traj;
   std::map<std::string, int> reasons;
+  // Pictures (a) and (b) show --show-frame, else the first valid frame, else the first frame.
   std::optional<perception::FrameResult> shown;
   std::optional<perception::RecordingFrame> shown_frame;
-  std::optional<perception::FrameResult> first_result;
-  std::optional<perception::RecordingFrame> first_frame;
   const int n = recording->frameCount();
   std::optional<long> show_frame;
   if (auto f = args.get("show-frame")) {
@@ -162,15 +167,11 @@ int process(int argc, char** argv) {
       frame_ms.push_back(r.times.frame_ms), crop.push_back(r.times.crop_ms), mls.push_back(r.times.mls_ms);
       surface.push_back(r.times.surface_ms), traj.push_back(r.times.trajectory_ms);
       if (!r.trajectory.valid) ++reasons[r.trajectory.reason.substr(0, r.trajectory.reason.find(':'))];
-      // Pictures (a) and (b) show --show-frame, else the first valid frame (else the first frame).
-      if (!first_result) first_result = r, first_frame = frame;
-      if (show_frame ? i == *show_frame : !shown && r.trajectory.valid)
-        shown = r, shown_frame = std::move(frame);
+      const bool better = !shown || (!shown->trajectory.valid && r.trajectory.valid);
+      if (show_frame ? i == *show_frame : better) shown = r, shown_frame = std::move(frame);
       bar.update(i + 1, n);
     }
   }
-  if (!shown) shown = first_result, shown_frame = first_frame;
-
   perception::writeTrajectoryJson((fs::path(out) / "trajectory.json").string(), trajectories);
   const int valid = static_cast<int>(
       std::count_if(trajectories.begin(), trajectories.end(), [](auto& t) { return t.valid; }));
@@ -185,9 +186,9 @@ int process(int argc, char** argv) {
                               {"surface_and_slice", median(surface)},
                               {"trajectory", median(traj)}}},
                             {"invalid_reasons", reasons},
-                            {"config", args.get("config").value_or(dataDir() + "/config/default.yaml")},
+                            {"config", config_path},
                             {"overrides", args.sets}};
-  std::ofstream(fs::path(out) / "summary.json") << summary.dump(2) << '\n';
+  writeText(fs::path(out) / "summary.json", summary.dump(2));
 
   if (shown) {
     apps::drawDepthOverlay((fs::path(out) / "depth_overlay.png").string(), *shown_frame, *shown, intrinsics);
@@ -209,7 +210,7 @@ int evaluate(int argc, char** argv) {
   const auto truth = sim::GroundTruth::fromFile(args.need("truth"));
   const auto report = sim::evaluateTrajectories(est, truth);
   std::cout << report.toText();
-  std::ofstream(dir / "evaluation.json") << report.toJson() << '\n';
+  writeText(dir / "evaluation.json", report.toJson());
   return 0;
 }
 

@@ -47,7 +47,7 @@ FrameResult NeckPipeline::process(const RecordingFrame& frame) {
   };
 
   r.roles = selectPatient(frame.bodies, recording_.patient_body_id, config_);
-  r.other_hands_m = otherHands(frame.bodies, r.roles);
+  t.hands_m = otherHands(frame.bodies, r.roles);
   if (!r.roles.patient) {
     estimator_.reset();
     return finish("no patient");
@@ -65,7 +65,7 @@ FrameResult NeckPipeline::process(const RecordingFrame& frame) {
   crop.radius_m = config_.crop_radius_m;
   crop.x_min_m = config_.crop_x_min_m;
   crop.x_max_m = config_.crop_x_max_m;
-  crop.exclusions_m = r.other_hands_m;
+  crop.exclusions_m = t.hands_m;
   crop.exclusion_radius_m = config_.hand_exclusion_m;
   r.neck_raw = frame.cloud_m ? crop.apply(*frame.cloud_m) : crop.apply(frame.depth_mm, rays_, intrinsics_);
   r.crop = crop;

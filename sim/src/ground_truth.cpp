@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/trajectory_json.hpp"
 
 namespace sonopath::sim {
 
@@ -90,9 +91,7 @@ void GroundTruth::writeFile(const std::string& path) const {
                      {"depth_under_skin_m", settings.depth_under_skin_m}};
   doc["frames"] = json::array();
   for (const auto& f : frames) {
-    json jf;
-    jf["index"] = f.index;
-    jf["timestamp_usec"] = f.timestamp_usec;
+    json jf = perception::trajectoryFrameToJson(f.trajectory);  // the truth as trajectory.json writes a frame
     jf["patient_present"] = f.patient_present;
     jf["trajectory_visible"] = f.trajectory_visible;
     jf["patient_joints"] = json::array();
@@ -104,19 +103,6 @@ void GroundTruth::writeFile(const std::string& path) const {
                           {"semi_ap_m", f.neck.semi_ap_m},
                           {"z_min_m", f.neck.z_min_m},
                           {"z_max_m", f.neck.z_max_m}};
-    const auto& t = f.trajectory;
-    jf["scan_frame"] = {{"origin", vec(t.frame.origin_m)},
-                        {"rotation", mat(t.frame.rotation)},
-                        {"head_angle_rad", t.frame.head_angle_rad}};
-    jf["skin_points"] = json::array();
-    jf["normals"] = json::array();
-    jf["poses"] = json::array();
-    for (const auto& p : t.skin_points_m) jf["skin_points"].push_back(vec(p));
-    for (const auto& n : t.normals) jf["normals"].push_back(vec(n));
-    for (const auto& p : t.poses) {
-      const auto& q = p.orientation;
-      jf["poses"].push_back({{"position", vec(p.position_m)}, {"quaternion", {q.w(), q.x(), q.y(), q.z()}}});
-    }
     doc["frames"].push_back(std::move(jf));
   }
   std::ofstream out(path);
@@ -142,8 +128,6 @@ GroundTruth GroundTruth::fromFile(const std::string& path) {
     gt.settings.depth_under_skin_m = s.at("depth_under_skin_m").get<double>();
     for (const auto& jf : doc.at("frames")) {
       TruthFrame f;
-      f.index = jf.at("index").get<int>();
-      f.timestamp_usec = jf.at("timestamp_usec").get<std::int64_t>();
       f.patient_present = jf.at("patient_present").get<bool>();
       f.trajectory_visible = jf.at("trajectory_visible").get<bool>();
       const auto& joints = jf.at("patient_joints");
@@ -157,21 +141,7 @@ GroundTruth GroundTruth::fromFile(const std::string& path) {
       f.neck.semi_ap_m = n.at("semi_ap_m").get<double>();
       f.neck.z_min_m = n.at("z_min_m").get<double>();
       f.neck.z_max_m = n.at("z_max_m").get<double>();
-      auto& t = f.trajectory;
-      t.index = f.index;
-      t.timestamp_usec = f.timestamp_usec;
-      t.frame.origin_m = toVec(jf.at("scan_frame").at("origin"));
-      t.frame.rotation = toMat(jf.at("scan_frame").at("rotation"));
-      t.frame.head_angle_rad = jf.at("scan_frame").value("head_angle_rad", 0.0);
-      for (const auto& p : jf.at("skin_points")) t.skin_points_m.push_back(toVec(p));
-      for (const auto& p : jf.at("normals")) t.normals.push_back(toVec(p));
-      for (const auto& p : jf.at("poses")) {
-        const auto& q = p.at("quaternion");
-        t.poses.push_back(
-            {toVec(p.at("position")), Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(),
-                                                         q.at(2).get<double>(), q.at(3).get<double>())});
-      }
-      t.valid = !t.skin_points_m.empty();
+      f.trajectory = perception::trajectoryFrameFromJson(jf, path);
       gt.frames.push_back(std::move(f));
     }
   } catch (const json::exception& e) {

@@ -26,7 +26,7 @@ PeoplePose breathing(double t) {
 // The doctor's hand sweeping in front of the patient's right neck and away again over [t0, t1].
 Eigen::Vector3d handPass(double t, double t0, double t1) {
   const Eigen::Vector3d rest(0.25, 0.45, 1.05), over_neck(0.10, -0.10, 1.36);
-  return rest + bump(t, t0, t1) * (over_neck - rest) * 1.0;
+  return rest + bump(t, t0, t1) * (over_neck - rest);
 }
 
 std::vector<Scenario> all() {

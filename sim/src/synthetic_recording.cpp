@@ -72,8 +72,6 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
     bodies.push_back(bf);
 
     TruthFrame tf = truthFromScene(scene, cam_from_world, truth.settings);
-    tf.index = i;
-    tf.timestamp_usec = bf.timestamp_usec;
     tf.trajectory.index = i;
     tf.trajectory.timestamp_usec = bf.timestamp_usec;
     tf.trajectory_visible = tf.patient_present && tf.trajectory.valid;

@@ -70,7 +70,8 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
   for (std::size_t i = 0; i < est.size(); ++i) {
     const auto& e = est[i];
     const auto& t = truth.frames[i];
-    if (e.index != t.index) throw perception::InputError("frame " + std::to_string(i) + ": indices differ");
+    if (e.index != t.trajectory.index)
+      throw perception::InputError("frame " + std::to_string(i) + ": indices differ");
     const bool visible = t.patient_present && t.trajectory_visible;
     r.truth_visible_frames += visible;
     r.valid_frames += e.valid;

@@ -25,6 +25,7 @@ TEST(TrajectoryJson, SchemaAndRoundTrip) {
   invalid.index = 1;
   invalid.timestamp_usec = 34333;
   invalid.reason = "no patient";
+  invalid.hands_m = {{0.3, 0.1, 1.1}};
   const auto file = (dir.path() / "trajectory.json").string();
   perception::writeTrajectoryJson(file, {valid, invalid});
 
@@ -46,6 +47,8 @@ TEST(TrajectoryJson, SchemaAndRoundTrip) {
   EXPECT_TRUE(back[0].frame.rotation.isApprox(valid.frame.rotation, 1e-12));
   EXPECT_TRUE(back[0].poses[1].orientation.isApprox(valid.poses[1].orientation, 1e-12));
   EXPECT_FALSE(back[1].valid);
+  ASSERT_EQ(back[1].hands_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(back[1].hands_m[0].z(), 1.1);
   EXPECT_THROW(perception::readTrajectoryJson((dir.path() / "missing.json").string()),
                perception::InputError);
 }

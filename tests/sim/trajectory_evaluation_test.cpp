@@ -12,8 +12,8 @@ sim::GroundTruth truthOf(int frames) {
   sim::GroundTruth gt;
   for (int i = 0; i < frames; ++i) {
     auto f = sim::truthFromScene(scene, Eigen::Isometry3d::Identity(), gt.settings);
-    f.index = f.trajectory.index = i;
-    f.timestamp_usec = f.trajectory.timestamp_usec = 33'333 * i;
+    f.trajectory.index = i;
+    f.trajectory.timestamp_usec = 33'333 * i;
     gt.frames.push_back(f);
   }
   return gt;

@@ -20,6 +20,7 @@ struct ScanTrajectory {
   std::vector<Eigen::Vector3d> skin_points_m;  // on the skin, ordered from the neck base upward
   std::vector<Eigen::Vector3d> normals;        // unit, pointing into the neck
   std::vector<ProbePose> poses;                // desired probe poses, under the skin
+  std::vector<Eigen::Vector3d> hands_m;  // hand, hand-tip and thumb joints of the other people (for a_h)
 };
 
 }  // namespace sonopath::core

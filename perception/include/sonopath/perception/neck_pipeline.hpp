@@ -28,7 +28,6 @@ struct StageTimes {
 struct FrameResult {
   core::ScanTrajectory trajectory;
   BodyRoles roles;
-  std::vector<Eigen::Vector3d> other_hands_m;
   std::optional<CylinderCrop> crop;  // what was segmented, for pictures
   Cloud::Ptr neck_raw;
   NormalCloud::Ptr neck_smoothed;

@@ -13,13 +13,11 @@
 namespace sonopath::sim {
 
 struct TruthFrame {
-  int index = 0;
-  std::int64_t timestamp_usec = 0;
   bool patient_present = true;
   bool trajectory_visible = true;   // every true skin point is seen by the camera (no occlusion)
   perception::Body patient;         // noise-free joints
   NeckSurface neck;                 // camera frame
-  core::ScanTrajectory trajectory;  // true scan frame and trajectory
+  core::ScanTrajectory trajectory;  // frame index and time, true scan frame and trajectory
 };
 
 struct TruthSettings {

@@ -10,3 +10,14 @@ if(NOT TARGET sonopath_pcl)
   target_link_libraries(sonopath_pcl INTERFACE pcl_common pcl_io pcl_search pcl_kdtree pcl_surface)
   target_compile_definitions(sonopath_pcl INTERFACE ${PCL_DEFINITIONS})
 endif()
+
+# One library per module: target sonopath::<name>, public headers under <module>/include/sonopath/<name>/.
+function(sonopath_module name)
+  add_library(sonopath_${name} ${ARGN})
+  add_library(sonopath::${name} ALIAS sonopath_${name})
+  set_target_properties(sonopath_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME sonopath_${name})
+  target_include_directories(sonopath_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  sonopath_warnings(sonopath_${name})
+endfunction()
