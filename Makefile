@@ -24,7 +24,8 @@ test: build
 
 consumer:
 	cmake --install $(BUILD) --prefix $(CURDIR)/$(BUILD)/install-test
-	cmake -S tests/consumer -B $(BUILD)/consumer -G Ninja -DCMAKE_PREFIX_PATH=$(CURDIR)/$(BUILD)/install-test
+	cmake -S tests/consumer -B $(BUILD)/consumer -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_PREFIX_PATH=$(CURDIR)/$(BUILD)/install-test
 	cmake --build $(BUILD)/consumer
 	$(BUILD)/consumer/sonopath_consumer $(CURDIR)/$(BUILD)/install-test/share/sonopath/calibration/azure-kinect-calibration-001514394512.json
 

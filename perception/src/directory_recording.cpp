@@ -4,6 +4,7 @@
 #include <pcl/io/ply_io.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -17,12 +18,17 @@ namespace sonopath::perception {
 
 namespace {
 
+std::string lowerExtension(const fs::path& file) {
+  auto ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
 std::vector<std::string> listFiles(const fs::path& dir, const std::vector<std::string>& extensions) {
   std::vector<std::string> out;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
-    auto ext = entry.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    const auto ext = lowerExtension(entry.path());
     if (std::find(extensions.begin(), extensions.end(), ext) != extensions.end())
       out.push_back(entry.path().string());
   }
@@ -75,7 +81,7 @@ cv::Mat DirectoryRecording::readDepth(const std::string& file) const {
 
 Cloud::Ptr DirectoryRecording::readCloud(const std::string& file) const {
   auto raw = std::make_shared<Cloud>();
-  const bool ply = fs::path(file).extension() == ".ply";
+  const bool ply = lowerExtension(file) == ".ply";
   const int rc = ply ? pcl::io::loadPLYFile(file, *raw) : pcl::io::loadPCDFile(file, *raw);
   if (rc < 0) throw InputError(file + ": cannot read point cloud");
   // NaN is PCL's "no return" marker in organised clouds: drop those points.
