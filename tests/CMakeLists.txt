@@ -53,6 +53,7 @@ target_link_libraries(cli_tests PRIVATE sonopath::perception opencv_imgcodecs nl
 sonopath_warnings(cli_tests)
 gtest_discover_tests(cli_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
-sonopath_test(navigation_tests SOURCES navigation/weighting_factors_test.cpp LIBS sonopath::navigation LABELS unit)
+sonopath_test(navigation_tests SOURCES navigation/minimum_jerk_test.cpp navigation/weighting_factors_test.cpp
+  LIBS sonopath::navigation LABELS unit)
 sonopath_test(control_tests SOURCES control/latest_value_buffer_test.cpp LIBS sonopath::control Threads::Threads
   LABELS unit)
