@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 #include "sonopath/perception/neck_pipeline.hpp"
@@ -64,6 +65,25 @@ void expectMostlyValid(const sim::EvaluationReport& r, double share) {
   EXPECT_GE(r.valid_visible_frames, share * r.truth_visible_frames) << r.toText();
 }
 
+// Every frame where `hidden` holds for the truth is invalid, with `reason` (or any reason when empty).
+// Returns how many such frames there were.
+int expectInvalidWhere(const Run& run, const std::function<bool(const sim::TruthFrame&)>& hidden,
+                       const std::string& reason) {
+  int count = 0;
+  for (std::size_t i = 0; i < run.trajectories.size(); ++i) {
+    if (!hidden(run.truth.frames[i])) continue;
+    ++count;
+    const auto& t = run.trajectories[i];
+    EXPECT_FALSE(t.valid) << "frame " << i;
+    if (reason.empty()) {
+      EXPECT_FALSE(t.reason.empty()) << "frame " << i;
+    } else {
+      EXPECT_EQ(t.reason, reason) << "frame " << i;
+    }
+  }
+  return count;
+}
+
 }  // namespace
 
 TEST(SyntheticAccuracy, StillPatient) {
@@ -102,25 +122,15 @@ TEST(SyntheticAccuracy, WholeBodySway) {
 TEST(SyntheticAccuracy, HandOcclusionIsInvalidWithAReason) {
   const auto run = runScenario("occlusion", 16);
   expectAccurate(run.report);
-  int hidden = 0;
-  for (std::size_t i = 0; i < run.trajectories.size(); ++i) {
-    if (run.truth.frames[i].trajectory_visible) continue;
-    ++hidden;
-    EXPECT_FALSE(run.trajectories[i].valid) << "frame " << i;
-    EXPECT_FALSE(run.trajectories[i].reason.empty()) << "frame " << i;
-  }
+  const int hidden = expectInvalidWhere(
+      run, [](const sim::TruthFrame& t) { return !t.trajectory_visible; }, "");
   EXPECT_GT(hidden, 3);  // the scenario does hide the trajectory
 }
 
 TEST(SyntheticAccuracy, MissingPatientIsInvalidWithReasonNoPatient) {
   const auto run = runScenario("patient_leaves", 17);
   expectAccurate(run.report);
-  int absent = 0;
-  for (std::size_t i = 0; i < run.trajectories.size(); ++i) {
-    if (run.truth.frames[i].patient_present) continue;
-    ++absent;
-    EXPECT_FALSE(run.trajectories[i].valid);
-    EXPECT_EQ(run.trajectories[i].reason, "no patient");
-  }
+  const int absent = expectInvalidWhere(
+      run, [](const sim::TruthFrame& t) { return !t.patient_present; }, "no patient");
   EXPECT_GT(absent, 10);
 }
