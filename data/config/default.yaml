@@ -23,7 +23,7 @@ perception:
     axis_accel_mps2: 0.1  # NECK, HEAD, CLAVICLEs: lower smooths more and lags more
     face_accel_mps2: 0.5  # NOSE, EYEs, EARs: follow a head turn (≈ 30 ms behind a 63°/s turn)
     reset_s: 0.5        # a gap this long restarts the filter
-    settle_frames: 5    # frames after a (re)start marked invalid while the filter converges
+    settle_frames: 5    # a frame is valid once this many have been filtered since a (re)start
   crop:                 # cylinder about NECK→HEAD, scan-frame coordinates
     radius_m: 0.10
     x_min_m: -0.03

@@ -23,7 +23,7 @@ struct PerceptionConfig {
   double axis_accel_mps2 = 0.1;
   double face_accel_mps2 = 0.5;
   double filter_reset_s = 0.5;   // a gap longer than this restarts the filter
-  int filter_settle_frames = 5;  // frames after a (re)start that are invalid while the filter converges
+  int filter_settle_frames = 5;  // frames to filter after a (re)start before the frame is trusted
 
   // Cylinder fixed to the skeleton, in scan-frame coordinates (x along NECK→HEAD).
   double crop_radius_m = 0.10;

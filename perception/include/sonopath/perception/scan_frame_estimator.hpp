@@ -34,7 +34,7 @@ class ScanFrameEstimator {
     axis_filter_.reset();
     face_filter_.reset();
   }
-  // False for the first settle_frames updates after a (re)start: the filtered frame is still converging.
+  // False until settle_frames updates since a (re)start: the filtered frame is still converging.
   bool settled() const { return axis_filter_.updatesSinceReset() >= settle_frames_; }
 
  private:
