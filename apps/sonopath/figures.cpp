@@ -163,10 +163,15 @@ void drawDepthOverlay(const std::string& path, const perception::RecordingFrame&
       if (auto q = project(p)) skin.push_back(*q);
     polyline(img, skin, kRed, 2);
   }
-  label(img,
-        "frame " + std::to_string(t.index) +
-            (t.valid ? ": trajectory (red), neck cylinder (yellow)" : ": " + t.reason),
-        {8, 20}, 0.45);
+  if (t.valid) {
+    label(img, "frame " + std::to_string(t.index) + ": trajectory (red), neck cylinder (yellow)", {8, 20},
+          0.45);
+  } else {
+    // Reasons are long: the part after the first colon goes on a second line.
+    const auto colon = t.reason.find(": ");
+    label(img, "frame " + std::to_string(t.index) + " invalid: " + t.reason.substr(0, colon), {8, 20}, 0.45);
+    if (colon != std::string::npos) label(img, t.reason.substr(colon + 2), {8, 40}, 0.4);
+  }
   label(img, "depth 0.4 m (blue) .. 2.9 m (red); black = no return", {8, img.rows - 10}, 0.45);
   save(path, img);
 }

@@ -39,7 +39,8 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
                                 const core::ScanFrame& frame, const PerceptionConfig& c) {
   BuiltTrajectory out;
   if (slice.polylines_m.empty() || smoothed.empty()) {
-    out.reason = "artery side not in view: the scan plane does not cut the measured neck surface";
+    out.reason =
+        "artery side not measured: the scan plane misses the measured surface (occluded or out of view)";
     return out;
   }
   std::vector<std::vector<Eigen::Vector3d>> local;
@@ -70,12 +71,13 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
     }
     if (!local_point) {
       out.reason =
-          "artery side not in view: the scan plane does not cut the measured surface at x = " + mm(x);
+          "artery side not measured at x = " + mm(x) + ": no surface there (occluded or out of view)";
       return out;
     }
     if (std::sqrt(gap2) > c.max_surface_gap_m) {
-      out.reason = "neck occluded: no measured surface within " + mm(c.max_surface_gap_m) +
-                   " of x = " + mm(x) + " (nearest " + mm(std::sqrt(gap2)) + ")";
+      out.reason = "artery side not measured at x = " + mm(x) + ": nearest measurement " +
+                   mm(std::sqrt(gap2)) + " away, limit " + mm(c.max_surface_gap_m) +
+                   " (occluded or out of view)";
       return out;
     }
     const Eigen::Vector3d skin = frame.toParent(*local_point);

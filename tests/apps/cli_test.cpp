@@ -97,6 +97,20 @@ TEST(Cli, SynthProcessEvaluateEndToEnd) {
   EXPECT_TRUE(fs::exists(fs::path(out) / "evaluation.json"));
 }
 
+TEST(Cli, BundledSampleIsWhatTheDemoProcesses) {
+  TempDir dir;
+  const std::string sample = std::string(sonopath::test::kDataDir) + "/samples/restless";
+  const auto out = (dir.path() / "demo").string();
+  auto r = run("process " + sample + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run("evaluate " + out + " --truth " + sample + "/ground_truth.json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto eval = nlohmann::json::parse(sonopath::test::readText(fs::path(out) / "evaluation.json"));
+  EXPECT_EQ(eval["false_valid_frames"], 0);
+  EXPECT_GT(eval["valid_frames"].get<int>(), 30);
+  EXPECT_LT(eval["skin_rms_mm"].get<double>(), 1.5);
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   if (argc > 1) g_binary = argv[1];  // absent while CTest only lists the tests

@@ -94,5 +94,5 @@ TEST(TrajectoryBuilder, ArterySideOutOfView) {
   const auto frame = frameAt(centre, 2.2);  // y points away from the camera: nothing measured there
   const auto t = buildTrajectory(sliceSurface(cloud, frame), cloud, frame, PerceptionConfig{});
   EXPECT_FALSE(t.valid);
-  EXPECT_NE(t.reason.find("artery side not in view"), std::string::npos) << t.reason;
+  EXPECT_NE(t.reason.find("artery side not measured"), std::string::npos) << t.reason;
 }
