@@ -7,6 +7,8 @@
 #include <functional>
 #include <iostream>
 
+#include <pcl/io/pcd_io.h>
+
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
 #include "sonopath/sim/trajectory_evaluation.hpp"
@@ -23,7 +25,7 @@ struct Run {
   sim::GroundTruth truth;
 };
 
-Run runScenario(const std::string& scenario, std::uint64_t seed, bool configured_patient = true) {
+fs::path synthesize(const std::string& scenario, std::uint64_t seed, int frames = 0) {
   const fs::path dir =
       fs::temp_directory_path() / ("sonopath-acceptance-" + scenario + "-" + std::to_string(seed));
   fs::remove_all(dir);
@@ -32,17 +34,28 @@ Run runScenario(const std::string& scenario, std::uint64_t seed, bool configured
   o.out_dir = dir.string();
   o.calibration_path = test::kCalibrationFile;
   o.seed = seed;
+  o.max_frames = frames;
   sim::writeSyntheticRecording(o);
+  return dir;
+}
 
+std::vector<core::ScanTrajectory> processRecording(const fs::path& dir, bool configured_patient = true) {
   const auto recording = perception::openRecording(dir.string());
   auto rec_config = recording->config();
   if (!configured_patient) rec_config.patient_body_id.reset();
   const auto config = perception::PerceptionConfig::fromConfig(
       core::ConfigTree::fromFile(std::string(test::kDataDir) + "/config/default.yaml"));
   perception::NeckPipeline pipeline(config, recording->depthIntrinsics(), rec_config);
-  Run run;
+  std::vector<core::ScanTrajectory> out;
   for (int i = 0; i < recording->frameCount(); ++i)
-    run.trajectories.push_back(pipeline.process(recording->frame(i)).trajectory);
+    out.push_back(pipeline.process(recording->frame(i)).trajectory);
+  return out;
+}
+
+Run runScenario(const std::string& scenario, std::uint64_t seed, bool configured_patient = true) {
+  const fs::path dir = synthesize(scenario, seed);
+  Run run;
+  run.trajectories = processRecording(dir, configured_patient);
   run.truth = sim::GroundTruth::fromFile((dir / "ground_truth.json").string());
   run.report = sim::evaluateTrajectories(run.trajectories, run.truth);
   std::cout << scenario << " (seed " << seed << "): " << run.report.toText();  // the figures, in the test log
@@ -133,4 +146,43 @@ TEST(SyntheticAccuracy, MissingPatientIsInvalidWithReasonNoPatient) {
   const int absent = expectInvalidWhere(
       run, [](const sim::TruthFrame& t) { return !t.patient_present; }, "no patient");
   EXPECT_GT(absent, 10);
+}
+
+TEST(SyntheticAccuracy, PointCloudRecordingGivesTheSameTrajectoryAsDepth) {
+  // Recorded point clouds (clouds/*.pcd, metres) are the other input: the same frames as clouds must give the
+  // same result as the depth images they were unprojected from.
+  const fs::path depth_dir = synthesize("static", 18, 10);
+  const fs::path cloud_dir = depth_dir.string() + "-clouds";
+  fs::remove_all(cloud_dir);
+  fs::copy(depth_dir, cloud_dir, fs::copy_options::recursive);
+  fs::remove_all(cloud_dir / "depth");
+  fs::create_directories(cloud_dir / "clouds");
+  const auto rec = perception::openRecording(depth_dir.string());
+  const perception::RayTable rays(rec->depthIntrinsics());
+  for (int i = 0; i < rec->frameCount(); ++i) {
+    const auto f = rec->frame(i);
+    perception::Cloud cloud;
+    for (int v = 0; v < f.depth_mm.rows; ++v)
+      for (int u = 0; u < f.depth_mm.cols; ++u)
+        if (const auto z = f.depth_mm.at<std::uint16_t>(v, u); z && rays.valid(u, v)) {
+          const auto p = rays.point(u, v, 1e-3f * z);
+          cloud.emplace_back(p.x(), p.y(), p.z());
+        }
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.pcd", i);
+    ASSERT_EQ(pcl::io::savePCDFileBinary((cloud_dir / "clouds" / name).string(), cloud), 0);
+  }
+  const auto from_depth = processRecording(depth_dir), from_clouds = processRecording(cloud_dir);
+  ASSERT_EQ(from_depth.size(), from_clouds.size());
+  int valid = 0;
+  for (std::size_t i = 0; i < from_depth.size(); ++i) {
+    ASSERT_EQ(from_depth[i].valid, from_clouds[i].valid) << "frame " << i << ": " << from_clouds[i].reason;
+    if (!from_depth[i].valid) continue;
+    ++valid;
+    for (std::size_t k = 0; k < from_depth[i].skin_points_m.size(); ++k)
+      EXPECT_LT((from_depth[i].skin_points_m[k] - from_clouds[i].skin_points_m[k]).norm(), 1e-4);
+  }
+  EXPECT_GT(valid, 3);
+  fs::remove_all(depth_dir);
+  fs::remove_all(cloud_dir);
 }
