@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -185,14 +186,15 @@ Eigen::Vector3d vec(const mjtNum* p) {
 
 }  // namespace
 
-ClinicScene::ClinicScene(const PatientShape& shape) : shape_(shape), mjcf_(buildMjcf(shape)) {
+ClinicScene::ClinicScene(const PatientShape& shape) : shape_(shape) {
+  const std::string mjcf = buildMjcf(shape);
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "clinic.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(mjcf_.size())) != 0)
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(mjcf.size())) != 0)
     throw std::runtime_error("MuJoCo: cannot create the virtual scene file");
   const int idx = mj_findFileVFS(vfs.get(), name);
-  std::copy(mjcf_.begin(), mjcf_.end(), static_cast<char*>(vfs->filedata[idx]));
+  std::copy(mjcf.begin(), mjcf.end(), static_cast<char*>(vfs->filedata[idx]));
   char error[1000] = "";
   model_ = mj_loadXML(name, vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());

@@ -4,7 +4,7 @@
 // (mj_kinematics); body-tracking joints are MuJoCo sites named after the k4abt joints.
 
 #include <Eigen/Geometry>
-#include <memory>
+#include <optional>
 #include <string>
 
 #include "sonopath/perception/body.hpp"
@@ -56,7 +56,6 @@ class ClinicScene {
 
   const mjModel_* model() const { return model_; }
   mjData_* data() const { return data_; }
-  const std::string& mjcf() const { return mjcf_; }
 
  private:
   perception::Body joints(const std::string& prefix, int id, const Eigen::Isometry3d& frame_from_world) const;
@@ -64,7 +63,6 @@ class ClinicScene {
 
   PatientShape shape_;
   PeoplePose pose_;
-  std::string mjcf_;
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
   int neck_geom_ = -1;
