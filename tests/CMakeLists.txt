@@ -20,6 +20,7 @@ sonopath_test(perception_tests
   SOURCES
     perception/body_tracking_json_test.cpp
     perception/camera_intrinsics_test.cpp
+    perception/corrupted_input_test.cpp
     perception/cylinder_crop_test.cpp
     perception/device_calibration_test.cpp
     perception/directory_recording_test.cpp

@@ -68,7 +68,7 @@ DeviceCalibration DeviceCalibration::fromJson(const std::string& text, const std
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers out of range such as 1e999
     fail(src, std::string("malformed JSON (") + e.what() + ")");
   }
   try {
