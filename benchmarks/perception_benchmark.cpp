@@ -1,0 +1,84 @@
+// Per-stage cost of the reference perception pipeline on one rendered frame of the clinic scene (NFOV
+// unbinned, neck at 0.85 m). Run: build/benchmarks/perception_benchmark [--benchmark_format=json].
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/perception/trajectory_builder.hpp"
+#include "sonopath/sim/virtual_kinect.hpp"
+
+using namespace sonopath;
+
+namespace {
+
+// One frame, its truth-posed crop and the intermediate results each stage consumes.
+struct Frame {
+  perception::CameraIntrinsics intrinsics;
+  cv::Mat depth;
+  perception::CylinderCrop crop;
+  perception::Cloud::Ptr neck;
+  perception::MlsResult smoothed;
+  perception::PerceptionConfig config;
+
+  Frame() {
+    const auto mode = perception::DepthMode::kNfovUnbinned;
+    intrinsics = perception::DeviceCalibration::fromFile(SONOPATH_CALIBRATION_FILE).depthIntrinsics(mode);
+    sim::ClinicScene scene;
+    const Eigen::Vector3d neck_w = scene.restNeck();
+    const sim::VirtualKinect camera(intrinsics, mode,
+                                    sim::VirtualKinect::lookAt(neck_w + Eigen::Vector3d(0.70, -0.49, 0.12),
+                                                               neck_w + Eigen::Vector3d(0, 0, 0.04)));
+    std::mt19937_64 rng(1);
+    depth = camera.render(scene, rng);
+    const auto patient = scene.patientJoints(camera.worldFromCamera().inverse());
+    crop.frame =
+        *perception::scanFrameFromJoints(patient, perception::ArterySide::kRight, config.artery_angle_rad);
+    crop.radius_m = config.crop_radius_m;
+    crop.x_min_m = config.crop_x_min_m;
+    crop.x_max_m = config.crop_x_max_m;
+    neck = crop.apply(depth, perception::RayTable(intrinsics), intrinsics);
+    smoothed = perception::MlsSmoother(config.mls_radius_m, config.mls_order).smooth(*neck);
+  }
+};
+
+const Frame& frame() {
+  static const Frame f;
+  return f;
+}
+
+void BM_CylinderCrop(benchmark::State& state) {
+  const auto& f = frame();
+  const perception::RayTable rays(f.intrinsics);
+  for (auto _ : state) benchmark::DoNotOptimize(f.crop.apply(f.depth, rays, f.intrinsics));
+  state.counters["points"] = static_cast<double>(f.neck->size());
+}
+
+void BM_MlsPcl(benchmark::State& state) {
+  const auto& f = frame();
+  const perception::MlsSmoother mls(f.config.mls_radius_m, f.config.mls_order);
+  for (auto _ : state) benchmark::DoNotOptimize(mls.smooth(*f.neck));
+  state.counters["points"] = static_cast<double>(f.neck->size());
+}
+
+void BM_SurfaceAndSlice(benchmark::State& state) {
+  const auto& f = frame();
+  for (auto _ : state) benchmark::DoNotOptimize(perception::sliceSurface(*f.smoothed.cloud, f.crop.frame));
+}
+
+void BM_Trajectory(benchmark::State& state) {
+  const auto& f = frame();
+  const auto slice = perception::sliceSurface(*f.smoothed.cloud, f.crop.frame);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(perception::buildTrajectory(slice, *f.smoothed.cloud, f.crop.frame, f.config));
+}
+
+}  // namespace
+
+BENCHMARK(BM_CylinderCrop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MlsPcl)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SurfaceAndSlice)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Trajectory)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
