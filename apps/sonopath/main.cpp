@@ -223,9 +223,9 @@ int main(int argc, char** argv) {
     if (cmd == "process") return process(argc, argv);
     if (cmd == "evaluate") return evaluate(argc, argv);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-      std::cout << kUsage;
-      for (const auto& s : sim::scenarioNames()) std::cout << s << ' ';
-      std::cout << '\n';
+      std::cout << kUsage << '\n';
+      for (const auto& name : sim::scenarioNames())
+        std::cout << "  " << name << ": " << sim::scenarioByName(name).description << '\n';
       return 0;
     }
     throw UsageError(cmd.empty() ? "no command" : "unknown command '" + cmd + "'");

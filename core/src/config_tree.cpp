@@ -142,11 +142,6 @@ int ConfigTree::getInt(const std::string& key, int fallback) const {
   return node.IsDefined() ? scalarAs<int>(node, source_, key, "whole number") : fallback;
 }
 
-bool ConfigTree::getBool(const std::string& key, bool fallback) const {
-  const auto node = lookup(impl_->root, key);
-  return node.IsDefined() ? scalarAs<bool>(node, source_, key, "boolean") : fallback;
-}
-
 std::string ConfigTree::getString(const std::string& key, const std::string& fallback) const {
   const auto node = lookup(impl_->root, key);
   return node.IsDefined() ? scalarAs<std::string>(node, source_, key, "string") : fallback;

@@ -57,12 +57,12 @@ ScanFrameEstimator::ScanFrameEstimator(const PerceptionConfig& c, ArterySide sid
       settle_frames_(c.filter_settle_frames) {}
 
 std::optional<core::ScanFrame> ScanFrameEstimator::update(const Body& patient, std::int64_t timestamp_usec) {
-  filtered_ = axis_filter_.update(patient, timestamp_usec);
+  Body filtered = axis_filter_.update(patient, timestamp_usec);
   const Body face = face_filter_.update(patient, timestamp_usec);
   for (auto j :
        {JointId::kNose, JointId::kEyeLeft, JointId::kEyeRight, JointId::kEarLeft, JointId::kEarRight})
-    filtered_.joint(j) = face.joint(j);
-  return scanFrameFromJoints(filtered_, side_, artery_angle_rad_);
+    filtered.joint(j) = face.joint(j);
+  return scanFrameFromJoints(filtered, side_, artery_angle_rad_);
 }
 
 }  // namespace sonopath::perception

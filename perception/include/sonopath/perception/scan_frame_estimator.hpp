@@ -28,8 +28,6 @@ class ScanFrameEstimator {
  public:
   ScanFrameEstimator(const PerceptionConfig& config, ArterySide side);
   std::optional<core::ScanFrame> update(const Body& patient, std::int64_t timestamp_usec);
-  // The filtered joints of the last update.
-  const Body& filtered() const { return filtered_; }
   void reset() {
     axis_filter_.reset();
     face_filter_.reset();
@@ -43,7 +41,6 @@ class ScanFrameEstimator {
   ArterySide side_;
   double artery_angle_rad_;
   int settle_frames_;
-  Body filtered_;
 };
 
 }  // namespace sonopath::perception

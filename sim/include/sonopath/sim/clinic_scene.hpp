@@ -54,9 +54,6 @@ class ClinicScene {
   // World position the camera looks at by default (slightly above NECK at rest).
   Eigen::Vector3d restNeck() const { return rest_neck_; }
 
-  const mjModel_* model() const { return model_; }
-  mjData_* data() const { return data_; }
-
  private:
   perception::Body joints(const std::string& prefix, int id, const Eigen::Isometry3d& frame_from_world) const;
   int qposAddress(const char* joint) const;
