@@ -14,7 +14,7 @@ function(sonopath_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-sonopath_test(core_tests SOURCES core/config_tree_test.cpp LIBS sonopath::core LABELS unit)
+sonopath_test(core_tests SOURCES core/config_tree_test.cpp core/so3_test.cpp LIBS sonopath::core LABELS unit)
 
 sonopath_test(perception_tests
   SOURCES

@@ -59,6 +59,7 @@ FrameResult NeckPipeline::process(const RecordingFrame& frame) {
   if (!estimator_.settled())
     return finish("scan frame settling: " + std::to_string(config_.filter_settle_frames) +
                   " frames after the patient appeared are needed to filter the joints");
+  t.frame_valid = true;
 
   CylinderCrop crop;
   crop.frame = *scan_frame;

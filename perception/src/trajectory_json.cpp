@@ -28,6 +28,7 @@ json trajectoryFrameToJson(const core::ScanTrajectory& f) {
   jf["timestamp_usec"] = f.timestamp_usec;
   jf["valid"] = f.valid;
   jf["reason"] = f.reason;
+  jf["frame_valid"] = f.frame_valid;
   json rot = json::array();
   for (int i = 0; i < 9; ++i) rot.push_back(f.frame.rotation(i / 3, i % 3));
   jf["scan_frame"] = {
@@ -53,6 +54,7 @@ core::ScanTrajectory trajectoryFrameFromJson(const json& jf, const std::string& 
     f.timestamp_usec = jf.at("timestamp_usec").get<std::int64_t>();
     f.valid = jf.at("valid").get<bool>();
     f.reason = jf.at("reason").get<std::string>();
+    f.frame_valid = jf.value("frame_valid", f.valid);
     const auto& sf = jf.at("scan_frame");
     f.frame.origin_m = toVec(sf.at("origin"), path, "scan_frame.origin");
     const auto& rot = sf.at("rotation");

@@ -14,8 +14,9 @@ namespace sonopath::core {
 struct ScanTrajectory {
   int index = 0;
   std::int64_t timestamp_usec = 0;
-  bool valid = false;
-  std::string reason;  // why the frame is invalid; empty when valid
+  bool valid = false;        // the trajectory (poses) is usable
+  std::string reason;        // why the frame is invalid; empty when valid
+  bool frame_valid = false;  // the scan frame is usable (settled), even when the neck itself is not seen
   ScanFrame frame;
   std::vector<Eigen::Vector3d> skin_points_m;  // on the skin, ordered from the neck base upward
   std::vector<Eigen::Vector3d> normals;        // unit, pointing into the neck
