@@ -32,9 +32,9 @@ perception:
   mls:
     search_radius_m: 0.02
     polynomial_order: 2
-  trajectory:           # extent inside the a_p > a_pt band (reference/paper-notes.md), not x_bottom..x_top
-    x_start_m: 0.0
-    x_end_m: 0.08
+  trajectory:           # extent well inside the a_p > a_pt band (docs/conventions.md), not x_bottom..x_top
+    x_start_m: 0.01
+    x_end_m: 0.07
     points: 100         # = task.N
     depth_under_skin_m: 0.03
     normal_neighbours: 30

@@ -16,8 +16,8 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
   // The trajectory lies inside the a_p > a_pt band (paper-notes), inside [x_bottom, x_top].
   EXPECT_GE(c.traj_x_start_m, tree.getDouble("task.x_bottom_m", 1));
   EXPECT_LE(c.traj_x_end_m, tree.getDouble("task.x_top_m", -1));
-  EXPECT_DOUBLE_EQ(c.traj_x_start_m, 0.0);
-  EXPECT_DOUBLE_EQ(c.traj_x_end_m, 0.08);
+  EXPECT_DOUBLE_EQ(c.traj_x_start_m, 0.01);
+  EXPECT_DOUBLE_EQ(c.traj_x_end_m, 0.07);
   EXPECT_DOUBLE_EQ(c.mls_radius_m, builtin.mls_radius_m);
   EXPECT_DOUBLE_EQ(c.axis_accel_mps2, builtin.axis_accel_mps2);
   EXPECT_DOUBLE_EQ(c.face_accel_mps2, builtin.face_accel_mps2);

@@ -65,9 +65,10 @@ TEST(TrajectoryBuilder, ResamplesTheArterySideWithInwardNormalsAndPosesUnderTheS
   const Eigen::Vector3d y = frame.rotation.col(1);
   for (std::size_t i = 0; i < t.skin_points_m.size(); ++i) {
     const Eigen::Vector3d l = frame.toLocal(t.skin_points_m[i]);
-    EXPECT_NEAR(l.x(), 0.08 * static_cast<double>(i) / 99.0, 1e-9);  // evenly spaced along x
-    EXPECT_NEAR(l.y(), 0.06, 0.0005);                                // on the +y side, on the skin
-    EXPECT_GT(t.normals[i].dot(-y), 0.999);                          // inward
+    EXPECT_NEAR(l.x(), c.traj_x_start_m + (c.traj_x_end_m - c.traj_x_start_m) * static_cast<double>(i) / 99.0,
+                1e-9);                       // evenly spaced along x
+    EXPECT_NEAR(l.y(), 0.06, 0.0005);        // on the +y side, on the skin
+    EXPECT_GT(t.normals[i].dot(-y), 0.999);  // inward
     EXPECT_NEAR((t.poses[i].position_m - t.skin_points_m[i]).norm(), 0.03, 1e-9);
     const Eigen::Matrix3d r = t.poses[i].orientation.toRotationMatrix();
     EXPECT_GT(r.col(2).dot(t.normals[i]), 1 - 1e-9);        // probe z = inward normal

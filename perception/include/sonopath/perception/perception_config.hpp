@@ -36,8 +36,8 @@ struct PerceptionConfig {
   int mls_order = 2;
 
   // Trajectory (paper-notes: its own extent, inside the a_p > a_pt band).
-  double traj_x_start_m = 0.0;
-  double traj_x_end_m = 0.08;
+  double traj_x_start_m = 0.01;  // a_p ≥ 0.985 along the whole trajectory (docs/conventions.md)
+  double traj_x_end_m = 0.07;
   int traj_points = 100;
   double depth_under_skin_m = 0.03;
   int normal_neighbours = 30;

@@ -7,6 +7,7 @@
 
 #include "sonopath/core/scan_trajectory.hpp"
 #include "sonopath/perception/body.hpp"
+#include "sonopath/perception/perception_config.hpp"
 #include "sonopath/perception/recording_config.hpp"
 #include "sonopath/sim/clinic_scene.hpp"
 
@@ -20,12 +21,14 @@ struct TruthFrame {
   core::ScanTrajectory trajectory;  // frame index and time, true scan frame and trajectory
 };
 
+// The perception defaults: the truth is the trajectory the pipeline is asked to find.
 struct TruthSettings {
   perception::ArterySide side = perception::ArterySide::kRight;
-  double artery_angle_rad = 1.0471975511965976;
-  double x_start_m = 0.0, x_end_m = 0.08;
-  int points = 100;
-  double depth_under_skin_m = 0.03;
+  double artery_angle_rad = perception::PerceptionConfig{}.artery_angle_rad;
+  double x_start_m = perception::PerceptionConfig{}.traj_x_start_m;
+  double x_end_m = perception::PerceptionConfig{}.traj_x_end_m;
+  int points = perception::PerceptionConfig{}.traj_points;
+  double depth_under_skin_m = perception::PerceptionConfig{}.depth_under_skin_m;
 };
 
 // The truth of the scene's current pose, seen from the camera (camera_from_world maps world → camera).
