@@ -54,7 +54,24 @@ target_link_libraries(cli_tests PRIVATE sonopath::perception opencv_imgcodecs nl
 sonopath_warnings(cli_tests)
 gtest_discover_tests(cli_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
-sonopath_test(navigation_tests SOURCES navigation/minimum_jerk_test.cpp navigation/weighting_factors_test.cpp
-  LIBS sonopath::navigation LABELS unit)
+sonopath_test(navigation_tests
+  SOURCES
+    navigation/clinic_world.cpp
+    navigation/minimum_jerk_test.cpp
+    navigation/navigation_params_test.cpp
+    navigation/navigator_narrative_test.cpp
+    navigation/navigator_test.cpp
+    navigation/offset_blend_test.cpp
+    navigation/path_spline_test.cpp
+    navigation/scan_frame_track_test.cpp
+    navigation/trajectory_update_test.cpp
+    navigation/weighting_factors_test.cpp
+  LIBS sonopath::navigation
+  LABELS unit)
+# Real-time rules: the allocation counter interposes malloc, so it gets a binary of its own.
+sonopath_test(navigation_realtime_tests
+  SOURCES navigation/navigator_realtime_test.cpp navigation/clinic_world.cpp support/allocation_counter.cpp
+  LIBS sonopath::navigation
+  LABELS unit realtime)
 sonopath_test(control_tests SOURCES control/latest_value_buffer_test.cpp LIBS sonopath::control Threads::Threads
   LABELS unit)

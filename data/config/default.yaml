@@ -16,6 +16,17 @@ task:
   a_pt: 0.9
   N: 100
 
+# Navigation choices the paper leaves open (docs/navigation.md).
+navigation:
+  stale_after_s: 0.5            # no scan frame for this long: no trajectory, waiting mode
+  extrapolation_horizon_s: 0.15 # the scan frame moves on at constant velocity this long after an update
+  frame_velocity_time_constant_s: 0.1
+  blend:                        # x_d, ẋ_d, ẍ_d stay continuous: the old reference fades into the new one
+    mode_switch_s: 0.5
+    update_s: 0.1
+  recovery_qdn_period_cycles: 100  # table_mode
+  switch_debounce_s: 0.05       # scanning ↔ recovery once Algorithm 1's test has held this long (no chatter at ε)
+
 perception:
   artery_angle_rad: 1.0471975511965976   # α_artery = π/3
   joint_filter:

@@ -27,8 +27,10 @@ TEST(WeightingFactors, PositionFactor) {
   EXPECT_DOUBLE_EQ(positionFactor({0.10, 0, 0}, p), 0.5);   // at x_top
   EXPECT_DOUBLE_EQ(positionFactor({-0.02, 0, 0}, p), 0.5);  // at x_bottom
   EXPECT_LT(positionFactor({0.04, 0.3, 0}, p), 0.02);       // far from the neck
-  EXPECT_GT(positionFactor({0.0, 0.055, 0}, p), 0.9);       // the trajectory's ends stay above a_pt
-  EXPECT_GT(positionFactor({0.08, 0.055, 0}, p), 0.9);
+  EXPECT_LT(positionFactor({0.0, 0.055, 0}, p), 0.92);      // the a_p > a_pt band ends near 0 and 0.08 m …
+  EXPECT_LT(positionFactor({-0.002, 0.045, 0}, p), 0.9);
+  EXPECT_GT(positionFactor({0.01, 0.055, 0}, p), 0.98);  // … the trajectory's ends keep a margin
+  EXPECT_GT(positionFactor({0.07, 0.055, 0}, p), 0.98);
 }
 
 TEST(WeightingFactors, ForceFactor) {

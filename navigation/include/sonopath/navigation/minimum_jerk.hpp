@@ -12,13 +12,18 @@ struct MinimumJerkPhase {
   double ddphi = 0;  // d²φ/dt², 1/s²
 };
 
+// The quintic itself, for any elapsed time. duration_s must be positive.
+inline MinimumJerkPhase minimumJerkPolynomial(double elapsed_s, double duration_s) noexcept {
+  const double tau = elapsed_s / duration_s, tau2 = tau * tau, tau3 = tau2 * tau;
+  return {tau3 * (10.0 - 15.0 * tau + 6.0 * tau2), 30.0 * tau2 * (1.0 - 2.0 * tau + tau2) / duration_s,
+          60.0 * tau * (1.0 - 3.0 * tau + 2.0 * tau2) / (duration_s * duration_s)};
+}
+
 // Clamped: before the start φ = 0, after T_rec φ = 1, both at rest. duration_s must be positive.
 inline MinimumJerkPhase minimumJerkPhase(double elapsed_s, double duration_s) noexcept {
   if (elapsed_s <= 0.0) return {0.0, 0.0, 0.0};
   if (elapsed_s >= duration_s) return {1.0, 0.0, 0.0};
-  const double tau = elapsed_s / duration_s, tau2 = tau * tau, tau3 = tau2 * tau;
-  return {tau3 * (10.0 - 15.0 * tau + 6.0 * tau2), 30.0 * tau2 * (1.0 - 2.0 * tau + tau2) / duration_s,
-          60.0 * tau * (1.0 - 3.0 * tau + 2.0 * tau2) / (duration_s * duration_s)};
+  return minimumJerkPolynomial(elapsed_s, duration_s);
 }
 
 }  // namespace sonopath::navigation

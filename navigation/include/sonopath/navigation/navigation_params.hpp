@@ -1,0 +1,28 @@
+#pragma once
+// Everything navigation reads from the system config: the paper's table task2_params (section "task") and the
+// choices the paper leaves open (section "navigation", documented in docs/navigation.md).
+
+#include "sonopath/core/config_tree.hpp"
+#include "sonopath/navigation/scan_frame_track.hpp"
+#include "sonopath/navigation/weighting_factors.hpp"
+
+namespace sonopath::navigation {
+
+struct NavigationParams {
+  WeightingParams weights;
+  double a_ht = 0.8;                 // human-guided when a_h ≥ a_ht
+  double a_pt = 0.9;                 // scanning needs a_p > a_pt …
+  double a_ft = 0.5;                 // … or a_f > a_ft
+  double epsilon_m = 0.05;           // … with ‖x̃‖ < ε
+  double task_duration_s = 30.0;     // T: t_p ∈ [0, T]
+  double recovery_duration_s = 8.0;  // T_rec
+  ScanFrameTrack::Params frame;
+  double mode_blend_s = 0.5;             // offset decay after a mode switch or the end of the task
+  double update_blend_s = 0.1;           // offset decay after a perception update
+  int recovery_qdn_period_cycles = 100;  // table_mode: q_dn follows q every 100 cycles in recovery
+  double switch_debounce_s = 0.05;       // scanning ↔ recovery only once alg_1's test has held this long
+
+  static NavigationParams fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
+};
+
+}  // namespace sonopath::navigation

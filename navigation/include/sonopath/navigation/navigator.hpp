@@ -1,0 +1,114 @@
+#pragma once
+// The controller's reference, once per control cycle: Algorithm alg_1 with the waiting mode, the weighting
+// factors, the progress time t_p, minimum-jerk recovery toward the moving trajectory, and the stiffness rule
+// eq_update1/eq_update2 — table table_mode's effects per mode. Runs inside the 1 kHz cycle: after
+// construction step() is noexcept, allocation-free and lock-free. Choices the paper leaves open are in
+// docs/navigation.md.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+
+#include "sonopath/core/joint_vector.hpp"
+#include "sonopath/core/probe_pose.hpp"
+#include "sonopath/navigation/mode.hpp"
+#include "sonopath/navigation/navigation_params.hpp"
+#include "sonopath/navigation/offset_blend.hpp"
+#include "sonopath/navigation/path_spline.hpp"
+#include "sonopath/navigation/scan_frame_track.hpp"
+#include "sonopath/navigation/trajectory_update.hpp"
+
+namespace sonopath::navigation {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+// The robot's state as navigation needs it, in the base frame.
+struct NavigationInput {
+  double time_s = 0.0;                                                    // strictly increasing
+  Eigen::Vector3d probe_position_m = Eigen::Vector3d::Zero();             // x: the probe tip
+  Eigen::Quaterniond probe_orientation = Eigen::Quaterniond::Identity();  // probe → base
+  core::JointVector q = core::JointVector::Zero();
+  double fz_probe_N = 0.0;  // ᴱf_z: environment on probe along the probe's z, > 0 when pressing on the skin
+};
+
+// x_d with ẋ_d and ẍ_d (linear then angular, base frame), C² in time.
+struct PoseReference {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Vector6d velocity = Vector6d::Zero();
+  Vector6d acceleration = Vector6d::Zero();
+};
+
+enum class NavigationStatus : std::uint8_t {
+  Ok,
+  NotFinite,          // an input was NaN/Inf: nothing advanced, the previous reference is repeated
+  TimeNotIncreasing,  // time_s did not advance: nothing advanced, the previous reference is repeated
+};
+
+struct NavigationOutput {
+  NavigationStatus status = NavigationStatus::Ok;
+  Mode mode = Mode::Waiting;
+  PoseReference desired;         // x_d
+  double stiffness_scale = 1.0;  // (1 − a_h)(1 − a_f): K_d = scale·K_g, K_dn = scale·K_gn
+  core::JointVector q_dn = core::JointVector::Zero();
+  double a_h = 0.0, a_p = 0.0, a_f = 0.0;
+  double progress_s = 0.0;  // t_p
+  bool progress_complete = false;
+  bool trajectory_available = false;
+  double path_error_m = 0.0;  // ‖x − x_d(t_p)‖ against the path point (Algorithm alg_1); 0 without one
+  double tracking_error_m = 0.0;  // ‖x − x_d‖ against the reference handed to the controller
+  bool update_rejected = false;   // this cycle's update was older than the last one and was ignored
+};
+
+class Navigator {
+ public:
+  explicit Navigator(const NavigationParams& params) noexcept;
+
+  // One control cycle. `update` is the newest perception message when it is new this cycle, else nullptr.
+  const NavigationOutput& step(const NavigationInput& in, const TrajectoryUpdate* update) noexcept;
+  const NavigationOutput& output() const noexcept { return out_; }
+  const NavigationParams& params() const noexcept { return p_; }
+
+ private:
+  using Samples = std::array<core::ProbePose, 3>;  // at t − h, t, t + h
+
+  double progressAt(double time_s) const noexcept;
+  core::ProbePose pathPose(double time_s, double progress_s) const noexcept;
+  core::ProbePose rawPose(double time_s) const noexcept;
+  core::ProbePose outputPose(double time_s) const noexcept;
+  Samples sampleOutput(double time_s) const noexcept;
+  bool acceptUpdate(const TrajectoryUpdate& u) noexcept;  // true when the frame or path changed
+  Mode chooseMode(const NavigationInput& in) noexcept;
+  Mode debounce(Mode wanted, double time_s) noexcept;
+  void enterMode(Mode next, const NavigationInput& in) noexcept;
+  // After a change of the raw reference at time_s: the offset that keeps the output equal to `before`.
+  void rebaseModeOffset(double time_s, const Samples& before) noexcept;
+  void rebaseUpdateOffset(double time_s, const Samples& before) noexcept;
+  double nearestHandDistance(const Eigen::Vector3d& probe) const noexcept;
+
+  NavigationParams p_;
+  ScanFrameTrack track_;
+  PathSpline path_;
+  bool have_path_ = false;
+  std::array<Eigen::Vector3d, TrajectoryUpdate::kMaxHands> hands_{};
+  int hand_count_ = 0;
+
+  // The raw reference of the current mode, a function of time.
+  Mode mode_ = Mode::Waiting;
+  double progress0_s_ = 0.0, progress_time0_s_ = 0.0, progress_rate_ = 0.0;  // t_p(τ), linear in τ
+  double recovery_start_s_ = 0.0;
+  core::ProbePose anchor_;  // recovery: x_i; waiting: the pose on entering; human-guided: x of this cycle
+  // x_d = raw ⊕ mode offset ⊕ update offset: a mode switch fades out over mode_blend_s while perception
+  // updates, arriving every 33 ms, each fade in over update_blend_s without cutting the slower fade short.
+  OffsetBlend mode_offset_, update_offset_;
+
+  double disagree_since_s_ = -1.0;  // when alg_1 first asked to swap scanning and recovery; < 0: it does not
+
+  bool started_ = false;
+  double last_time_s_ = 0.0;
+  std::int64_t cycles_in_mode_ = 0;
+  NavigationOutput out_;
+};
+
+}  // namespace sonopath::navigation

@@ -1,0 +1,28 @@
+#pragma once
+// A decaying 6-D offset (translation, rotation vector) that makes every switch of the reference seamless:
+// when the raw reference changes (mode switch, new perception update, end of the task), the offset starts at
+// (old output − new raw reference) with its first and second time derivatives, and a quintic brings all three
+// to zero after `duration_s`. The output raw ⊕ offset is therefore C² across the switch: x_d, ẋ_d and ẍ_d
+// keep their values. noexcept and allocation-free.
+
+#include <Eigen/Core>
+#include <array>
+
+namespace sonopath::navigation {
+
+class OffsetBlend {
+ public:
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+  // Offset value e, rate de and second derivative dde at start_s, gone at start_s + duration_s (> 0).
+  void start(double start_s, const Vector6d& e, const Vector6d& de, const Vector6d& dde,
+             double duration_s) noexcept;
+  Vector6d at(double time_s) const noexcept;
+  bool active(double time_s) const noexcept { return time_s < start_s_ + duration_s_; }
+
+ private:
+  double start_s_ = 0.0, duration_s_ = 0.0;
+  std::array<Vector6d, 6> c_{};  // polynomial coefficients in (t − start)
+};
+
+}  // namespace sonopath::navigation

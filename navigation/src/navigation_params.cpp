@@ -1,0 +1,44 @@
+#include "sonopath/navigation/navigation_params.hpp"
+
+namespace sonopath::navigation {
+
+namespace {
+
+double fraction(const core::ConfigTree& t, const std::string& key, double fallback) {
+  const double v = t.getDouble(key, fallback);
+  if (!(v > 0.0 && v < 1.0))
+    throw core::ConfigError(t.source() + ": " + key + " must lie strictly between 0 and 1, got " +
+                            std::to_string(v));
+  return v;
+}
+
+}  // namespace
+
+NavigationParams NavigationParams::fromConfig(const core::ConfigTree& t) {
+  NavigationParams p;
+  p.weights = WeightingParams::fromConfig(t);
+  p.a_ht = fraction(t, "task.a_ht", p.a_ht);
+  p.a_pt = fraction(t, "task.a_pt", p.a_pt);
+  p.a_ft = fraction(t, "task.a_ft", p.a_ft);
+  p.epsilon_m = t.getPositive("task.epsilon_m", p.epsilon_m);
+  p.task_duration_s = t.getPositive("task.T_s", p.task_duration_s);
+  p.recovery_duration_s = t.getPositive("task.T_rec_s", p.recovery_duration_s);
+  p.frame.stale_after_s = t.getPositive("navigation.stale_after_s", p.frame.stale_after_s);
+  p.frame.horizon_s = t.getPositive("navigation.extrapolation_horizon_s", p.frame.horizon_s);
+  p.frame.velocity_time_constant_s =
+      t.getPositive("navigation.frame_velocity_time_constant_s", p.frame.velocity_time_constant_s);
+  p.mode_blend_s = t.getPositive("navigation.blend.mode_switch_s", p.mode_blend_s);
+  p.update_blend_s = t.getPositive("navigation.blend.update_s", p.update_blend_s);
+  p.switch_debounce_s = t.getDouble("navigation.switch_debounce_s", p.switch_debounce_s);
+  if (!(p.switch_debounce_s >= 0.0))
+    throw core::ConfigError(t.source() + ": navigation.switch_debounce_s must not be negative, got " +
+                            std::to_string(p.switch_debounce_s));
+  p.recovery_qdn_period_cycles =
+      t.getInt("navigation.recovery_qdn_period_cycles", p.recovery_qdn_period_cycles);
+  if (p.recovery_qdn_period_cycles < 1)
+    throw core::ConfigError(t.source() + ": navigation.recovery_qdn_period_cycles must be at least 1, got " +
+                            std::to_string(p.recovery_qdn_period_cycles));
+  return p;
+}
+
+}  // namespace sonopath::navigation

@@ -1,0 +1,237 @@
+#include "sonopath/navigation/navigator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "sonopath/core/so3.hpp"
+#include "sonopath/navigation/minimum_jerk.hpp"
+
+using namespace sonopath;
+using navigation::Mode;
+using navigation::NavigationInput;
+using navigation::Navigator;
+using navigation::TrajectoryUpdate;
+
+namespace {
+
+constexpr double kDt = 1e-3;
+
+// A neck at rest: scan frame 0.6 m in front of the robot, a straight trajectory along its x-axis.
+std::unique_ptr<TrajectoryUpdate> neckUpdate(double capture_s) {
+  auto u = std::make_unique<TrajectoryUpdate>();
+  u->capture_time_s = capture_s;
+  u->frame_valid = u->path_valid = true;
+  u->frame_origin_m = {0.6, 0.0, 0.3};
+  u->frame_orientation = Eigen::AngleAxisd(-0.5 * M_PI, Eigen::Vector3d::UnitY());  // scan x up
+  u->path_points = 100;
+  for (int i = 0; i < 100; ++i) {
+    u->path_position_m[i] = {0.01 + 0.06 * i / 99.0, 0.025, 0.0};
+    u->path_orientation[i] = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX());
+  }
+  return u;
+}
+
+// The camera keeps seeing the same neck: the update is republished at 30 Hz, as perception would.
+const TrajectoryUpdate* republish(TrajectoryUpdate& u, double t) {
+  if (t < u.capture_time_s + 1.0 / 30.0) return nullptr;
+  u.capture_time_s = t;
+  return &u;
+}
+
+Eigen::Vector3d pathPoint(const TrajectoryUpdate& u, int i) {
+  return u.frame_origin_m + u.frame_orientation * u.path_position_m[i];
+}
+
+NavigationInput at(double t, const Eigen::Vector3d& x,
+                   const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity(), double fz = 0.0) {
+  NavigationInput in;
+  in.time_s = t;
+  in.probe_position_m = x;
+  in.probe_orientation = q;
+  for (int j = 0; j < core::kJoints; ++j) in.q[j] = 0.1 * j + t;
+  in.fz_probe_N = fz;
+  return in;
+}
+
+}  // namespace
+
+TEST(Navigator, StartsWaitingWhereTheProbeIs) {
+  Navigator nav({});
+  const Eigen::Vector3d x(0.3, 0.1, 0.5);
+  const auto& out = nav.step(at(1.0, x, Eigen::Quaterniond::Identity(), 5.0), nullptr);
+  EXPECT_EQ(out.status, navigation::NavigationStatus::Ok);
+  EXPECT_EQ(out.mode, Mode::Waiting);
+  EXPECT_FALSE(out.trajectory_available);
+  EXPECT_LT((out.desired.position_m - x).norm(), 1e-12);
+  EXPECT_TRUE(out.desired.velocity.isZero(1e-9));
+  EXPECT_EQ(out.q_dn, at(1.0, x).q);
+  EXPECT_DOUBLE_EQ(out.a_h, 0.0);  // nobody in view
+  EXPECT_DOUBLE_EQ(out.a_p, 0.0);  // no neck known
+  EXPECT_DOUBLE_EQ(out.a_f, 1.0 - navigation::basis(5.0 / 12.5));
+  EXPECT_DOUBLE_EQ(out.stiffness_scale, 1.0 - out.a_f);
+}
+
+// eqs. position_profile and velocity_profile toward a static trajectory, orientation by SLERP.
+TEST(Navigator, RecoveryIsAMinimumJerkMoveWithSlerp) {
+  Navigator nav({});
+  const auto u = neckUpdate(0.0);
+  const Eigen::Vector3d xi(0.25, 0.05, 0.4), xf = pathPoint(*u, 0);
+  const Eigen::Quaterniond qi(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  const Eigen::Quaterniond qf = u->frame_orientation * u->path_orientation[0];
+  const double angle = core::orientationError(qf, qi).norm();
+  nav.step(at(0.0, xi, qi), nullptr);
+  double t = kDt;
+  const auto& first = nav.step(at(t, xi, qi), u.get());  // the probe stays where it is: recovery throughout
+  ASSERT_EQ(first.mode, Mode::Recovery);
+  const double ti = t;
+  EXPECT_LT((first.desired.position_m - xi).norm(), 1e-9);  // starts at x_i …
+  EXPECT_LT(core::orientationError(first.desired.orientation, qi).norm(), 1e-9);
+  for (; t < ti + 9.0; t += kDt) {
+    const auto& out = nav.step(at(t, xi, qi), republish(*u, t));
+    ASSERT_EQ(out.mode, Mode::Recovery) << t;
+    const auto phase = navigation::minimumJerkPhase(t - ti, 8.0);
+    // To 0.1 µm: the switch's blend picks up the O(h) error of differencing across the profile's jerk step.
+    EXPECT_LT((out.desired.position_m - (xi + phase.phi * (xf - xi))).norm(), 1e-7) << t;
+    EXPECT_LT((out.desired.velocity.head<3>() - phase.dphi * (xf - xi)).norm(), 1e-6) << t;
+    EXPECT_LT((out.desired.acceleration.head<3>() - phase.ddphi * (xf - xi)).norm(), 1e-5) << t;
+    EXPECT_NEAR(out.desired.orientation.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(core::orientationError(out.desired.orientation, qi).norm(), phase.phi * angle, 1e-7) << t;
+  }
+  const auto& end = nav.output();  // … and ends at x_f, at rest
+  EXPECT_LT((end.desired.position_m - xf).norm(), 1e-8);
+  EXPECT_LT(core::orientationError(end.desired.orientation, qf).norm(), 1e-8);
+  EXPECT_TRUE(end.desired.velocity.isZero(1e-9));
+  EXPECT_DOUBLE_EQ(end.progress_s, 0.0);  // no progress outside scanning
+}
+
+// An interrupted recovery starts afresh from where the probe is when it is triggered again.
+TEST(Navigator, RecoveryRestartsFromTheProbeWhenRetriggered) {
+  Navigator nav({});
+  auto u = neckUpdate(0.0);
+  const Eigen::Vector3d x0(0.25, 0.05, 0.4), x1(0.3, -0.1, 0.45);
+  nav.step(at(0.0, x0), u.get());
+  double t = kDt;
+  for (; t < 3.0; t += kDt) ASSERT_EQ(nav.step(at(t, x0), republish(*u, t)).mode, Mode::Recovery);
+  // The doctor takes the probe for 1 s and leaves it at x1.
+  u->capture_time_s = t;
+  u->hands = 1;
+  u->hands_m[0] = x0;
+  ASSERT_EQ(nav.step(at(t, x0), u.get()).mode, Mode::HumanGuided);
+  for (t += kDt; t < 4.0; t += kDt) {
+    const Eigen::Vector3d x = x0 + std::min(1.0, (t - 3.0) / 0.8) * (x1 - x0);  // carried by the hand
+    u->hands_m[0] = x;
+    ASSERT_EQ(nav.step(at(t, x), republish(*u, t)).mode, Mode::HumanGuided) << t;
+  }
+  u->capture_time_s = t;
+  u->hands = 0;
+  ASSERT_EQ(nav.step(at(t, x1), u.get()).mode, Mode::Recovery);
+  const double t_retrigger = t;
+  for (t += kDt; t < t_retrigger + 8.0 - 1e-9; t += kDt) {
+    const auto& out = nav.step(at(t, x1), republish(*u, t));
+    ASSERT_EQ(out.mode, Mode::Recovery) << t;
+    if (t > t_retrigger + 0.5) {  // after the switch's blend: the profile from x1
+      const double phi = navigation::minimumJerkPhase(t - t_retrigger, 8.0).phi;
+      ASSERT_LT((out.desired.position_m - (x1 + phi * (pathPoint(*u, 0) - x1))).norm(), 1e-8) << t;
+    }
+  }
+}
+
+TEST(Navigator, StiffnessFollowsEqUpdate) {
+  Navigator nav({});
+  auto u = neckUpdate(0.0);
+  const Eigen::Vector3d x = pathPoint(*u, 0);
+  u->hands = 2;
+  u->hands_m[0] = x + Eigen::Vector3d(0.0, 0.3, 0.0);
+  u->hands_m[1] = x + Eigen::Vector3d(0.17, 0.0, 0.0);  // the nearer one counts
+  const auto& out = nav.step(at(0.0, x, Eigen::Quaterniond::Identity(), 10.0), u.get());
+  EXPECT_NEAR(out.a_h, navigation::basis(0.17 / 0.2), 1e-12);
+  EXPECT_NEAR(out.a_f, 1.0 - navigation::basis(10.0 / 12.5), 1e-12);
+  EXPECT_NEAR(out.stiffness_scale, (1.0 - out.a_h) * (1.0 - out.a_f), 1e-15);
+  EXPECT_GT(out.a_p, 0.9);  // on the trajectory's first point
+}
+
+// table_mode: q_dn follows q every cycle when guided, every 100 cycles in recovery, held otherwise.
+TEST(Navigator, NullSpaceTargetPerMode) {
+  Navigator nav({});
+  auto u = neckUpdate(0.0);
+  const Eigen::Vector3d far(0.25, 0.05, 0.4);
+  nav.step(at(0.0, far), nullptr);  // waiting: held from entry
+  EXPECT_EQ(nav.step(at(0.5, far), nullptr).q_dn, at(0.0, far).q);
+  u->capture_time_s = 1.0;
+  const auto& entry = nav.step(at(1.0, far), u.get());  // recovery
+  ASSERT_EQ(entry.mode, Mode::Recovery);
+  EXPECT_EQ(entry.q_dn, at(1.0, far).q);
+  double t = 1.0;
+  for (int cycle = 1; cycle <= 250; ++cycle) {
+    t += kDt;
+    const auto& out = nav.step(at(t, far), republish(*u, t));
+    const double updated_at = 1.0 + kDt * (cycle / 100 * 100);
+    EXPECT_LT((out.q_dn - at(updated_at, far).q).norm(), 1e-9) << cycle;
+  }
+  u->capture_time_s = t;
+  u->hands = 1;
+  u->hands_m[0] = far;
+  for (int cycle = 0; cycle < 600; ++cycle) {
+    t += kDt;
+    const auto& out = nav.step(at(t, far), cycle == 0 ? u.get() : republish(*u, t));
+    ASSERT_EQ(out.mode, Mode::HumanGuided);
+    EXPECT_EQ(out.q_dn, at(t, far).q);
+    if (cycle > 500) {
+      EXPECT_LT((out.desired.position_m - far).norm(), 1e-12);  // x_d = x once blended in
+    }
+  }
+}
+
+TEST(Navigator, BadInputChangesNothing) {
+  Navigator nav({});
+  const Eigen::Vector3d x(0.3, 0.1, 0.5);
+  const auto before = nav.step(at(1.0, x), nullptr);
+  auto nan_input = at(1.001, x);
+  nan_input.fz_probe_N = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(nav.step(nan_input, nullptr).status, navigation::NavigationStatus::NotFinite);
+  EXPECT_EQ(nav.step(at(1.0, x), nullptr).status, navigation::NavigationStatus::TimeNotIncreasing);
+  EXPECT_LT((nav.output().desired.position_m - before.desired.position_m).norm(), 1e-15);
+
+  auto u = neckUpdate(1.002);
+  u->path_position_m[7].x() = std::numeric_limits<double>::infinity();
+  const auto& out = nav.step(at(1.002, x), u.get());
+  EXPECT_EQ(out.status, navigation::NavigationStatus::Ok);
+  EXPECT_TRUE(out.update_rejected);
+  EXPECT_FALSE(out.trajectory_available);
+
+  auto good = neckUpdate(2.0), older = neckUpdate(1.5);
+  EXPECT_TRUE(nav.step(at(2.0, x), good.get()).trajectory_available);
+  EXPECT_TRUE(nav.step(at(2.001, x), older.get()).update_rejected);
+}
+
+// While scanning, the scan frame's motion and the progress along the path are fed forward in ẋ_d.
+TEST(Navigator, FeedForwardOfAMovingNeck) {
+  Navigator nav({});
+  const Eigen::Vector3d v(0.02, -0.01, 0.0);  // the patient drifts at 2.2 cm/s
+  auto u = neckUpdate(0.0);
+  const Eigen::Vector3d origin0 = u->frame_origin_m;
+  double next_capture = 0.0;
+  for (double t = 0.0; t < 6.0; t += kDt) {
+    const TrajectoryUpdate* fresh = nullptr;
+    if (t >= next_capture + 0.05) {  // 30 Hz, 50 ms latency
+      u->capture_time_s = next_capture;
+      u->frame_origin_m = origin0 + v * next_capture;
+      fresh = u.get();
+      next_capture += 1.0 / 30.0;
+    }
+    // The probe sits 2 cm above x_d(t_p), in contact with 10 N: scanning.
+    const Eigen::Vector3d on_path = origin0 + v * t + u->frame_orientation * u->path_position_m[0];
+    const auto& out =
+        nav.step(at(t, on_path + Eigen::Vector3d(-0.02, 0, 0), Eigen::Quaterniond::Identity(), 10.0), fresh);
+    if (t > 5.0) {
+      ASSERT_EQ(out.mode, Mode::Scanning);
+      const Eigen::Vector3d along = u->frame_orientation * Eigen::Vector3d(0.06 / 30.0, 0, 0);
+      EXPECT_LT((out.desired.velocity.head<3>() - (v + along)).norm(), 2e-4) << t;
+      EXPECT_LT(out.desired.acceleration.head<3>().norm(), 0.05) << t;
+      EXPECT_LT(out.desired.velocity.tail<3>().norm(), 1e-6);
+    }
+  }
+}
