@@ -151,9 +151,11 @@ std::string EvaluationReport::toText() const {
   row("x-axis error", x_axis_error_deg, "deg");
   row("y-axis error", y_axis_error_deg, "deg");
   row("probe position error", pose_error_mm, "mm");
-  s << "  head angle: RMS error " << head_angle_rms_deg << " deg, lag "
-    << (head_angle_lag_ms ? std::to_string(*head_angle_lag_ms) + " ms" : std::string("n/a (head still)"))
-    << '\n';
+  s << "  head angle: RMS error " << head_angle_rms_deg << " deg, lag ";
+  if (head_angle_lag_ms)
+    s << std::lround(*head_angle_lag_ms) << " ms (negative: the estimate leads)\n";
+  else
+    s << "n/a (head still)\n";
   return s.str();
 }
 
