@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 SAMPLE := data/samples/restless
 
-.PHONY: deps build demo test consumer sample clean
+.PHONY: deps build demo test tsan consumer sample clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -17,17 +17,24 @@ demo: build
 	$(BUILD)/apps/sonopath process $(SAMPLE) --out out/demo
 	$(BUILD)/apps/sonopath evaluate out/demo --truth $(SAMPLE)/ground_truth.json
 
-# Every test, then a tiny project built against the installed package (find_package(sonopath)).
+# Every test, the wait-free buffer under ThreadSanitizer, then a tiny project built against the installed
+# package (find_package(sonopath)).
 test: build
 	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure
+	$(MAKE) tsan
 	$(MAKE) consumer
+
+tsan: deps
+	cmake -S tests/tsan -B $(BUILD)/tsan -G Ninja
+	cmake --build $(BUILD)/tsan
+	cd $(BUILD)/tsan && ctest --output-on-failure
 
 consumer:
 	cmake --install $(BUILD) --prefix $(CURDIR)/$(BUILD)/install-test
 	cmake -S tests/consumer -B $(BUILD)/consumer -G Ninja -DCMAKE_BUILD_TYPE=Release \
 	  -DCMAKE_PREFIX_PATH=$(CURDIR)/$(BUILD)/install-test
 	cmake --build $(BUILD)/consumer
-	$(BUILD)/consumer/sonopath_consumer $(CURDIR)/$(BUILD)/install-test/share/sonopath/calibration/azure-kinect-calibration-001514394512.json
+	$(BUILD)/consumer/sonopath_consumer $(CURDIR)/$(BUILD)/install-test/share/sonopath
 
 # Regenerates the bundled sample (deterministic for the seed).
 sample: build

@@ -5,3 +5,8 @@ target_link_libraries(perception_benchmark PRIVATE sonopath::perception sonopath
 target_compile_definitions(perception_benchmark PRIVATE
   SONOPATH_CALIBRATION_FILE="${PROJECT_SOURCE_DIR}/data/calibration/azure-kinect-calibration-001514394512.json")
 sonopath_warnings(perception_benchmark)
+
+add_executable(control_benchmark control_benchmark.cpp)
+target_link_libraries(control_benchmark PRIVATE sonopath::control benchmark::benchmark)
+target_compile_definitions(control_benchmark PRIVATE SONOPATH_ROBOT_URDF="${PROJECT_SOURCE_DIR}/data/robots/panda.urdf")
+sonopath_warnings(control_benchmark)

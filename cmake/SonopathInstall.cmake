@@ -14,7 +14,7 @@ endforeach()
 if(SONOPATH_BUILD_APPS)
   install(TARGETS sonopath RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/calibration ${PROJECT_SOURCE_DIR}/data/config
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/calibration ${PROJECT_SOURCE_DIR}/data/config ${PROJECT_SOURCE_DIR}/data/robots
   DESTINATION ${CMAKE_INSTALL_DATADIR}/sonopath)
 install(EXPORT sonopathTargets NAMESPACE sonopath:: DESTINATION ${SONOPATH_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/sonopathConfig.cmake.in

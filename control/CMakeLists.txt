@@ -1,8 +1,9 @@
-# Header-only so far: the controller of a later issue adds its sources here.
-add_library(sonopath_control INTERFACE)
-add_library(sonopath::control ALIAS sonopath_control)
-set_target_properties(sonopath_control PROPERTIES EXPORT_NAME control)
-target_include_directories(sonopath_control INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(sonopath_control INTERFACE sonopath::core Eigen3::Eigen)
+sonopath_module(control
+  src/control_cycle.cpp
+  src/controller_params.cpp
+  src/impedance_controller.cpp
+  src/pseudo_inverse.cpp
+  src/robot_model.cpp)
+target_link_libraries(sonopath_control PUBLIC sonopath::core sonopath::navigation Eigen3::Eigen
+  PRIVATE ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
+target_include_directories(sonopath_control SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libpcl-dev libcgal-dev libopencv-dev
   libyaml-cpp-dev nlohmann-json3-dev
   libmujoco-dev libosmesa6-dev
+  liborocos-kdl-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -73,5 +73,29 @@ sonopath_test(navigation_realtime_tests
   SOURCES navigation/navigator_realtime_test.cpp navigation/clinic_world.cpp support/allocation_counter.cpp
   LIBS sonopath::navigation
   LABELS unit realtime)
-sonopath_test(control_tests SOURCES control/latest_value_buffer_test.cpp LIBS sonopath::control Threads::Threads
+sonopath_test(control_tests
+  SOURCES
+    control/arm_simulation.cpp
+    control/control_cycle_test.cpp
+    control/controller_params_test.cpp
+    control/impedance_controller_test.cpp
+    control/latest_value_buffer_test.cpp
+    control/pseudo_inverse_test.cpp
+    control/robot_model_test.cpp
+  LIBS sonopath::control urdfdom::urdfdom_model Threads::Threads
   LABELS unit)
+# Real-time rules for the whole 1 kHz cycle: malloc interposed, and Eigen's own allocation check armed in a copy
+# of the control and navigation sources built with EIGEN_RUNTIME_NO_MALLOC.
+get_target_property(control_sources sonopath_control SOURCES)
+get_target_property(navigation_sources sonopath_navigation SOURCES)
+list(TRANSFORM control_sources PREPEND ${PROJECT_SOURCE_DIR}/control/)
+list(TRANSFORM navigation_sources PREPEND ${PROJECT_SOURCE_DIR}/navigation/)
+sonopath_test(control_realtime_tests
+  SOURCES control/control_realtime_test.cpp control/arm_simulation.cpp support/allocation_counter.cpp
+    ${control_sources} ${navigation_sources}
+  LIBS sonopath::core ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
+  LABELS unit realtime)
+target_include_directories(control_realtime_tests PRIVATE
+  ${PROJECT_SOURCE_DIR}/control/include ${PROJECT_SOURCE_DIR}/navigation/include)
+target_compile_definitions(control_realtime_tests PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(control_realtime_tests PRIVATE -UNDEBUG)  # Eigen's check is an eigen_assert

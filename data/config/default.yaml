@@ -27,6 +27,34 @@ navigation:
   recovery_qdn_period_cycles: 100  # table_mode
   switch_debounce_s: 0.05       # scanning ↔ recovery once Algorithm 1's test has held this long (no chatter at ε)
 
+# The arm and its tool (data/robots/README.md).
+robot:
+  urdf: robots/panda.urdf       # relative to the data directory
+  base_link: panda_link0
+  flange_link: panda_link8
+  tool:                         # the probe and its holder, flange frame
+    mass_kg: 0.30
+    com_m: [0.0, 0.0, 0.075]
+    inertia_kgm2: [5.925e-4, 5.925e-4, 6.0e-5]  # principal, about the CoM: a 0.15 m × 0.04 m cylinder
+    tcp_m: [0.0, 0.0, 0.15]     # the probe tip: x of the controller
+
+# The impedance controller (docs/control.md). Pairs are [translational, rotational].
+control:
+  desired_inertia: [3.0, 0.1]          # M_d: kg, kg·m²
+  max_stiffness: [630.0, 30.0]         # K_g: N/m, N·m/rad (≈ 10 N at 1 N/mm tissue, reference/paper-notes.md)
+  max_nullspace_stiffness_per_s2: 25.0 # K_gn
+  damping_floor: [20.0, 1.0]           # C_d never below this (N·s/m, N·m·s/rad): the released arm stops
+  nullspace_damping_floor_per_s: 2.0   # K_vn never below this
+  singular_value_threshold: 0.05       # σ_min(J) below this: damped J⁺
+  max_pseudo_inverse_damping: 0.05     # λ at σ_min = 0
+  safety:
+    max_force_N: 30.0                  # emergency stop above (reference/neck.md: up to 34.5 N in any exam)
+    max_torque_Nm: 4.0
+    max_torque_rate_Nm_per_s: 1000.0   # Panda (reference/panda.md)
+    joint_position_margin_rad: 0.02
+    joint_velocity_fraction: 0.95
+    stop_damping_Nms_per_rad: 5.0
+
 perception:
   artery_angle_rad: 1.0471975511965976   # α_artery = π/3
   joint_filter:

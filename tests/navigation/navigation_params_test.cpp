@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "config_rejection.hpp"
 #include "test_paths.hpp"
 
 using namespace sonopath;
@@ -26,16 +27,9 @@ TEST(NavigationParams, DefaultConfigHoldsThePapersTable) {
 }
 
 TEST(NavigationParams, BadValuesNameTheKey) {
-  for (const char* bad : {"task.a_ht=1.5", "task.T_rec_s=0", "navigation.stale_after_s=-1",
-                          "navigation.recovery_qdn_period_cycles=0", "task.x_bottom_m=0.2"}) {
-    auto tree = core::ConfigTree::fromString("task: {}\n", "test.yaml");
-    tree.applyOverride(bad);
-    try {
-      navigation::NavigationParams::fromConfig(tree);
-      ADD_FAILURE() << bad << " was accepted";
-    } catch (const core::ConfigError& e) {
-      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
-  }
+  testsupport::expectEachOverrideRejectedNamingItsKey(
+      [](const core::ConfigTree& t) { navigation::NavigationParams::fromConfig(t); },
+      {"task.a_ht=1.5", "task.T_rec_s=0", "navigation.stale_after_s=-1",
+       "navigation.recovery_qdn_period_cycles=0", "task.x_bottom_m=0.2",
+       "navigation.switch_debounce_s=-0.1"});
 }

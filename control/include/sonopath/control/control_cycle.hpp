@@ -1,0 +1,42 @@
+#pragma once
+// The whole 1 kHz cycle: newest perception message from the wait-free buffer → robot model at (q, q̇) →
+// navigation (reference, modes, stiffness scale) → impedance controller (torques, safety). Construct it, and
+// the buffer, at set-up (they are large: keep them off the real-time stack); step() is noexcept, lock-free
+// and allocation-free.
+
+#include "sonopath/control/control_output.hpp"
+#include "sonopath/control/impedance_controller.hpp"
+#include "sonopath/control/latest_value_buffer.hpp"
+#include "sonopath/control/robot_model.hpp"
+#include "sonopath/control/robot_state.hpp"
+#include "sonopath/navigation/navigator.hpp"
+#include "sonopath/navigation/trajectory_update.hpp"
+
+namespace sonopath::control {
+
+using TrajectoryBuffer = LatestValueBuffer<navigation::TrajectoryUpdate>;
+
+struct CycleOutput {
+  navigation::NavigationOutput navigation;
+  ControlOutput control;
+  RobotTerms terms;  // the model at this cycle's state (x = TCP pose)
+};
+
+class ControlCycle {
+ public:
+  ControlCycle(const RobotModel& model, const ControllerParams& control,
+               const navigation::NavigationParams& nav, TrajectoryBuffer& perception);
+
+  const CycleOutput& step(const RobotState& state) noexcept;
+  void resetStop() noexcept { controller_.reset(); }
+  const CycleOutput& output() const noexcept { return out_; }
+
+ private:
+  RobotModelData data_;
+  navigation::Navigator navigator_;
+  ImpedanceController controller_;
+  TrajectoryBuffer& perception_;
+  CycleOutput out_;
+};
+
+}  // namespace sonopath::control

@@ -1,0 +1,65 @@
+#pragma once
+// One control cycle's result: the torques in both conventions and a status. Every stop carries its reason and
+// every limit that changed the torque raises a flag; nothing is clamped silently.
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "sonopath/core/joint_vector.hpp"
+
+namespace sonopath::control {
+
+enum class StopReason : std::uint8_t {
+  None,
+  ExternalForce,      // |f_e| above SafetyLimits::max_force_N
+  ExternalTorque,     // |τ_e| above SafetyLimits::max_torque_Nm
+  JointPosition,      // a joint within the margin of its limit
+  JointVelocity,      // a joint faster than the allowed fraction of dq_max
+  NonFiniteInput,     // NaN/Inf in the robot state or the reference
+  NonFiniteOutput,    // the law produced NaN/Inf
+  ModelFailure,       // a KDL solver failed
+  TimeNotIncreasing,  // the cycle's time did not advance
+};
+
+constexpr const char* stopReasonName(StopReason r) noexcept {
+  switch (r) {
+    case StopReason::None:
+      return "none";
+    case StopReason::ExternalForce:
+      return "external_force";
+    case StopReason::ExternalTorque:
+      return "external_torque";
+    case StopReason::JointPosition:
+      return "joint_position";
+    case StopReason::JointVelocity:
+      return "joint_velocity";
+    case StopReason::NonFiniteInput:
+      return "non_finite_input";
+    case StopReason::NonFiniteOutput:
+      return "non_finite_output";
+    case StopReason::ModelFailure:
+      return "model_failure";
+    case StopReason::TimeNotIncreasing:
+      return "time_not_increasing";
+  }
+  return "unknown";
+}
+
+// Bits of ControlOutput::flags.
+inline constexpr std::uint8_t kTorqueLimited = 1 << 0;      // a joint torque was clamped to tau_max
+inline constexpr std::uint8_t kTorqueRateLimited = 1 << 1;  // a torque step was clamped to the rate limit
+inline constexpr std::uint8_t kSingularityDamped = 1 << 2;  // J⁺ was damped (σ_min below the threshold)
+
+struct ControlOutput {
+  core::JointVector tau_full_Nm = core::JointVector::Zero();       // u of eq_controller, gravity included
+  core::JointVector tau_libfranka_Nm = core::JointVector::Zero();  // u − g(q): the robot adds gravity itself
+  bool stopped = false;  // latched until ImpedanceController::reset()
+  StopReason reason = StopReason::None;
+  std::uint8_t flags = 0;
+  // For logs and plots.
+  Eigen::Matrix<double, 6, 1> error = Eigen::Matrix<double, 6, 1>::Zero();  // x̃: position, rotation vector
+  Eigen::Matrix<double, 6, 1> stiffness = Eigen::Matrix<double, 6, 1>::Zero();  // K_d(t), diagonal
+  double fz_probe_N = 0.0;                                                      // ᴱf_z
+};
+
+}  // namespace sonopath::control

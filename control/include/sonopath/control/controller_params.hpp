@@ -1,0 +1,35 @@
+#pragma once
+// The controller's gains and safety limits: section "control" of the system config (docs/control.md says why
+// each default is what it is).
+
+#include <Eigen/Core>
+
+#include "sonopath/core/config_tree.hpp"
+
+namespace sonopath::control {
+
+struct SafetyLimits {
+  double max_force_N = 30.0;   // |f_e| beyond this: emergency stop (the paper's "predefined safety range")
+  double max_torque_Nm = 4.0;  // |τ_e| at the TCP beyond this: emergency stop
+  double max_torque_rate_Nm_per_s = 1000.0;  // Panda, every joint (reference/panda.md)
+  double joint_position_margin_rad = 0.02;   // stop this close to a joint limit
+  double joint_velocity_fraction = 0.95;     // stop above this fraction of dq_max
+  double stop_damping_Nms_per_rad = 5.0;     // joint damping that brings the arm to rest after a stop
+};
+
+struct ControllerParams {
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  Vector6d desired_inertia = (Vector6d() << 3.0, 3.0, 3.0, 0.1, 0.1, 0.1).finished();  // M_d, kg, kg·m²
+  Vector6d max_stiffness =
+      (Vector6d() << 630.0, 630.0, 630.0, 30.0, 30.0, 30.0).finished();  // K_g, N/m, N·m/rad
+  double max_nullspace_stiffness_per_s2 = 25.0;  // K_gn (the null-space law is in accelerations)
+  Vector6d damping_floor = (Vector6d() << 20.0, 20.0, 20.0, 1.0, 1.0, 1.0).finished();  // C_d ≥ this, N·s/m
+  double nullspace_damping_floor_per_s = 2.0;                                           // K_vn ≥ this
+  double singular_value_threshold = 0.05;    // σ_min(J) below this: damped J⁺
+  double max_pseudo_inverse_damping = 0.05;  // λ at σ_min = 0
+  SafetyLimits safety;
+
+  static ControllerParams fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
+};
+
+}  // namespace sonopath::control

@@ -1,0 +1,47 @@
+#pragma once
+// The unified multi-modal impedance controller of the paper, exactly its law:
+//   u = M q̈_c + C q̇ + g − Jᵀ f_e + M J⁺ M_d⁻¹ f_e                                          (eq_controller)
+//   q̈_c = J⁺[ẍ_d − M_d⁻¹(C_d ẋ̃ + K_d(t) x̃) − J̇ q̇] + N(−K_vn q̇ − K_dn(t) q̃),  N = I − J⁺J   (eq_unified)
+//   K_d(t) = (1 − a_h)(1 − a_f) K_g,  K_dn(t) = (1 − a_h)(1 − a_f) K_gn                      (eq_update1/2)
+// so that the closed loop is M_d x̃̈ + C_d x̃̇ + K_d(t) x̃ = f_e (unifiedModel). C_d = 2√(M_d K_d(t)) and
+// K_vn = 2√K_dn(t) are recomputed every cycle — critical damping as K_d(t) varies — above a floor, so that
+// the released arm of the human-guided mode (K_d → 0) comes to rest. With a safety layer; see
+// docs/control.md. step() is noexcept, lock-free and allocation-free.
+
+#include "sonopath/control/control_output.hpp"
+#include "sonopath/control/controller_params.hpp"
+#include "sonopath/control/robot_model.hpp"
+#include "sonopath/control/robot_state.hpp"
+#include "sonopath/navigation/navigator.hpp"
+
+namespace sonopath::control {
+
+class ImpedanceController {
+ public:
+  ImpedanceController(const ControllerParams& params, const JointLimits& limits) noexcept;
+
+  // One cycle: the robot's state, its model terms at that state, and navigation's reference for this cycle.
+  const ControlOutput& step(const RobotState& state, const RobotTerms& terms,
+                            const navigation::NavigationOutput& reference) noexcept;
+  // A cycle that cannot compute the law (bad input, model failure): stop with `reason`. `terms` may be null.
+  const ControlOutput& fail(const RobotState& state, const RobotTerms* terms, StopReason reason) noexcept;
+  // Leave a latched stop (an operator's decision, never automatic).
+  void reset() noexcept;
+
+  const ControlOutput& output() const noexcept { return out_; }
+  const ControllerParams& params() const noexcept { return p_; }
+
+ private:
+  bool checkSafety(const RobotState& state) noexcept;
+  void finish(const RobotState& state, const RobotTerms* terms, const core::JointVector& tau_full) noexcept;
+
+  ControllerParams p_;
+  JointLimits limits_;
+  ControlOutput out_;
+  core::JointVector last_tau_ = core::JointVector::Zero();
+  core::JointVector last_gravity_ = core::JointVector::Zero();  // of the last cycle with a usable model
+  double last_time_s_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace sonopath::control

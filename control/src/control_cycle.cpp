@@ -1,0 +1,37 @@
+#include "sonopath/control/control_cycle.hpp"
+
+namespace sonopath::control {
+
+ControlCycle::ControlCycle(const RobotModel& model, const ControllerParams& control,
+                           const navigation::NavigationParams& nav, TrajectoryBuffer& perception)
+    : data_(model), navigator_(nav), controller_(control, model.limits()), perception_(perception) {}
+
+const CycleOutput& ControlCycle::step(const RobotState& s) noexcept {
+  bool fresh = false;
+  const navigation::TrajectoryUpdate* newest = perception_.readLatest(&fresh);
+  if (!(s.q.allFinite() && s.dq.allFinite())) {
+    out_.control = controller_.fail(s, nullptr, StopReason::NonFiniteInput);
+    return out_;
+  }
+  if (!data_.compute(s.q, s.dq, out_.terms)) {
+    out_.control = controller_.fail(s, nullptr, StopReason::ModelFailure);
+    return out_;
+  }
+  navigation::NavigationInput in;
+  in.time_s = s.time_s;
+  in.probe_position_m = out_.terms.tcp_position_m;
+  in.probe_orientation = out_.terms.tcp_orientation;
+  in.q = s.q;
+  in.fz_probe_N = probePushForce(s.wrench_ext_base, out_.terms.tcp_orientation);
+  out_.navigation = navigator_.step(in, fresh ? newest : nullptr);
+  if (out_.navigation.status == navigation::NavigationStatus::Ok)
+    out_.control = controller_.step(s, out_.terms, out_.navigation);
+  else
+    out_.control = controller_.fail(s, &out_.terms,
+                                    out_.navigation.status == navigation::NavigationStatus::NotFinite
+                                        ? StopReason::NonFiniteInput
+                                        : StopReason::TimeNotIncreasing);
+  return out_;
+}
+
+}  // namespace sonopath::control

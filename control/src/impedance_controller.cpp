@@ -1,0 +1,147 @@
+#include "sonopath/control/impedance_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sonopath/control/pseudo_inverse.hpp"
+#include "sonopath/core/so3.hpp"
+
+namespace sonopath::control {
+
+namespace {
+
+bool finite(const RobotState& s) noexcept {
+  return std::isfinite(s.time_s) && s.q.allFinite() && s.dq.allFinite() && s.wrench_ext_base.allFinite();
+}
+
+bool finite(const navigation::NavigationOutput& r) noexcept {
+  const auto& d = r.desired;
+  return d.position_m.allFinite() && d.orientation.coeffs().allFinite() && d.velocity.allFinite() &&
+         d.acceleration.allFinite() && r.q_dn.allFinite() && std::isfinite(r.stiffness_scale);
+}
+
+}  // namespace
+
+ImpedanceController::ImpedanceController(const ControllerParams& params, const JointLimits& limits) noexcept
+    : p_(params), limits_(limits) {}
+
+void ImpedanceController::reset() noexcept {
+  out_.stopped = false;
+  out_.reason = StopReason::None;
+}
+
+bool ImpedanceController::checkSafety(const RobotState& s) noexcept {
+  const SafetyLimits& l = p_.safety;
+  StopReason r = StopReason::None;
+  if (s.wrench_ext_base.head<3>().norm() > l.max_force_N) {
+    r = StopReason::ExternalForce;
+  } else if (s.wrench_ext_base.tail<3>().norm() > l.max_torque_Nm) {
+    r = StopReason::ExternalTorque;
+  } else if (((s.q - limits_.q_min).array() < l.joint_position_margin_rad).any() ||
+             ((limits_.q_max - s.q).array() < l.joint_position_margin_rad).any()) {
+    r = StopReason::JointPosition;
+  } else if ((s.dq.array().abs() > l.joint_velocity_fraction * limits_.dq_max.array()).any()) {
+    r = StopReason::JointVelocity;
+  }
+  if (r == StopReason::None) return true;
+  out_.stopped = true;
+  out_.reason = r;
+  return false;
+}
+
+const ControlOutput& ImpedanceController::fail(const RobotState& s, const RobotTerms* terms,
+                                               StopReason reason) noexcept {
+  if (!out_.stopped) {
+    out_.stopped = true;
+    out_.reason = reason;
+  }
+  out_.flags = 0;
+  // Stopped: gravity compensation and joint damping bring the arm to rest. Without a usable state, the last
+  // known gravity torques hold the arm (libfranka's convention: zero).
+  if (terms && s.dq.allFinite())
+    finish(s, terms, terms->gravity - p_.safety.stop_damping_Nms_per_rad * s.dq);
+  else
+    finish(s, nullptr, last_gravity_);
+  return out_;
+}
+
+void ImpedanceController::finish(const RobotState& s, const RobotTerms* terms,
+                                 const core::JointVector& tau_full) noexcept {
+  core::JointVector tau = tau_full;
+  for (int i = 0; i < core::kJoints; ++i) {
+    if (std::abs(tau[i]) > limits_.tau_max[i]) {
+      tau[i] = std::clamp(tau[i], -limits_.tau_max[i], limits_.tau_max[i]);
+      out_.flags |= kTorqueLimited;
+    }
+  }
+  // The rate limit applies from the previous cycle's command; the first command starts from gravity
+  // compensation (libfranka: a torque controller starts at τ_d = 0).
+  const double dt = started_ ? s.time_s - last_time_s_ : 0.0;
+  const core::JointVector from = started_ ? last_tau_ : (terms ? terms->gravity : last_gravity_);
+  if (std::isfinite(dt) && dt > 0.0) {
+    const double max_step = p_.safety.max_torque_rate_Nm_per_s * dt;
+    for (int i = 0; i < core::kJoints; ++i) {
+      const double step = tau[i] - from[i];
+      if (std::abs(step) > max_step) {
+        tau[i] = from[i] + std::copysign(max_step, step);
+        out_.flags |= kTorqueRateLimited;
+      }
+    }
+  }
+  if (terms) last_gravity_ = terms->gravity;
+  out_.tau_full_Nm = tau;
+  out_.tau_libfranka_Nm = tau - last_gravity_;
+  last_tau_ = tau;
+  if (std::isfinite(s.time_s)) last_time_s_ = s.time_s;
+  started_ = true;
+}
+
+const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotTerms& terms,
+                                               const navigation::NavigationOutput& ref) noexcept {
+  if (!finite(s) || !finite(ref)) return fail(s, nullptr, StopReason::NonFiniteInput);
+  if (started_ && !(s.time_s > last_time_s_)) return fail(s, &terms, StopReason::TimeNotIncreasing);
+  out_.fz_probe_N = probePushForce(s.wrench_ext_base, terms.tcp_orientation);
+  if (out_.stopped || !checkSafety(s)) return fail(s, &terms, out_.reason);
+  out_.flags = 0;
+
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  const Jacobian& j = terms.jacobian;
+  const auto& d = ref.desired;
+  // x̃ = x − x_d; its orientation part is the rotation vector of R R_dᵀ, the SO(3) error used throughout.
+  Vector6d e, de;
+  e.head<3>() = terms.tcp_position_m - d.position_m;
+  e.tail<3>() = core::orientationError(terms.tcp_orientation, d.orientation);
+  de = j * s.dq - d.velocity;
+
+  // eq_update1, eq_update2; critical damping at the current stiffness, above a floor.
+  const double scale = std::clamp(ref.stiffness_scale, 0.0, 1.0);
+  const Vector6d k = scale * p_.max_stiffness;
+  const Vector6d c = (2.0 * (p_.desired_inertia.cwiseProduct(k)).cwiseSqrt()).cwiseMax(p_.damping_floor);
+  const double k_n = scale * p_.max_nullspace_stiffness_per_s2;
+  const double c_n = std::max(2.0 * std::sqrt(k_n), p_.nullspace_damping_floor_per_s);
+
+  const PseudoInverse pinv =
+      dampedPseudoInverse(j, p_.singular_value_threshold, p_.max_pseudo_inverse_damping);
+  const auto& j_pinv = pinv.matrix;
+  if (pinv.damped) out_.flags |= kSingularityDamped;
+  const JointMatrix n = JointMatrix::Identity() - j_pinv * j;
+  const Vector6d& f_e = s.wrench_ext_base;
+  const Vector6d md_inv_fe = f_e.cwiseQuotient(p_.desired_inertia);
+
+  // eq_unified
+  const Vector6d task_accel = d.acceleration -
+                              (c.cwiseProduct(de) + k.cwiseProduct(e)).cwiseQuotient(p_.desired_inertia) -
+                              terms.jacobian_dot_qdot;
+  const core::JointVector qdd_c = j_pinv * task_accel + n * (-c_n * s.dq - k_n * (s.q - ref.q_dn));
+  // eq_controller
+  const core::JointVector u = terms.mass * qdd_c + terms.coriolis + terms.gravity - j.transpose() * f_e +
+                              terms.mass * (j_pinv * md_inv_fe);
+
+  out_.error = e;
+  out_.stiffness = k;
+  if (!u.allFinite()) return fail(s, &terms, StopReason::NonFiniteOutput);
+  finish(s, &terms, u);
+  return out_;
+}
+
+}  // namespace sonopath::control

@@ -1,0 +1,70 @@
+#include "sonopath/control/control_cycle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "arm_simulation.hpp"
+#include "test_paths.hpp"
+
+using namespace sonopath;
+using core::JointVector;
+
+namespace {
+
+constexpr double kDt = 1e-3;
+
+JointVector home() {
+  return (JointVector() << 0, 0, 0, -M_PI / 2, 0, M_PI / 2, -M_PI / 4).finished();
+}
+
+}  // namespace
+
+// The whole cycle: nothing from perception → waiting, holding the pose; a trajectory arrives through the
+// wait-free buffer → recovery toward it; the camera stops → waiting again once the reference is stale.
+TEST(ControlCycle, PerceptionDrivesTheModesThroughTheBuffer) {
+  const auto model =
+      control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
+  auto buffer = std::make_unique<control::TrajectoryBuffer>();
+  auto cycle = std::make_unique<control::ControlCycle>(model, control::ControllerParams{},
+                                                       navigation::NavigationParams{}, *buffer);
+  testsupport::ArmSimulation arm(model, home());
+  const Eigen::Vector3d start = arm.terms().tcp_position_m;
+
+  // A neck 10 cm in front of the probe: its first trajectory point 10 cm away along base x.
+  const auto publish = [&](double t) {
+    auto& u = buffer->writeSlot();
+    u.capture_time_s = t;
+    u.frame_valid = u.path_valid = true;
+    u.frame_origin_m = start + Eigen::Vector3d(0.10, 0.0, -0.01);
+    u.frame_orientation = arm.terms().tcp_orientation;
+    u.path_points = 2;
+    u.path_position_m[0] = Eigen::Vector3d(0.0, 0.0, 0.01);
+    u.path_position_m[1] = Eigen::Vector3d(0.0, 0.01, 0.01);
+    u.path_orientation[0] = u.path_orientation[1] = Eigen::Quaterniond::Identity();
+    u.hands = 0;
+    buffer->publish();
+  };
+
+  navigation::Mode mode_at_1s{}, mode_at_5s{}, mode_at_8s{};
+  for (int k = 0; k < 8000; ++k) {
+    const double t = k * kDt;
+    if (t >= 1.0 && t < 6.0 && k % 33 == 0) publish(t);
+    control::RobotState s = arm.state();
+    s.time_s = t;
+    const auto& out = cycle->step(s);
+    ASSERT_FALSE(out.control.stopped) << control::stopReasonName(out.control.reason) << " at " << t;
+    if (k == 999) mode_at_1s = out.navigation.mode;
+    if (k == 4999) mode_at_5s = out.navigation.mode;
+    if (k == 7999) mode_at_8s = out.navigation.mode;
+    arm.step(out.control.tau_full_Nm, control::Vector6d::Zero(), kDt);
+    if (t < 1.0) {
+      ASSERT_LT((arm.terms().tcp_position_m - start).norm(), 1e-3);  // waiting holds still
+    }
+  }
+  EXPECT_EQ(mode_at_1s, navigation::Mode::Waiting);
+  EXPECT_EQ(mode_at_5s, navigation::Mode::Recovery);  // 4 s into an 8 s minimum-jerk approach
+  EXPECT_EQ(mode_at_8s, navigation::Mode::Waiting);   // camera gone since 6 s
+  // Half way through the approach, the probe has come half the way (φ(0.5) = 0.5) toward the target.
+  EXPECT_GT((arm.terms().tcp_position_m - start).x(), 0.03);
+}

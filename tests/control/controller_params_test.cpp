@@ -1,0 +1,38 @@
+#include "sonopath/control/controller_params.hpp"
+
+#include <gtest/gtest.h>
+
+#include "config_rejection.hpp"
+#include "sonopath/control/robot_model.hpp"
+#include "test_paths.hpp"
+
+using namespace sonopath;
+
+TEST(ControllerParams, DefaultConfigIsTheDocumentedOne) {
+  const auto tree =
+      core::ConfigTree::fromFile(std::string(sonopath::test::kDataDir) + "/config/default.yaml");
+  const auto p = control::ControllerParams::fromConfig(tree);
+  const control::ControllerParams built_in;
+  EXPECT_EQ(p.desired_inertia, built_in.desired_inertia);
+  EXPECT_EQ(p.max_stiffness, built_in.max_stiffness);
+  EXPECT_EQ(p.damping_floor, built_in.damping_floor);
+  EXPECT_DOUBLE_EQ(p.max_stiffness[0], 630.0);
+  EXPECT_DOUBLE_EQ(p.max_stiffness[3], 30.0);
+  EXPECT_DOUBLE_EQ(p.safety.max_force_N, 30.0);
+  EXPECT_DOUBLE_EQ(p.safety.max_torque_rate_Nm_per_s, 1000.0);
+  const auto tool = control::ToolParams::fromConfig(tree);
+  EXPECT_DOUBLE_EQ(tool.mass_kg, control::ToolParams{}.mass_kg);
+  EXPECT_EQ(tool.tcp_m, control::ToolParams{}.tcp_m);
+  const auto model = control::RobotModel::fromConfig(tree, sonopath::test::kDataDir);
+  EXPECT_NEAR(model.movingMass(), 16.062132 + 0.3, 1e-9);
+}
+
+TEST(ControllerParams, BadValuesNameTheKey) {
+  testsupport::expectEachOverrideRejectedNamingItsKey(
+      [](const core::ConfigTree& t) { control::ControllerParams::fromConfig(t); },
+      {"control.max_stiffness=[600]", "control.desired_inertia=[3, -1]", "control.safety.max_force_N=0",
+       "control.safety.joint_velocity_fraction=1.5"});
+  testsupport::expectEachOverrideRejectedNamingItsKey(
+      [](const core::ConfigTree& t) { control::ToolParams::fromConfig(t); },
+      {"robot.tool.inertia_kgm2=[1, 0.1, 0.1]", "robot.tool.mass_kg=-1", "robot.tool.tcp_m=[0, 0.15]"});
+}

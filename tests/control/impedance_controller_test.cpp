@@ -1,0 +1,269 @@
+#include "sonopath/control/impedance_controller.hpp"
+
+#include "sonopath/control/pseudo_inverse.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "arm_simulation.hpp"
+#include "sonopath/core/so3.hpp"
+#include "test_paths.hpp"
+
+using namespace sonopath;
+using control::StopReason;
+using core::JointVector;
+using Vector6d = control::Vector6d;
+
+namespace {
+
+constexpr double kDt = 1e-3;
+
+JointVector home() {
+  return (JointVector() << 0, 0, 0, -M_PI / 2, 0, M_PI / 2, -M_PI / 4).finished();
+}
+
+const control::RobotModel& model() {
+  static const auto m =
+      control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
+  return m;
+}
+
+// A reference that holds the given pose, at full stiffness.
+navigation::NavigationOutput holding(const control::RobotTerms& t, const JointVector& q_dn) {
+  navigation::NavigationOutput r;
+  r.desired.position_m = t.tcp_position_m;
+  r.desired.orientation = t.tcp_orientation;
+  r.stiffness_scale = 1.0;
+  r.q_dn = q_dn;
+  return r;
+}
+
+Vector6d criticalDamping(const control::ControllerParams& p, const Vector6d& k) {
+  return (2.0 * p.desired_inertia.cwiseProduct(k).cwiseSqrt()).cwiseMax(p.damping_floor);
+}
+
+}  // namespace
+
+// unifiedModel on the model itself: with the controller in the loop of eq_dyn and a known wrench acting,
+// M_d x̃̈ + C_d x̃̇ + K_d(t) x̃ = f_e holds at every cycle, while x_d moves and K_d(t) varies.
+TEST(ImpedanceController, ClosedLoopIsTheUnifiedImpedanceModel) {
+  const control::ControllerParams p;
+  control::ImpedanceController ctrl(p, model().limits());
+  testsupport::ArmSimulation arm(model(), home());
+  const control::RobotTerms t0 = arm.terms();
+  Vector6d wrench;
+  wrench << 3.0, -2.0, 5.0, 0.1, 0.0, -0.05;
+  const Eigen::Vector3d dir(1.0, 0.5, -0.3);
+  double worst = 0.0, worst_rot = 0.0, max_error = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const double t = k * kDt;
+    // Everything starts at rest and smoothly (within the torque-rate limit): the wrench fades in over 1 s,
+    // x_d swings 2 cm back and forth along `dir`, the stiffness scale sinks from 1 to 0.3 and back.
+    const Vector6d f_e = 0.5 * (1.0 - std::cos(M_PI * std::min(t, 1.0))) * wrench;
+    navigation::NavigationOutput r = holding(t0, home());
+    const double w = M_PI;
+    r.desired.position_m += 0.01 * (1.0 - std::cos(w * t)) * dir;
+    r.desired.velocity.head<3>() = 0.01 * w * std::sin(w * t) * dir;
+    r.desired.acceleration.head<3>() = 0.01 * w * w * std::cos(w * t) * dir;
+    r.stiffness_scale = 0.65 + 0.35 * std::cos(0.5 * w * t);
+    control::RobotState s = arm.state();
+    s.wrench_ext_base = f_e;
+    s.time_s = t;
+    const auto& out = ctrl.step(s, arm.terms(), r);
+    ASSERT_FALSE(out.stopped) << control::stopReasonName(out.reason);
+    ASSERT_EQ(out.flags, 0) << t;  // no limit touched: the law acts unaltered
+    // ẍ = J q̈ + J̇ q̇ with q̈ from eq_dyn under this torque.
+    const JointVector qdd = arm.acceleration(out.tau_full_Nm, f_e);
+    const Vector6d xdd = arm.terms().jacobian * qdd + arm.terms().jacobian_dot_qdot;
+    const Vector6d xd = arm.terms().jacobian * s.dq;
+    const Vector6d k_d = r.stiffness_scale * p.max_stiffness;
+    const Vector6d residual = p.desired_inertia.cwiseProduct(xdd - r.desired.acceleration) +
+                              criticalDamping(p, k_d).cwiseProduct(xd - r.desired.velocity) +
+                              k_d.cwiseProduct(out.error) - f_e;
+    worst = std::max(worst, residual.head<3>().norm());
+    worst_rot = std::max(worst_rot, residual.tail<3>().norm());
+    max_error = std::max(max_error, out.error.head<3>().norm());
+    arm.step(out.tau_full_Nm, f_e, kDt);
+  }
+  RecordProperty("residual_force_N", ::testing::PrintToString(worst));
+  RecordProperty("residual_torque_Nm", ::testing::PrintToString(worst_rot));
+  EXPECT_LT(worst, 1e-9);      // N, against f_e of 6 N and spring forces of several N (measured ≈ 4e-14)
+  EXPECT_LT(worst_rot, 1e-9);  // N·m
+  // The wrench displaces the probe by ≈ |f|/K_d: a real deflection, not a frozen arm.
+  EXPECT_GT(max_error, 0.005);
+}
+
+TEST(ImpedanceController, NullSpaceMotionDoesNotMoveTheProbe) {
+  const control::ControllerParams p;
+  control::ImpedanceController ctrl(p, model().limits());
+  testsupport::ArmSimulation arm(model(), home());
+  const control::RobotTerms t0 = arm.terms();
+  JointVector q_dn = home();
+  q_dn[0] += 0.4;  // a different elbow position for the same probe pose
+  q_dn[2] -= 0.4;
+  for (int k = 0; k < 3000; ++k) {
+    control::RobotState s = arm.state();
+    s.time_s = k * kDt;
+    const auto& out = ctrl.step(s, arm.terms(), holding(t0, q_dn));
+    ASSERT_FALSE(out.stopped);
+    arm.step(out.tau_full_Nm, Vector6d::Zero(), kDt);
+  }
+  RecordProperty("null_space_joint_motion_rad", ::testing::PrintToString((arm.state().q - home()).norm()));
+  RecordProperty("null_space_tip_drift_m",
+                 ::testing::PrintToString((arm.terms().tcp_position_m - t0.tcp_position_m).norm()));
+  EXPECT_GT((arm.state().q - home()).norm(), 0.2);                           // the joints moved …
+  EXPECT_LT((arm.terms().tcp_position_m - t0.tcp_position_m).norm(), 1e-9);  // … the probe did not
+  EXPECT_LT(core::orientationError(arm.terms().tcp_orientation, t0.tcp_orientation).norm(), 1e-9);
+}
+
+TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
+  // Human-guided: K_d = 0, x_d = x at rest, so M_d ẍ + C_d ẋ = f_e with the damping floor.
+  const control::ControllerParams p;
+  control::ImpedanceController ctrl(p, model().limits());
+  testsupport::ArmSimulation arm(model(), home());
+  double peak_speed = 0.0;
+  for (int k = 0; k < 4000; ++k) {
+    navigation::NavigationOutput r = holding(arm.terms(), arm.state().q);
+    r.stiffness_scale = 0.0;
+    const Vector6d f_e =
+        k < 300 ? (Vector6d() << 4.0, 0, 0, 0, 0, 0).finished() : Vector6d::Zero();  // a shove
+    control::RobotState s = arm.state();
+    s.time_s = k * kDt;
+    s.wrench_ext_base = f_e;
+    const auto& out = ctrl.step(s, arm.terms(), r);
+    ASSERT_FALSE(out.stopped) << control::stopReasonName(out.reason) << " at " << s.time_s;
+    EXPECT_TRUE(out.stiffness.isZero());
+    peak_speed = std::max(peak_speed, (arm.terms().jacobian * s.dq).head<3>().norm());
+    arm.step(out.tau_full_Nm, f_e, kDt);
+  }
+  EXPECT_GT(peak_speed, 0.1);  // the shove moved it (terminal speed |f|/C_d = 0.2 m/s) …
+  const Vector6d v = arm.terms().jacobian * arm.state().dq;
+  EXPECT_LT(v.head<3>().norm(),
+            1e-3);  // … and it stopped on its own  // at rest again (time constant M_d/C_d = 0.15 s)
+  EXPECT_LT(arm.state().dq.norm(), 0.02);
+}
+
+TEST(ImpedanceController, WrenchSignConventions) {
+  // The skin pushes the probe back with 10 N along −z of the probe: the probe presses with ᴱf_z = +10 N.
+  const Eigen::Quaterniond probe(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()));
+  Vector6d f_e = Vector6d::Zero();
+  f_e.head<3>() = -10.0 * (probe * Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(control::probePushForce(f_e, probe), 10.0, 1e-12);
+  // libfranka reports what the robot exerts on the environment: the opposite.
+  std::array<double, 6> libfranka{};
+  for (int i = 0; i < 6; ++i) libfranka[static_cast<std::size_t>(i)] = -f_e[i];
+  EXPECT_LT((control::externalWrenchFromLibfranka(libfranka) - f_e).norm(), 1e-15);
+  // And the controller reports ᴱf_z from the state it is given.
+  control::ImpedanceController ctrl({}, model().limits());
+  testsupport::ArmSimulation arm(model(), home());
+  control::RobotState s = arm.state();
+  s.wrench_ext_base.head<3>() = -10.0 * (arm.terms().tcp_orientation * Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(ctrl.step(s, arm.terms(), holding(arm.terms(), home())).fz_probe_N, 10.0, 1e-9);
+  // A known wrench yields the matching torques: Jᵀ f_e enters the law with the sign of eq_controller.
+  const control::RobotTerms t = arm.terms();
+  navigation::NavigationOutput r = holding(t, home());
+  control::ImpedanceController a({}, model().limits()), b({}, model().limits());
+  control::RobotState s0 = arm.state(), s1 = arm.state();
+  s1.wrench_ext_base << 0, 0, -5.0, 0, 0, 0;
+  const JointVector u0 = a.step(s0, t, r).tau_full_Nm, u1 = b.step(s1, t, r).tau_full_Nm;
+  const control::ControllerParams p;
+  const JointVector expected = -t.jacobian.transpose() * s1.wrench_ext_base +
+                               t.mass * (control::dampedPseudoInverse(t.jacobian, 0.05, 0.05).matrix *
+                                         s1.wrench_ext_base.cwiseQuotient(p.desired_inertia));
+  EXPECT_LT(((u1 - u0) - expected).norm(), 1e-9);
+}
+
+namespace {
+
+struct SafetyCase {
+  const char* name;
+  StopReason expected;
+  void (*craft)(control::RobotState&, navigation::NavigationOutput&);
+};
+
+void PrintTo(const SafetyCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
+class Safety : public ::testing::TestWithParam<SafetyCase> {};
+
+}  // namespace
+
+TEST_P(Safety, EachStopReasonFromACraftedInput) {
+  const SafetyCase& c = GetParam();
+  control::ImpedanceController ctrl({}, model().limits());
+  testsupport::ArmSimulation arm(model(), home());
+  control::RobotState s = arm.state();
+  navigation::NavigationOutput r = holding(arm.terms(), home());
+  ASSERT_FALSE(ctrl.step(s, arm.terms(), r).stopped);
+  s.time_s += kDt;
+  c.craft(s, r);
+  const auto& out = ctrl.step(s, arm.terms(), r);
+  EXPECT_TRUE(out.stopped);
+  EXPECT_EQ(out.reason, c.expected) << control::stopReasonName(out.reason);
+  EXPECT_TRUE(out.tau_full_Nm.allFinite());
+  // Latched: a good input does not restart the robot, only reset() does.
+  control::RobotState good = arm.state();
+  good.time_s = s.time_s + kDt;
+  if (!std::isfinite(good.time_s)) good.time_s = 1.0;
+  EXPECT_TRUE(ctrl.step(good, arm.terms(), holding(arm.terms(), home())).stopped);
+  EXPECT_EQ(ctrl.output().reason, c.expected);
+  ctrl.reset();
+  good.time_s += kDt;
+  EXPECT_FALSE(ctrl.step(good, arm.terms(), holding(arm.terms(), home())).stopped);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Control, Safety,
+    ::testing::Values(
+        SafetyCase{
+            "force", StopReason::ExternalForce,
+            [](control::RobotState& s, navigation::NavigationOutput&) { s.wrench_ext_base[1] = 31.0; }},
+        SafetyCase{"torque", StopReason::ExternalTorque,
+                   [](control::RobotState& s, navigation::NavigationOutput&) { s.wrench_ext_base[5] = 4.5; }},
+        SafetyCase{"joint_position", StopReason::JointPosition,
+                   [](control::RobotState& s, navigation::NavigationOutput&) { s.q[5] = 3.74; }},
+        SafetyCase{"joint_velocity", StopReason::JointVelocity,
+                   [](control::RobotState& s, navigation::NavigationOutput&) { s.dq[4] = -2.5; }},
+        SafetyCase{"nan_state", StopReason::NonFiniteInput,
+                   [](control::RobotState& s, navigation::NavigationOutput&) {
+                     s.dq[2] = std::numeric_limits<double>::quiet_NaN();
+                   }},
+        SafetyCase{"inf_reference", StopReason::NonFiniteInput,
+                   [](control::RobotState&, navigation::NavigationOutput& r) {
+                     r.desired.acceleration[0] = std::numeric_limits<double>::infinity();
+                   }},
+        SafetyCase{
+            "overflowing_law", StopReason::NonFiniteOutput,
+            [](control::RobotState&, navigation::NavigationOutput& r) { r.desired.acceleration[0] = 1e308; }},
+        SafetyCase{"time_stands_still", StopReason::TimeNotIncreasing,
+                   [](control::RobotState& s, navigation::NavigationOutput&) { s.time_s -= kDt; }}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ImpedanceController, LimitsAreFlaggedNeverSilent) {
+  control::ImpedanceController ctrl({}, model().limits());
+  testsupport::ArmSimulation arm(model(), home());
+  control::RobotState s = arm.state();
+  navigation::NavigationOutput r = holding(arm.terms(), home());
+  ASSERT_EQ(ctrl.step(s, arm.terms(), r).flags, 0);
+  // x_d 50 cm away: the spring asks for more than the rate limit allows in 1 ms, then more than tau_max.
+  r.desired.position_m.z() -= 0.5;
+  JointVector last = ctrl.output().tau_full_Nm;
+  bool saw_torque_limit = false;
+  for (int k = 1; k < 200; ++k) {
+    s.time_s = k * kDt;
+    const auto& out = ctrl.step(s, arm.terms(), r);
+    if (k < 10) {
+      EXPECT_NE(out.flags & control::kTorqueRateLimited, 0) << k;
+    }
+    EXPECT_LE((out.tau_full_Nm - last).cwiseAbs().maxCoeff(), 1000.0 * kDt + 1e-9);
+    EXPECT_LE((out.tau_full_Nm.cwiseAbs() - model().limits().tau_max).maxCoeff(), 1e-9);
+    saw_torque_limit |= (out.flags & control::kTorqueLimited) != 0;
+    last = out.tau_full_Nm;
+    // libfranka's command is the same torque without gravity.
+    EXPECT_LT((out.tau_libfranka_Nm - (out.tau_full_Nm - arm.terms().gravity)).norm(), 1e-12);
+  }
+  EXPECT_TRUE(saw_torque_limit);
+}
