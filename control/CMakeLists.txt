@@ -3,6 +3,7 @@ sonopath_module(control
   src/controller_params.cpp
   src/impedance_controller.cpp
   src/pseudo_inverse.cpp
+  src/robot_description.cpp
   src/robot_model.cpp)
 target_link_libraries(sonopath_control PUBLIC sonopath::core sonopath::navigation Eigen3::Eigen
   PRIVATE ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)

@@ -1,14 +1,10 @@
 #include "sonopath/control/robot_model.hpp"
 
-#include <urdf_parser/urdf_parser.h>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacdotsolver.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-
-#include <filesystem>
-#include <vector>
 
 namespace sonopath::control {
 
@@ -19,22 +15,20 @@ struct RobotModel::Impl {
 
 namespace {
 
-KDL::Vector toKdl(const urdf::Vector3& v) {
-  return {v.x, v.y, v.z};
+KDL::Vector toKdl(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
 }
 
-KDL::Frame toKdl(const urdf::Pose& p) {
-  double x, y, z, w;
-  p.rotation.getQuaternion(x, y, z, w);
-  return {KDL::Rotation::Quaternion(x, y, z, w), toKdl(p.position)};
+KDL::Frame toKdl(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& r = t.linear();
+  return {KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
+          toKdl(t.translation())};
 }
 
-KDL::RigidBodyInertia toKdl(const urdf::Inertial& i) {
-  // URDF: inertia about the CoM in the frame `origin`; KDL: about the CoM, in the link frame.
-  const KDL::Frame origin = toKdl(i.origin);
-  const KDL::RotationalInertia in_origin(i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz);
-  const KDL::RigidBodyInertia at_com(i.mass, KDL::Vector::Zero(), in_origin);
-  return origin * at_com;
+// Inertia about the CoM in the link axes → KDL's rigid-body inertia at the link frame.
+KDL::RigidBodyInertia inertia(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& i) {
+  return KDL::RigidBodyInertia(mass, toKdl(com),
+                               KDL::RotationalInertia(i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2), i(1, 2)));
 }
 
 Eigen::Isometry3d toEigen(const KDL::Frame& f) {
@@ -52,87 +46,41 @@ KDL::JntArray toKdl(const core::JointVector& q) {
   return a;
 }
 
-Eigen::Vector3d vector3(const core::ConfigTree& t, const std::string& key, const Eigen::Vector3d& fallback) {
-  const auto v = t.getDoubles(key);
-  if (!v) return fallback;
-  if (v->size() != 3) throw core::ConfigError(t.source() + ": " + key + " must hold 3 numbers");
-  return {(*v)[0], (*v)[1], (*v)[2]};
-}
-
 }  // namespace
-
-ToolParams ToolParams::fromConfig(const core::ConfigTree& t) {
-  ToolParams p;
-  p.mass_kg = t.getDouble("robot.tool.mass_kg", p.mass_kg);
-  if (!(p.mass_kg >= 0.0)) throw core::ConfigError(t.source() + ": robot.tool.mass_kg must not be negative");
-  p.com_m = vector3(t, "robot.tool.com_m", p.com_m);
-  p.inertia_kgm2 = vector3(t, "robot.tool.inertia_kgm2", p.inertia_kgm2);
-  p.tcp_m = vector3(t, "robot.tool.tcp_m", p.tcp_m);
-  const Eigen::Vector3d& i = p.inertia_kgm2;
-  if (i.minCoeff() < 0.0 || i.x() + i.y() < i.z() || i.y() + i.z() < i.x() || i.z() + i.x() < i.y())
-    throw core::ConfigError(
-        t.source() + ": robot.tool.inertia_kgm2 must be principal moments obeying the triangle inequality");
-  return p;
-}
 
 RobotModel::RobotModel() : impl_(std::make_unique<Impl>()) {}
 RobotModel::RobotModel(RobotModel&&) noexcept = default;
 RobotModel& RobotModel::operator=(RobotModel&&) noexcept = default;
 RobotModel::~RobotModel() = default;
 
-RobotModel RobotModel::fromUrdf(const std::string& path, const ToolParams& tool, const std::string& base_link,
-                                const std::string& flange_link) {
-  if (!std::filesystem::exists(path)) throw ModelError(path + ": no such robot description");
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(path);
-  if (!urdf) throw ModelError(path + ": not a valid URDF");
-  if (!urdf->getLink(base_link)) throw ModelError(path + ": no link named " + base_link);
-  urdf::LinkConstSharedPtr link = urdf->getLink(flange_link);
-  if (!link) throw ModelError(path + ": no link named " + flange_link);
-
-  std::vector<urdf::LinkConstSharedPtr> links;  // flange … first link after the base
-  while (link->name != base_link) {
-    links.push_back(link);
-    link = link->getParent();
-    if (!link) throw ModelError(path + ": " + flange_link + " is not below " + base_link);
-  }
-
+RobotModel RobotModel::fromDescription(const RobotDescription& d) {
   RobotModel m;
-  m.tool_ = tool;
+  m.description_ = d;
   int joint = 0;
-  for (auto it = links.rbegin(); it != links.rend(); ++it) {
-    const urdf::Joint& j = *(*it)->parent_joint;
-    const KDL::Frame origin = toKdl(j.parent_to_joint_origin_transform);
-    KDL::Joint kdl_joint(j.name, KDL::Joint::Fixed);
-    if (j.type == urdf::Joint::REVOLUTE) {
-      if (joint == core::kJoints)
-        throw ModelError(path + ": more than 7 revolute joints up to " + flange_link);
-      if (!j.limits) throw ModelError(path + ": joint " + j.name + " has no <limit>");
-      m.limits_.q_min[joint] = j.limits->lower;
-      m.limits_.q_max[joint] = j.limits->upper;
-      m.limits_.dq_max[joint] = j.limits->velocity;
-      m.limits_.tau_max[joint] = j.limits->effort;
-      kdl_joint = KDL::Joint(j.name, origin.p, origin.M * toKdl(j.axis), KDL::Joint::RotAxis);
+  for (const LinkDescription& l : d.links) {
+    const KDL::Frame origin = toKdl(l.joint_origin);
+    KDL::Joint kdl_joint(l.joint_name, KDL::Joint::Fixed);
+    if (l.revolute) {
+      if (joint == core::kJoints) throw ModelError(d.source + ": more than 7 revolute joints");
+      m.limits_.q_min[joint] = l.q_min;
+      m.limits_.q_max[joint] = l.q_max;
+      m.limits_.dq_max[joint] = l.dq_max;
+      m.limits_.tau_max[joint] = l.tau_max;
+      kdl_joint = KDL::Joint(l.joint_name, origin.p, origin.M * toKdl(l.axis), KDL::Joint::RotAxis);
       ++joint;
-    } else if (j.type != urdf::Joint::FIXED) {
-      throw ModelError(path + ": joint " + j.name + " is neither revolute nor fixed");
     }
-    const KDL::RigidBodyInertia inertia =
-        (*it)->inertial ? toKdl(*(*it)->inertial) : KDL::RigidBodyInertia::Zero();
-    m.impl_->chain.addSegment(KDL::Segment((*it)->name, kdl_joint, origin, inertia));
+    m.impl_->chain.addSegment(
+        KDL::Segment(l.name, kdl_joint, origin, inertia(l.mass_kg, l.com_m, l.inertia_kgm2)));
   }
   if (joint != core::kJoints)
-    throw ModelError(path + ": " + std::to_string(joint) + " revolute joints from " + base_link + " to " +
-                     flange_link + ", need 7");
+    throw ModelError(d.source + ": " + std::to_string(joint) + " revolute joints up to the flange, need 7");
   m.impl_->flange_segments = static_cast<int>(m.impl_->chain.getNrOfSegments());
 
-  // The tool: a rigid body on the flange whose tip is the TCP (inertia expressed at the TCP frame).
-  const KDL::Vector tcp(tool.tcp_m.x(), tool.tcp_m.y(), tool.tcp_m.z());
-  const KDL::Vector com(tool.com_m.x(), tool.com_m.y(), tool.com_m.z());
-  const KDL::RotationalInertia ic(tool.inertia_kgm2.x(), tool.inertia_kgm2.y(), tool.inertia_kgm2.z(), 0, 0,
-                                  0);
-  m.impl_->chain.addSegment(KDL::Segment("probe_tip", KDL::Joint("probe_mount", KDL::Joint::Fixed),
-                                         KDL::Frame(tcp),
-                                         KDL::RigidBodyInertia(tool.mass_kg, com - tcp, ic)));
+  // The tool: a rigid body on the flange whose tip is the TCP (its inertia expressed at the TCP frame).
+  const ToolParams& tool = d.tool;
+  m.impl_->chain.addSegment(KDL::Segment(
+      "probe_tip", KDL::Joint("probe_mount", KDL::Joint::Fixed), KDL::Frame(toKdl(tool.tcp_m)),
+      inertia(tool.mass_kg, tool.com_m - tool.tcp_m, tool.inertia_kgm2.asDiagonal().toDenseMatrix())));
   return m;
 }
 

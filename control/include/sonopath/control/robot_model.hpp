@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/core/joint_vector.hpp"
 
@@ -18,31 +19,19 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Jacobian = Eigen::Matrix<double, 6, core::kJoints>;  // rows: linear, angular
 using JointMatrix = Eigen::Matrix<double, core::kJoints, core::kJoints>;
 
-class ModelError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// The probe and its holder on the flange (data/robots/README.md). Flange frame, SI.
-struct ToolParams {
-  double mass_kg = 0.30;
-  Eigen::Vector3d com_m = Eigen::Vector3d(0.0, 0.0, 0.075);
-  Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d(5.925e-4, 5.925e-4, 6.0e-5);  // principal, about the CoM
-  Eigen::Vector3d tcp_m = Eigen::Vector3d(0.0, 0.0, 0.15);                     // the probe tip
-
-  static ToolParams fromConfig(const core::ConfigTree& tree);  // section robot.tool; throws core::ConfigError
-};
-
 struct JointLimits {
   core::JointVector q_min, q_max, dq_max, tau_max;  // from the URDF's <limit> tags
 };
 
 class RobotModel {
  public:
-  // The chain base_link → flange_link of the URDF, with the tool appended: its tip is the TCP.
+  // The chain of the description, with the tool appended: its tip is the TCP.
+  static RobotModel fromDescription(const RobotDescription& description);
   static RobotModel fromUrdf(const std::string& urdf_path, const ToolParams& tool,
                              const std::string& base_link = "panda_link0",
-                             const std::string& flange_link = "panda_link8");
+                             const std::string& flange_link = "panda_link8") {
+    return fromDescription(RobotDescription::fromUrdf(urdf_path, tool, base_link, flange_link));
+  }
   // robot.urdf (relative to data_dir), robot.base_link, robot.flange_link, robot.tool.
   static RobotModel fromConfig(const core::ConfigTree& tree, const std::string& data_dir);
 
@@ -51,7 +40,7 @@ class RobotModel {
   ~RobotModel();
 
   const JointLimits& limits() const { return limits_; }
-  const ToolParams& tool() const { return tool_; }
+  const RobotDescription& description() const { return description_; }
   static Eigen::Vector3d gravity() { return {0.0, 0.0, -9.81}; }
 
   // Set-up and test helpers (they allocate): poses in the base frame, potential energy Σ m g·c.
@@ -67,7 +56,7 @@ class RobotModel {
   RobotModel();
   std::unique_ptr<Impl> impl_;
   JointLimits limits_;
-  ToolParams tool_;
+  RobotDescription description_;
 };
 
 // Everything the controller needs at (q, q̇), in the base frame, at the TCP.
