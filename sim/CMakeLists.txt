@@ -1,11 +1,13 @@
 sonopath_module(sim
+  src/arm_mjcf.cpp
   src/clinic_scene.cpp
   src/ground_truth.cpp
   src/scenario.cpp
   src/synthetic_recording.cpp
+  src/tissue_model.cpp
   src/trajectory_evaluation.cpp
   src/virtual_kinect.cpp
 )
 target_link_libraries(sonopath_sim
-  PUBLIC sonopath::perception
+  PUBLIC sonopath::perception sonopath::control
   PRIVATE mujoco::mujoco opencv_imgcodecs nlohmann_json::nlohmann_json Threads::Threads)

@@ -36,8 +36,9 @@ sonopath_test(perception_tests
   LABELS unit)
 
 sonopath_test(sim_tests
-  SOURCES sim/clinic_scene_test.cpp sim/virtual_kinect_test.cpp sim/trajectory_evaluation_test.cpp
-  LIBS sonopath::sim
+  SOURCES sim/arm_mjcf_test.cpp sim/clinic_scene_test.cpp sim/virtual_kinect_test.cpp
+    sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp
+  LIBS sonopath::sim sonopath::control mujoco::mujoco
   LABELS unit)
 
 # The slowest tests: COST makes CTest start them first so that -j keeps both cores busy.

@@ -1,0 +1,45 @@
+#pragma once
+// The neck's response to the probe tip. Soft tissue stiffens with load (reference/neck.md: ≈ 0.3 N/mm at
+// small indentation); with x_d 3 cm under the skin the controller and the tissue are springs in series, and
+// the paper's ≈ 10 N needs the tissue near 1 N/mm at that load (reference/paper-notes.md). So, normal to the
+// skin:
+//   f_n = k0 δ + ½ k1 δ² + c δ̇   (δ ≥ 0: indentation; never pulling),
+// with k0 = 300 N/m and k1 = 1.4e5 N/m²: 0.3 N/mm at first touch, 10 N at 10 mm (secant 1 N/mm, tangent
+// 1.7 N/mm). Tangentially, gel-lubricated skin: viscous friction capped at μ f_n. Computed analytically on
+// the true neck surface (the elliptic cylinder the camera sees) and applied to the probe as an external
+// force.
+
+#include <Eigen/Core>
+
+#include "sonopath/sim/clinic_scene.hpp"
+
+namespace sonopath::sim {
+
+struct TissueParams {
+  double k0_N_per_m = 300.0;
+  double k1_N_per_m2 = 1.4e5;
+  double damping_Ns_per_m = 20.0;
+  double friction_coefficient = 0.2;           // μ, with coupling gel
+  double tangential_damping_Ns_per_m = 200.0;  // below μ f_n the skin drags the probe viscously
+};
+
+struct TissueContact {
+  bool touching = false;
+  double indentation_m = 0.0;
+  Eigen::Vector3d force_on_probe_N = Eigen::Vector3d::Zero();  // world frame, at the tip
+  Eigen::Vector3d skin_normal = Eigen::Vector3d::Zero();       // outward, world
+};
+
+// tip_velocity: of the probe tip relative to the skin (world). Only the neck's side surface is in contact;
+// the head and the torso are not.
+TissueContact tissueContact(const NeckSurface& neck, const Eigen::Vector3d& tip_world,
+                            const Eigen::Vector3d& tip_velocity, const TissueParams& p);
+
+// f_n(δ) of the static law, for tests and documentation.
+inline double tissueNormalForce(double indentation_m, const TissueParams& p) {
+  return indentation_m <= 0.0
+             ? 0.0
+             : p.k0_N_per_m * indentation_m + 0.5 * p.k1_N_per_m2 * indentation_m * indentation_m;
+}
+
+}  // namespace sonopath::sim
