@@ -1,5 +1,7 @@
-add_executable(sonopath sonopath/main.cpp sonopath/figures.cpp sonopath/progress_bar.cpp)
-target_link_libraries(sonopath PRIVATE sonopath::perception sonopath::sim opencv_imgproc opencv_imgcodecs
+add_executable(sonopath sonopath/main.cpp sonopath/cli.cpp sonopath/figures.cpp sonopath/progress_bar.cpp
+  sonopath/robot_commands.cpp)
+target_link_libraries(sonopath PRIVATE sonopath::perception sonopath::sim sonopath::control
+  sonopath_instrumentation sonopath_allocation_counter opencv_imgproc opencv_imgcodecs
   nlohmann_json::nlohmann_json)
 target_compile_definitions(sonopath PRIVATE SONOPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 sonopath_warnings(sonopath)

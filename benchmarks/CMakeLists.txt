@@ -7,6 +7,6 @@ target_compile_definitions(perception_benchmark PRIVATE
 sonopath_warnings(perception_benchmark)
 
 add_executable(control_benchmark control_benchmark.cpp)
-target_link_libraries(control_benchmark PRIVATE sonopath::control benchmark::benchmark)
+target_link_libraries(control_benchmark PRIVATE sonopath::control sonopath_instrumentation benchmark::benchmark)
 target_compile_definitions(control_benchmark PRIVATE SONOPATH_ROBOT_URDF="${PROJECT_SOURCE_DIR}/data/robots/panda.urdf")
 sonopath_warnings(control_benchmark)

@@ -36,7 +36,7 @@ sonopath_test(perception_tests
   LABELS unit)
 
 sonopath_test(sim_tests
-  SOURCES sim/arm_mjcf_test.cpp sim/clinic_scene_test.cpp sim/virtual_kinect_test.cpp
+  SOURCES sim/arm_mjcf_test.cpp sim/clinic_scene_test.cpp sim/scan_world_test.cpp sim/virtual_kinect_test.cpp
     sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp
   LIBS sonopath::sim sonopath::control mujoco::mujoco
   LABELS unit)
@@ -71,8 +71,8 @@ sonopath_test(navigation_tests
   LABELS unit)
 # Real-time rules: the allocation counter interposes malloc, so it gets a binary of its own.
 sonopath_test(navigation_realtime_tests
-  SOURCES navigation/navigator_realtime_test.cpp navigation/clinic_world.cpp support/allocation_counter.cpp
-  LIBS sonopath::navigation
+  SOURCES navigation/navigator_realtime_test.cpp navigation/clinic_world.cpp
+  LIBS sonopath::navigation sonopath_allocation_counter
   LABELS unit realtime)
 sonopath_test(control_tests
   SOURCES
@@ -80,6 +80,7 @@ sonopath_test(control_tests
     control/control_cycle_test.cpp
     control/controller_params_test.cpp
     control/impedance_controller_test.cpp
+    control/inverse_kinematics_test.cpp
     control/latest_value_buffer_test.cpp
     control/pseudo_inverse_test.cpp
     control/robot_model_test.cpp
@@ -92,9 +93,9 @@ get_target_property(navigation_sources sonopath_navigation SOURCES)
 list(TRANSFORM control_sources PREPEND ${PROJECT_SOURCE_DIR}/control/)
 list(TRANSFORM navigation_sources PREPEND ${PROJECT_SOURCE_DIR}/navigation/)
 sonopath_test(control_realtime_tests
-  SOURCES control/control_realtime_test.cpp control/arm_simulation.cpp support/allocation_counter.cpp
+  SOURCES control/control_realtime_test.cpp control/arm_simulation.cpp
     ${control_sources} ${navigation_sources}
-  LIBS sonopath::core ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
+  LIBS sonopath::core ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model sonopath_allocation_counter
   LABELS unit realtime)
 target_include_directories(control_realtime_tests PRIVATE
   ${PROJECT_SOURCE_DIR}/control/include ${PROJECT_SOURCE_DIR}/navigation/include)

@@ -11,8 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "figures.hpp"
 #include "progress_bar.hpp"
+#include "robot_commands.hpp"
+#include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
@@ -23,80 +26,22 @@
 
 namespace fs = std::filesystem;
 using namespace sonopath;
+using apps::Args;
+using apps::dataDir;
+using apps::toInteger;
+using apps::UsageError;
+using apps::writeText;
 
 namespace {
-
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 constexpr const char* kUsage = R"(usage:
   sonopath synth --scenario NAME --out DIR [--seed S] [--frames N] [--side left|right] [--calibration FILE]
                  [--depth-mode NFOV_UNBINNED|NFOV_2X2BINNED|WFOV_2X2BINNED|WFOV_UNBINNED]
   sonopath process RECORDING --out DIR [--config FILE] [--set key=value]... [--show-frame I]
   sonopath evaluate DIR --truth RECORDING/ground_truth.json
+  sonopath model --q q1,...,q7 [--dq dq1,...,dq7] [--config FILE] [--set key=value]... [--json]
+  sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...
 scenarios: )";
-
-// Positional arguments and --key value options; --set may repeat.
-struct Args {
-  std::vector<std::string> positional;
-  std::map<std::string, std::string> options;
-  std::vector<std::string> sets;
-
-  Args(int argc, char** argv, int first, const std::vector<std::string>& known) {
-    for (int i = first; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a.rfind("--", 0) != 0) {
-        positional.push_back(a);
-        continue;
-      }
-      const std::string key = a.substr(2);
-      if (std::find(known.begin(), known.end(), key) == known.end()) throw UsageError("unknown option " + a);
-      if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
-      if (key == "set")
-        sets.push_back(argv[++i]);
-      else
-        options[key] = argv[++i];
-    }
-  }
-  std::optional<std::string> get(const std::string& key) const {
-    const auto it = options.find(key);
-    return it == options.end() ? std::nullopt : std::optional<std::string>(it->second);
-  }
-  std::string need(const std::string& key) const {
-    if (auto v = get(key)) return *v;
-    throw UsageError("missing --" + key);
-  }
-};
-
-long toInteger(const std::string& text, const std::string& what) {
-  try {
-    std::size_t used = 0;
-    const long v = std::stol(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  throw UsageError(what + " must be a whole number, got '" + text + "'");
-}
-
-// Data (config, calibration): $SONOPATH_DATA_DIR, else the installed share/sonopath next to the binary, else
-// the source tree the binary was built from.
-std::string dataDir() {
-  if (const char* env = std::getenv("SONOPATH_DATA_DIR")) return env;
-  std::error_code ec;
-  const auto exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const auto installed = exe.parent_path().parent_path() / "share" / "sonopath";
-    if (fs::exists(installed / "config" / "default.yaml")) return installed.string();
-  }
-  return SONOPATH_DATA_DIR;
-}
-
-void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  if (!(out << text << '\n')) throw perception::InputError(file.string() + ": cannot write");
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -222,6 +167,8 @@ int main(int argc, char** argv) {
     if (cmd == "synth") return synth(argc, argv);
     if (cmd == "process") return process(argc, argv);
     if (cmd == "evaluate") return evaluate(argc, argv);
+    if (cmd == "model") return apps::modelCommand(argc, argv);
+    if (cmd == "bench") return apps::benchCommand(argc, argv);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::cout << kUsage << '\n';
       for (const auto& name : sim::scenarioNames())
@@ -239,6 +186,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const core::ConfigError& e) {
     std::cerr << "sonopath: config error: " << e.what() << '\n';
+    return 2;
+  } catch (const control::ModelError& e) {
+    std::cerr << "sonopath: robot model error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sonopath: internal error: " << e.what() << '\n';

@@ -111,6 +111,53 @@ TEST(Cli, BundledSampleIsWhatTheDemoProcesses) {
   EXPECT_LT(eval["skin_rms_mm"].get<double>(), 1.5);
 }
 
+// `sonopath model` at the home pose: the flange where reference/panda.md puts it, the probe tip 15 cm below,
+// M symmetric; bad joint vectors are usage errors.
+TEST(Cli, ModelPrintsTheRobotAtAState) {
+  const auto r = run("model --q 0,0,0,-1.5707963267948966,0,1.5707963267948966,-0.7853981633974483 --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  const auto flange = j["flange"]["position_m"].get<std::vector<double>>();
+  EXPECT_NEAR(flange[0], 0.5545, 1e-4);
+  EXPECT_NEAR(flange[1], 0.0, 1e-4);
+  EXPECT_NEAR(flange[2], 0.6245, 1e-4);
+  EXPECT_NEAR(j["tcp"]["position_m"][2].get<double>(), 0.6245 - 0.15, 1e-4);  // probe pointing down
+  ASSERT_EQ(j["jacobian"].size(), 6u);
+  ASSERT_EQ(j["mass_matrix"].size(), 7u);
+  for (int a = 0; a < 7; ++a)
+    for (int b = 0; b < 7; ++b) EXPECT_DOUBLE_EQ(j["mass_matrix"][a][b], j["mass_matrix"][b][a]);
+  EXPECT_GT(std::abs(j["gravity_Nm"][1].get<double>()), 1.0);  // the shoulder carries the arm
+  EXPECT_TRUE(j["joints_outside_limits"].empty());
+
+  const auto text = run("model --q 0,0,0,-1.57,0,1.57,-0.78 --dq 0.1,0,0,0,0,0,0");
+  EXPECT_EQ(text.code, 0) << text.output;
+  EXPECT_NE(text.output.find("g(q)"), std::string::npos);
+  EXPECT_EQ(run("model --q 1,2,3").code, 2);
+  EXPECT_EQ(run("model --q 0,0,0,x,0,0,0").code, 2);
+  EXPECT_EQ(run("model --q 0,0,0,-1.57,0,1.57,-0.78 --dq 1").code, 2);
+  const auto outside = run("model --q 0,0,0,0,0,1.57,0 --json");
+  EXPECT_EQ(outside.code, 0);
+  EXPECT_NE(outside.output.find("outside"), std::string::npos);  // q4 = 0 is beyond its limit: said
+  EXPECT_EQ(run("model --q 0,0,0,-1.57,0,1.57,-0.78 --set robot.urdf=robots/none.urdf").code, 2);
+}
+
+// The bench's JSON has the keys of issue 4 and counts the allocations (0 in the 1 kHz cycle). Times are
+// reported, not asserted: the machines are shared.
+TEST(Cli, BenchControllerWritesItsFigures) {
+  TempDir dir;
+  const auto file = (dir.path() / "bench.json").string();
+  const auto r = run("bench controller --steps 5000 --json " + file);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(sonopath::test::readText(file));
+  for (const char* key : {"median", "p99", "p999", "max"})
+    EXPECT_GT(j["controller_step_us"][key].get<double>(), 0.0) << key;
+  EXPECT_LE(j["controller_step_us"]["median"].get<double>(), j["controller_step_us"]["max"].get<double>());
+  EXPECT_EQ(j["allocations_per_step"].get<double>(), 0.0);
+  EXPECT_EQ(j["scanning_fraction"].get<double>(), 1.0);
+  EXPECT_EQ(run("bench robot").code, 2);
+  EXPECT_EQ(run("bench controller --steps 10").code, 2);
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   if (argc > 1) g_binary = argv[1];  // absent while CTest only lists the tests

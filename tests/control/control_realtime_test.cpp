@@ -5,9 +5,9 @@
 
 #include <memory>
 
-#include "allocation_counter.hpp"
 #include "arm_simulation.hpp"
 #include "sonopath/control/control_cycle.hpp"
+#include "sonopath/instrumentation/allocation_counter.hpp"
 #include "test_paths.hpp"
 
 using namespace sonopath;
@@ -46,7 +46,7 @@ TEST(ControlRealtime, NoHeapAllocationInOneHundredThousandCycles) {
     }
     const control::CycleOutput* out = nullptr;
     {
-      testsupport::CountAllocations count;
+      instrumentation::CountAllocations count;
       Eigen::internal::set_is_malloc_allowed(false);
       out = &cycle->step(s);
       Eigen::internal::set_is_malloc_allowed(true);

@@ -4,13 +4,13 @@
 #include <memory>
 #include <vector>
 
-#include "allocation_counter.hpp"
 #include "clinic_world.hpp"
+#include "sonopath/instrumentation/allocation_counter.hpp"
 
 using namespace sonopath;
 
 TEST(AllocationCounter, SeesEveryKindOfAllocation) {
-  testsupport::CountAllocations count;
+  instrumentation::CountAllocations count;
   auto v = std::make_unique<std::vector<int>>(100);
   Eigen::VectorXd x(50);
   x.setZero();
@@ -37,7 +37,7 @@ TEST(NavigatorRealtime, NoHeapAllocationInOneHundredThousandCycles) {
   std::vector<navigation::NavigationOutput> replay;
   replay.reserve(records.size());
   {
-    testsupport::CountAllocations count;
+    instrumentation::CountAllocations count;
     for (const auto& r : records)
       replay.push_back(
           nav->step(r.in, r.update < 0 ? nullptr : &updates[static_cast<std::size_t>(r.update)]));

@@ -1,10 +1,11 @@
 #pragma once
 // Counts heap allocations made by the calling thread while a CountAllocations scope is alive. Linking
-// allocation_counter.cpp into a test binary interposes malloc and friends for the whole binary.
+// sonopath_instrumentation interposes malloc and friends for the whole binary (tests, benchmarks, the CLI's
+// bench command); never link it into a library.
 
 #include <cstdint>
 
-namespace sonopath::testsupport {
+namespace sonopath::instrumentation {
 
 class CountAllocations {
  public:
@@ -16,4 +17,4 @@ class CountAllocations {
   std::int64_t count() const;  // allocations since construction
 };
 
-}  // namespace sonopath::testsupport
+}  // namespace sonopath::instrumentation

@@ -1,6 +1,6 @@
 // Interposes the C allocator (glibc's __libc_* entry points stay the real implementation), so every heap
 // allocation is seen: operator new, std::vector, and Eigen's own aligned malloc alike.
-#include "allocation_counter.hpp"
+#include "sonopath/instrumentation/allocation_counter.hpp"
 
 #include <cerrno>
 #include <cstddef>
@@ -59,7 +59,7 @@ void free(void* p) {
 
 }  // extern "C"
 
-namespace sonopath::testsupport {
+namespace sonopath::instrumentation {
 
 CountAllocations::CountAllocations() {
   allocations = 0;
@@ -72,4 +72,4 @@ std::int64_t CountAllocations::count() const {
   return allocations;
 }
 
-}  // namespace sonopath::testsupport
+}  // namespace sonopath::instrumentation

@@ -1,0 +1,93 @@
+#include "cli.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "sonopath/perception/input_error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace sonopath::apps {
+
+Args::Args(int argc, char** argv, int first, const std::vector<std::string>& known,
+           const std::vector<std::string>& flags) {
+  for (int i = first; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--", 0) != 0) {
+      positional.push_back(a);
+      continue;
+    }
+    const std::string key = a.substr(2);
+    if (std::find(flags.begin(), flags.end(), key) != flags.end()) {
+      options[key] = "";
+      continue;
+    }
+    if (std::find(known.begin(), known.end(), key) == known.end()) throw UsageError("unknown option " + a);
+    if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
+    if (key == "set")
+      sets.push_back(argv[++i]);
+    else
+      options[key] = argv[++i];
+  }
+}
+
+std::optional<std::string> Args::get(const std::string& key) const {
+  const auto it = options.find(key);
+  return it == options.end() ? std::nullopt : std::optional<std::string>(it->second);
+}
+
+std::string Args::need(const std::string& key) const {
+  if (auto v = get(key)) return *v;
+  throw UsageError("missing --" + key);
+}
+
+long toInteger(const std::string& text, const std::string& what) {
+  try {
+    std::size_t used = 0;
+    const long v = std::stol(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(what + " must be a whole number, got '" + text + "'");
+}
+
+double toNumber(const std::string& text, const std::string& what) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(what + " must be a finite number, got '" + text + "'");
+}
+
+std::vector<double> toNumbers(const std::string& text, std::size_t count, const std::string& what) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) v.push_back(toNumber(item, what));
+  if (v.size() != count || (!text.empty() && text.back() == ','))
+    throw UsageError(what + " needs " + std::to_string(count) + " comma-separated numbers, got '" + text +
+                     "'");
+  return v;
+}
+
+std::string dataDir() {
+  if (const char* env = std::getenv("SONOPATH_DATA_DIR")) return env;
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path().parent_path() / "share" / "sonopath";
+    if (fs::exists(installed / "config" / "default.yaml")) return installed.string();
+  }
+  return SONOPATH_DATA_DIR;
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  if (!(out << text << '\n')) throw perception::InputError(file.string() + ": cannot write");
+}
+
+}  // namespace sonopath::apps

@@ -1,0 +1,41 @@
+#pragma once
+// What every `sonopath` command shares: argument parsing, usage errors (exit 2), the data directory.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sonopath::apps {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Positional arguments and --key value options; --set may repeat; `flags` are options without a value.
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options;
+  std::vector<std::string> sets;
+
+  Args(int argc, char** argv, int first, const std::vector<std::string>& known,
+       const std::vector<std::string>& flags = {});
+  bool has(const std::string& key) const { return options.count(key) > 0; }
+  std::optional<std::string> get(const std::string& key) const;
+  std::string need(const std::string& key) const;
+};
+
+long toInteger(const std::string& text, const std::string& what);
+double toNumber(const std::string& text, const std::string& what);
+// "a,b,c" → numbers; UsageError naming `what` unless there are exactly `count`.
+std::vector<double> toNumbers(const std::string& text, std::size_t count, const std::string& what);
+
+// Data (config, calibration, robots): $SONOPATH_DATA_DIR, else the installed share/sonopath next to the
+// binary, else the source tree the binary was built from.
+std::string dataDir();
+void writeText(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace sonopath::apps

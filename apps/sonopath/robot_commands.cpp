@@ -1,0 +1,162 @@
+#include "robot_commands.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli.hpp"
+#include "sonopath/control/controller_params.hpp"
+#include "sonopath/control/robot_model.hpp"
+#include "sonopath/core/config_tree.hpp"
+#include "sonopath/instrumentation/allocation_counter.hpp"
+#include "sonopath/instrumentation/scanning_cycle.hpp"
+#include "sonopath/navigation/navigation_params.hpp"
+
+namespace sonopath::apps {
+
+namespace {
+
+core::ConfigTree loadConfig(const Args& args) {
+  auto tree = core::ConfigTree::fromFile(args.get("config").value_or(dataDir() + "/config/default.yaml"));
+  for (const auto& s : args.sets) tree.applyOverride(s);
+  return tree;
+}
+
+core::JointVector jointVector(const std::string& text, const std::string& what) {
+  const auto v = toNumbers(text, core::kJoints, what);
+  return Eigen::Map<const core::JointVector>(v.data());
+}
+
+template <typename Derived>
+nlohmann::json rows(const Eigen::MatrixBase<Derived>& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    out.push_back(m.cols() == 1 ? row[0] : row);
+  }
+  return out;
+}
+
+nlohmann::json pose(const Eigen::Isometry3d& p) {
+  const Eigen::Quaterniond q(p.linear());
+  return {{"position_m", rows(p.translation())},
+          {"rotation", rows(p.linear())},
+          {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+template <typename Derived>
+void print(std::ostream& out, const std::string& title, const Eigen::MatrixBase<Derived>& m) {
+  out << title << '\n';
+  const Eigen::IOFormat format(6, 0, "  ", "\n", "  ", "", "", "");
+  if (m.cols() == 1)
+    out << m.transpose().format(format) << "\n\n";
+  else
+    out << m.format(format) << "\n\n";
+}
+
+}  // namespace
+
+int modelCommand(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"q", "dq", "config", "set"}, {"json"});
+  if (!args.positional.empty()) throw UsageError("model takes no positional arguments");
+  const auto tree = loadConfig(args);
+  const auto model = control::RobotModel::fromConfig(tree, dataDir());
+  const core::JointVector q = jointVector(args.need("q"), "--q");
+  const core::JointVector dq =
+      args.has("dq") ? jointVector(args.need("dq"), "--dq") : core::JointVector::Zero();
+
+  control::RobotModelData data(model);
+  control::RobotTerms terms;
+  if (!data.compute(q, dq, terms)) throw control::ModelError("the KDL solvers failed at this state");
+  const Eigen::Isometry3d flange = model.flangePose(q), tcp = model.tcpPose(q);
+  std::vector<int> outside;
+  const auto& l = model.limits();
+  for (int j = 0; j < core::kJoints; ++j)
+    if (q[j] < l.q_min[j] || q[j] > l.q_max[j]) {
+      outside.push_back(j + 1);
+      std::cerr << "sonopath: warning: q" << j + 1 << " = " << q[j] << " rad is outside [" << l.q_min[j]
+                << ", " << l.q_max[j] << "]\n";
+    }
+
+  if (args.has("json")) {
+    const nlohmann::json j = {{"q_rad", rows(q)},
+                              {"dq_rad_per_s", rows(dq)},
+                              {"flange", pose(flange)},
+                              {"tcp", pose(tcp)},
+                              {"jacobian", rows(terms.jacobian)},
+                              {"jacobian_dot_qdot", rows(terms.jacobian_dot_qdot)},
+                              {"mass_matrix", rows(terms.mass)},
+                              {"coriolis_Nm", rows(terms.coriolis)},
+                              {"gravity_Nm", rows(terms.gravity)},
+                              {"moving_mass_kg", model.movingMass()},
+                              {"joints_outside_limits", outside}};
+    std::cout << j.dump(2) << '\n';
+    return 0;
+  }
+  std::cout << std::fixed << std::setprecision(6);
+  print(std::cout, "flange position [m] (base frame)", flange.translation());
+  print(std::cout, "flange rotation (flange → base)", flange.linear());
+  print(std::cout, "probe tip (TCP) position [m]", tcp.translation());
+  print(std::cout, "probe tip (TCP) rotation (probe → base)", tcp.linear());
+  print(std::cout, "J(q) at the TCP, base frame (rows vx vy vz wx wy wz)", terms.jacobian);
+  print(std::cout, "J̇(q, q̇) q̇ [m/s², rad/s²]", terms.jacobian_dot_qdot);
+  print(std::cout, "M(q) [kg·m²]", terms.mass);
+  print(std::cout, "C(q, q̇) q̇ [N·m]", terms.coriolis);
+  print(std::cout, "g(q) [N·m]", terms.gravity);
+  std::cout << "moving mass (links 1–7 and the tool) [kg]: " << model.movingMass() << '\n';
+  return 0;
+}
+
+int benchCommand(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"steps", "json", "config", "set"});
+  if (args.positional.size() != 1 || args.positional[0] != "controller")
+    throw UsageError("bench takes one subject: controller");
+  const long steps = args.has("steps") ? toInteger(args.need("steps"), "--steps") : 200000;
+  if (steps < 1000) throw UsageError("--steps must be at least 1000");
+  const auto tree = loadConfig(args);
+  const auto model = control::RobotModel::fromConfig(tree, dataDir());
+  instrumentation::ScanningCycle cycle(model, control::ControllerParams::fromConfig(tree),
+                                       navigation::NavigationParams::fromConfig(tree));
+
+  // Warm up (caches, the approach into scanning), then time every step on its own.
+  for (int k = 0; k < 2000; ++k) cycle.step();
+  std::vector<double> us(static_cast<std::size_t>(steps));
+  long scanning = 0, stopped = 0;
+  std::int64_t allocations = 0;
+  {
+    instrumentation::CountAllocations count;
+    for (auto& t : us) {
+      const auto start = std::chrono::steady_clock::now();
+      const auto& out = cycle.step();
+      const auto end = std::chrono::steady_clock::now();
+      t = std::chrono::duration<double, std::micro>(end - start).count();
+      scanning += cycle.scanning();
+      stopped += out.control.stopped;
+    }
+    allocations = count.count();
+  }
+  std::sort(us.begin(), us.end());
+  const auto at = [&](double f) {
+    return us[std::min(us.size() - 1, static_cast<std::size_t>(f * us.size()))];
+  };
+  const nlohmann::json j = {
+      {"controller_step_us",
+       {{"median", at(0.5)}, {"p99", at(0.99)}, {"p999", at(0.999)}, {"max", us.back()}}},
+      {"allocations_per_step", static_cast<double>(allocations) / static_cast<double>(steps)},
+      {"steps", steps},
+      {"scanning_fraction", static_cast<double>(scanning) / static_cast<double>(steps)},
+      {"stopped_steps", stopped}};
+  std::cout << std::fixed << std::setprecision(2) << "controller step over " << steps
+            << " cycles (buffer read, model, navigation, controller): median " << at(0.5) << " µs, p99 "
+            << at(0.99) << " µs, p99.9 " << at(0.999) << " µs, max " << us.back() << " µs; " << allocations
+            << " heap allocations; " << 100.0 * j["scanning_fraction"].get<double>()
+            << " % of cycles scanning\n";
+  if (auto file = args.get("json")) writeText(*file, j.dump(2));
+  return stopped == 0 ? 0 : 1;
+}
+
+}  // namespace sonopath::apps

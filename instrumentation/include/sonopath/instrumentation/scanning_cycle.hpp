@@ -1,0 +1,29 @@
+#pragma once
+// A ControlCycle in steady scanning, for timing it: a 100-point trajectory 4 cm from the probe (within ε all
+// along), a fresh perception message through the wait-free buffer every 33 cycles as from a 30 Hz camera, and
+// the arm swaying a few milliradians so every cycle computes the model at a new state.
+
+#include <memory>
+
+#include "sonopath/control/control_cycle.hpp"
+
+namespace sonopath::instrumentation {
+
+class ScanningCycle {
+ public:
+  ScanningCycle(const control::RobotModel& model, const control::ControllerParams& control,
+                const navigation::NavigationParams& navigation);
+
+  const control::CycleOutput& step() noexcept;  // one 1 ms cycle
+  bool scanning() const noexcept { return cycle_->output().navigation.mode == navigation::Mode::Scanning; }
+
+ private:
+  std::unique_ptr<control::TrajectoryBuffer> buffer_;
+  std::unique_ptr<control::ControlCycle> cycle_;
+  std::unique_ptr<navigation::TrajectoryUpdate> update_;
+  core::JointVector home_;
+  control::RobotState state_;
+  long cycles_ = 0;
+};
+
+}  // namespace sonopath::instrumentation
