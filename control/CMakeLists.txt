@@ -2,6 +2,7 @@ sonopath_module(control
   src/control_cycle.cpp
   src/controller_params.cpp
   src/impedance_controller.cpp
+  src/inverse_kinematics.cpp
   src/pseudo_inverse.cpp
   src/robot_description.cpp
   src/robot_model.cpp)

@@ -2,6 +2,7 @@ sonopath_module(sim
   src/arm_mjcf.cpp
   src/clinic_scene.cpp
   src/ground_truth.cpp
+  src/scan_world.cpp
   src/scenario.cpp
   src/synthetic_recording.cpp
   src/tissue_model.cpp

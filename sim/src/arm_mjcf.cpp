@@ -33,8 +33,8 @@ std::string inertial(double mass, const Eigen::Vector3d& com, const Eigen::Matri
 ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& base) {
   ArmMjcf out;
   std::ostringstream b, a;
-  b << "<body name='arm_base' pos='" << vec(base.translation()) << "' quat='" << quat(base.linear())
-    << "'>\n";
+  b << "<body name='" << kArmBaseBody << "' pos='" << vec(base.translation()) << "' quat='"
+    << quat(base.linear()) << "'>\n";
   b << "<geom type='cylinder' size='0.07 0.08' pos='0 0 0.08' contype='0' conaffinity='0'/>\n";
   int depth = 1;
   for (std::size_t k = 0; k < arm.links.size(); ++k) {
@@ -66,7 +66,7 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   constexpr double kTipRadius = 0.012, kHousingRadius = 0.02;
   b << "<body name='" << kProbeBody << "'>\n";
   if (t.mass_kg > 0.0) b << inertial(t.mass_kg, t.com_m, t.inertia_kgm2.asDiagonal().toDenseMatrix()) << "\n";
-  b << "<site name='probe_mount' size='0.005'/>\n";
+  b << "<site name='" << kProbeMountSite << "' size='0.005'/>\n";
   b << "<geom name='probe_housing' type='capsule' fromto='" << vec(0.15 * t.tcp_m) << ' '
     << vec(t.tcp_m - (kTipRadius + kHousingRadius) * axis) << "' size='" << kHousingRadius << "'/>\n";
   b << "<geom name='" << kProbeTipGeom << "' type='sphere' pos='" << vec(t.tcp_m - kTipRadius * axis)
@@ -76,6 +76,8 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   for (int i = 0; i < depth; ++i) b << "</body>\n";
   out.bodies = b.str();
   out.actuators = a.str();
+  out.sensors = std::string("<force name='") + kWristForceSensor + "' site='" + kProbeMountSite +
+                "'/>\n<torque name='" + kWristTorqueSensor + "' site='" + kProbeMountSite + "'/>\n";
   return out;
 }
 

@@ -131,12 +131,15 @@ std::string neckMesh(const PatientShape& s) {
 
 constexpr const char* kInertial = "<inertial pos='0 0 0' mass='1' diaginertia='0.01 0.01 0.01'/>\n";
 
-std::string buildMjcf(const PatientShape& shape) {
+std::string buildMjcf(const PatientShape& shape, const ArmMjcf* arm) {
   const SiteMap torso = mirrored(kPatientTorso), head = mirrored(kHead);
   SiteMap doctor = mirrored(kDoctorBody);
   for (const auto& [name, p] : kDoctorHand) doctor.erase(name);  // the right hand is its own body
   std::ostringstream x;
   x << "<mujoco model='sonopath_clinic'>\n<compiler angle='radian' inertiafromgeom='false'/>\n";
+  // Nothing here is resolved by MuJoCo's contact solver: the people are posed, the probe meets the neck
+  // through the tissue model (tissue_model.hpp).
+  x << "<option timestep='0.001'><flag contact='disable'/></option>\n";
   x << "<asset>" << neckMesh(shape) << "</asset>\n<worldbody>\n";
   x << "<geom name='floor' type='plane' size='4 4 0.1'/>\n";
   x << "<geom name='back_wall' type='plane' pos='-1.3 0 1.5' zaxis='1 0 0' size='4 4 0.1'/>\n";
@@ -176,7 +179,10 @@ std::string buildMjcf(const PatientShape& shape) {
   x << "<geom type='box' size='0.045 0.015 0.055'/>\n";
   x << "<geom type='capsule' fromto='0 0 0.06 0 0 0.11' size='0.03'/>\n";
   sites(x, "doctor_", kDoctorHand);
-  x << "</body>\n</worldbody>\n</mujoco>\n";
+  x << "</body>\n" << (arm ? arm->bodies : "") << "</worldbody>\n";
+  if (arm)
+    x << "<actuator>\n" << arm->actuators << "</actuator>\n<sensor>\n" << arm->sensors << "</sensor>\n";
+  x << "</mujoco>\n";
   return x.str();
 }
 
@@ -186,8 +192,8 @@ Eigen::Vector3d vec(const mjtNum* p) {
 
 }  // namespace
 
-ClinicScene::ClinicScene(const PatientShape& shape) : shape_(shape) {
-  const std::string mjcf = buildMjcf(shape);
+ClinicScene::ClinicScene(const PatientShape& shape, const ArmMjcf* arm) : shape_(shape) {
+  const std::string mjcf = buildMjcf(shape, arm);
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "clinic.xml";
@@ -201,6 +207,13 @@ ClinicScene::ClinicScene(const PatientShape& shape) : shape_(shape) {
   if (!model_) throw std::runtime_error(std::string("MuJoCo: cannot compile the clinic scene: ") + error);
   data_ = mj_makeData(model_);
   neck_geom_ = mj_name2id(model_, mjOBJ_GEOM, "neck");
+  const int arm_root = mj_name2id(model_, mjOBJ_BODY, kArmBaseBody);
+  people_joint_.resize(static_cast<std::size_t>(model_->njnt));
+  for (int j = 0; j < model_->njnt; ++j) {
+    int b = model_->jnt_bodyid[j];
+    while (b > 0 && b != arm_root) b = model_->body_parentid[b];
+    people_joint_[static_cast<std::size_t>(j)] = b != arm_root || arm_root < 0;
+  }
   setPose(PeoplePose{});
   rest_neck_ = vec(data_->site_xpos + 3 * mj_name2id(model_, mjOBJ_SITE, "patient_NECK"));
 }
@@ -234,6 +247,8 @@ void ClinicScene::setPose(const PeoplePose& p) {
   q("hx") = p.doctor_hand_m.x();
   q("hy") = p.doctor_hand_m.y();
   q("hz") = p.doctor_hand_m.z() + (p.doctor_present ? 0.0 : kAway);
+  for (int j = 0; j < model_->njnt; ++j)  // people are posed, never moving on their own
+    if (people_joint_[static_cast<std::size_t>(j)]) data_->qvel[model_->jnt_dofadr[j]] = 0.0;
   mj_kinematics(model_, data_);
 }
 

@@ -3,7 +3,8 @@
 // parse of data/robots/panda.urdf), so MuJoCo's dynamics are the model's (tested to 1e-6). The arm stands at
 // `base` in the world; joints are torque-driven motors named after the URDF joints. Link geoms are capsules
 // for the virtual camera only (no collisions); the probe collides: a housing capsule and a rounded tip whose
-// foremost point is the TCP. Sites: "tcp" (the probe frame) and "probe_mount" (the flange).
+// foremost point is the TCP. Sites: "tcp" (the probe frame) and "probe_mount" (the flange), where a wrist
+// force/torque sensor measures the probe's load as a real one between flange and probe would.
 
 #include <Eigen/Geometry>
 #include <string>
@@ -15,13 +16,18 @@ namespace sonopath::sim {
 struct ArmMjcf {
   std::string bodies;     // a <body> tree for <worldbody>
   std::string actuators;  // <motor> elements for <actuator>
+  std::string sensors;    // the wrist force/torque sensor, for <sensor>
 };
 
 ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& base);
 
 // Names the simulator looks up.
+inline constexpr const char* kArmBaseBody = "arm_base";
 inline constexpr const char* kProbeBody = "probe";
 inline constexpr const char* kTcpSite = "tcp";
 inline constexpr const char* kProbeTipGeom = "probe_tip";
+inline constexpr const char* kProbeMountSite = "probe_mount";
+inline constexpr const char* kWristForceSensor = "wrist_force";    // on the probe by the flange, mount frame
+inline constexpr const char* kWristTorqueSensor = "wrist_torque";  // about the mount
 
 }  // namespace sonopath::sim

@@ -6,8 +6,10 @@
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sonopath/perception/body.hpp"
+#include "sonopath/sim/arm_mjcf.hpp"
 #include "sonopath/sim/patient_shape.hpp"
 #include "sonopath/sim/people_pose.hpp"
 
@@ -34,7 +36,8 @@ class ClinicScene {
   static constexpr int kPatientBodyId = 1;
   static constexpr int kDoctorBodyId = 2;
 
-  explicit ClinicScene(const PatientShape& shape = {});
+  // With `arm`, the arm stands in the scene too (scan_world.hpp steps it); its geoms then occlude rays.
+  explicit ClinicScene(const PatientShape& shape = {}, const ArmMjcf* arm = nullptr);
   ~ClinicScene();
   ClinicScene(const ClinicScene&) = delete;
   ClinicScene& operator=(const ClinicScene&) = delete;
@@ -54,6 +57,11 @@ class ClinicScene {
   // World position the camera looks at by default (slightly above NECK at rest).
   Eigen::Vector3d restNeck() const { return rest_neck_; }
 
+  // The compiled model and its data, for the simulator that steps the arm (scan_world.cpp). setPose() zeroes
+  // the people's joint velocities and leaves the arm's state alone.
+  mjModel_* mujocoModel() const { return model_; }
+  mjData_* mujocoData() const { return data_; }
+
  private:
   perception::Body joints(const std::string& prefix, int id, const Eigen::Isometry3d& frame_from_world) const;
   int qposAddress(const char* joint) const;
@@ -63,6 +71,7 @@ class ClinicScene {
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
   int neck_geom_ = -1;
+  std::vector<bool> people_joint_;  // by joint id: a scripted person's joint (not the arm's)
   Eigen::Vector3d rest_neck_;
 };
 

@@ -1,0 +1,22 @@
+#pragma once
+// Joint angles that put the TCP at a pose: damped least squares from a seed, with a null-space pull toward
+// the seed (the Panda is redundant) and the joint limits respected. Set-up code (start poses of the simulator
+// and of tests), not for the 1 kHz cycle.
+
+#include <optional>
+
+#include "sonopath/control/robot_model.hpp"
+
+namespace sonopath::control {
+
+struct IkResult {
+  core::JointVector q = core::JointVector::Zero();
+  double position_error_m = 0.0;
+  double orientation_error_rad = 0.0;
+  bool converged = false;  // within 0.1 mm and 1 mrad, inside the limits
+};
+
+IkResult solveInverseKinematics(const RobotModel& model, const Eigen::Isometry3d& tcp_in_base,
+                                const core::JointVector& seed, int max_iterations = 500);
+
+}  // namespace sonopath::control

@@ -1,0 +1,95 @@
+#pragma once
+// The closed loop's physical world: the clinic scene with the Panda standing in it, stepped by MuJoCo at the
+// control rate under the controller's joint torques. The people are posed by the script each step; the probe
+// meets the neck through the tissue model and the doctor's hand through a grip spring, both applied to the
+// probe body as external forces (MuJoCo's contact solver is off). The controller's f_e comes from the wrist
+// force/torque sensor between flange and probe, gravity-compensated with the probe's known mass as a real F/T
+// pipeline does, moved to the TCP and the base frame, with configurable noise and bias.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <random>
+
+#include "sonopath/control/robot_description.hpp"
+#include "sonopath/control/robot_state.hpp"
+#include "sonopath/sim/clinic_scene.hpp"
+#include "sonopath/sim/tissue_model.hpp"
+
+namespace sonopath::sim {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+struct WristSensorParams {
+  double force_noise_N = 0.15;  // 1σ per axis, white, per control cycle
+  double torque_noise_Nm = 0.01;
+  Eigen::Vector3d force_bias_N = Eigen::Vector3d::Zero();  // in the probe frame
+  Eigen::Vector3d torque_bias_Nm = Eigen::Vector3d::Zero();
+};
+
+struct ScanWorldParams {
+  // The arm's base in the world: behind the patient's right shoulder, its x axis toward the neck, so that the
+  // arm reaches the right side of the neck without standing between the camera and the neck.
+  Eigen::Isometry3d arm_base = defaultArmBase();
+  TissueParams tissue;
+  WristSensorParams sensor;
+  double grip_stiffness_N_per_m = 400.0;  // the doctor's hand on the probe housing
+  double grip_damping_Ns_per_m = 25.0;
+  double grip_offset_m = 0.08;  // where the hand holds the probe: this far from the flange along the probe
+
+  static Eigen::Isometry3d defaultArmBase();
+};
+
+// What the script does to the probe besides the tissue.
+struct ProbeDisturbance {
+  bool grabbed = false;                                     // the doctor's hand holds the probe
+  Eigen::Vector3d grip_target_m = Eigen::Vector3d::Zero();  // where the hand takes the grip point (world)
+  Eigen::Vector3d push_N = Eigen::Vector3d::Zero();         // the patient's hand on the probe tip (world)
+};
+
+// The truth after a step, world frame.
+struct WorldTruth {
+  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d tcp_velocity_mps = Eigen::Vector3d::Zero();
+  TissueContact contact;
+  Eigen::Vector3d grip_force_N = Eigen::Vector3d::Zero();
+  Vector6d wrench_at_tcp = Vector6d::Zero();  // environment on probe: force, torque about the TCP (world)
+};
+
+class ScanWorld {
+ public:
+  ScanWorld(const control::RobotDescription& arm, const PatientShape& shape, const ScanWorldParams& params,
+            std::uint64_t seed);
+  ~ScanWorld();
+  ScanWorld(const ScanWorld&) = delete;
+  ScanWorld& operator=(const ScanWorld&) = delete;
+
+  const ClinicScene& scene() const { return *scene_; }
+  const Eigen::Isometry3d& armBase() const { return params_.arm_base; }
+  double timestep() const;
+
+  // Puts the arm at rest at q and the people at `people`.
+  void reset(const core::JointVector& q, const PeoplePose& people);
+  // One timestep: the people at `people`, joint torques tau_full (gravity included: a torque-controlled arm
+  // whose own gravity compensation is not modelled), the disturbance on the probe.
+  void step(const core::JointVector& tau_full, const PeoplePose& people, const ProbeDisturbance& disturbance);
+
+  // What the robot reports: q, q̇ and f_e (the wrist sensor's estimate, at the TCP, base frame) at time_s.
+  control::RobotState robotState(double time_s);
+  const WorldTruth& truth() const { return truth_; }
+  Eigen::Vector3d gripPoint() const;  // world
+
+ private:
+  void applyForces(const ProbeDisturbance& d);
+  void readTruth();
+
+  ScanWorldParams params_;
+  control::RobotDescription arm_;
+  std::unique_ptr<ClinicScene> scene_;
+  int probe_body_ = -1, tcp_site_ = -1, mount_site_ = -1, force_adr_ = -1, torque_adr_ = -1;
+  int arm_qpos_ = 0, arm_dof_ = 0;
+  NeckSurface neck_before_;
+  WorldTruth truth_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace sonopath::sim
