@@ -8,6 +8,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev
   libmujoco-dev libosmesa6-dev
   liborocos-kdl-dev liburdfdom-dev
+  libplplot-dev plplot-driver-cairo
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -1,7 +1,10 @@
 sonopath_module(sim
   src/arm_mjcf.cpp
   src/clinic_scene.cpp
+  src/closed_loop.cpp
+  src/closed_loop_report.cpp
   src/ground_truth.cpp
+  src/scan_scenario.cpp
   src/scan_world.cpp
   src/scenario.cpp
   src/synthetic_recording.cpp

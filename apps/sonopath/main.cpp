@@ -15,6 +15,7 @@
 #include "figures.hpp"
 #include "progress_bar.hpp"
 #include "robot_commands.hpp"
+#include "simulate_command.hpp"
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/perception/input_error.hpp"
@@ -41,6 +42,8 @@ constexpr const char* kUsage = R"(usage:
   sonopath evaluate DIR --truth RECORDING/ground_truth.json
   sonopath model --q q1,...,q7 [--dq dq1,...,dq7] [--config FILE] [--set key=value]... [--json]
   sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...
+  sonopath simulate --scenario NAME --out DIR [--seed S] [--duration S] [--config FILE] [--set key=value]...
+                    (closed-loop scenarios: carotid_restless approach_only head_turn doctor_grab contact_loss)
 scenarios: )";
 
 double median(std::vector<double> v) {
@@ -169,6 +172,7 @@ int main(int argc, char** argv) {
     if (cmd == "evaluate") return evaluate(argc, argv);
     if (cmd == "model") return apps::modelCommand(argc, argv);
     if (cmd == "bench") return apps::benchCommand(argc, argv);
+    if (cmd == "simulate") return apps::simulateCommand(argc, argv);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::cout << kUsage << '\n';
       for (const auto& name : sim::scenarioNames())

@@ -1,5 +1,8 @@
 #include "sonopath/control/inverse_kinematics.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "sonopath/control/pseudo_inverse.hpp"
 #include "sonopath/core/so3.hpp"
 
@@ -34,6 +37,31 @@ IkResult solveInverseKinematics(const RobotModel& model, const Eigen::Isometry3d
     r.q = (r.q + step).cwiseMax(lo).cwiseMin(hi);
   }
   return r;
+}
+
+IkResult solveInverseKinematicsFromSeeds(const RobotModel& model, const Eigen::Isometry3d& target) {
+  IkResult best;
+  double best_score = -1.0;
+  RobotModelData data(model);
+  RobotTerms t;
+  const auto& l = model.limits();
+  for (double q2 : {-0.4, 0.3})
+    for (double q4 : {-2.4, -1.8})
+      for (double q5 : {-1.5, 0.0, 1.5})
+        for (double q7 : {-2.0, -0.8, 0.8, 2.0}) {
+          const core::JointVector seed = (core::JointVector() << 0.0, q2, 0.0, q4, q5, 1.8, q7).finished();
+          const IkResult r = solveInverseKinematics(model, target, seed);
+          if (!r.converged) {
+            if (best_score < 0.0) best = r;
+            continue;
+          }
+          data.compute(r.q, core::JointVector::Zero(), t);
+          const double manipulability = std::sqrt((t.jacobian * t.jacobian.transpose()).determinant());
+          const double margin = std::min((r.q - l.q_min).minCoeff(), (l.q_max - r.q).minCoeff());
+          const double score = manipulability * std::min(1.0, margin / 0.5);
+          if (score > best_score) best_score = score, best = r;
+        }
+  return best;
 }
 
 }  // namespace sonopath::control

@@ -25,11 +25,11 @@ int require(int id, const char* what) {
 }  // namespace
 
 Eigen::Isometry3d ScanWorldParams::defaultArmBase() {
-  // The neck stands at ≈ (0, 0, 1.30) m; the base 0.40 m behind and 0.45 m to the patient's right of it, on a
-  // stand 0.95 m high, turned 50° toward the neck.
+  // The neck stands at ≈ (0, 0, 1.30) m; the base 0.75 m to the patient's right of it, slightly behind, on a
+  // stand 0.95 m high, facing the neck: the probe reaches it forward, beam horizontal, elbow up.
   Eigen::Isometry3d b = Eigen::Isometry3d::Identity();
-  b.translation() = Eigen::Vector3d(-0.30, -0.50, 0.95);
-  b.linear() = Eigen::AngleAxisd(50.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  b.translation() = Eigen::Vector3d(-0.05, -0.75, 0.95);
+  b.linear() = Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return b;
 }
 

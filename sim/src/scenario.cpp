@@ -15,14 +15,6 @@ double bump(double t, double t0, double t1) {
   return 0.5 * (1.0 - std::cos(2 * M_PI * (t - t0) / (t1 - t0)));
 }
 
-// Light breathing sway every recording has: a person never sits perfectly still.
-PeoplePose breathing(double t) {
-  PeoplePose p;
-  p.patient_offset_m =
-      Eigen::Vector3d(0.003 * std::sin(2 * M_PI * t / 4.0), 0, 0.002 * std::sin(2 * M_PI * t / 4.0));
-  return p;
-}
-
 // The doctor's hand sweeping in front of the patient's right neck and away again over [t0, t1].
 Eigen::Vector3d handPass(double t, double t0, double t1) {
   const Eigen::Vector3d rest(0.25, 0.45, 1.05), over_neck(0.10, -0.10, 1.36);
@@ -75,6 +67,13 @@ std::vector<Scenario> all() {
 }
 
 }  // namespace
+
+PeoplePose breathing(double t) {
+  PeoplePose p;
+  p.patient_offset_m =
+      Eigen::Vector3d(0.003 * std::sin(2 * M_PI * t / 4.0), 0, 0.002 * std::sin(2 * M_PI * t / 4.0));
+  return p;
+}
 
 Scenario scenarioByName(const std::string& name) {
   for (auto& s : all())

@@ -28,8 +28,7 @@ struct Fixture {
     tcp.linear().col(0) = Eigen::Vector3d::UnitZ();
     tcp.linear().col(1) = Eigen::Vector3d::UnitX();
     tcp.linear().col(2) = Eigen::Vector3d::UnitY();
-    const core::JointVector seed = (core::JointVector() << 0.0, 0.3, 0.0, -1.8, 0.0, 2.0, 0.8).finished();
-    const auto ik = control::solveInverseKinematics(model, world.armBase().inverse() * tcp, seed);
+    const auto ik = control::solveInverseKinematicsFromSeeds(model, world.armBase().inverse() * tcp);
     EXPECT_TRUE(ik.converged) << ik.position_error_m;
     return ik.q;
   }
@@ -55,7 +54,7 @@ sim::PeoplePose nobody() {
 // with no torque about the TCP; ᴱf_z is positive when the push is against the beam (as the skin pushes back).
 TEST(ScanWorld, WristSensorReadsAKnownPushWithTheRightSign) {
   Fixture f;
-  const core::JointVector q = f.probeAtNeck(0.10);
+  const core::JointVector q = f.probeAtNeck(0.22);
   f.world.reset(q, nobody());
   const Eigen::Vector3d beam = f.world.truth().tcp.linear().col(2);
   sim::ProbeDisturbance push;
@@ -74,7 +73,7 @@ TEST(ScanWorld, WristSensorReadsAKnownPushWithTheRightSign) {
 // The doctor's grip off the TCP: force and the torque it makes about the TCP.
 TEST(ScanWorld, WristSensorReadsTheGripWrenchAboutTheTcp) {
   Fixture f;
-  const core::JointVector q = f.probeAtNeck(0.10);
+  const core::JointVector q = f.probeAtNeck(0.22);
   f.world.reset(q, nobody());
   sim::ProbeDisturbance grab;
   grab.grabbed = true;
@@ -89,13 +88,14 @@ TEST(ScanWorld, WristSensorReadsTheGripWrenchAboutTheTcp) {
   EXPECT_LT((s.wrench_ext_base - w).norm(), 1e-6) << s.wrench_ext_base.transpose() << " vs " << w.transpose();
 }
 
-// The probe 5 mm into the neck: the tissue pushes it out along the skin normal with the model's force, and
-// the sensor says ᴱf_z = f_n(5 mm) > 0.
+// The probe 5 mm into the neck (the patient leant onto it): the tissue pushes it out along the skin normal
+// with the model's force, and the sensor says ᴱf_z = f_n(5 mm) > 0.
 TEST(ScanWorld, TissuePushesTheProbeOutOfTheNeck) {
   Fixture f;
-  const core::JointVector q = f.probeAtNeck(-0.005);
+  const core::JointVector q = f.probeAtNeck(0.22);
   sim::PeoplePose people;
   people.doctor_present = false;
+  people.patient_offset_m.y() = -0.225;
   f.world.reset(q, people);
   const double expected = sim::tissueNormalForce(0.005, f.params.tissue);
   control::Vector6d w = control::Vector6d::Zero();
@@ -115,7 +115,7 @@ TEST(ScanWorld, WristSensorNoiseAndBiasAreConfigurable) {
   f.params.sensor.force_noise_N = 0.5;
   f.params.sensor.force_bias_N = Eigen::Vector3d(0.0, 0.0, 2.0);
   sim::ScanWorld world(f.model.description(), sim::PatientShape{}, f.params, 7);
-  const core::JointVector q = f.probeAtNeck(0.10);
+  const core::JointVector q = f.probeAtNeck(0.22);
   world.reset(q, nobody());
   world.step(f.holding(q, control::Vector6d::Zero()), nobody(), {});  // at rest: nothing but noise and bias
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();

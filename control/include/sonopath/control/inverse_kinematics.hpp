@@ -19,4 +19,8 @@ struct IkResult {
 IkResult solveInverseKinematics(const RobotModel& model, const Eigen::Isometry3d& tcp_in_base,
                                 const core::JointVector& seed, int max_iterations = 500);
 
+// Without a seed: tries a grid of 48 seeds and returns, of the solutions that converge, the one farthest from
+// a singularity (√det JJᵀ) and at least 0.5 rad from every joint limit where it can be; else the last try.
+IkResult solveInverseKinematicsFromSeeds(const RobotModel& model, const Eigen::Isometry3d& tcp_in_base);
+
 }  // namespace sonopath::control

@@ -27,8 +27,8 @@ struct WristSensorParams {
 };
 
 struct ScanWorldParams {
-  // The arm's base in the world: behind the patient's right shoulder, its x axis toward the neck, so that the
-  // arm reaches the right side of the neck without standing between the camera and the neck.
+  // The arm's base in the world: at the patient's right, its x axis toward the neck, so that the probe
+  // reaches the right side of the neck straight ahead, away from the camera's line of sight (front right).
   Eigen::Isometry3d arm_base = defaultArmBase();
   TissueParams tissue;
   WristSensorParams sensor;

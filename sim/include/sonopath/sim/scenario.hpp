@@ -17,6 +17,9 @@ struct Scenario {
   std::function<PeoplePose(double t_s)> pose;
 };
 
+// Light breathing sway every recording has: a person never sits perfectly still.
+PeoplePose breathing(double t_s);
+
 // static, head_turn, tilt, sway, occlusion, patient_leaves, restless. Throws std::invalid_argument otherwise.
 Scenario scenarioByName(const std::string& name);
 std::vector<std::string> scenarioNames();

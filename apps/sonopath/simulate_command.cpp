@@ -1,0 +1,64 @@
+#include "simulate_command.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "progress_bar.hpp"
+#include "sonopath/control/controller_params.hpp"
+#include "sonopath/sim/closed_loop.hpp"
+#include "sonopath/sim/closed_loop_report.hpp"
+#include "timeline_plot.hpp"
+
+namespace fs = std::filesystem;
+
+namespace sonopath::apps {
+
+int simulateCommand(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"scenario", "out", "seed", "duration", "config", "set", "calibration"});
+  if (!args.positional.empty()) throw UsageError("simulate takes no positional arguments");
+  sim::ClosedLoopOptions o;
+  try {
+    o.scenario = sim::scanScenarioByName(args.need("scenario"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const std::string out = args.need("out");
+  if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
+  if (auto d = args.get("duration")) {
+    o.duration_s = toNumber(*d, "--duration");
+    if (o.duration_s <= 0.0) throw UsageError("--duration must be positive");
+  }
+  o.data_dir = dataDir();
+  o.config = core::ConfigTree::fromFile(args.get("config").value_or(o.data_dir + "/config/default.yaml"));
+  for (const auto& s : args.sets) o.config.applyOverride(s);
+  o.calibration_path = args.get("calibration")
+                           .value_or(o.data_dir + "/calibration/azure-kinect-calibration-001514394512.json");
+  const auto control = control::ControllerParams::fromConfig(o.config);
+  fs::create_directories(out);
+
+  sim::ClosedLoopRun run;
+  {
+    ProgressBar bar("simulate " + o.scenario.name);
+    run = sim::runClosedLoop(o, [&](double t, double total) {
+      bar.update(static_cast<int>(t * 10), static_cast<int>(total * 10));
+    });
+  }
+  sim::writeCycleCsv((fs::path(out) / "log.csv").string(), run.cycles);
+  const std::string summary = sim::summaryJson(run, o, control.max_stiffness[0], control.safety.max_force_N);
+  writeText(fs::path(out) / "summary.json", summary);
+  drawTimeline((fs::path(out) / "timeline.png").string(), run.cycles, control.max_stiffness[0],
+               o.scenario.name);
+  const auto j = nlohmann::json::parse(summary);
+  std::cout << o.scenario.name << ": " << j["duration_s"].get<double>() << " s simulated in " << run.wall_s
+            << " s (realtime factor " << j["realtime_factor"].get<double>() << "); scanning mean fz "
+            << j["scanning"]["mean_fz_N"].get<double>() << " N, max a_f "
+            << j["scanning"]["max_af"].get<double>() << ", max error "
+            << j["scanning"]["max_err_m"].get<double>() << " m; progress "
+            << (j["progress_complete"].get<bool>() ? "complete" : "incomplete") << "; wrote " << out
+            << "/{log.csv,summary.json,timeline.png}\n";
+  return 0;
+}
+
+}  // namespace sonopath::apps

@@ -1,0 +1,149 @@
+#include "timeline_plot.hpp"
+
+#include <plstream.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+
+#include "sonopath/perception/input_error.hpp"
+#include "sonopath/sim/closed_loop_report.hpp"
+
+namespace sonopath::apps {
+
+namespace {
+
+using navigation::Mode;
+
+// Colour map 0 indices.
+enum Colour { kBackground, kBlack, kWaiting, kRecovery, kScanning, kGuided, kX, kY, kZ, kGrid };
+
+void setColours(plstream& p) {
+  p.scol0(kBackground, 255, 255, 255);
+  p.scol0(kBlack, 0, 0, 0);
+  p.scol0(kWaiting, 198, 239, 198);
+  p.scol0(kRecovery, 255, 243, 176);
+  p.scol0(kScanning, 255, 205, 205);
+  p.scol0(kGuided, 200, 215, 255);
+  p.scol0(kX, 200, 30, 30);
+  p.scol0(kY, 30, 150, 30);
+  p.scol0(kZ, 30, 60, 200);
+  p.scol0(kGrid, 150, 150, 150);
+}
+
+int modeColour(Mode m) {
+  switch (m) {
+    case Mode::Waiting:
+      return kWaiting;
+    case Mode::Recovery:
+      return kRecovery;
+    case Mode::Scanning:
+      return kScanning;
+    case Mode::HumanGuided:
+      return kGuided;
+  }
+  return kBackground;
+}
+
+struct Series {
+  std::string label;
+  std::function<double(const sim::CycleLog&)> value;
+  int colour;
+};
+
+}  // namespace
+
+void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cycles, double k_g,
+                  const std::string& title) {
+  if (cycles.empty()) throw std::invalid_argument("timeline: no cycles to draw");
+  // Every 10th cycle (100 Hz) is plenty for the eye.
+  std::vector<const sim::CycleLog*> rows;
+  for (std::size_t i = 0; i < cycles.size(); i += 10) rows.push_back(&cycles[i]);
+  std::vector<PLFLT> t;
+  for (const auto* r : rows) t.push_back(r->t_s);
+  const double t0 = cycles.front().t_s, t1 = cycles.back().t_s;
+  const auto intervals = sim::modeIntervals(cycles);
+
+  struct Panel {
+    std::string ylabel;
+    std::vector<Series> series;
+    double ymin, ymax;  // ymax < ymin: automatic
+  };
+  const std::vector<Panel> panels = {
+      {"a#dh#u", {{"", [](const sim::CycleLog& c) { return c.a_h; }, kBlack}}, -0.05, 1.05},
+      {"a#dp#u", {{"", [](const sim::CycleLog& c) { return c.a_p; }, kBlack}}, -0.05, 1.05},
+      {"a#df#u", {{"", [](const sim::CycleLog& c) { return c.a_f; }, kBlack}}, -0.05, 1.05},
+      {"k#dd1#u [N/m]",
+       {{"", [](const sim::CycleLog& c) { return c.k_d1; }, kBlack}},
+       -0.05 * k_g,
+       1.05 * k_g},
+      {"||x#u~#d|| [m]", {{"", [](const sim::CycleLog& c) { return c.err_m; }, kBlack}}, 1.0, 0.0},
+      {"x#dd#u [m]",
+       {{"x", [](const sim::CycleLog& c) { return c.x_d.x(); }, kX},
+        {"y", [](const sim::CycleLog& c) { return c.x_d.y(); }, kY},
+        {"z", [](const sim::CycleLog& c) { return c.x_d.z(); }, kZ}},
+       1.0,
+       0.0},
+      {"#u#fiE#fn#df#dz#u [N]", {{"", [](const sim::CycleLog& c) { return c.fz_N; }, kBlack}}, 1.0, 0.0},
+  };
+
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::exists(parent))
+    throw perception::InputError(path + ": the directory does not exist");
+  auto p = std::make_unique<plstream>();
+  p->sdev("pngcairo");
+  p->sfnam(path.c_str());
+  p->spage(0, 0, 1400, 1900, 0, 0);
+  setColours(*p);
+  p->init();
+  p->adv(0);
+  p->schr(0, 0.75);
+  const double top = 0.965, bottom = 0.05, gap = 0.012;
+  const double h = (top - bottom - gap * (panels.size() - 1)) / static_cast<double>(panels.size());
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const auto& panel = panels[k];
+    double ymin = panel.ymin, ymax = panel.ymax;
+    if (ymax < ymin) {
+      ymin = 1e300, ymax = -1e300;
+      for (const auto& s : panel.series)
+        for (const auto* r : rows) {
+          const double v = s.value(*r);
+          ymin = std::min(ymin, v), ymax = std::max(ymax, v);
+        }
+      const double pad = std::max(1e-3, 0.08 * (ymax - ymin));
+      ymin -= pad, ymax += pad;
+    }
+    const double y1 = top - static_cast<double>(k) * (h + gap);
+    p->vpor(0.12, 0.95, y1 - h, y1);
+    p->wind(t0, t1, ymin, ymax);
+    for (const auto& m : intervals) {  // the mode as the background
+      PLFLT x[4] = {m.start_s, m.end_s + 1e-3, m.end_s + 1e-3, m.start_s}, y[4] = {ymin, ymin, ymax, ymax};
+      p->col0(modeColour(m.mode));
+      p->fill(4, x, y);
+    }
+    p->col0(kGrid);
+    p->box("g", 0, 0, "g", 0, 0);
+    p->col0(kBlack);
+    p->box(k + 1 == panels.size() ? "bcnst" : "bcst", 0, 0, "bcnstv", 0, 0);
+    for (const auto& s : panel.series) {
+      std::vector<PLFLT> y;
+      for (const auto* r : rows) y.push_back(s.value(*r));
+      p->col0(s.colour);
+      p->width(1.5);
+      p->line(static_cast<PLINT>(t.size()), t.data(), y.data());
+      if (!s.label.empty()) p->mtex("rv", 0.5, 0.15 + 0.3 * (&s - panel.series.data()), 0.0, s.label.c_str());
+    }
+    p->col0(kBlack);
+    p->mtex("l", 6.0, 0.5, 0.5, panel.ylabel.c_str());
+    if (k == 0)
+      p->mtex("t", 1.2, 0.5, 0.5,
+              (title + ": green waiting, yellow recovery, red scanning, blue human-guided").c_str());
+  }
+  p->mtex("b", 3.0, 0.5, 0.5, "time [s]");
+  p.reset();  // closes and writes the file
+  if (!std::filesystem::exists(path)) throw perception::InputError(path + ": PLplot wrote nothing");
+}
+
+}  // namespace sonopath::apps

@@ -1,0 +1,16 @@
+#pragma once
+// The figure fig_task2_result of the paper from a closed-loop run: seven panels over time (a_h, a_p, a_f,
+// k_d1, ‖x̃‖, x_d, ᴱf_z), the background coloured by mode (green waiting, yellow recovery, red scanning, blue
+// human-guided). Drawn with PLplot's cairo PNG driver.
+
+#include <string>
+#include <vector>
+
+#include "sonopath/sim/closed_loop.hpp"
+
+namespace sonopath::apps {
+
+void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cycles,
+                  double max_stiffness_N_per_m, const std::string& title);
+
+}  // namespace sonopath::apps

@@ -1,0 +1,79 @@
+#pragma once
+// `sonopath simulate`: the whole system in the loop. Every 1/30 s the virtual Kinect renders the scene (the
+// arm and the doctor's hand occlude the neck as they would) and the skeletons are read off the simulated
+// bodies with noise; the real perception pipeline (NeckPipeline) processes the frame on its own thread and
+// its result reaches the wait-free buffer `perception_latency_s` after the capture; the 1 kHz ControlCycle
+// (navigation + impedance controller) reads it, and MuJoCo steps the arm under its torques. Deterministic for
+// a seed: the perception thread runs ahead in wall time but its results enter the simulation at fixed
+// simulated times.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sonopath/control/control_output.hpp"
+#include "sonopath/core/config_tree.hpp"
+#include "sonopath/navigation/mode.hpp"
+#include "sonopath/perception/depth_mode.hpp"
+#include "sonopath/sim/scan_scenario.hpp"
+#include "sonopath/sim/scan_world.hpp"
+
+namespace sonopath::sim {
+
+struct ClosedLoopOptions {
+  ScanScenario scenario;
+  double duration_s = 0.0;  // 0: the scenario's
+  std::uint64_t seed = 1;
+  core::ConfigTree config;       // the system's one config: robot, control, navigation, perception
+  std::string data_dir;          // robot.urdf is relative to it
+  std::string calibration_path;  // a real calibration.json for the virtual Kinect
+  perception::DepthMode depth_mode = perception::DepthMode::kNfov2x2Binned;
+  double camera_rate_hz = 30.0;
+  double perception_latency_s = 0.05;  // capture → buffer, simulated
+  double joint_noise_m = 0.007;        // body tracking, per axis 1σ
+  ScanWorldParams world;
+};
+
+// One control cycle, as logged to log.csv.
+struct CycleLog {
+  double t_s = 0;
+  navigation::Mode mode = navigation::Mode::Waiting;
+  double a_h = 0, a_p = 0, a_f = 0;
+  double k_d1 = 0;   // translational stiffness K_d(t) along x, N/m
+  double err_m = 0;  // ‖x̃‖, translational
+  Eigen::Vector3d x_d = Eigen::Vector3d::Zero(), x = Eigen::Vector3d::Zero();  // base frame
+  double fz_N = 0;  // ᴱf_z as the controller sees it (the wrist sensor)
+  core::JointVector tau_Nm = core::JointVector::Zero(), q = core::JointVector::Zero();
+  double t_p_s = 0;
+  bool progress_complete = false;
+  bool stopped = false;
+  control::StopReason stop_reason = control::StopReason::None;
+  std::uint8_t flags = 0;
+  // Truth
+  bool touching = false;
+  double contact_force_N = 0;  // |tissue force|
+  bool grabbed = false;
+  double grip_gap_m = 0;  // hand to grip point while held
+};
+
+// One camera frame.
+struct FrameLog {
+  double capture_s = 0;
+  bool valid = false;
+  std::string reason;
+  double perception_ms = 0;
+  double surface_err_m = -1;  // while scanning: probe contact point to the true scan line; < 0 otherwise
+};
+
+struct ClosedLoopRun {
+  std::vector<CycleLog> cycles;
+  std::vector<FrameLog> frames;
+  double wall_s = 0;
+  double control_rate_hz = 1000;
+};
+
+ClosedLoopRun runClosedLoop(const ClosedLoopOptions& options,
+                            const std::function<void(double t_s, double duration_s)>& progress = nullptr);
+
+}  // namespace sonopath::sim

@@ -1,0 +1,86 @@
+#pragma once
+// Scripted people for the closed loop (`sonopath simulate`): what the patient and the doctor do, and when.
+// The patient breathes and sways throughout, and may arrive late, turn the head, tilt forward, sneeze (a
+// short jerk), dodge (lean away from the probe), move the body, and push the probe with a hand. The doctor's
+// hand may approach the probe, grab it (a grip spring that drags it), carry it, let go and withdraw.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sonopath/sim/people_pose.hpp"
+#include "sonopath/sim/scan_world.hpp"
+
+namespace sonopath::sim {
+
+struct Interval {
+  double start_s = 0, end_s = 0;
+  bool contains(double t) const { return t >= start_s && t < end_s; }
+};
+
+struct HeadTurn {
+  Interval when;
+  double yaw_rad = 0;  // + toward the patient's left (away from a probe on the right)
+};
+struct Tilt {
+  Interval when;
+  double forward_rad = 0;
+};
+struct Sneeze {
+  double at_s = 0;  // a 0.4 s forward jerk of head and trunk
+};
+struct Dodge {
+  Interval when;
+  Eigen::Vector3d shift_m = Eigen::Vector3d::Zero();  // the whole patient, there and back (0.25 s each way)
+};
+struct BodyMove {
+  Interval when;  // moves over the interval and stays
+  Eigen::Vector3d shift_m = Eigen::Vector3d::Zero();
+};
+struct Push {
+  Interval when;
+  double peak_N = 0;  // the patient's hand pushes the probe back along its beam, a smooth bump
+};
+struct Grab {
+  double approach_s = 0, grab_s = 0, release_s = 0, gone_s = 0;  // hand reaches in, holds, lets go, is gone
+  Eigen::Vector3d carry_m = Eigen::Vector3d::Zero();             // how far the hand carries the probe (world)
+};
+
+struct ScanScenario {
+  std::string name;
+  std::string description;
+  double duration_s = 0;
+  double patient_arrives_s = 0;  // absent (not yet seated) before
+  std::vector<HeadTurn> head_turns;
+  std::vector<Tilt> tilts;
+  std::vector<Sneeze> sneezes;
+  std::vector<Dodge> dodges;
+  std::vector<BodyMove> moves;
+  std::vector<Push> pushes;
+  std::vector<Grab> grabs;
+};
+
+// carotid_restless (the paper's experiment), approach_only, head_turn, doctor_grab, contact_loss.
+// Throws std::invalid_argument otherwise.
+ScanScenario scanScenarioByName(const std::string& name);
+std::vector<std::string> scanScenarioNames();
+
+// Plays a scenario against the world: the people's pose and the disturbance on the probe at time t. Stateful
+// (the doctor takes the probe where it is), so call it once per step in order.
+class ScanScript {
+ public:
+  explicit ScanScript(ScanScenario scenario);
+  void at(double t_s, const ScanWorld& world, PeoplePose& people, ProbeDisturbance& disturbance);
+  const ScanScenario& scenario() const { return s_; }
+  bool grabbed() const { return grabbed_; }
+
+ private:
+  ScanScenario s_;
+  bool grabbed_ = false;
+  int grab_index_ = -1;
+  Eigen::Vector3d grip_at_grab_ = Eigen::Vector3d::Zero();     // where the hand took the probe
+  Eigen::Vector3d hand_at_release_ = Eigen::Vector3d::Zero();  // where it let go
+  Eigen::Vector3d approach_from_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace sonopath::sim

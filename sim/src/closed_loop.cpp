@@ -1,0 +1,254 @@
+#include "sonopath/sim/closed_loop.hpp"
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "sonopath/control/control_cycle.hpp"
+#include "sonopath/control/controller_params.hpp"
+#include "sonopath/control/inverse_kinematics.hpp"
+#include "sonopath/navigation/navigation_params.hpp"
+#include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/sim/ground_truth.hpp"
+#include "sonopath/sim/synthetic_recording.hpp"
+#include "sonopath/sim/virtual_kinect.hpp"
+
+namespace sonopath::sim {
+
+namespace {
+
+// The perception thread: frames in capture order, results in the same order. Wall time only; the simulation
+// decides when a result counts.
+class PerceptionWorker {
+ public:
+  explicit PerceptionWorker(perception::NeckPipeline& pipeline)
+      : pipeline_(pipeline), thread_([this] { run(); }) {}
+  ~PerceptionWorker() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  void submit(perception::RecordingFrame frame) {
+    {
+      std::lock_guard lock(mutex_);
+      jobs_.push_back(std::move(frame));
+    }
+    wake_.notify_all();
+  }
+  // The next result in order, waiting for it if need be.
+  perception::FrameResult next() {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [this] { return !results_.empty() || error_; });
+    if (error_) std::rethrow_exception(error_);
+    auto r = std::move(results_.front());
+    results_.pop_front();
+    return r;
+  }
+
+ private:
+  void run() {
+    for (;;) {
+      perception::RecordingFrame job;
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+        if (stop_) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      try {
+        auto r = pipeline_.process(job);
+        std::lock_guard lock(mutex_);
+        results_.push_back(std::move(r));
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        error_ = std::current_exception();
+      }
+      done_.notify_all();
+    }
+  }
+
+  perception::NeckPipeline& pipeline_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::deque<perception::RecordingFrame> jobs_;
+  std::deque<perception::FrameResult> results_;
+  std::exception_ptr error_;
+  bool stop_ = false;
+  std::thread thread_;  // last: starts once the rest is built
+};
+
+// Distance from p to the polyline through `pts`.
+double polylineDistance(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& pts) {
+  double best = 1e9;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const Eigen::Vector3d ab = pts[i + 1] - pts[i];
+    const double s = std::clamp((p - pts[i]).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
+    best = std::min(best, (pts[i] + s * ab - p).norm());
+  }
+  return best;
+}
+
+// The probe's start: 22 cm out from the right side of the neck, its beam toward the neck.
+core::JointVector homePose(const control::RobotModel& model, const ScanWorld& world) {
+  const NeckSurface neck = world.scene().neckSurface();
+  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+  tcp.translation() = neck.pose * Eigen::Vector3d(0.03, -(neck.semi_lateral_m + 0.22), 0.06);
+  tcp.linear().col(0) = Eigen::Vector3d::UnitZ();
+  tcp.linear().col(1) = Eigen::Vector3d::UnitX();
+  tcp.linear().col(2) = Eigen::Vector3d::UnitY();
+  const auto ik = control::solveInverseKinematicsFromSeeds(model, world.armBase().inverse() * tcp);
+  if (!ik.converged)
+    throw std::runtime_error(
+        "simulate: the arm cannot reach its start pose (" + std::to_string(ik.position_error_m) + " m, " +
+        std::to_string(ik.orientation_error_rad) + " rad off): move scan_world's arm base");
+  return ik.q;
+}
+
+}  // namespace
+
+ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void(double, double)>& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto model = control::RobotModel::fromConfig(o.config, o.data_dir);
+  const auto control_params = control::ControllerParams::fromConfig(o.config);
+  const auto nav_params = navigation::NavigationParams::fromConfig(o.config);
+  const auto perception_config = perception::PerceptionConfig::fromConfig(o.config);
+  const auto calibration = perception::DeviceCalibration::fromFile(o.calibration_path);
+  const auto intrinsics = calibration.depthIntrinsics(o.depth_mode);
+
+  ScanWorld world(model.description(), PatientShape{}, o.world, o.seed);
+  ScanScript script(o.scenario);
+  PeoplePose people;
+  ProbeDisturbance disturbance;
+  script.at(0.0, world, people, disturbance);
+  world.reset(core::JointVector::Zero(), PeoplePose{});  // the start pose is found against the seated patient
+  const core::JointVector q0 = homePose(model, world);
+  world.reset(q0, people);
+
+  // The virtual Kinect where the synthetic recordings have it: 0.85 m from the neck, 35° toward the right.
+  const SynthOptions camera_defaults;
+  const double az = -camera_defaults.camera_azimuth_rad;
+  const Eigen::Vector3d neck = world.scene().restNeck();
+  const Eigen::Vector3d eye = neck + Eigen::Vector3d(camera_defaults.camera_distance_m * std::cos(az),
+                                                     camera_defaults.camera_distance_m * std::sin(az),
+                                                     camera_defaults.camera_height_m);
+  const VirtualKinect camera(intrinsics, o.depth_mode,
+                             VirtualKinect::lookAt(eye, neck + Eigen::Vector3d(0, 0, 0.04)),
+                             camera_defaults.depth_noise);
+  const Eigen::Isometry3d cam_from_world = camera.worldFromCamera().inverse();
+  const Eigen::Isometry3d base_from_camera = world.armBase().inverse() * camera.worldFromCamera();
+
+  perception::RecordingConfig rec;
+  rec.depth_mode = o.depth_mode;
+  rec.artery_side = perception::ArterySide::kRight;
+  rec.patient_body_id = ClinicScene::kPatientBodyId;
+  rec.camera_to_base = base_from_camera;
+  perception::NeckPipeline pipeline(perception_config, intrinsics, rec);
+  TruthSettings truth_settings;
+  truth_settings.side = rec.artery_side;
+
+  auto buffer = std::make_unique<control::TrajectoryBuffer>();
+  auto cycle = std::make_unique<control::ControlCycle>(model, control_params, nav_params, *buffer);
+  PerceptionWorker worker(pipeline);
+
+  std::mt19937_64 rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const auto jitter = [&](perception::Body b) {
+    for (auto& p : b.joints_m) p += o.joint_noise_m * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+    return b;
+  };
+
+  const double dt = world.timestep();
+  const double duration = o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s;
+  const long cycles = static_cast<long>(std::llround(duration / dt));
+  const long frame_every = std::max(1L, static_cast<long>(std::llround(1.0 / (o.camera_rate_hz * dt))));
+  const long latency_cycles = static_cast<long>(std::llround(o.perception_latency_s / dt));
+  ClosedLoopRun run;
+  run.control_rate_hz = 1.0 / dt;
+  run.cycles.reserve(static_cast<std::size_t>(cycles));
+  std::deque<std::pair<long, double>> in_flight;  // delivery cycle, capture time
+  navigation::Mode mode = navigation::Mode::Waiting;
+
+  for (long k = 0; k < cycles; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    script.at(t, world, people, disturbance);
+
+    if (k % frame_every == 0) {  // the camera: depth and skeletons of this instant
+      perception::RecordingFrame f;
+      f.index = static_cast<int>(run.frames.size());
+      f.timestamp_usec = static_cast<std::int64_t>(std::llround(t * 1e6));
+      f.depth_mm = camera.render(world.scene(), rng);
+      if (people.patient_present) f.bodies.push_back(jitter(world.scene().patientJoints(cam_from_world)));
+      if (people.doctor_present) f.bodies.push_back(jitter(world.scene().doctorJoints(cam_from_world)));
+      worker.submit(std::move(f));
+      in_flight.emplace_back(k + latency_cycles, t);
+      FrameLog fl;
+      fl.capture_s = t;
+      const auto& contact = world.truth().contact;
+      if (mode == navigation::Mode::Scanning && contact.touching && people.patient_present) {
+        const TruthFrame truth = truthFromScene(world.scene(), cam_from_world, truth_settings);
+        if (truth.trajectory.valid) {
+          std::vector<Eigen::Vector3d> line;
+          for (const auto& p : truth.trajectory.skin_points_m) line.push_back(camera.worldFromCamera() * p);
+          const Eigen::Vector3d skin =
+              world.truth().tcp.translation() + contact.indentation_m * contact.skin_normal;
+          fl.surface_err_m = polylineDistance(skin, line);
+        }
+      }
+      run.frames.push_back(fl);
+    }
+    while (!in_flight.empty() && in_flight.front().first <= k) {  // perception results due now
+      const auto result = worker.next();
+      auto& fl = run.frames[static_cast<std::size_t>(result.trajectory.index)];
+      fl.valid = result.trajectory.valid;
+      fl.reason = result.trajectory.reason;
+      fl.perception_ms = result.times.total_ms;
+      navigation::fillTrajectoryUpdate(result.trajectory, base_from_camera, in_flight.front().second,
+                                       buffer->writeSlot());
+      buffer->publish();
+      in_flight.pop_front();
+    }
+
+    const control::RobotState state = world.robotState(t);
+    const auto& out = cycle->step(state);
+    mode = out.navigation.mode;
+    CycleLog c;
+    c.t_s = t;
+    c.mode = mode;
+    c.a_h = out.navigation.a_h;
+    c.a_p = out.navigation.a_p;
+    c.a_f = out.navigation.a_f;
+    c.k_d1 = out.control.stiffness[0];
+    c.err_m = out.control.error.head<3>().norm();
+    c.x_d = out.navigation.desired.position_m;
+    c.x = out.terms.tcp_position_m;
+    c.fz_N = out.control.fz_probe_N;
+    c.tau_Nm = out.control.tau_libfranka_Nm;
+    c.q = state.q;
+    c.t_p_s = out.navigation.progress_s;
+    c.progress_complete = out.navigation.progress_complete;
+    c.stopped = out.control.stopped;
+    c.stop_reason = out.control.reason;
+    c.flags = out.control.flags;
+    world.step(out.control.tau_full_Nm, people, disturbance);
+    const auto& truth = world.truth();
+    c.touching = truth.contact.touching;
+    c.contact_force_N = truth.contact.force_on_probe_N.norm();
+    c.grabbed = disturbance.grabbed;
+    c.grip_gap_m = disturbance.grabbed ? (disturbance.grip_target_m - world.gripPoint()).norm() : 0.0;
+    run.cycles.push_back(c);
+    if (progress && k % 1000 == 0) progress(t, duration);
+  }
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return run;
+}
+
+}  // namespace sonopath::sim

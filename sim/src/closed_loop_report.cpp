@@ -1,0 +1,221 @@
+#include "sonopath/sim/closed_loop_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace sonopath::sim {
+
+namespace {
+
+using navigation::Mode;
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+// Settled scanning: at least this long into a scanning interval (the figures the paper quotes are of steady
+// scanning, not of the switch into it).
+constexpr double kSettle_s = 1.0;
+// A contact loss: out of contact this long after having been in it; re-established once in contact this long.
+constexpr double kLost_s = 0.3, kRecontact_s = 0.5;
+
+}  // namespace
+
+std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles) {
+  std::vector<ModeInterval> out;
+  for (const auto& c : cycles) {
+    if (out.empty() || out.back().mode != c.mode) out.push_back({c.t_s, c.t_s, c.mode});
+    out.back().end_s = c.t_s;
+  }
+  return out;
+}
+
+std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, double k_g,
+                        double force_limit) {
+  const auto& cs = run.cycles;
+  const double dt = 1.0 / run.control_rate_hz;
+  const double duration = cs.empty() ? 0.0 : cs.back().t_s + dt;
+  nlohmann::json j;
+  j["scenario"] = o.scenario.name;
+  j["seed"] = o.seed;
+  j["duration_s"] = duration;
+  j["wall_s"] = run.wall_s;
+  j["realtime_factor"] = run.wall_s > 0 ? duration / run.wall_s : 0.0;
+
+  // Scanning.
+  double since = 0.0, fz_sum = 0.0, max_af = 0.0, max_err = 0.0, all_max_err = 0.0;
+  long settled = 0, scanning = 0;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    const auto& c = cs[i];
+    if (c.mode != Mode::Scanning) {
+      since = -1.0;
+      continue;
+    }
+    if (since < 0.0 || i == 0) since = c.t_s;
+    ++scanning;
+    all_max_err = std::max(all_max_err, c.err_m);
+    if (c.t_s - since < kSettle_s) continue;
+    ++settled;
+    fz_sum += c.fz_N;
+    max_af = std::max(max_af, c.a_f);
+    max_err = std::max(max_err, c.err_m);
+  }
+  j["scanning"] = {{"seconds", scanning * dt},
+                   {"settled_seconds", settled * dt},
+                   {"mean_fz_N", settled ? fz_sum / settled : 0.0},
+                   {"max_af", max_af},
+                   {"max_err_m", max_err},
+                   {"max_err_m_including_switches", all_max_err}};
+
+  // Human-guided: per grab, the time from the grab to k_d1 < 5 % of K_g, and how far the probe lags the hand.
+  nlohmann::json grabs = nlohmann::json::array();
+  double worst_latency = 0.0, worst_gap = 0.0;
+  for (const auto& g : o.scenario.grabs) {
+    if (g.grab_s >= duration) continue;
+    double soft_at = -1.0, gap = 0.0;
+    for (const auto& c : cs) {
+      if (c.t_s >= g.grab_s - 1.0 && c.t_s < g.grab_s && c.k_d1 >= 0.05 * k_g) soft_at = -1.0;
+      if (c.t_s < g.grab_s - 1.0 || c.t_s >= g.release_s) continue;
+      if (soft_at < 0.0 && c.k_d1 < 0.05 * k_g) soft_at = std::max(c.t_s, g.grab_s);
+      if (c.t_s >= g.grab_s + 0.5) gap = std::max(gap, c.grip_gap_m);  // after the first pull
+    }
+    const double latency_ms = soft_at < 0.0 ? -1.0 : 1e3 * (soft_at - g.grab_s);
+    grabs.push_back({{"grab_s", g.grab_s},
+                     {"release_s", g.release_s},
+                     {"latency_ms", latency_ms},
+                     {"max_hand_to_probe_m", gap}});
+    worst_latency = latency_ms < 0.0 ? 1e9 : std::max(worst_latency, latency_ms);
+    worst_gap = std::max(worst_gap, gap);
+  }
+  j["guided"] = {{"events", grabs},
+                 {"latency_ms", grabs.empty() ? 0.0 : worst_latency},
+                 {"max_hand_to_probe_m", worst_gap}};
+
+  // Contact losses and the recoveries that follow them.
+  nlohmann::json losses = nlohmann::json::array();
+  bool had_contact = false;
+  double out_since = -1.0;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    const auto& c = cs[i];
+    if (c.touching) {
+      had_contact = true;
+      out_since = -1.0;
+      continue;
+    }
+    if (!had_contact) continue;
+    if (out_since < 0.0) out_since = c.t_s;
+    if (c.t_s - out_since < kLost_s) continue;
+    // Lost at out_since: find the recovery and the recontact.
+    double recovery_at = -1.0, recontact_at = -1.0, in_since = -1.0;
+    std::size_t k = i;
+    for (; k < cs.size(); ++k) {
+      if (recovery_at < 0.0 && cs[k].mode == Mode::Recovery) recovery_at = cs[k].t_s;
+      if (cs[k].touching) {
+        if (in_since < 0.0) in_since = cs[k].t_s;
+        if (cs[k].t_s - in_since >= kRecontact_s) {
+          recontact_at = in_since;
+          break;
+        }
+      } else {
+        in_since = -1.0;
+      }
+    }
+    losses.push_back({{"lost_at_s", out_since},
+                      {"recovery_at_s", recovery_at},
+                      {"recontact_at_s", recontact_at},
+                      {"recontact_s", recontact_at < 0.0 ? -1.0 : recontact_at - out_since},
+                      {"recovered", recovery_at >= 0.0 && recontact_at >= 0.0}});
+    if (recontact_at < 0.0) break;
+    i = k;
+    out_since = -1.0;
+  }
+  j["contact_losses"] = losses;
+  const auto intervals = modeIntervals(cs);
+  j["recoveries"] = std::count_if(intervals.begin(), intervals.end(),
+                                  [](const ModeInterval& m) { return m.mode == Mode::Recovery; });
+
+  // Safety.
+  double max_force = 0.0, max_fz = 0.0;
+  long rate_violations = 0, nan_torques = 0, rate_limited = 0, torque_limited = 0;
+  const control::StopReason* stop = nullptr;
+  double stop_at = -1.0;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    const auto& c = cs[i];
+    max_force = std::max(max_force, c.contact_force_N);
+    max_fz = std::max(max_fz, c.fz_N);
+    if (!c.tau_Nm.allFinite()) ++nan_torques;
+    if (i > 0 && ((c.tau_Nm - cs[i - 1].tau_Nm).cwiseAbs().array() > 1000.0 * dt + 1e-9).any())
+      ++rate_violations;
+    rate_limited += (c.flags & control::kTorqueRateLimited) != 0;
+    torque_limited += (c.flags & control::kTorqueLimited) != 0;
+    if (c.stopped && !stop) stop = &c.stop_reason, stop_at = c.t_s;
+  }
+  j["max_contact_force_N"] = max_force;
+  j["max_fz_N"] = max_fz;
+  j["safety_force_limit_N"] = force_limit;
+  j["estop"] = {{"stopped", stop != nullptr},
+                {"reason", stop ? control::stopReasonName(*stop) : "none"},
+                {"at_s", stop_at}};
+  j["torque_rate_violations"] = rate_violations;
+  j["torque_rate_limited_cycles"] = rate_limited;
+  j["torque_limited_cycles"] = torque_limited;
+  j["nan_torques"] = nan_torques;
+
+  double progress = 0.0;
+  bool complete = false;
+  for (const auto& c : cs) progress = std::max(progress, c.t_p_s), complete = complete || c.progress_complete;
+  j["progress_complete"] = complete;
+  j["progress_max_s"] = progress;
+
+  nlohmann::json modes = nlohmann::json::array();
+  for (const auto& m : intervals) modes.push_back({m.start_s, m.end_s + dt, navigation::modeName(m.mode)});
+  j["mode_intervals"] = modes;
+
+  std::vector<double> surface, perception_ms;
+  std::map<std::string, int> reasons;
+  int valid = 0;
+  for (const auto& f : run.frames) {
+    if (f.surface_err_m >= 0.0) surface.push_back(1e3 * f.surface_err_m);
+    perception_ms.push_back(f.perception_ms);
+    valid += f.valid;
+    if (!f.valid) ++reasons[f.reason.substr(0, f.reason.find(':'))];
+  }
+  j["scan_surface_err_mm"] = {
+      {"median", quantile(surface, 0.5)},
+      {"p95", quantile(surface, 0.95)},
+      {"max", surface.empty() ? 0.0 : *std::max_element(surface.begin(), surface.end())},
+      {"frames", surface.size()}};
+  j["perception"] = {{"frames", run.frames.size()},
+                     {"valid_frames", valid},
+                     {"median_ms", quantile(perception_ms, 0.5)},
+                     {"invalid_reasons", reasons}};
+  return j.dump(2);
+}
+
+void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles) {
+  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!f) throw std::runtime_error(path + ": cannot write");
+  std::fputs("t_s,mode,a_h,a_p,a_f,k_d1_N_per_m,err_m,xd_x_m,xd_y_m,xd_z_m,x_x_m,x_y_m,x_z_m,fz_N", f.get());
+  for (int i = 1; i <= 7; ++i) std::fprintf(f.get(), ",tau%d_Nm", i);
+  for (int i = 1; i <= 7; ++i) std::fprintf(f.get(), ",q%d_rad", i);
+  std::fputs(",t_p_s,touching,contact_force_N,grabbed,stopped\n", f.get());
+  for (const auto& c : cycles) {
+    std::fprintf(f.get(), "%.3f,%s,%.4f,%.4f,%.4f,%.2f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f", c.t_s,
+                 navigation::modeName(c.mode), c.a_h, c.a_p, c.a_f, c.k_d1, c.err_m, c.x_d.x(), c.x_d.y(),
+                 c.x_d.z(), c.x.x(), c.x.y(), c.x.z(), c.fz_N);
+    for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.4f", c.tau_Nm[i]);
+    for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.5f", c.q[i]);
+    std::fprintf(f.get(), ",%.3f,%d,%.3f,%d,%d\n", c.t_p_s, c.touching, c.contact_force_N, c.grabbed,
+                 c.stopped);
+  }
+  if (std::ferror(f.get())) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace sonopath::sim

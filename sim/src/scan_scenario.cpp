@@ -1,0 +1,153 @@
+#include "sonopath/sim/scan_scenario.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sonopath/sim/scenario.hpp"
+
+namespace sonopath::sim {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// 0 → 1 with zero velocity and acceleration at both ends (quintic smoothstep).
+double ramp(double t, double t0, double t1) {
+  if (t <= t0) return 0.0;
+  if (t >= t1) return 1.0;
+  const double s = (t - t0) / (t1 - t0);
+  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+}
+// 0 → 1 → 0 over [t0, t1], smooth.
+double bump(double t, double t0, double t1) {
+  if (t <= t0 || t >= t1) return 0.0;
+  return 0.5 * (1.0 - std::cos(2.0 * M_PI * (t - t0) / (t1 - t0)));
+}
+
+const Eigen::Vector3d kHandRest = PeoplePose{}.doctor_hand_m;
+
+std::vector<ScanScenario> all() {
+  std::vector<ScanScenario> out;
+  {
+    // The paper's section "Experiment", figure fig_task2_result.
+    ScanScenario s;
+    s.name = "carotid_restless";
+    s.description =
+        "the paper's experiment: patient seated at 9 s, approach, scanning, a sneeze, two pushes 35-45 s, a "
+        "forward tilt, probe taken away 51-59 s, head turn at 68 s, gel 79-95 s, a dodge, a body shift";
+    s.duration_s = 146.0;
+    s.patient_arrives_s = 9.0;
+    s.sneezes = {{27.0}};
+    s.pushes = {{{35.0, 36.5}, 16.0}, {{41.0, 42.5}, 16.0}};
+    s.tilts = {{{45.5, 48.5}, 10.0 * kDeg}};
+    s.grabs = {{49.8, 51.0, 59.0, 61.0, Eigen::Vector3d(0.06, -0.12, 0.05)},
+               {77.8, 79.0, 95.0, 97.0, Eigen::Vector3d(0.05, -0.10, -0.02)}};
+    s.head_turns = {{{68.0, 74.0}, 35.0 * kDeg}, {{128.0, 132.0}, 20.0 * kDeg}};
+    s.dodges = {{{104.0, 106.5}, Eigen::Vector3d(0.0, 0.07, 0.0)}};
+    s.moves = {{{112.0, 114.0}, Eigen::Vector3d(0.01, 0.02, 0.0)}};
+    out.push_back(s);
+  }
+  {
+    ScanScenario s;
+    s.name = "approach_only";
+    s.description = "patient seated at 1 s; the probe approaches, makes contact and scans";
+    s.duration_s = 25.0;
+    s.patient_arrives_s = 1.0;
+    out.push_back(s);
+  }
+  {
+    ScanScenario s;
+    s.name = "head_turn";
+    s.description = "scanning while the head turns 35 deg left at 20 s and 25 deg right at 28 s";
+    s.duration_s = 36.0;
+    s.patient_arrives_s = 1.0;
+    s.head_turns = {{{20.0, 25.0}, 35.0 * kDeg}, {{28.0, 32.0}, -25.0 * kDeg}};
+    out.push_back(s);
+  }
+  {
+    ScanScenario s;
+    s.name = "doctor_grab";
+    s.description = "the doctor takes the probe away at 18 s, holds it, lets go at 24 s";
+    s.duration_s = 34.0;
+    s.patient_arrives_s = 1.0;
+    s.grabs = {{16.8, 18.0, 24.0, 26.0, Eigen::Vector3d(0.06, -0.12, 0.05)}};
+    out.push_back(s);
+  }
+  {
+    ScanScenario s;
+    s.name = "contact_loss";
+    s.description = "the patient dodges 7 cm away at 18 s, then pushes the probe back at 28 s";
+    s.duration_s = 38.0;
+    s.patient_arrives_s = 1.0;
+    s.dodges = {{{18.0, 20.5}, Eigen::Vector3d(0.0, 0.07, 0.0)}};
+    s.pushes = {{{28.0, 29.5}, 16.0}};
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+ScanScenario scanScenarioByName(const std::string& name) {
+  for (auto& s : all())
+    if (s.name == name) return s;
+  std::string known;
+  for (const auto& n : scanScenarioNames()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown scenario '" + name + "' (known: " + known + ")");
+}
+
+std::vector<std::string> scanScenarioNames() {
+  std::vector<std::string> names;
+  for (const auto& s : all()) names.push_back(s.name);
+  return names;
+}
+
+ScanScript::ScanScript(ScanScenario scenario) : s_(std::move(scenario)) {}
+
+void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDisturbance& d) {
+  p = breathing(t);
+  p.patient_present = t >= s_.patient_arrives_s;
+  p.patient_offset_m.y() += 0.008 * std::sin(2.0 * M_PI * t / 7.0);  // a restless patient sways
+  for (const auto& h : s_.head_turns)
+    p.head_yaw_rad += h.yaw_rad * (ramp(t, h.when.start_s, h.when.start_s + 1.0) -
+                                   ramp(t, h.when.end_s - 1.0, h.when.end_s));
+  for (const auto& tl : s_.tilts) p.neck_tilt_rad += tl.forward_rad * bump(t, tl.when.start_s, tl.when.end_s);
+  for (const auto& sn : s_.sneezes) {
+    p.neck_tilt_rad += 12.0 * kDeg * bump(t, sn.at_s, sn.at_s + 0.4);
+    p.lean_forward_rad += 4.0 * kDeg * bump(t, sn.at_s, sn.at_s + 0.4);
+  }
+  for (const auto& dg : s_.dodges)
+    p.patient_offset_m += dg.shift_m * (ramp(t, dg.when.start_s, dg.when.start_s + 0.25) -
+                                        ramp(t, dg.when.end_s - 0.25, dg.when.end_s));
+  for (const auto& mv : s_.moves) p.patient_offset_m += mv.shift_m * ramp(t, mv.when.start_s, mv.when.end_s);
+
+  d = ProbeDisturbance{};
+  const Eigen::Vector3d beam = world.truth().tcp.linear().col(2);
+  for (const auto& pu : s_.pushes) d.push_N -= pu.peak_N * bump(t, pu.when.start_s, pu.when.end_s) * beam;
+
+  p.doctor_hand_m = kHandRest;
+  for (int i = 0; i < static_cast<int>(s_.grabs.size()); ++i) {
+    const Grab& g = s_.grabs[static_cast<std::size_t>(i)];
+    if (t < g.approach_s || t >= g.gone_s) continue;
+    if (t < g.grab_s) {  // reaching for the probe where it is now
+      if (grab_index_ != i) grab_index_ = i, approach_from_ = kHandRest;
+      p.doctor_hand_m =
+          approach_from_ + ramp(t, g.approach_s, g.grab_s) * (world.gripPoint() - approach_from_);
+    } else if (t < g.release_s) {
+      if (!grabbed_) grabbed_ = true, grip_at_grab_ = world.gripPoint();
+      const double carry = ramp(t, g.grab_s, g.grab_s + 2.0);
+      // Applying gel: the hand holds the probe away from the neck, moving it a little, and lets go there.
+      const Eigen::Vector3d wiggle =
+          0.01 * std::sin(2.0 * M_PI * (t - g.grab_s) / 1.5) * Eigen::Vector3d::UnitZ();
+      hand_at_release_ = grip_at_grab_ + carry * (g.carry_m + wiggle);
+      p.doctor_hand_m = hand_at_release_;
+      d.grabbed = true;
+      d.grip_target_m = hand_at_release_;
+    } else {  // let go: the hand withdraws
+      grabbed_ = false;
+      p.doctor_hand_m = hand_at_release_ + ramp(t, g.release_s, g.gone_s) * (kHandRest - hand_at_release_);
+    }
+  }
+}
+
+}  // namespace sonopath::sim
