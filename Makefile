@@ -12,10 +12,12 @@ build: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on the bundled sample: trajectory.json, summary.json and the three PNGs in out/demo.
+# The main job on the bundled sample: trajectory.json, summary.json and the three PNGs in out/demo; then the
+# paper's experiment in the closed loop (≈ 5 min): out/demo/simulate/{log.csv,summary.json,timeline.png,snapshots.png}.
 demo: build
 	$(BUILD)/apps/sonopath process $(SAMPLE) --out out/demo
 	$(BUILD)/apps/sonopath evaluate out/demo --truth $(SAMPLE)/ground_truth.json
+	$(BUILD)/apps/sonopath simulate --scenario carotid_restless --out out/demo/simulate
 
 # Every test, the wait-free buffer under ThreadSanitizer, then a tiny project built against the installed
 # package (find_package(sonopath)).

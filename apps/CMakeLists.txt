@@ -2,7 +2,8 @@ find_package(PkgConfig REQUIRED)
 # PLplot's C++ binding has no CMake config; its cairo PNG driver is the package plplot-driver-cairo.
 pkg_check_modules(plplot REQUIRED IMPORTED_TARGET plplot-c++)
 add_executable(sonopath sonopath/main.cpp sonopath/cli.cpp sonopath/figures.cpp sonopath/progress_bar.cpp
-  sonopath/robot_commands.cpp sonopath/simulate_command.cpp sonopath/timeline_plot.cpp)
+  sonopath/robot_commands.cpp sonopath/simulate_command.cpp sonopath/snapshot_montage.cpp
+  sonopath/timeline_plot.cpp)
 target_link_libraries(sonopath PRIVATE sonopath::perception sonopath::sim sonopath::control
   sonopath_instrumentation sonopath_allocation_counter opencv_imgproc opencv_imgcodecs
   nlohmann_json::nlohmann_json)

@@ -9,3 +9,6 @@ find_package(mujoco REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+# MuJoCo's renderer offscreen without a display (sim/scene_snapshot.cpp); Debian's libosmesa6-dev.
+find_library(SONOPATH_OSMESA_LIBRARY OSMesa REQUIRED)
+find_path(SONOPATH_OSMESA_INCLUDE GL/osmesa.h REQUIRED)

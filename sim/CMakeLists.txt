@@ -7,6 +7,7 @@ sonopath_module(sim
   src/scan_scenario.cpp
   src/scan_world.cpp
   src/scenario.cpp
+  src/scene_snapshot.cpp
   src/synthetic_recording.cpp
   src/tissue_model.cpp
   src/trajectory_evaluation.cpp
@@ -14,4 +15,6 @@ sonopath_module(sim
 )
 target_link_libraries(sonopath_sim
   PUBLIC sonopath::perception sonopath::control
-  PRIVATE mujoco::mujoco opencv_imgcodecs nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE mujoco::mujoco opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json Threads::Threads
+    ${SONOPATH_OSMESA_LIBRARY})
+target_include_directories(sonopath_sim SYSTEM PRIVATE ${SONOPATH_OSMESA_INCLUDE})

@@ -36,7 +36,7 @@ sonopath_test(perception_tests
   LABELS unit)
 
 sonopath_test(sim_tests
-  SOURCES sim/arm_mjcf_test.cpp sim/clinic_scene_test.cpp sim/scan_world_test.cpp sim/virtual_kinect_test.cpp
+  SOURCES sim/arm_mjcf_test.cpp sim/clinic_scene_test.cpp sim/closed_loop_report_test.cpp sim/scan_world_test.cpp sim/virtual_kinect_test.cpp
     sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp
   LIBS sonopath::sim sonopath::control mujoco::mujoco
   LABELS unit)
@@ -49,11 +49,23 @@ sonopath_warnings(acceptance_tests)
 gtest_discover_tests(acceptance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance COST 1000 TIMEOUT 900)
 
 # The CLI as a user runs it: exit codes, messages, outputs. The binary reaches the test as an argument.
-add_executable(cli_tests apps/cli_test.cpp support/recording_fixture.cpp)
+add_executable(cli_tests apps/cli_test.cpp support/recording_fixture.cpp support/run_command.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(cli_tests PRIVATE sonopath::perception opencv_imgcodecs nlohmann_json::nlohmann_json GTest::gtest)
 sonopath_warnings(cli_tests)
 gtest_discover_tests(cli_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# The paper's experiment in the closed loop, once (≈ 4–6 min): the four tests share one run, so CTest runs them
+# as one test (all of the executable) that starts first.
+add_executable(carotid_scenario_tests apps/carotid_scenario_test.cpp support/recording_fixture.cpp
+  support/run_command.cpp)
+target_include_directories(carotid_scenario_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(carotid_scenario_tests PRIVATE sonopath::perception nlohmann_json::nlohmann_json opencv_imgcodecs
+  GTest::gtest)
+sonopath_warnings(carotid_scenario_tests)
+add_test(NAME CarotidRestless COMMAND carotid_scenario_tests $<TARGET_FILE:sonopath>
+  ${CMAKE_BINARY_DIR}/carotid_restless)
+set_tests_properties(CarotidRestless PROPERTIES LABELS scenario COST 5000 TIMEOUT 2400)
 
 sonopath_test(navigation_tests
   SOURCES

@@ -6,6 +6,7 @@
 
 #include "cli.hpp"
 #include "progress_bar.hpp"
+#include "snapshot_montage.hpp"
 #include "sonopath/control/controller_params.hpp"
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
@@ -33,6 +34,9 @@ int simulateCommand(int argc, char** argv) {
   o.data_dir = dataDir();
   o.config = core::ConfigTree::fromFile(args.get("config").value_or(o.data_dir + "/config/default.yaml"));
   for (const auto& s : args.sets) o.config.applyOverride(s);
+  o.world = sim::ScanWorldParams::fromConfig(o.config);
+  for (double t : o.scenario.snapshot_times_s)
+    if (t < (o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s)) o.snapshot_times_s.push_back(t);
   o.calibration_path = args.get("calibration")
                            .value_or(o.data_dir + "/calibration/azure-kinect-calibration-001514394512.json");
   const auto control = control::ControllerParams::fromConfig(o.config);
@@ -46,10 +50,12 @@ int simulateCommand(int argc, char** argv) {
     });
   }
   sim::writeCycleCsv((fs::path(out) / "log.csv").string(), run.cycles);
+  sim::writeFrameCsv((fs::path(out) / "frames.csv").string(), run.frames);
   const std::string summary = sim::summaryJson(run, o, control.max_stiffness[0], control.safety.max_force_N);
   writeText(fs::path(out) / "summary.json", summary);
   drawTimeline((fs::path(out) / "timeline.png").string(), run.cycles, control.max_stiffness[0],
                o.scenario.name);
+  drawSnapshots((fs::path(out) / "snapshots.png").string(), run.snapshots);
   const auto j = nlohmann::json::parse(summary);
   std::cout << o.scenario.name << ": " << j["duration_s"].get<double>() << " s simulated in " << run.wall_s
             << " s (realtime factor " << j["realtime_factor"].get<double>() << "); scanning mean fz "
@@ -57,7 +63,7 @@ int simulateCommand(int argc, char** argv) {
             << j["scanning"]["max_af"].get<double>() << ", max error "
             << j["scanning"]["max_err_m"].get<double>() << " m; progress "
             << (j["progress_complete"].get<bool>() ? "complete" : "incomplete") << "; wrote " << out
-            << "/{log.csv,summary.json,timeline.png}\n";
+            << "/{log.csv,frames.csv,summary.json,timeline.png,snapshots.png}\n";
   return 0;
 }
 

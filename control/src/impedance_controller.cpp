@@ -74,24 +74,26 @@ void ImpedanceController::finish(const RobotState& s, const RobotTerms* terms,
       out_.flags |= kTorqueLimited;
     }
   }
-  // The rate limit applies from the previous cycle's command; the first command starts from gravity
-  // compensation (libfranka: a torque controller starts at τ_d = 0).
+  if (terms) last_gravity_ = terms->gravity;
+  // The Panda limits the rate of the command it receives, τ_d = u − g (it adds gravity itself), from the
+  // previous cycle's command; the first command starts from τ_d = 0 (libfranka: a torque controller starts at
+  // rest).
+  core::JointVector tau_d = tau - last_gravity_;
   const double dt = started_ ? s.time_s - last_time_s_ : 0.0;
-  const core::JointVector from = started_ ? last_tau_ : (terms ? terms->gravity : last_gravity_);
+  const core::JointVector from = started_ ? last_tau_d_ : core::JointVector::Zero();
   if (std::isfinite(dt) && dt > 0.0) {
     const double max_step = p_.safety.max_torque_rate_Nm_per_s * dt;
     for (int i = 0; i < core::kJoints; ++i) {
-      const double step = tau[i] - from[i];
+      const double step = tau_d[i] - from[i];
       if (std::abs(step) > max_step) {
-        tau[i] = from[i] + std::copysign(max_step, step);
+        tau_d[i] = from[i] + std::copysign(max_step, step);
         out_.flags |= kTorqueRateLimited;
       }
     }
   }
-  if (terms) last_gravity_ = terms->gravity;
-  out_.tau_full_Nm = tau;
-  out_.tau_libfranka_Nm = tau - last_gravity_;
-  last_tau_ = tau;
+  out_.tau_libfranka_Nm = tau_d;
+  out_.tau_full_Nm = tau_d + last_gravity_;
+  last_tau_d_ = tau_d;
   if (std::isfinite(s.time_s)) last_time_s_ = s.time_s;
   started_ = true;
 }

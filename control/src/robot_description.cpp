@@ -17,22 +17,15 @@ Eigen::Isometry3d toEigen(const urdf::Pose& p) {
   return t;
 }
 
-Eigen::Vector3d vector3(const core::ConfigTree& t, const std::string& key, const Eigen::Vector3d& fallback) {
-  const auto v = t.getDoubles(key);
-  if (!v) return fallback;
-  if (v->size() != 3) throw core::ConfigError(t.source() + ": " + key + " must hold 3 numbers");
-  return {(*v)[0], (*v)[1], (*v)[2]};
-}
-
 }  // namespace
 
 ToolParams ToolParams::fromConfig(const core::ConfigTree& t) {
   ToolParams p;
   p.mass_kg = t.getDouble("robot.tool.mass_kg", p.mass_kg);
   if (!(p.mass_kg >= 0.0)) throw core::ConfigError(t.source() + ": robot.tool.mass_kg must not be negative");
-  p.com_m = vector3(t, "robot.tool.com_m", p.com_m);
-  p.inertia_kgm2 = vector3(t, "robot.tool.inertia_kgm2", p.inertia_kgm2);
-  p.tcp_m = vector3(t, "robot.tool.tcp_m", p.tcp_m);
+  p.com_m = t.getVector3("robot.tool.com_m", p.com_m);
+  p.inertia_kgm2 = t.getVector3("robot.tool.inertia_kgm2", p.inertia_kgm2);
+  p.tcp_m = t.getVector3("robot.tool.tcp_m", p.tcp_m);
   const Eigen::Vector3d& i = p.inertia_kgm2;
   if (i.minCoeff() < 0.0 || i.x() + i.y() < i.z() || i.y() + i.z() < i.x() || i.z() + i.x() < i.y())
     throw core::ConfigError(

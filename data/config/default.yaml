@@ -20,10 +20,14 @@ task:
 navigation:
   stale_after_s: 0.5            # no scan frame for this long: no trajectory, waiting mode
   extrapolation_horizon_s: 0.15 # the scan frame moves on at constant velocity this long after an update
-  frame_velocity_time_constant_s: 0.1
+  frame_velocity_time_constant_s: 0.25  # memory of the scan frame's α-β tracker (pose and velocity)
+  path_smoothing_s: 0.6         # the path's poses (in the scan frame) smoothed across updates
+  force_filter_s: 0.1           # ᴱf_z low-passed for a_f (a_f → stiffness → force is a loop; docs/navigation.md)
   blend:                        # x_d, ẋ_d, ẍ_d stay continuous: the old reference fades into the new one
     mode_switch_s: 0.5
-    update_s: 0.1
+    update_s: 0.3               # also averages perception's frame-to-frame jitter (docs/navigation.md)
+    max_speed_mps: 0.05         # a large jump fades slower: fading never moves x_d faster than this
+    max_turn_rate_rad_s: 0.3
   recovery_qdn_period_cycles: 100  # table_mode
   switch_debounce_s: 0.05       # scanning ↔ recovery once Algorithm 1's test has held this long (no chatter at ε)
 
@@ -81,3 +85,21 @@ perception:
     min_neck_points: 400
     max_surface_gap_m: 0.006
     max_fit_rms_m: 0.004
+
+# The closed loop in MuJoCo (`sonopath simulate`, docs/simulation.md).
+simulation:
+  sensor:                       # the wrist F/T sensor between flange and probe, probe frame
+    force_noise_N: 0.15         # 1σ per axis, per control cycle
+    torque_noise_Nm: 0.01
+    force_bias_N: [0.0, 0.0, 0.0]
+    torque_bias_Nm: [0.0, 0.0, 0.0]
+  tissue:                       # f_n = k0 δ + ½ k1 δ² + c δ̇ (sim/tissue_model.hpp)
+    k0_N_per_m: 300.0           # 0.3 N/mm at first touch (reference/neck.md)
+    k1_N_per_m2: 1.4e5          # 10 N at 10 mm
+    damping_Ns_per_m: 20.0
+    friction_coefficient: 0.2   # with coupling gel
+    tangential_damping_Ns_per_m: 200.0
+  grip:                         # the doctor's hand on the probe housing
+    stiffness_N_per_m: 400.0
+    damping_Ns_per_m: 25.0
+    offset_m: 0.08              # from the flange along the probe

@@ -33,6 +33,11 @@ NavigationParams NavigationParams::fromConfig(const core::ConfigTree& t) {
   if (!(p.switch_debounce_s >= 0.0))
     throw core::ConfigError(t.source() + ": navigation.switch_debounce_s must not be negative, got " +
                             std::to_string(p.switch_debounce_s));
+  p.blend_max_speed_mps = t.getPositive("navigation.blend.max_speed_mps", p.blend_max_speed_mps);
+  p.blend_max_turn_rate_rad_s =
+      t.getPositive("navigation.blend.max_turn_rate_rad_s", p.blend_max_turn_rate_rad_s);
+  p.force_filter_s = t.getNonNegative("navigation.force_filter_s", p.force_filter_s);
+  p.path_smoothing_s = t.getNonNegative("navigation.path_smoothing_s", p.path_smoothing_s);
   p.recovery_qdn_period_cycles =
       t.getInt("navigation.recovery_qdn_period_cycles", p.recovery_qdn_period_cycles);
   if (p.recovery_qdn_period_cycles < 1)

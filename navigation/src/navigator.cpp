@@ -46,16 +46,23 @@ core::ProbePose withOffset(const core::ProbePose& pose, const Vector6d& e) noexc
           (core::quaternionFromRotationVector(e.tail<3>()) * pose.orientation).normalized()};
 }
 
-// The offset (value, rate, second derivative at the middle sample) that turns `base` into `target`.
+// The offset (value, rate, second derivative at the middle sample) that turns `base` into `target`, fading
+// over `duration_s`, or longer when given rate limits: then long enough that fading it moves the reference at
+// most max_speed_mps and max_turn_rate_rad_s (a quintic's peak rate is 1.875 × its height over its duration).
 void startOffset(OffsetBlend& offset, double time_s, const std::array<core::ProbePose, 3>& target,
-                 const std::array<core::ProbePose, 3>& base, double duration_s) noexcept {
+                 const std::array<core::ProbePose, 3>& base, double duration_s,
+                 double max_speed_mps = std::numeric_limits<double>::infinity(),
+                 double max_turn_rate_rad_s = std::numeric_limits<double>::infinity()) noexcept {
   std::array<Vector6d, 3> e;
   for (int i = 0; i < 3; ++i) {
     e[i].head<3>() = target[i].position_m - base[i].position_m;
     e[i].tail<3>() = core::orientationError(target[i].orientation, base[i].orientation);
   }
+  constexpr double kPeak = 1.875;
+  const double t = std::max({duration_s, kPeak * e[1].head<3>().norm() / max_speed_mps,
+                             kPeak * e[1].tail<3>().norm() / max_turn_rate_rad_s});
   offset.start(time_s, e[1], (e[2] - e[0]) / (2.0 * kStep_s),
-               (e[2] - 2.0 * e[1] + e[0]) / (kStep_s * kStep_s), duration_s);
+               (e[2] - 2.0 * e[1] + e[0]) / (kStep_s * kStep_s), t);
 }
 
 }  // namespace
@@ -116,7 +123,10 @@ void Navigator::rebaseUpdateOffset(double time_s, const Samples& before) noexcep
     const double t = time_s + (i - 1) * kStep_s;
     base[i] = withOffset(rawPose(t), mode_offset_.at(t));
   }
-  startOffset(update_offset_, time_s, before, base, p_.update_blend_s);
+  // A large jump from perception — a path seen again after an occlusion, a jerk the tracker overshot — is
+  // absorbed slowly instead of flung at the wrist.
+  startOffset(update_offset_, time_s, before, base, p_.update_blend_s, p_.blend_max_speed_mps,
+              p_.blend_max_turn_rate_rad_s);
 }
 
 bool Navigator::acceptUpdate(const TrajectoryUpdate& u) noexcept {
@@ -132,9 +142,36 @@ bool Navigator::acceptUpdate(const TrajectoryUpdate& u) noexcept {
     out_.update_rejected = true;
     return false;
   }
-  if (u.path_valid && path_.set(u.path_position_m.data(), u.path_orientation.data(), u.path_points))
-    have_path_ = true;
+  if (u.path_valid && u.path_points >= 1 && u.path_points <= TrajectoryUpdate::kMaxPoints) {
+    smoothPath(u);
+    if (path_.set(smooth_position_.data(), smooth_orientation_.data(), smooth_points_)) have_path_ = true;
+  }
   return true;
+}
+
+// First-order smoothing of each pose toward the newest, α = 1 − exp(−Δt/τ); a new path (none before, or
+// another point count) is taken as it is.
+void Navigator::smoothPath(const TrajectoryUpdate& u) noexcept {
+  const int n = u.path_points;
+  const bool restart = !have_path_ || n != smooth_points_ || p_.path_smoothing_s <= 0.0;
+  // The step is capped at a few camera periods: a path seen again after an occlusion is approached over
+  // several updates, not taken at once.
+  constexpr double kMaxStep_s = 0.1;
+  const double dt = std::min(u.capture_time_s - smooth_time_s_, kMaxStep_s);
+  const double alpha = restart ? 1.0 : 1.0 - std::exp(-dt / p_.path_smoothing_s);
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Eigen::Quaterniond q = u.path_orientation[k].normalized();
+    if (restart) {
+      smooth_position_[k] = u.path_position_m[k];
+      smooth_orientation_[k] = q;
+    } else {
+      smooth_position_[k] += alpha * (u.path_position_m[k] - smooth_position_[k]);
+      smooth_orientation_[k] = smooth_orientation_[k].slerp(alpha, q);
+    }
+  }
+  smooth_points_ = n;
+  smooth_time_s_ = u.capture_time_s;
 }
 
 double Navigator::nearestHandDistance(const Eigen::Vector3d& probe) const noexcept {
@@ -197,6 +234,11 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
   const double t = in.time_s;
   out_.status = NavigationStatus::Ok;
   out_.update_rejected = false;
+  // ᴱf_z low-passed for a_f, as the robot's own wrench estimate is: a_f feeds back into the stiffness, and
+  // through the tissue into ᴱf_z again, with a loop gain near 1 at 10 N; unfiltered, that loop rings.
+  const double k_force =
+      !started_ || p_.force_filter_s <= 0.0 ? 1.0 : 1.0 - std::exp(-(t - last_time_s_) / p_.force_filter_s);
+  fz_filtered_N_ += k_force * (in.fz_probe_N - fz_filtered_N_);
   if (!started_) {
     started_ = true;
     enterMode(Mode::Waiting, in);
@@ -210,7 +252,7 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
   out_.trajectory_available = have_path_;
 
   out_.a_h = handFactor(nearestHandDistance(in.probe_position_m), p_.weights);
-  out_.a_f = forceFactor(in.fz_probe_N, p_.weights);
+  out_.a_f = forceFactor(fz_filtered_N_, p_.weights);
   out_.a_p = 0.0;
   if (track_.available(t)) {
     const FramePose f = track_.predict(t);

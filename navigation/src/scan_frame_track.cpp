@@ -6,23 +6,32 @@
 
 namespace sonopath::navigation {
 
+// An α-β tracker (fading memory, critically damped: α = 1 − θ², β = (1 − θ)², θ = e^(−Δt/τ)): the newest
+// frame corrects the constant-velocity prediction instead of replacing it, so perception's frame-to-frame
+// jitter is attenuated while a steady motion is followed without lag.
 bool ScanFrameTrack::accept(double time_s, const FramePose& frame) noexcept {
   if (have_ && !(time_s > time_s_)) return false;
   const FramePose f{frame.origin_m, frame.orientation.normalized()};
   const double dt = time_s - time_s_;
   if (have_ && dt <= p_.stale_after_s) {
-    const Eigen::Vector3d v = (f.origin_m - last_.origin_m) / dt;
-    const Eigen::Vector3d w = core::orientationError(f.orientation, last_.orientation) / dt;
-    const double k = 1.0 - std::exp(-dt / p_.velocity_time_constant_s);
-    v_ += k * (v - v_);
-    w_ += k * (w - w_);
+    const Eigen::Vector3d p = last_.origin_m + dt * v_;
+    const Eigen::Quaterniond r =
+        (core::quaternionFromRotationVector(dt * w_) * last_.orientation).normalized();
+    const Eigen::Vector3d e_p = f.origin_m - p;
+    const Eigen::Vector3d e_r = core::orientationError(f.orientation, r);
+    const double theta = std::exp(-dt / p_.velocity_time_constant_s);
+    const double alpha = 1.0 - theta * theta, beta = (1.0 - theta) * (1.0 - theta);
+    last_.origin_m = p + alpha * e_p;
+    last_.orientation = (core::quaternionFromRotationVector(alpha * e_r) * r).normalized();
+    v_ += (beta / dt) * e_p;
+    w_ += (beta / dt) * e_r;
   } else {  // first frame, or after a gap: the motion before it says nothing
+    last_ = f;
     v_.setZero();
     w_.setZero();
   }
   have_ = true;
   time_s_ = time_s;
-  last_ = f;
   return true;
 }
 

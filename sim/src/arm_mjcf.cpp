@@ -36,6 +36,10 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   b << "<body name='" << kArmBaseBody << "' pos='" << vec(base.translation()) << "' quat='"
     << quat(base.linear()) << "'>\n";
   b << "<geom type='cylinder' size='0.07 0.08' pos='0 0 0.08' contype='0' conaffinity='0'/>\n";
+  if (base.translation().z() > 0.0)  // the stand down to the floor (z = 0)
+    b << "<geom type='cylinder' fromto='0 0 0 "
+      << vec(base.linear().transpose() * Eigen::Vector3d(0, 0, -base.translation().z()))
+      << "' size='0.09' contype='0' conaffinity='0' rgba='0.3 0.3 0.32 1'/>\n";
   int depth = 1;
   for (std::size_t k = 0; k < arm.links.size(); ++k) {
     const auto& l = arm.links[k];
@@ -55,9 +59,9 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
     const double r = k < 4 ? 0.06 : 0.045;
     if (next.norm() > 1e-6)
       b << "<geom type='capsule' fromto='0 0 0 " << vec(next) << "' size='" << r
-        << "' contype='0' conaffinity='0'/>\n";
+        << "' contype='0' conaffinity='0' rgba='0.93 0.93 0.93 1'/>\n";
     else if (l.revolute)
-      b << "<geom type='sphere' size='" << r << "' contype='0' conaffinity='0'/>\n";
+      b << "<geom type='sphere' size='" << r << "' contype='0' conaffinity='0' rgba='0.93 0.93 0.93 1'/>\n";
     ++depth;
   }
   // The probe on the flange: its own body so that f_e can be read off its contacts and applied forces.
@@ -68,9 +72,10 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   if (t.mass_kg > 0.0) b << inertial(t.mass_kg, t.com_m, t.inertia_kgm2.asDiagonal().toDenseMatrix()) << "\n";
   b << "<site name='" << kProbeMountSite << "' size='0.005'/>\n";
   b << "<geom name='probe_housing' type='capsule' fromto='" << vec(0.15 * t.tcp_m) << ' '
-    << vec(t.tcp_m - (kTipRadius + kHousingRadius) * axis) << "' size='" << kHousingRadius << "'/>\n";
+    << vec(t.tcp_m - (kTipRadius + kHousingRadius) * axis) << "' size='" << kHousingRadius
+    << "' rgba='0.2 0.3 0.55 1'/>\n";
   b << "<geom name='" << kProbeTipGeom << "' type='sphere' pos='" << vec(t.tcp_m - kTipRadius * axis)
-    << "' size='" << kTipRadius << "' condim='3' friction='0.2 0.005 0.0001'/>\n";
+    << "' size='" << kTipRadius << "' rgba='0.1 0.1 0.1 1'/>\n";
   b << "<site name='" << kTcpSite << "' pos='" << vec(t.tcp_m) << "' size='0.004'/>\n";
   b << "</body>\n";
   for (int i = 0; i < depth; ++i) b << "</body>\n";

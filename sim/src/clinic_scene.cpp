@@ -140,13 +140,20 @@ std::string buildMjcf(const PatientShape& shape, const ArmMjcf* arm) {
   // Nothing here is resolved by MuJoCo's contact solver: the people are posed, the probe meets the neck
   // through the tissue model (tissue_model.hpp).
   x << "<option timestep='0.001'><flag contact='disable'/></option>\n";
+  // Colours are for the snapshots (scene_snapshot.hpp) only; rays and physics ignore them.
+  x << "<default><default class='skin'><geom rgba='0.86 0.70 0.58 1'/></default>"
+       "<default class='scrubs'><geom rgba='0.35 0.62 0.58 1'/></default></default>\n";
+  x << "<visual><global offwidth='1280' offheight='960'/></visual>\n";
   x << "<asset>" << neckMesh(shape) << "</asset>\n<worldbody>\n";
-  x << "<geom name='floor' type='plane' size='4 4 0.1'/>\n";
-  x << "<geom name='back_wall' type='plane' pos='-1.3 0 1.5' zaxis='1 0 0' size='4 4 0.1'/>\n";
-  x << "<geom name='side_wall' type='plane' pos='0 2.2 1.5' zaxis='0 -1 0' size='4 4 0.1'/>\n";
-  x << "<geom name='seat' type='box' pos='0.05 0 0.47' size='0.22 0.24 0.03'/>\n";
+  x << "<light pos='1.5 -1.0 3.0' dir='-0.5 0.3 -1' diffuse='0.8 0.8 0.8'/>\n";
+  x << "<geom name='floor' type='plane' size='4 4 0.1' rgba='0.75 0.75 0.78 1'/>\n";
+  x << "<geom name='back_wall' type='plane' pos='-1.3 0 1.5' zaxis='1 0 0' size='4 4 0.1' rgba='0.92 0.92 "
+       "0.88 1'/>\n";
+  x << "<geom name='side_wall' type='plane' pos='0 2.2 1.5' zaxis='0 -1 0' size='4 4 0.1' rgba='0.9 0.9 0.86 "
+       "1'/>\n";
+  x << "<geom name='seat' type='box' pos='0.05 0 0.47' size='0.22 0.24 0.03' rgba='0.35 0.3 0.3 1'/>\n";
   // Patient: seated, pelvis 0.55 m above the floor.
-  x << "<body name='patient' pos='0 0 0.55'>\n" << kInertial;
+  x << "<body name='patient' pos='0 0 0.55' childclass='skin'>\n" << kInertial;
   x << "<joint name='px' type='slide' axis='1 0 0'/><joint name='py' type='slide' axis='0 1 0'/>"
        "<joint name='pz' type='slide' axis='0 0 1'/>"
        "<joint name='lean_fwd' type='hinge' axis='0 1 0'/><joint name='lean_side' type='hinge' axis='-1 0 "
@@ -166,14 +173,15 @@ std::string buildMjcf(const PatientShape& shape, const ArmMjcf* arm) {
   sites(x, "patient_", head);
   x << "</body>\n</body>\n</body>\n";
   // Doctor: standing at the patient's left, facing the patient (local x → world −y).
-  x << "<body name='doctor' pos='0.30 0.80 0.95' quat='0.70710678 0 0 -0.70710678'>\n" << kInertial;
+  x << "<body name='doctor' pos='0.30 0.80 0.95' quat='0.70710678 0 0 -0.70710678' childclass='scrubs'>\n"
+    << kInertial;
   x << "<joint name='doctor_z' type='slide' axis='0 0 1'/>\n";
   x << "<geom type='ellipsoid' pos='0 0 0.30' size='0.12 0.18 0.32'/>\n";
   x << "<geom type='ellipsoid' pos='0.01 0 0.84' size='0.095 0.075 0.11'/>\n";
   limbs(x, doctor, false);
   sites(x, "doctor_", doctor);
   x << "</body>\n";
-  x << "<body name='doctor_hand'>\n" << kInertial;
+  x << "<body name='doctor_hand' childclass='skin'>\n" << kInertial;
   x << "<joint name='hx' type='slide' axis='1 0 0'/><joint name='hy' type='slide' axis='0 1 0'/>"
        "<joint name='hz' type='slide' axis='0 0 1'/>\n";
   x << "<geom type='box' size='0.045 0.015 0.055'/>\n";

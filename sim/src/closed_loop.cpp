@@ -1,5 +1,6 @@
 #include "sonopath/sim/closed_loop.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -15,6 +16,7 @@
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/sim/ground_truth.hpp"
+#include "sonopath/sim/scene_snapshot.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
 #include "sonopath/sim/virtual_kinect.hpp"
 
@@ -175,6 +177,11 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
   run.control_rate_hz = 1.0 / dt;
   run.cycles.reserve(static_cast<std::size_t>(cycles));
   std::deque<std::pair<long, double>> in_flight;  // delivery cycle, capture time
+  std::unique_ptr<SceneSnapshot> snapshots;
+  if (!o.snapshot_times_s.empty()) snapshots = std::make_unique<SceneSnapshot>(world.scene());
+  std::vector<double> snapshot_times = o.snapshot_times_s;
+  std::sort(snapshot_times.begin(), snapshot_times.end());
+  std::size_t next_snapshot = 0;
   navigation::Mode mode = navigation::Mode::Waiting;
 
   for (long k = 0; k < cycles; ++k) {
@@ -228,6 +235,8 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
     c.a_f = out.navigation.a_f;
     c.k_d1 = out.control.stiffness[0];
     c.err_m = out.control.error.head<3>().norm();
+    c.rot_err_rad = out.control.error.tail<3>().norm();
+    c.w_d_rad_s = out.navigation.desired.velocity.tail<3>().norm();
     c.x_d = out.navigation.desired.position_m;
     c.x = out.terms.tcp_position_m;
     c.fz_N = out.control.fz_probe_N;
@@ -245,6 +254,10 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
     c.grabbed = disturbance.grabbed;
     c.grip_gap_m = disturbance.grabbed ? (disturbance.grip_target_m - world.gripPoint()).norm() : 0.0;
     run.cycles.push_back(c);
+    while (snapshots && next_snapshot < snapshot_times.size() && snapshot_times[next_snapshot] <= t) {
+      run.snapshots.push_back({t, mode, snapshots->render()});
+      ++next_snapshot;
+    }
     if (progress && k % 1000 == 0) progress(t, duration);
   }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -26,6 +26,21 @@ constexpr double kSettle_s = 1.0;
 // A contact loss: out of contact this long after having been in it; re-established once in contact this long.
 constexpr double kLost_s = 0.3, kRecontact_s = 0.5;
 
+// Within a scripted contact disturbance, or the second after it.
+bool contactDisturbance(const ScanScenario& s, double t) {
+  constexpr double kAfter_s = 1.0;
+  const auto in = [t](double a, double b) { return t >= a && t < b + kAfter_s; };
+  for (const auto& p : s.pushes)
+    if (in(p.when.start_s, p.when.end_s)) return true;
+  for (const auto& g : s.grabs)
+    if (in(g.approach_s, g.gone_s)) return true;
+  for (const auto& d : s.dodges)
+    if (in(d.when.start_s, d.when.end_s)) return true;
+  for (const auto& n : s.sneezes)
+    if (in(n.at_s, n.at_s + 0.4)) return true;
+  return false;
+}
+
 }  // namespace
 
 std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles) {
@@ -49,30 +64,37 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
   j["wall_s"] = run.wall_s;
   j["realtime_factor"] = run.wall_s > 0 ? duration / run.wall_s : 0.0;
 
-  // Scanning.
-  double since = 0.0, fz_sum = 0.0, max_af = 0.0, max_err = 0.0, all_max_err = 0.0;
-  long settled = 0, scanning = 0;
-  for (std::size_t i = 0; i < cs.size(); ++i) {
-    const auto& c = cs[i];
+  // Scanning, as the paper quotes it (its 14–34 s and 122–146 s): settled, and away from the contact
+  // disturbances (pushes, grabs, dodges, sneezes) that are meant to upset it; head turns, tilts and sway stay
+  // in. The same figures over every scanning cycle are under "all".
+  struct Stats {
+    long n = 0;
+    double fz_sum = 0.0, max_af = 0.0, max_err = 0.0;
+    void add(const CycleLog& c) {
+      ++n;
+      fz_sum += c.fz_N;
+      max_af = std::max(max_af, c.a_f);
+      max_err = std::max(max_err, c.err_m);
+    }
+  } steady, all;
+  double since = -1.0;
+  for (const auto& c : cs) {
     if (c.mode != Mode::Scanning) {
       since = -1.0;
       continue;
     }
-    if (since < 0.0 || i == 0) since = c.t_s;
-    ++scanning;
-    all_max_err = std::max(all_max_err, c.err_m);
-    if (c.t_s - since < kSettle_s) continue;
-    ++settled;
-    fz_sum += c.fz_N;
-    max_af = std::max(max_af, c.a_f);
-    max_err = std::max(max_err, c.err_m);
+    if (since < 0.0) since = c.t_s;
+    all.add(c);
+    if (c.t_s - since >= kSettle_s && !contactDisturbance(o.scenario, c.t_s)) steady.add(c);
   }
-  j["scanning"] = {{"seconds", scanning * dt},
-                   {"settled_seconds", settled * dt},
-                   {"mean_fz_N", settled ? fz_sum / settled : 0.0},
-                   {"max_af", max_af},
-                   {"max_err_m", max_err},
-                   {"max_err_m_including_switches", all_max_err}};
+  const auto stats = [dt](const Stats& st) {
+    return nlohmann::json{{"seconds", st.n * dt},
+                          {"mean_fz_N", st.n ? st.fz_sum / st.n : 0.0},
+                          {"max_af", st.max_af},
+                          {"max_err_m", st.max_err}};
+  };
+  j["scanning"] = stats(steady);
+  j["scanning"]["all"] = stats(all);
 
   // Human-guided: per grab, the time from the grab to k_d1 < 5 % of K_g, and how far the probe lags the hand.
   nlohmann::json grabs = nlohmann::json::array();
@@ -102,6 +124,7 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
   nlohmann::json losses = nlohmann::json::array();
   bool had_contact = false;
   double out_since = -1.0;
+  std::size_t out_index = 0;
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const auto& c = cs[i];
     if (c.touching) {
@@ -110,11 +133,11 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
       continue;
     }
     if (!had_contact) continue;
-    if (out_since < 0.0) out_since = c.t_s;
+    if (out_since < 0.0) out_since = c.t_s, out_index = i;
     if (c.t_s - out_since < kLost_s) continue;
     // Lost at out_since: find the recovery and the recontact.
     double recovery_at = -1.0, recontact_at = -1.0, in_since = -1.0;
-    std::size_t k = i;
+    std::size_t k = out_index;
     for (; k < cs.size(); ++k) {
       if (recovery_at < 0.0 && cs[k].mode == Mode::Recovery) recovery_at = cs[k].t_s;
       if (cs[k].touching) {
@@ -127,11 +150,12 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
         in_since = -1.0;
       }
     }
+    // recovery_at_s < 0: scanning itself found the skin again (a brief loss), no recovery was needed.
     losses.push_back({{"lost_at_s", out_since},
                       {"recovery_at_s", recovery_at},
                       {"recontact_at_s", recontact_at},
                       {"recontact_s", recontact_at < 0.0 ? -1.0 : recontact_at - out_since},
-                      {"recovered", recovery_at >= 0.0 && recontact_at >= 0.0}});
+                      {"recovered", recontact_at >= 0.0}});
     if (recontact_at < 0.0) break;
     i = k;
     out_since = -1.0;
@@ -185,7 +209,7 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
     if (f.surface_err_m >= 0.0) surface.push_back(1e3 * f.surface_err_m);
     perception_ms.push_back(f.perception_ms);
     valid += f.valid;
-    if (!f.valid) ++reasons[f.reason.substr(0, f.reason.find(':'))];
+    if (!f.valid) ++reasons[f.reason.substr(0, std::min(f.reason.find(':'), f.reason.find(" at ")))];
   }
   j["scan_surface_err_mm"] = {
       {"median", quantile(surface, 0.5)},
@@ -202,19 +226,32 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
 void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles) {
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
   if (!f) throw std::runtime_error(path + ": cannot write");
-  std::fputs("t_s,mode,a_h,a_p,a_f,k_d1_N_per_m,err_m,xd_x_m,xd_y_m,xd_z_m,x_x_m,x_y_m,x_z_m,fz_N", f.get());
+  std::fputs(
+      "t_s,mode,a_h,a_p,a_f,k_d1_N_per_m,err_m,rot_err_rad,w_d_rad_per_s,xd_x_m,xd_y_m,xd_z_m,x_x_m,x_y_m,x_"
+      "z_m,fz_N",
+      f.get());
   for (int i = 1; i <= 7; ++i) std::fprintf(f.get(), ",tau%d_Nm", i);
   for (int i = 1; i <= 7; ++i) std::fprintf(f.get(), ",q%d_rad", i);
-  std::fputs(",t_p_s,touching,contact_force_N,grabbed,stopped\n", f.get());
+  std::fputs(",t_p_s,touching,contact_force_N,grabbed,stopped,flags\n", f.get());
   for (const auto& c : cycles) {
-    std::fprintf(f.get(), "%.3f,%s,%.4f,%.4f,%.4f,%.2f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f", c.t_s,
-                 navigation::modeName(c.mode), c.a_h, c.a_p, c.a_f, c.k_d1, c.err_m, c.x_d.x(), c.x_d.y(),
-                 c.x_d.z(), c.x.x(), c.x.y(), c.x.z(), c.fz_N);
+    std::fprintf(f.get(), "%.3f,%s,%.4f,%.4f,%.4f,%.2f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f",
+                 c.t_s, navigation::modeName(c.mode), c.a_h, c.a_p, c.a_f, c.k_d1, c.err_m, c.rot_err_rad,
+                 c.w_d_rad_s, c.x_d.x(), c.x_d.y(), c.x_d.z(), c.x.x(), c.x.y(), c.x.z(), c.fz_N);
     for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.4f", c.tau_Nm[i]);
     for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.5f", c.q[i]);
     std::fprintf(f.get(), ",%.3f,%d,%.3f,%d,%d\n", c.t_p_s, c.touching, c.contact_force_N, c.grabbed,
                  c.stopped);
   }
+  if (std::ferror(f.get())) throw std::runtime_error(path + ": write failed");
+}
+
+void writeFrameCsv(const std::string& path, const std::vector<FrameLog>& frames) {
+  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!f) throw std::runtime_error(path + ": cannot write");
+  std::fputs("capture_s,valid,perception_ms,surface_err_mm,reason\n", f.get());
+  for (const auto& fr : frames)
+    std::fprintf(f.get(), "%.3f,%d,%.2f,%.2f,\"%s\"\n", fr.capture_s, fr.valid, fr.perception_ms,
+                 fr.surface_err_m < 0.0 ? -1.0 : 1e3 * fr.surface_err_m, fr.reason.c_str());
   if (std::ferror(f.get())) throw std::runtime_error(path + ": write failed");
 }
 

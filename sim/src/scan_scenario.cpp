@@ -25,6 +25,10 @@ double bump(double t, double t0, double t1) {
 }
 
 const Eigen::Vector3d kHandRest = PeoplePose{}.doctor_hand_m;
+// A head turn takes 3 s each way (peak 0.4 rad/s for 35°): the scan frame turns with the head, and the probe,
+// orbiting the neck with it, needs elbow and wrist speeds near the Panda's at twice that pace (a 1.5 s turn
+// tripped the joint-velocity guard, docs/simulation.md).
+constexpr double kTurn_s = 3.0;
 
 std::vector<ScanScenario> all() {
   std::vector<ScanScenario> out;
@@ -42,9 +46,12 @@ std::vector<ScanScenario> all() {
     s.tilts = {{{45.5, 48.5}, 10.0 * kDeg}};
     s.grabs = {{49.8, 51.0, 59.0, 61.0, Eigen::Vector3d(0.06, -0.12, 0.05)},
                {77.8, 79.0, 95.0, 97.0, Eigen::Vector3d(0.05, -0.10, -0.02)}};
-    s.head_turns = {{{68.0, 74.0}, 35.0 * kDeg}, {{128.0, 132.0}, 20.0 * kDeg}};
-    s.dodges = {{{104.0, 106.5}, Eigen::Vector3d(0.0, 0.07, 0.0)}};
+    s.head_turns = {{{68.0, 76.0}, 35.0 * kDeg}, {{128.0, 135.0}, 20.0 * kDeg}};
+    s.dodges = {{{104.0, 107.5}, Eigen::Vector3d(0.0, 0.07, 0.0)}};
     s.moves = {{{112.0, 114.0}, Eigen::Vector3d(0.01, 0.02, 0.0)}};
+    // The paper's task2_snapshots: (a) approach, (b) retreat during a push, (c) probe taken away, (d) head
+    // turned, (e) gel, (f) scanning.
+    s.snapshot_times_s = {12.0, 35.8, 55.0, 70.0, 87.0, 135.0};
     out.push_back(s);
   }
   {
@@ -53,15 +60,17 @@ std::vector<ScanScenario> all() {
     s.description = "patient seated at 1 s; the probe approaches, makes contact and scans";
     s.duration_s = 25.0;
     s.patient_arrives_s = 1.0;
+    s.snapshot_times_s = {4.0, 8.0, 20.0};
     out.push_back(s);
   }
   {
     ScanScenario s;
     s.name = "head_turn";
-    s.description = "scanning while the head turns 35 deg left at 20 s and 25 deg right at 28 s";
+    s.description = "scanning while the head turns 35 deg left at 18 s and 25 deg right at 27 s";
     s.duration_s = 36.0;
     s.patient_arrives_s = 1.0;
-    s.head_turns = {{{20.0, 25.0}, 35.0 * kDeg}, {{28.0, 32.0}, -25.0 * kDeg}};
+    s.head_turns = {{{18.0, 25.0}, 35.0 * kDeg}, {{27.0, 34.0}, -25.0 * kDeg}};
+    s.snapshot_times_s = {15.0, 22.5, 30.0};
     out.push_back(s);
   }
   {
@@ -71,6 +80,7 @@ std::vector<ScanScenario> all() {
     s.duration_s = 34.0;
     s.patient_arrives_s = 1.0;
     s.grabs = {{16.8, 18.0, 24.0, 26.0, Eigen::Vector3d(0.06, -0.12, 0.05)}};
+    s.snapshot_times_s = {15.0, 21.0, 32.0};
     out.push_back(s);
   }
   {
@@ -79,8 +89,9 @@ std::vector<ScanScenario> all() {
     s.description = "the patient dodges 7 cm away at 18 s, then pushes the probe back at 28 s";
     s.duration_s = 38.0;
     s.patient_arrives_s = 1.0;
-    s.dodges = {{{18.0, 20.5}, Eigen::Vector3d(0.0, 0.07, 0.0)}};
+    s.dodges = {{{18.0, 21.5}, Eigen::Vector3d(0.0, 0.07, 0.0)}};
     s.pushes = {{{28.0, 29.5}, 16.0}};
+    s.snapshot_times_s = {15.0, 19.0, 28.8};
     out.push_back(s);
   }
   return out;
@@ -109,16 +120,16 @@ void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDistur
   p.patient_present = t >= s_.patient_arrives_s;
   p.patient_offset_m.y() += 0.008 * std::sin(2.0 * M_PI * t / 7.0);  // a restless patient sways
   for (const auto& h : s_.head_turns)
-    p.head_yaw_rad += h.yaw_rad * (ramp(t, h.when.start_s, h.when.start_s + 1.0) -
-                                   ramp(t, h.when.end_s - 1.0, h.when.end_s));
+    p.head_yaw_rad += h.yaw_rad * (ramp(t, h.when.start_s, h.when.start_s + kTurn_s) -
+                                   ramp(t, h.when.end_s - kTurn_s, h.when.end_s));
   for (const auto& tl : s_.tilts) p.neck_tilt_rad += tl.forward_rad * bump(t, tl.when.start_s, tl.when.end_s);
   for (const auto& sn : s_.sneezes) {
-    p.neck_tilt_rad += 12.0 * kDeg * bump(t, sn.at_s, sn.at_s + 0.4);
-    p.lean_forward_rad += 4.0 * kDeg * bump(t, sn.at_s, sn.at_s + 0.4);
+    p.neck_tilt_rad += 6.0 * kDeg * bump(t, sn.at_s, sn.at_s + 0.4);
+    p.lean_forward_rad += 1.5 * kDeg * bump(t, sn.at_s, sn.at_s + 0.4);
   }
-  for (const auto& dg : s_.dodges)
+  for (const auto& dg : s_.dodges)  // away in a flash, back at a patient's pace
     p.patient_offset_m += dg.shift_m * (ramp(t, dg.when.start_s, dg.when.start_s + 0.25) -
-                                        ramp(t, dg.when.end_s - 0.25, dg.when.end_s));
+                                        ramp(t, dg.when.end_s - 1.5, dg.when.end_s));
   for (const auto& mv : s_.moves) p.patient_offset_m += mv.shift_m * ramp(t, mv.when.start_s, mv.when.end_s);
 
   d = ProbeDisturbance{};

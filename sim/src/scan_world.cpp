@@ -33,6 +33,27 @@ Eigen::Isometry3d ScanWorldParams::defaultArmBase() {
   return b;
 }
 
+ScanWorldParams ScanWorldParams::fromConfig(const core::ConfigTree& t) {
+  ScanWorldParams p;
+  auto& s = p.sensor;
+  s.force_noise_N = t.getNonNegative("simulation.sensor.force_noise_N", s.force_noise_N);
+  s.torque_noise_Nm = t.getNonNegative("simulation.sensor.torque_noise_Nm", s.torque_noise_Nm);
+  s.force_bias_N = t.getVector3("simulation.sensor.force_bias_N", s.force_bias_N);
+  s.torque_bias_Nm = t.getVector3("simulation.sensor.torque_bias_Nm", s.torque_bias_Nm);
+  auto& ti = p.tissue;
+  ti.k0_N_per_m = t.getPositive("simulation.tissue.k0_N_per_m", ti.k0_N_per_m);
+  ti.k1_N_per_m2 = t.getNonNegative("simulation.tissue.k1_N_per_m2", ti.k1_N_per_m2);
+  ti.damping_Ns_per_m = t.getNonNegative("simulation.tissue.damping_Ns_per_m", ti.damping_Ns_per_m);
+  ti.friction_coefficient =
+      t.getNonNegative("simulation.tissue.friction_coefficient", ti.friction_coefficient);
+  ti.tangential_damping_Ns_per_m =
+      t.getNonNegative("simulation.tissue.tangential_damping_Ns_per_m", ti.tangential_damping_Ns_per_m);
+  p.grip_stiffness_N_per_m = t.getPositive("simulation.grip.stiffness_N_per_m", p.grip_stiffness_N_per_m);
+  p.grip_damping_Ns_per_m = t.getNonNegative("simulation.grip.damping_Ns_per_m", p.grip_damping_Ns_per_m);
+  p.grip_offset_m = t.getNonNegative("simulation.grip.offset_m", p.grip_offset_m);
+  return p;
+}
+
 ScanWorld::ScanWorld(const control::RobotDescription& arm, const PatientShape& shape,
                      const ScanWorldParams& p, std::uint64_t seed)
     : params_(p), arm_(arm), rng_(seed) {
@@ -139,13 +160,25 @@ control::RobotState ScanWorld::robotState(double time_s) {
     s.q[i] = d->qpos[arm_qpos_ + i];
     s.dq[i] = d->qvel[arm_dof_ + i];
   }
-  // The sensor reads the load of the flange on the probe (mount frame). Minus the probe's weight, that is
-  // minus the environment's wrench on the probe (the probe's own acceleration is neglected, as F/T
-  // compensation does: ≈ 0.3 kg × a, a few 0.1 N while scanning).
+  // The sensor reads the flange's load on the probe (mount frame). Newton–Euler on the probe with its known
+  // mass, CoM and inertia and its measured motion (an accelerometer and gyro on the probe, as inertia-
+  // compensated F/T setups have) turns that into the environment's wrench; gravity compensation alone would
+  // leave −m·a in f_e, which the controller's f_e feed-forward turns into a delayed acceleration feedback
+  // that destabilises the light wrist (measured: the joint-velocity guard trips on approach).
+  const mjModel* m = scene_->mujocoModel();
   const Eigen::Matrix3d r = mat(d->site_xmat + 9 * mount_site_);
   const Eigen::Vector3d mount = vec(d->site_xpos + 3 * mount_site_);
-  const Eigen::Vector3d weight = arm_.tool.mass_kg * Eigen::Vector3d(0.0, 0.0, -9.81);  // world
   const Eigen::Vector3d com = mount + r * arm_.tool.com_m;
+  // At the CoM (MuJoCo's body frame is the inertial one): angular, linear, world. MuJoCo's linear
+  // acceleration is a − g (its recursion starts from the world accelerating at −g), what an accelerometer
+  // reads.
+  mjtNum acc[6], vel[6];
+  mj_objectAcceleration(m, d, mjOBJ_BODY, probe_body_, acc, 0);
+  mj_objectVelocity(m, d, mjOBJ_BODY, probe_body_, vel, 0);
+  const Eigen::Vector3d alpha(acc[0], acc[1], acc[2]), a_com(acc[3], acc[4], acc[5]),
+      w(vel[0], vel[1], vel[2]);
+  const Eigen::Matrix3d inertia = r * arm_.tool.inertia_kgm2.asDiagonal() * r.transpose();  // about the CoM
+
   std::normal_distribution<double> gauss(0.0, 1.0);
   const auto noise = [&](double sigma) -> Eigen::Vector3d {
     return sigma * Eigen::Vector3d(gauss(rng_), gauss(rng_), gauss(rng_));
@@ -154,10 +187,12 @@ control::RobotState ScanWorld::robotState(double time_s) {
                                         noise(params_.sensor.force_noise_N));
   const Eigen::Vector3d t_flange = r * (vec(d->sensordata + torque_adr_) + params_.sensor.torque_bias_Nm +
                                         noise(params_.sensor.torque_noise_Nm));
-  const Eigen::Vector3d f_env = -f_flange - weight;
-  const Eigen::Vector3d t_env_mount = -t_flange - (com - mount).cross(weight);
+  const double mass = arm_.tool.mass_kg;
+  const Eigen::Vector3d f_env = mass * a_com - f_flange;
+  const Eigen::Vector3d t_env_com =
+      inertia * alpha + w.cross(inertia * w) - (t_flange + (mount - com).cross(f_flange));
   const Eigen::Vector3d tcp = vec(d->site_xpos + 3 * tcp_site_);
-  const Eigen::Vector3d t_env_tcp = t_env_mount + (mount - tcp).cross(f_env);
+  const Eigen::Vector3d t_env_tcp = t_env_com + (com - tcp).cross(f_env);
   const Eigen::Matrix3d base_from_world = params_.arm_base.linear().transpose();
   s.wrench_ext_base.head<3>() = base_from_world * f_env;
   s.wrench_ext_base.tail<3>() = base_from_world * t_env_tcp;

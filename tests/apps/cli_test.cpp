@@ -2,13 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "recording_fixture.hpp"
+#include "run_command.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -18,23 +17,12 @@ namespace {
 
 std::string g_binary;
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Result run(const std::string& args) {
+sonopath::test::CommandResult run(const std::string& args) {
   if (g_binary.empty()) {
     ADD_FAILURE() << "pass the path of the sonopath binary as the first argument";
-    return {-1, ""};
+    return {};
   }
-  const std::string cmd = g_binary + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (pipe && std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return sonopath::test::runCommand(g_binary + " " + args);
 }
 
 }  // namespace
@@ -156,6 +144,34 @@ TEST(Cli, BenchControllerWritesItsFigures) {
   EXPECT_EQ(j["scanning_fraction"].get<double>(), 1.0);
   EXPECT_EQ(run("bench robot").code, 2);
   EXPECT_EQ(run("bench controller --steps 10").code, 2);
+}
+
+// The closed loop, short: approach, contact and settled scanning with the real perception in the loop; the
+// safety keys hold and every output is written.
+TEST(Cli, SimulateShortScenarioIsSafe) {
+  TempDir dir;
+  const auto out = dir.path() / "sim";
+  const auto r = run("simulate --scenario approach_only --duration 10 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(sonopath::test::readText(out / "summary.json"));
+  EXPECT_FALSE(j["estop"]["stopped"].get<bool>()) << j["estop"].dump();
+  EXPECT_LE(j["max_contact_force_N"].get<double>(), j["safety_force_limit_N"].get<double>());
+  EXPECT_EQ(j["torque_rate_violations"].get<int>(), 0);
+  EXPECT_EQ(j["nan_torques"].get<int>(), 0);
+  EXPECT_GT(j["scanning"]["seconds"].get<double>(), 1.0);
+  EXPECT_GE(j["scanning"]["mean_fz_N"].get<double>(), 8.0);
+  EXPECT_LE(j["scanning"]["mean_fz_N"].get<double>(), 12.0);
+  EXPECT_LE(j["scanning"]["max_err_m"].get<double>(), 0.04);
+  EXPECT_GT(j["realtime_factor"].get<double>(), 0.0);
+  for (const char* f : {"log.csv", "timeline.png", "snapshots.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  const cv::Mat timeline = cv::imread((out / "timeline.png").string());
+  EXPECT_EQ(timeline.cols, 1400);
+  EXPECT_EQ(run("simulate --scenario nope --out " + out.string()).code, 2);
+  EXPECT_EQ(run("simulate --scenario approach_only --duration -1 --out " + out.string()).code, 2);
+  EXPECT_EQ(run("simulate --scenario approach_only --out " + out.string() +
+                " --set simulation.sensor.force_noise_N=-1")
+                .code,
+            2);
 }
 
 int main(int argc, char** argv) {

@@ -235,3 +235,65 @@ TEST(Navigator, FeedForwardOfAMovingNeck) {
     }
   }
 }
+
+// Scanning on a still neck when perception suddenly reports the path 3 cm and 20° elsewhere (a path seen
+// again after an occlusion): x_d follows, but never faster than the blend's rate bounds, and it gets there.
+TEST(Navigator, LargePerceptionJumpsAreAbsorbedAtBoundedRates) {
+  navigation::NavigationParams p;
+  p.path_smoothing_s = 0.0;  // the jump reaches the path at once: only the fade bounds the rates
+  Navigator nav(p);
+  auto u = neckUpdate(0.0);
+  Eigen::Vector3d x = pathPoint(*u, 0);
+  const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
+  double t = 0.0;
+  for (; t < 3.0; t += kDt) {  // the probe sits on the path: scanning
+    x = nav.step(at(t, x, q0, 10.0), republish(*u, t)).desired.position_m;  // the probe tracks x_d exactly
+  }
+  ASSERT_EQ(nav.output().mode, Mode::Scanning);
+  for (int i = 0; i < 100; ++i) {
+    u->path_position_m[i] += Eigen::Vector3d(0.0, 0.0, 0.03);
+    u->path_orientation[i] =
+        Eigen::AngleAxisd(20.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()) * u->path_orientation[i];
+  }
+  double v_max = 0.0, w_max = 0.0;
+  for (const double end = t + 3.0; t < end; t += kDt) {
+    const auto& out = nav.step(at(t, nav.output().desired.position_m, nav.output().desired.orientation, 10.0),
+                               republish(*u, t));
+    ASSERT_EQ(out.mode, Mode::Scanning) << t;
+    v_max = std::max(v_max, out.desired.velocity.head<3>().norm());
+    w_max = std::max(w_max, out.desired.velocity.tail<3>().norm());
+  }
+  EXPECT_LT(v_max, 1.1 * p.blend_max_speed_mps + 0.003);  // plus the slow motion along the path
+  EXPECT_LT(w_max, 1.1 * p.blend_max_turn_rate_rad_s);
+  const double t_p = nav.output().progress_s;
+  const Eigen::Vector3d target =
+      u->frame_origin_m +
+      u->frame_orientation *
+          (u->path_position_m[0] + (u->path_position_m[99] - u->path_position_m[0]) * (t_p / 30.0));
+  EXPECT_LT((nav.output().desired.position_m - target).norm(), 1e-3);  // arrived within 3 s
+}
+
+// The path's poses are smoothed across updates: one outlier frame moves the reference by a fraction of its
+// error, not all of it.
+TEST(Navigator, PathSmoothingAttenuatesAnOutlierFrame) {
+  Navigator nav({});
+  auto u = neckUpdate(0.0);
+  const Eigen::Vector3d x = pathPoint(*u, 0);
+  const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
+  double t = 0.0;
+  for (; t < 3.0; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
+  ASSERT_EQ(nav.output().mode, Mode::Scanning);
+  auto outlier = std::make_unique<TrajectoryUpdate>(*u);
+  outlier->capture_time_s = t;
+  for (int i = 0; i < 100; ++i) outlier->path_position_m[i] += Eigen::Vector3d(0.0, 0.0, 0.02);
+  const Eigen::Vector3d before = nav.output().desired.position_m;
+  nav.step(at(t, x, q0, 10.0), outlier.get());
+  u->capture_time_s = t;
+  double moved = 0.0;
+  for (const double end = t + 1.0; t < end; t += kDt) {
+    nav.step(at(t, x, q0, 10.0), republish(*u, t));
+    moved = std::max(moved, (nav.output().desired.position_m - before).norm());
+  }
+  EXPECT_LT(moved,
+            0.2 * 0.02);  // α = 1 − e^(−1/30/0.6) ≈ 5 % of the outlier's 2 cm, plus the path's own motion
+}

@@ -38,7 +38,7 @@ class ImpedanceController {
   ControllerParams p_;
   JointLimits limits_;
   ControlOutput out_;
-  core::JointVector last_tau_ = core::JointVector::Zero();
+  core::JointVector last_tau_d_ = core::JointVector::Zero();    // the last command, libfranka's convention
   core::JointVector last_gravity_ = core::JointVector::Zero();  // of the last cycle with a usable model
   double last_time_s_ = 0.0;
   bool started_ = false;

@@ -2,6 +2,7 @@
 // One YAML configuration for the whole system, with command-line overrides ("a.b.c=value").
 // Set-up code only: lookups throw ConfigError naming the source file, the key and the offending value.
 
+#include <Eigen/Core>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -38,6 +39,10 @@ class ConfigTree {
 
   // A positive number, or ConfigError.
   double getPositive(const std::string& dotted_key, double fallback) const;
+  // Zero or more, or ConfigError.
+  double getNonNegative(const std::string& dotted_key, double fallback) const;
+  // A list of exactly three numbers, or ConfigError.
+  Eigen::Vector3d getVector3(const std::string& dotted_key, const Eigen::Vector3d& fallback) const;
 
   const std::string& source() const { return source_; }
 

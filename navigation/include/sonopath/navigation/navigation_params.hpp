@@ -17,8 +17,13 @@ struct NavigationParams {
   double task_duration_s = 30.0;     // T: t_p ∈ [0, T]
   double recovery_duration_s = 8.0;  // T_rec
   ScanFrameTrack::Params frame;
-  double mode_blend_s = 0.5;             // offset decay after a mode switch or the end of the task
-  double update_blend_s = 0.1;           // offset decay after a perception update
+  double mode_blend_s = 0.5;          // offset decay after a mode switch or the end of the task
+  double update_blend_s = 0.3;        // offset decay after a perception update (filters its jitter)
+  double blend_max_speed_mps = 0.05;  // a blend lasts long enough to stay below these rates
+  double blend_max_turn_rate_rad_s = 0.3;
+  double path_smoothing_s = 0.6;
+  double force_filter_s = 0.1;  // ᴱf_z low-pass for a_f; 0: none         // time constant of the path's
+                                // smoothing across updates; 0: none
   int recovery_qdn_period_cycles = 100;  // table_mode: q_dn follows q every 100 cycles in recovery
   double switch_debounce_s = 0.05;       // scanning ↔ recovery only once alg_1's test has held this long
 

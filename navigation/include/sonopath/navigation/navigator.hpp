@@ -79,6 +79,7 @@ class Navigator {
   core::ProbePose outputPose(double time_s) const noexcept;
   Samples sampleOutput(double time_s) const noexcept;
   bool acceptUpdate(const TrajectoryUpdate& u) noexcept;  // true when the frame or path changed
+  void smoothPath(const TrajectoryUpdate& u) noexcept;
   Mode chooseMode(const NavigationInput& in) noexcept;
   Mode debounce(Mode wanted, double time_s) noexcept;
   void enterMode(Mode next, const NavigationInput& in) noexcept;
@@ -91,6 +92,12 @@ class Navigator {
   ScanFrameTrack track_;
   PathSpline path_;
   bool have_path_ = false;
+  // The path in the scan frame, smoothed across updates: perception's poses wobble by a few degrees from
+  // frame to frame, which the wrist would otherwise follow (docs/navigation.md).
+  std::array<Eigen::Vector3d, TrajectoryUpdate::kMaxPoints> smooth_position_{};
+  std::array<Eigen::Quaterniond, TrajectoryUpdate::kMaxPoints> smooth_orientation_{};
+  int smooth_points_ = 0;
+  double smooth_time_s_ = 0.0;
   std::array<Eigen::Vector3d, TrajectoryUpdate::kMaxHands> hands_{};
   int hand_count_ = 0;
 
@@ -107,6 +114,7 @@ class Navigator {
 
   bool started_ = false;
   double last_time_s_ = 0.0;
+  double fz_filtered_N_ = 0.0;
   std::int64_t cycles_in_mode_ = 0;
   NavigationOutput out_;
 };

@@ -1,8 +1,9 @@
 #pragma once
 // The moving scan frame between perception updates (≤ 30 Hz) as a smooth function of time for the 1 kHz loop:
-// constant-velocity extrapolation from the newest frame, the velocity estimated from consecutive frames and
-// smoothed. Past `horizon_s` the extrapolation slows smoothly (C¹) to a stop, so a late update cannot fling
-// the reference away; after `stale_after_s` without a frame the track is unavailable. noexcept and
+// constant-velocity extrapolation from an α-β tracker of the frames (pose and velocity, time constant
+// `velocity_time_constant_s`), which attenuates perception's jitter and follows steady motion without lag.
+// Past `horizon_s` the extrapolation slows smoothly (C¹) to a stop, so a late update cannot fling the
+// reference away; after `stale_after_s` without a frame the track is unavailable. noexcept and
 // allocation-free.
 
 #include <Eigen/Core>
@@ -19,8 +20,8 @@ class ScanFrameTrack {
  public:
   struct Params {
     double stale_after_s = 0.5;
-    double horizon_s = 0.15;                // constant-velocity extrapolation up to here; stops at twice this
-    double velocity_time_constant_s = 0.1;  // exponential smoothing of the frame-to-frame velocity
+    double horizon_s = 0.15;  // constant-velocity extrapolation up to here; stops at twice this
+    double velocity_time_constant_s = 0.25;  // memory of the α-β tracker (pose and velocity)
   };
 
   explicit ScanFrameTrack(const Params& p) noexcept : p_(p) {}

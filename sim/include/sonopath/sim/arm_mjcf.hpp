@@ -1,10 +1,11 @@
 #pragma once
 // MJCF of the arm and its probe, written from the same RobotDescription as the controller's KDL model (one
 // parse of data/robots/panda.urdf), so MuJoCo's dynamics are the model's (tested to 1e-6). The arm stands at
-// `base` in the world; joints are torque-driven motors named after the URDF joints. Link geoms are capsules
-// for the virtual camera only (no collisions); the probe collides: a housing capsule and a rounded tip whose
-// foremost point is the TCP. Sites: "tcp" (the probe frame) and "probe_mount" (the flange), where a wrist
-// force/torque sensor measures the probe's load as a real one between flange and probe would.
+// `base` in the world; joints are torque-driven motors named after the URDF joints. Geoms are for the
+// virtual camera and the snapshots (the neck meets the probe through the tissue model, not MuJoCo's
+// contacts): link capsules, and the probe's housing capsule and rounded tip whose foremost point is the TCP.
+// Sites: "tcp" (the probe frame) and "probe_mount" (the flange), where a wrist force/torque sensor measures
+// the probe's load as a real one between flange and probe would.
 
 #include <Eigen/Geometry>
 #include <string>

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <opencv2/core/mat.hpp>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct ClosedLoopOptions {
   double perception_latency_s = 0.05;  // capture → buffer, simulated
   double joint_noise_m = 0.007;        // body tracking, per axis 1σ
   ScanWorldParams world;
+  std::vector<double> snapshot_times_s;  // pictures of the scene (scene_snapshot.hpp) at these times
 };
 
 // One control cycle, as logged to log.csv.
@@ -40,8 +42,10 @@ struct CycleLog {
   double t_s = 0;
   navigation::Mode mode = navigation::Mode::Waiting;
   double a_h = 0, a_p = 0, a_f = 0;
-  double k_d1 = 0;   // translational stiffness K_d(t) along x, N/m
-  double err_m = 0;  // ‖x̃‖, translational
+  double k_d1 = 0;         // translational stiffness K_d(t) along x, N/m
+  double err_m = 0;        // ‖x̃‖, translational
+  double rot_err_rad = 0;  // ‖x̃‖, rotational
+  double w_d_rad_s = 0;    // ‖ω_d‖: how fast the reference turns
   Eigen::Vector3d x_d = Eigen::Vector3d::Zero(), x = Eigen::Vector3d::Zero();  // base frame
   double fz_N = 0;  // ᴱf_z as the controller sees it (the wrist sensor)
   core::JointVector tau_Nm = core::JointVector::Zero(), q = core::JointVector::Zero();
@@ -66,8 +70,15 @@ struct FrameLog {
   double surface_err_m = -1;  // while scanning: probe contact point to the true scan line; < 0 otherwise
 };
 
+struct Snapshot {
+  double t_s = 0;
+  navigation::Mode mode = navigation::Mode::Waiting;
+  cv::Mat image;  // BGR
+};
+
 struct ClosedLoopRun {
   std::vector<CycleLog> cycles;
+  std::vector<Snapshot> snapshots;
   std::vector<FrameLog> frames;
   double wall_s = 0;
   double control_rate_hz = 1000;

@@ -20,5 +20,7 @@ std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles);
 std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& options,
                         double max_stiffness_N_per_m, double force_limit_N);
 void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles);  // throws on I/O failure
+// frames.csv: every camera frame — capture time, valid, perception time, surface error, reason.
+void writeFrameCsv(const std::string& path, const std::vector<FrameLog>& frames);
 
 }  // namespace sonopath::sim

@@ -27,11 +27,11 @@ struct Tilt {
   double forward_rad = 0;
 };
 struct Sneeze {
-  double at_s = 0;  // a 0.4 s forward jerk of head and trunk
+  double at_s = 0;  // a 0.4 s forward jerk: neck 6°, trunk 1.5° (the neck's side moves ≈ 2 cm and back)
 };
 struct Dodge {
   Interval when;
-  Eigen::Vector3d shift_m = Eigen::Vector3d::Zero();  // the whole patient, there and back (0.25 s each way)
+  Eigen::Vector3d shift_m = Eigen::Vector3d::Zero();  // the whole patient: away in 0.25 s, back in 1.5 s
 };
 struct BodyMove {
   Interval when;  // moves over the interval and stays
@@ -58,6 +58,7 @@ struct ScanScenario {
   std::vector<BodyMove> moves;
   std::vector<Push> pushes;
   std::vector<Grab> grabs;
+  std::vector<double> snapshot_times_s;  // when `sonopath simulate` takes its pictures
 };
 
 // carotid_restless (the paper's experiment), approach_only, head_turn, doctor_grab, contact_loss.

@@ -3,8 +3,9 @@
 // control rate under the controller's joint torques. The people are posed by the script each step; the probe
 // meets the neck through the tissue model and the doctor's hand through a grip spring, both applied to the
 // probe body as external forces (MuJoCo's contact solver is off). The controller's f_e comes from the wrist
-// force/torque sensor between flange and probe, gravity-compensated with the probe's known mass as a real F/T
-// pipeline does, moved to the TCP and the base frame, with configurable noise and bias.
+// force/torque sensor between flange and probe, compensated for the probe's weight and inertia (Newton–Euler
+// with its known mass, CoM and inertia and its measured motion), moved to the TCP and the base frame, with
+// configurable noise and bias.
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -12,6 +13,7 @@
 
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/control/robot_state.hpp"
+#include "sonopath/core/config_tree.hpp"
 #include "sonopath/sim/clinic_scene.hpp"
 #include "sonopath/sim/tissue_model.hpp"
 
@@ -37,6 +39,8 @@ struct ScanWorldParams {
   double grip_offset_m = 0.08;  // where the hand holds the probe: this far from the flange along the probe
 
   static Eigen::Isometry3d defaultArmBase();
+  // Section simulation: sensor.*, tissue.*, grip.* (data/config/default.yaml); throws core::ConfigError.
+  static ScanWorldParams fromConfig(const core::ConfigTree& tree);
 };
 
 // What the script does to the probe besides the tissue.

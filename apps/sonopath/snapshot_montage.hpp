@@ -1,0 +1,14 @@
+#pragma once
+// The simulate command's snapshots.png: the scene at the scenario's moments, side by side, each labelled with
+// its time and mode (like the paper's task2_snapshots).
+
+#include <string>
+#include <vector>
+
+#include "sonopath/sim/closed_loop.hpp"
+
+namespace sonopath::apps {
+
+void drawSnapshots(const std::string& path, const std::vector<sim::Snapshot>& snapshots);
+
+}  // namespace sonopath::apps

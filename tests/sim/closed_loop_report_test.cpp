@@ -1,0 +1,65 @@
+#include "sonopath/sim/closed_loop_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+using namespace sonopath;
+using navigation::Mode;
+
+namespace {
+
+// A hand-made run at 1 kHz: waiting 0–1 s, recovery 1–3 s (contact from 2.5 s), scanning 3–8 s at 10 N with a
+// contact loss 5.0–5.6 s answered by recovery, and a grab at 6.0 s that softens the arm 40 ms later.
+sim::ClosedLoopRun handMadeRun() {
+  sim::ClosedLoopRun run;
+  for (int k = 0; k < 8000; ++k) {
+    sim::CycleLog c;
+    c.t_s = k * 1e-3;
+    c.mode = c.t_s < 1.0 ? Mode::Waiting : c.t_s < 3.0 ? Mode::Recovery : Mode::Scanning;
+    if (c.t_s >= 5.0 && c.t_s < 5.6) c.mode = Mode::Recovery;
+    c.touching = c.t_s >= 2.5 && !(c.t_s >= 5.0 && c.t_s < 5.6);
+    c.fz_N = c.touching ? 10.0 : 0.0;
+    c.contact_force_N = c.fz_N;
+    c.a_f = c.touching ? 0.2 : 0.0;
+    c.err_m = 0.01;
+    c.k_d1 = c.t_s >= 6.04 && c.t_s < 7.0 ? 10.0 : 630.0;
+    c.tau_Nm.setConstant(k == 4000 ? 2.0 : 0.0);  // one 2 N·m step: a rate violation in and out
+    c.t_p_s = c.mode == Mode::Scanning ? c.t_s - 3.0 : 0.0;
+    run.cycles.push_back(c);
+  }
+  run.wall_s = 4.0;
+  return run;
+}
+
+}  // namespace
+
+TEST(ClosedLoopReport, ModeIntervalsAreTheRunsOfOneMode) {
+  const auto intervals = sim::modeIntervals(handMadeRun().cycles);
+  ASSERT_EQ(intervals.size(), 5u);
+  EXPECT_EQ(intervals[1].mode, Mode::Recovery);
+  EXPECT_NEAR(intervals[1].start_s, 1.0, 1e-9);
+  EXPECT_NEAR(intervals[3].start_s, 5.0, 1e-9);
+}
+
+TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
+  sim::ClosedLoopOptions o;
+  o.scenario.name = "hand_made";
+  o.scenario.grabs = {{5.8, 6.0, 7.0, 7.5, Eigen::Vector3d::Zero()}};
+  const auto j = nlohmann::json::parse(sim::summaryJson(handMadeRun(), o, 630.0, 30.0));
+  EXPECT_NEAR(j["realtime_factor"].get<double>(), 2.0, 1e-9);
+  EXPECT_NEAR(j["scanning"]["mean_fz_N"].get<double>(), 10.0, 1e-9);
+  EXPECT_NEAR(j["scanning"]["max_af"].get<double>(), 0.2, 1e-9);
+  EXPECT_NEAR(j["guided"]["latency_ms"].get<double>(), 40.0, 1.5);
+  ASSERT_EQ(j["contact_losses"].size(), 1u);
+  const auto& loss = j["contact_losses"][0];
+  EXPECT_NEAR(loss["lost_at_s"].get<double>(), 5.0, 1e-9);
+  EXPECT_NEAR(loss["recovery_at_s"].get<double>(), 5.0, 1e-9);
+  EXPECT_NEAR(loss["recontact_s"].get<double>(), 0.6, 1e-9);
+  EXPECT_TRUE(loss["recovered"].get<bool>());
+  EXPECT_EQ(j["torque_rate_violations"].get<int>(), 2);
+  EXPECT_EQ(j["nan_torques"].get<int>(), 0);
+  EXPECT_FALSE(j["estop"]["stopped"].get<bool>());
+  EXPECT_NEAR(j["progress_max_s"].get<double>(), 4.999, 1e-6);
+  EXPECT_EQ(j["mode_intervals"].size(), 5u);
+}
