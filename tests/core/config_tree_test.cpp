@@ -54,3 +54,17 @@ TEST(ConfigTree, ErrorsNameTheSourceKeyAndValue) {
   t.applyOverride("q=.nan");
   EXPECT_THROW(t.getDouble("q", 1.0), ConfigError);
 }
+
+TEST(ConfigTree, VectorsOfThreeAndNonNegativeNumbers) {
+  auto t = ConfigTree::fromString("v: [1.0, -2.0, 3.5]\nw: [1, 2]\nz: 0\nn: -0.5\n", "v.yaml");
+  EXPECT_EQ(t.getVector3("v", Eigen::Vector3d::Zero()), Eigen::Vector3d(1.0, -2.0, 3.5));
+  EXPECT_EQ(t.getVector3("missing", Eigen::Vector3d(4, 5, 6)), Eigen::Vector3d(4, 5, 6));
+  try {
+    t.getVector3("w", Eigen::Vector3d::Zero());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("w must hold 3 numbers"), std::string::npos) << e.what();
+  }
+  EXPECT_DOUBLE_EQ(t.getNonNegative("z", 1.0), 0.0);
+  EXPECT_THROW(t.getNonNegative("n", 1.0), ConfigError);
+}

@@ -24,12 +24,19 @@ TEST(NavigationParams, DefaultConfigHoldsThePapersTable) {
   EXPECT_DOUBLE_EQ(p.a_pt, 0.9);
   EXPECT_EQ(p.recovery_qdn_period_cycles, 100);
   EXPECT_GT(p.frame.stale_after_s, p.frame.horizon_s);
+  // The jitter filters the closed loop needs (docs/navigation.md), from the config as in the code.
+  EXPECT_DOUBLE_EQ(p.force_filter_s, navigation::NavigationParams{}.force_filter_s);
+  EXPECT_DOUBLE_EQ(p.path_smoothing_s, navigation::NavigationParams{}.path_smoothing_s);
+  EXPECT_DOUBLE_EQ(p.frame.velocity_time_constant_s,
+                   navigation::NavigationParams{}.frame.velocity_time_constant_s);
+  EXPECT_DOUBLE_EQ(p.update_blend_s, navigation::NavigationParams{}.update_blend_s);
 }
 
 TEST(NavigationParams, BadValuesNameTheKey) {
   testsupport::expectEachOverrideRejectedNamingItsKey(
       [](const core::ConfigTree& t) { navigation::NavigationParams::fromConfig(t); },
       {"task.a_ht=1.5", "task.T_rec_s=0", "navigation.stale_after_s=-1",
-       "navigation.recovery_qdn_period_cycles=0", "task.x_bottom_m=0.2",
-       "navigation.switch_debounce_s=-0.1"});
+       "navigation.recovery_qdn_period_cycles=0", "task.x_bottom_m=0.2", "navigation.switch_debounce_s=-0.1",
+       "navigation.force_filter_s=-1", "navigation.path_smoothing_s=-1", "navigation.blend.max_speed_mps=0",
+       "navigation.blend.max_turn_rate_rad_s=-1"});
 }
