@@ -72,8 +72,6 @@ class ScanScript {
  public:
   explicit ScanScript(ScanScenario scenario);
   void at(double t_s, const ScanWorld& world, PeoplePose& people, ProbeDisturbance& disturbance);
-  const ScanScenario& scenario() const { return s_; }
-  bool grabbed() const { return grabbed_; }
 
  private:
   ScanScenario s_;
