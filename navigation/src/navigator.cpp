@@ -142,7 +142,7 @@ bool Navigator::acceptUpdate(const TrajectoryUpdate& u) noexcept {
     out_.update_rejected = true;
     return false;
   }
-  if (u.path_valid && u.path_points >= 1 && u.path_points <= TrajectoryUpdate::kMaxPoints) {
+  if (u.path_valid) {  // finite() has checked its point count
     smoothPath(u);
     if (path_.set(smooth_position_.data(), smooth_orientation_.data(), smooth_points_)) have_path_ = true;
   }

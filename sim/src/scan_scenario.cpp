@@ -1,7 +1,8 @@
 #include "sonopath/sim/scan_scenario.hpp"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "motion_profiles.hpp"
 
 #include "sonopath/sim/scenario.hpp"
 
@@ -9,20 +10,9 @@ namespace sonopath::sim {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
-// 0 → 1 with zero velocity and acceleration at both ends (quintic smoothstep).
-double ramp(double t, double t0, double t1) {
-  if (t <= t0) return 0.0;
-  if (t >= t1) return 1.0;
-  const double s = (t - t0) / (t1 - t0);
-  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
-}
-// 0 → 1 → 0 over [t0, t1], smooth.
-double bump(double t, double t0, double t1) {
-  if (t <= t0 || t >= t1) return 0.0;
-  return 0.5 * (1.0 - std::cos(2.0 * M_PI * (t - t0) / (t1 - t0)));
-}
+using detail::bump;
+using detail::kDeg;
+using detail::ramp;
 
 const Eigen::Vector3d kHandRest = PeoplePose{}.doctor_hand_m;
 // A head turn takes 3 s each way (peak 0.4 rad/s for 35°): the scan frame turns with the head, and the probe,
@@ -100,17 +90,11 @@ std::vector<ScanScenario> all() {
 }  // namespace
 
 ScanScenario scanScenarioByName(const std::string& name) {
-  for (auto& s : all())
-    if (s.name == name) return s;
-  std::string known;
-  for (const auto& n : scanScenarioNames()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown scenario '" + name + "' (known: " + known + ")");
+  return detail::byName(all(), name);
 }
 
 std::vector<std::string> scanScenarioNames() {
-  std::vector<std::string> names;
-  for (const auto& s : all()) names.push_back(s.name);
-  return names;
+  return detail::namesOf(all());
 }
 
 ScanScript::ScanScript(ScanScenario scenario) : s_(std::move(scenario)) {}

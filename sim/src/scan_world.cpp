@@ -85,7 +85,6 @@ void ScanWorld::reset(const core::JointVector& q, const PeoplePose& people) {
   mj_resetData(m, d);
   for (int i = 0; i < core::kJoints; ++i) d->qpos[arm_qpos_ + i] = q[i];
   scene_->setPose(people);
-  neck_before_ = scene_->neckSurface();
   mj_forward(m, d);  // the sensors at rest
   readTruth();
 }
@@ -99,15 +98,15 @@ Eigen::Vector3d ScanWorld::gripPoint() const {
 void ScanWorld::step(const core::JointVector& tau, const PeoplePose& people, const ProbeDisturbance& dist) {
   mjModel* m = scene_->mujocoModel();
   mjData* d = scene_->mujocoData();
-  neck_before_ = scene_->neckSurface();
+  const NeckSurface neck_before = scene_->neckSurface();
   scene_->setPose(people);
   mj_step1(m, d);  // positions and velocities of this instant
-  applyForces(dist);
+  applyForces(dist, neck_before);
   for (int i = 0; i < core::kJoints; ++i) d->ctrl[i] = tau[i];
   mj_step2(m, d);  // accelerations (and the wrist sensor) at this instant, then the integration
 }
 
-void ScanWorld::applyForces(const ProbeDisturbance& dist) {
+void ScanWorld::applyForces(const ProbeDisturbance& dist, const NeckSurface& neck_before) {
   const mjModel* m = scene_->mujocoModel();
   mjData* d = scene_->mujocoData();
   readTruth();
@@ -115,7 +114,7 @@ void ScanWorld::applyForces(const ProbeDisturbance& dist) {
   // The skin moves with the patient: the tissue's damping and friction see the tip's velocity relative to it.
   const NeckSurface neck = scene_->neckSurface();
   const Eigen::Vector3d tip = truth_.tcp.translation();
-  const Eigen::Vector3d skin_velocity = (neck.pose * (neck_before_.pose.inverse() * tip) - tip) / dt;
+  const Eigen::Vector3d skin_velocity = (neck.pose * (neck_before.pose.inverse() * tip) - tip) / dt;
   truth_.contact = tissueContact(neck, tip, truth_.tcp_velocity_mps - skin_velocity, params_.tissue);
 
   truth_.grip_force_N.setZero();
@@ -163,8 +162,7 @@ control::RobotState ScanWorld::robotState(double time_s) {
   // The sensor reads the flange's load on the probe (mount frame). Newton–Euler on the probe with its known
   // mass, CoM and inertia and its measured motion (an accelerometer and gyro on the probe, as inertia-
   // compensated F/T setups have) turns that into the environment's wrench; gravity compensation alone would
-  // leave −m·a in f_e, which the controller's f_e feed-forward turns into a delayed acceleration feedback
-  // that destabilises the light wrist (measured: the joint-velocity guard trips on approach).
+  // leave −m·a in f_e, which the controller's f_e feed-forward turns into a delayed acceleration feedback.
   const mjModel* m = scene_->mujocoModel();
   const Eigen::Matrix3d r = mat(d->site_xmat + 9 * mount_site_);
   const Eigen::Vector3d mount = vec(d->site_xpos + 3 * mount_site_);

@@ -1,19 +1,15 @@
 #include "sonopath/sim/scenario.hpp"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "motion_profiles.hpp"
 
 namespace sonopath::sim {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
-// 0 → 1 → 0 over [t0, t1] with zero velocity at both ends.
-double bump(double t, double t0, double t1) {
-  if (t <= t0 || t >= t1) return 0.0;
-  return 0.5 * (1.0 - std::cos(2 * M_PI * (t - t0) / (t1 - t0)));
-}
+using detail::bump;
+using detail::kDeg;
 
 // The doctor's hand sweeping in front of the patient's right neck and away again over [t0, t1].
 Eigen::Vector3d handPass(double t, double t0, double t1) {
@@ -76,17 +72,11 @@ PeoplePose breathing(double t) {
 }
 
 Scenario scenarioByName(const std::string& name) {
-  for (auto& s : all())
-    if (s.name == name) return s;
-  std::string known;
-  for (const auto& n : scenarioNames()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown scenario '" + name + "' (known: " + known + ")");
+  return detail::byName(all(), name);
 }
 
 std::vector<std::string> scenarioNames() {
-  std::vector<std::string> names;
-  for (const auto& s : all()) names.push_back(s.name);
-  return names;
+  return detail::namesOf(all());
 }
 
 }  // namespace sonopath::sim

@@ -83,7 +83,7 @@ class ScanWorld {
   Eigen::Vector3d gripPoint() const;  // world
 
  private:
-  void applyForces(const ProbeDisturbance& d);
+  void applyForces(const ProbeDisturbance& d, const NeckSurface& neck_before);
   void readTruth();
 
   ScanWorldParams params_;
@@ -91,7 +91,6 @@ class ScanWorld {
   std::unique_ptr<ClinicScene> scene_;
   int probe_body_ = -1, tcp_site_ = -1, mount_site_ = -1, force_adr_ = -1, torque_adr_ = -1;
   int arm_qpos_ = 0, arm_dof_ = 0;
-  NeckSurface neck_before_;
   WorldTruth truth_;
   std::mt19937_64 rng_;
 };
