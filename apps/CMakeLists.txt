@@ -1,7 +1,7 @@
 find_package(PkgConfig REQUIRED)
 # PLplot's C++ binding has no CMake config; its cairo PNG driver is the package plplot-driver-cairo.
 pkg_check_modules(plplot REQUIRED IMPORTED_TARGET plplot-c++)
-add_executable(sonopath sonopath/main.cpp sonopath/cli.cpp sonopath/figures.cpp sonopath/progress_bar.cpp
+add_executable(sonopath sonopath/main.cpp sonopath/cli.cpp sonopath/export_command.cpp sonopath/figures.cpp sonopath/progress_bar.cpp
   sonopath/robot_commands.cpp sonopath/simulate_command.cpp sonopath/snapshot_montage.cpp
   sonopath/timeline_plot.cpp)
 target_link_libraries(sonopath PRIVATE sonopath::perception sonopath::sim sonopath::control

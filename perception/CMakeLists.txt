@@ -1,16 +1,21 @@
 sonopath_module(perception
   src/body_tracking_json.cpp
   src/camera_intrinsics.cpp
+  src/colour_mode.cpp
+  src/colour_registration.cpp
   src/cylinder_crop.cpp
   src/depth_mode.cpp
+  src/depth_points.cpp
   src/device_calibration.cpp
   src/directory_recording.cpp
   src/joint_filter.cpp
+  src/mkv_recording.cpp
   src/mls_smoother.cpp
   src/neck_pipeline.cpp
   src/patient_selector.cpp
   src/perception_config.cpp
   src/ray_table.cpp
+  src/recording.cpp
   src/recording_config.cpp
   src/scan_frame_estimator.cpp
   src/surface_slicer.cpp
@@ -21,6 +26,7 @@ target_include_directories(sonopath_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DI
 target_link_libraries(sonopath_perception
   PUBLIC sonopath::core Eigen3::Eigen sonopath_pcl opencv_core
   PUBLIC nlohmann_json::nlohmann_json  # trajectory_json.hpp hands out json values
-  PRIVATE opencv_imgcodecs CGAL::CGAL)
+  PRIVATE opencv_imgcodecs opencv_imgproc CGAL::CGAL ${SONOPATH_FFMPEG_LINK_LIBRARIES})
+target_include_directories(sonopath_perception SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
 # Boost.Graph inside CGAL trips GCC 12's -Wmaybe-uninitialized in its own templates.
 set_source_files_properties(src/surface_slicer.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -6,6 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format git
   libeigen3-dev libpcl-dev libcgal-dev libopencv-dev
   libyaml-cpp-dev nlohmann-json3-dev
+  libavformat-dev libavcodec-dev libavutil-dev
   libmujoco-dev libosmesa6-dev
   liborocos-kdl-dev liburdfdom-dev
   libplplot-dev plplot-driver-cairo

@@ -20,20 +20,24 @@ sonopath_test(perception_tests
   SOURCES
     perception/body_tracking_json_test.cpp
     perception/camera_intrinsics_test.cpp
+    perception/colour_registration_test.cpp
     perception/corrupted_input_test.cpp
     perception/cylinder_crop_test.cpp
     perception/device_calibration_test.cpp
     perception/directory_recording_test.cpp
     perception/joint_filter_test.cpp
+    perception/mkv_recording_test.cpp
     perception/mls_smoother_test.cpp
     perception/patient_selector_test.cpp
     perception/perception_config_test.cpp
     perception/scan_frame_estimator_test.cpp
     perception/surface_slicer_test.cpp
     perception/trajectory_json_test.cpp
+    support/k4a_mkv_writer.cpp
     support/recording_fixture.cpp
-  LIBS sonopath::perception opencv_imgcodecs opencv_calib3d
+  LIBS sonopath::perception opencv_imgcodecs opencv_calib3d ${SONOPATH_FFMPEG_LINK_LIBRARIES}
   LABELS unit)
+target_include_directories(perception_tests SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
 
 sonopath_test(sim_tests
   SOURCES sim/arm_mjcf_test.cpp sim/clinic_scene_test.cpp sim/closed_loop_report_test.cpp sim/scan_world_test.cpp sim/virtual_kinect_test.cpp

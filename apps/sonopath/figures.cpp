@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
+#include "sonopath/perception/depth_points.hpp"
 #include "sonopath/perception/input_error.hpp"
 
 namespace sonopath::apps {
@@ -103,25 +106,12 @@ void drawCloudPanel(cv::Mat& img, const Ortho& o, const perception::FrameResult&
   label(img, title, {10, 22}, 0.55);
 }
 
-}  // namespace
+using Projector = std::function<std::optional<cv::Point2d>(const Eigen::Vector3d&)>;
 
-void drawDepthOverlay(const std::string& path, const perception::RecordingFrame& frame,
-                      const perception::FrameResult& r, const perception::CameraIntrinsics& intr) {
-  // Binned modes are small: draw at an integer zoom so that the picture is at least 640 px wide.
-  const int zoom = std::max(1, (640 + intr.width() - 1) / intr.width());
-  cv::Mat img(intr.height(), intr.width(), CV_8UC3, cv::Scalar(0, 0, 0));
-  if (!frame.depth_mm.empty()) {
-    cv::Mat scaled;
-    frame.depth_mm.convertTo(scaled, CV_8U, 255.0 / 2500.0, -255.0 * 400.0 / 2500.0);  // 0.4 … 2.9 m
-    cv::applyColorMap(scaled, img, cv::COLORMAP_TURBO);
-    img.setTo(cv::Scalar(0, 0, 0), frame.depth_mm == 0);
-  }
-  cv::resize(img, img, {}, zoom, zoom, cv::INTER_NEAREST);
-  const auto project = [&](const Eigen::Vector3d& p) -> std::optional<cv::Point2d> {
-    const auto px = intr.project(p);
-    if (!px) return std::nullopt;
-    return cv::Point2d((px->x() + 0.5) * zoom - 0.5, (px->y() + 0.5) * zoom - 0.5);  // pixel centres
-  };
+// The skeletons, the neck cylinder, the trajectory and the frame's status, through `project` (depth-camera
+// frame → picture pixel).
+void drawSceneLayers(cv::Mat& img, const Projector& project, const perception::RecordingFrame& frame,
+                     const perception::FrameResult& r) {
   for (std::size_t b = 0; b < frame.bodies.size(); ++b) {
     const bool patient = r.roles.patient && *r.roles.patient == b;
     const cv::Scalar c = patient ? kGreen : kOrange;
@@ -162,8 +152,6 @@ void drawDepthOverlay(const std::string& path, const perception::RecordingFrame&
     for (const auto& p : t.skin_points_m)
       if (auto q = project(p)) skin.push_back(*q);
     polyline(img, skin, kRed, 2);
-  }
-  if (t.valid) {
     label(img, "frame " + std::to_string(t.index) + ": trajectory (red), neck cylinder (yellow)", {8, 20},
           0.45);
   } else {
@@ -172,7 +160,68 @@ void drawDepthOverlay(const std::string& path, const perception::RecordingFrame&
     label(img, "frame " + std::to_string(t.index) + " invalid: " + t.reason.substr(0, colon), {8, 20}, 0.45);
     if (colon != std::string::npos) label(img, t.reason.substr(colon + 2), {8, 40}, 0.4);
   }
+}
+
+cv::Mat depthColours(const cv::Mat& depth_mm) {
+  cv::Mat scaled, img;
+  depth_mm.convertTo(scaled, CV_8U, 255.0 / 2500.0, -255.0 * 400.0 / 2500.0);  // 0.4 … 2.9 m
+  cv::applyColorMap(scaled, img, cv::COLORMAP_TURBO);
+  return img;
+}
+
+}  // namespace
+
+void drawDepthOverlay(const std::string& path, const perception::RecordingFrame& frame,
+                      const perception::FrameResult& r, const perception::CameraIntrinsics& intr) {
+  // Binned modes are small: draw at an integer zoom so that the picture is at least 640 px wide.
+  const int zoom = std::max(1, (640 + intr.width() - 1) / intr.width());
+  cv::Mat img(intr.height(), intr.width(), CV_8UC3, cv::Scalar(0, 0, 0));
+  if (!frame.depth_mm.empty()) {
+    img = depthColours(frame.depth_mm);
+    img.setTo(cv::Scalar(0, 0, 0), frame.depth_mm == 0);
+  }
+  cv::resize(img, img, {}, zoom, zoom, cv::INTER_NEAREST);
+  drawSceneLayers(
+      img,
+      [&](const Eigen::Vector3d& p) -> std::optional<cv::Point2d> {
+        const auto px = intr.project(p);
+        if (!px) return std::nullopt;
+        return cv::Point2d((px->x() + 0.5) * zoom - 0.5, (px->y() + 0.5) * zoom - 0.5);  // pixel centres
+      },
+      frame, r);
   label(img, "depth 0.4 m (blue) .. 2.9 m (red); black = no return", {8, img.rows - 10}, 0.45);
+  save(path, img);
+}
+
+void drawColourOverlay(const std::string& path, const cv::Mat& colour_bgr,
+                       const perception::RecordingFrame& frame, const perception::FrameResult& r,
+                       const perception::ColourStream& colour, const perception::RayTable& rays) {
+  // At most 1280 px wide; every valid depth pixel is splatted on the colour image, coloured by its depth,
+  // so the registration can be judged at the edges of objects.
+  const double scale = std::min(1.0, 1280.0 / colour_bgr.cols);
+  const Projector project = [&](const Eigen::Vector3d& p) -> std::optional<cv::Point2d> {
+    const auto px = colour.intrinsics.project(colour.depth_to_colour * p);
+    if (!px) return std::nullopt;
+    return cv::Point2d((px->x() + 0.5) * scale - 0.5, (px->y() + 0.5) * scale - 0.5);
+  };
+  cv::Mat img;
+  cv::resize(colour_bgr, img, {}, scale, scale, cv::INTER_AREA);
+  if (!frame.depth_mm.empty()) {
+    const cv::Mat depth_colours = depthColours(frame.depth_mm);
+    cv::Mat layer = img.clone();
+    perception::forEachDepthPoint(frame.depth_mm, rays, [&](int u, int v, const Eigen::Vector3f& p) {
+      const auto q = project(p.cast<double>());
+      if (q && q->x >= 0 && q->y >= 0 && q->x < img.cols && q->y < img.rows)
+        layer.at<cv::Vec3b>(static_cast<int>(q->y), static_cast<int>(q->x)) =
+            depth_colours.at<cv::Vec3b>(v, u);
+    });
+    cv::addWeighted(layer, 0.45, img, 0.55, 0.0, img);
+  }
+  drawSceneLayers(img, project, frame, r);
+  label(img,
+        "colour " + perception::toString(colour.mode) +
+            " with the depth points over it (0.4 m blue .. 2.9 m red)",
+        {8, img.rows - 10}, 0.45);
   save(path, img);
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "export_command.hpp"
 #include "figures.hpp"
 #include "progress_bar.hpp"
 #include "robot_commands.hpp"
@@ -38,12 +39,15 @@ namespace {
 constexpr const char* kUsage = R"(usage:
   sonopath synth --scenario NAME --out DIR [--seed S] [--frames N] [--side left|right] [--calibration FILE]
                  [--depth-mode NFOV_UNBINNED|NFOV_2X2BINNED|WFOV_2X2BINNED|WFOV_UNBINNED]
-  sonopath process RECORDING --out DIR [--config FILE] [--set key=value]... [--show-frame I]
+  sonopath process RECORDING --out DIR [--bodies FILE] [--config FILE] [--set key=value]... [--show-frame I]
+  sonopath export RECORDING --frame I --out CLOUD.ply|CLOUD.pcd [--colour]
   sonopath evaluate DIR --truth RECORDING/ground_truth.json
   sonopath model --q q1,...,q7 [--dq dq1,...,dq7] [--config FILE] [--set key=value]... [--json]
   sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...
   sonopath simulate --scenario NAME --out DIR [--seed S] [--duration S] [--config FILE] [--set key=value]...
                     (closed-loop scenarios: carotid_restless approach_only head_turn doctor_grab contact_loss)
+RECORDING: a k4arecorder .mkv (--bodies: its body-tracking JSON, matched by timestamp) or a recording
+directory (docs/formats.md).
 scenarios: )";
 
 double median(std::vector<double> v) {
@@ -79,7 +83,7 @@ int synth(int argc, char** argv) {
 }
 
 int process(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"out", "config", "set", "show-frame"});
+  const Args args(argc, argv, 2, {"out", "bodies", "config", "set", "show-frame"});
   if (args.positional.size() != 1) throw UsageError("process takes one RECORDING");
   const std::string out = args.need("out");
   const std::string config_path = args.get("config").value_or(dataDir() + "/config/default.yaml");
@@ -87,7 +91,10 @@ int process(int argc, char** argv) {
   for (const auto& s : args.sets) tree.applyOverride(s);
   const auto config = perception::PerceptionConfig::fromConfig(tree);
 
-  const auto recording = perception::openRecording(args.positional[0]);
+  const auto recording = perception::openRecording(args.positional[0], args.get("bodies"));
+  if (!fs::is_directory(args.positional[0]) && !args.has("bodies"))
+    std::cerr << "sonopath: note: no --bodies given: " << args.positional[0]
+              << " is processed without skeletons (every frame: no patient)\n";
   const auto intrinsics = recording->depthIntrinsics();
   perception::NeckPipeline pipeline(config, intrinsics, recording->config());
   fs::create_directories(out);
@@ -143,10 +150,15 @@ int process(int argc, char** argv) {
     apps::drawNeckCloud((fs::path(out) / "neck_cloud.png").string(), *shown);
     apps::drawTrajectoriesOverTime((fs::path(out) / "trajectories_over_time.png").string(), trajectories,
                                    *shown, intrinsics);
+    if (const auto& colour = recording->colourStream())
+      apps::drawColourOverlay((fs::path(out) / "colour_overlay.png").string(),
+                              recording->colourImage(shown_frame->index), *shown_frame, *shown, *colour,
+                              perception::RayTable(intrinsics));
   }
-  std::cout
-      << valid << " of " << n << " frames valid; median " << median(total) << " ms per frame; wrote " << out
-      << "/{trajectory.json,summary.json,depth_overlay.png,neck_cloud.png,trajectories_over_time.png}\n";
+  std::cout << valid << " of " << n << " frames valid; median " << median(total) << " ms per frame; wrote "
+            << out
+            << "/{trajectory.json,summary.json,depth_overlay.png,neck_cloud.png,trajectories_over_time.png"
+            << (recording->colourStream() ? ",colour_overlay.png" : "") << "}\n";
   return 0;
 }
 
@@ -169,6 +181,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "synth") return synth(argc, argv);
     if (cmd == "process") return process(argc, argv);
+    if (cmd == "export") return apps::exportCommand(argc, argv);
     if (cmd == "evaluate") return evaluate(argc, argv);
     if (cmd == "model") return apps::modelCommand(argc, argv);
     if (cmd == "bench") return apps::benchCommand(argc, argv);

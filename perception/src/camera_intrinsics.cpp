@@ -5,8 +5,7 @@
 
 namespace sonopath::perception {
 
-CameraIntrinsics CameraIntrinsics::fromRaw(const RawBrownConrady& raw, DepthMode mode) {
-  const auto g = geometry(mode);
+CameraIntrinsics CameraIntrinsics::fromRaw(const RawBrownConrady& raw, const SensorModeGeometry& g) {
   CameraIntrinsics c;
   c.d_ = raw;
   c.width_ = g.width;

@@ -4,7 +4,7 @@
 
 namespace sonopath::perception {
 
-DepthModeGeometry geometry(DepthMode mode) {
+SensorModeGeometry geometry(DepthMode mode) {
   switch (mode) {
     case DepthMode::kNfovUnbinned:
       return {1024, 1024, 192, 180, 640, 576};

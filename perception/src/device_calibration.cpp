@@ -96,6 +96,11 @@ DeviceCalibration DeviceCalibration::fromJson(const std::string& text, const std
   }
 }
 
+CameraIntrinsics DeviceCalibration::colourIntrinsics(ColourResolution resolution) const {
+  if (!colour) throw InputError("calibration of device '" + serial + "' has no colour camera");
+  return CameraIntrinsics::fromRaw(colour->intrinsics, geometry(resolution));
+}
+
 DeviceCalibration DeviceCalibration::fromFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open calibration file");

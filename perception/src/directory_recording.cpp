@@ -38,7 +38,8 @@ std::vector<std::string> listFiles(const fs::path& dir, const std::vector<std::s
 
 }  // namespace
 
-DirectoryRecording::DirectoryRecording(const std::string& dir) : dir_(dir) {
+DirectoryRecording::DirectoryRecording(const std::string& dir, const std::optional<std::string>& bodies_json)
+    : dir_(dir) {
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw InputError(dir + ": recording directory does not exist");
   const auto calib = root / "calibration.json";
@@ -46,7 +47,7 @@ DirectoryRecording::DirectoryRecording(const std::string& dir) : dir_(dir) {
   calibration_ = DeviceCalibration::fromFile(calib.string());
   if (const auto yaml = root / "recording.yaml"; fs::exists(yaml))
     config_ = RecordingConfig::fromFile(yaml.string());
-  const auto body = root / "body_tracking.json";
+  const fs::path body = bodies_json ? fs::path(*bodies_json) : root / "body_tracking.json";
   if (!fs::exists(body)) throw InputError(body.string() + ": missing (the body-tracking output)");
   bodies_ = readBodyTrackingJson(body.string());
 
@@ -61,7 +62,8 @@ DirectoryRecording::DirectoryRecording(const std::string& dir) : dir_(dir) {
   if (files_.empty()) throw InputError(dir + (clouds_ ? "/clouds" : "/depth") + ": no frames");
   if (files_.size() != bodies_.size())
     throw InputError(dir + ": " + std::to_string(files_.size()) + (clouds_ ? " clouds" : " depth images") +
-                     " but body_tracking.json has " + std::to_string(bodies_.size()) + " frames");
+                     " but " + (bodies_json ? *bodies_json : "body_tracking.json") + " has " +
+                     std::to_string(bodies_.size()) + " frames");
 }
 
 cv::Mat DirectoryRecording::readDepth(const std::string& file) const {
@@ -108,8 +110,8 @@ RecordingFrame DirectoryRecording::frame(int index) const {
   return f;
 }
 
-std::unique_ptr<Recording> openRecording(const std::string& path) {
-  return std::make_unique<DirectoryRecording>(path);
+cv::Mat DirectoryRecording::colourImage(int) const {
+  throw InputError(dir_ + ": a directory recording has no colour track");
 }
 
 }  // namespace sonopath::perception

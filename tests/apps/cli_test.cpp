@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "recording_fixture.hpp"
 #include "run_command.hpp"
+#include "sonopath/perception/body_tracking_json.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -97,6 +102,73 @@ TEST(Cli, BundledSampleIsWhatTheDemoProcesses) {
   EXPECT_EQ(eval["false_valid_frames"], 0);
   EXPECT_GT(eval["valid_frames"].get<int>(), 30);
   EXPECT_LT(eval["skin_rms_mm"].get<double>(), 1.5);
+}
+
+// The real Azure Kinect file as it comes from k4arecorder: processed straight from the .mkv (no person in it:
+// "no patient"), pictures on depth and on colour, the frame exported to PLY/PCD.
+TEST(Cli, RealKinectRecording) {
+  TempDir dir;
+  const std::string rec = std::string(sonopath::test::kRealK4aDir) + "/recording.mkv";
+  const auto out = dir.path() / "out";
+  auto r = run("process " + rec + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(sonopath::test::readText(out / "summary.json"));
+  EXPECT_EQ(summary["frames"], 1);
+  EXPECT_EQ(summary["valid_frames"], 0);
+  EXPECT_EQ(summary["invalid_reasons"], nlohmann::json({{"no patient", 1}}));
+  EXPECT_EQ(cv::imread((out / "depth_overlay.png").string()).cols, 640);
+  EXPECT_EQ(cv::imread((out / "colour_overlay.png").string()).size(), cv::Size(1280, 720));
+
+  const cv::Mat depth =
+      cv::imread(std::string(sonopath::test::kRealK4aDir) + "/depth/000000.png", cv::IMREAD_UNCHANGED);
+  const auto ply = dir.path() / "cloud.ply";
+  r = run("export " + rec + " --frame 0 --out " + ply.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  ASSERT_EQ(pcl::io::loadPLYFile(ply.string(), cloud), 0);
+  EXPECT_EQ(static_cast<int>(cloud.size()), cv::countNonZero(depth));  // every pixel with a return, no other
+  const auto [lo, hi] =
+      std::minmax_element(cloud.begin(), cloud.end(), [](auto& a, auto& b) { return a.z < b.z; });
+  EXPECT_NEAR(lo->z, 0.165, 1e-6);  // metres: the nearest return is 165 mm
+  EXPECT_NEAR(hi->z, 3.690, 1e-6);
+
+  const auto pcd = dir.path() / "cloud.pcd";
+  ASSERT_EQ(run("export " + rec + " --frame 0 --out " + pcd.string()).code, 0);
+  pcl::PointCloud<pcl::PointXYZ> same;
+  ASSERT_EQ(pcl::io::loadPCDFile(pcd.string(), same), 0);
+  EXPECT_EQ(same.size(), cloud.size());
+
+  const auto coloured = dir.path() / "coloured.ply";
+  r = run("export " + rec + " --frame 0 --colour --out " + coloured.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  pcl::PointCloud<pcl::PointXYZRGB> rgb;
+  ASSERT_EQ(pcl::io::loadPLYFile(coloured.string(), rgb), 0);
+  EXPECT_EQ(rgb.size(), cloud.size());
+  const auto lit = std::count_if(rgb.begin(), rgb.end(), [](auto& p) { return p.r + p.g + p.b > 60; });
+  EXPECT_GT(lit, static_cast<long>(rgb.size()) * 3 / 4);
+}
+
+TEST(Cli, BadKinectFilesExitWithTwo) {
+  TempDir dir;
+  const std::string rec = std::string(sonopath::test::kRealK4aDir) + "/recording.mkv";
+  const auto cut = dir.path() / "cut.mkv";
+  sonopath::test::writeText(cut, sonopath::test::readText(rec).substr(0, 900000));
+  auto r = run("process " + cut.string() + " --out " + (dir.path() / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+  EXPECT_EQ(run("export " + cut.string() + " --frame 0 --out " + (dir.path() / "c.ply").string()).code, 2);
+
+  const auto bodies = dir.path() / "bodies.json";
+  sonopath::perception::BodyFrame other;
+  other.timestamp_usec = 12345;  // not this recording's clock
+  sonopath::perception::writeBodyTrackingJson(bodies.string(), {other}, "other.mkv");
+  r = run("process " + rec + " --bodies " + bodies.string() + " --out " + (dir.path() / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("timestamp_usec 12345"), std::string::npos) << r.output;
+
+  EXPECT_EQ(run("export " + rec + " --frame 1 --out " + (dir.path() / "c.ply").string()).code, 2);
+  EXPECT_EQ(run("export " + rec + " --frame 0 --out " + (dir.path() / "c.xyz").string()).code, 2);
+  EXPECT_EQ(run("export " + rec + " --out " + (dir.path() / "c.ply").string()).code, 2);
 }
 
 // `sonopath model` at the home pose: the flange where reference/panda.md puts it, the probe tip 15 cm below,

@@ -1,5 +1,5 @@
 #pragma once
-// Azure Kinect Brown–Conrady camera model (rational radial k1..k6, tangential p1/p2), in pixels of one depth
+// Azure Kinect Brown–Conrady camera model (rational radial k1..k6, tangential p1/p2), in pixels of one camera
 // mode. Same equations as the SDK's intrinsic_transformation.c and as OpenCV's rational model with
 // distCoeffs = [k1, k2, p1, p2, k3, k4, k5, k6]. Pixel coordinates are 0-centred: (0,0) is the centre of the
 // top-left pixel.
@@ -24,7 +24,10 @@ class CameraIntrinsics {
  public:
   CameraIntrinsics() = default;
   // The SDK's mode conversion: f_px = f·W_scaled, c_px = c·W_scaled − crop − 0.5.
-  static CameraIntrinsics fromRaw(const RawBrownConrady& raw, DepthMode mode);
+  static CameraIntrinsics fromRaw(const RawBrownConrady& raw, const SensorModeGeometry& mode);
+  static CameraIntrinsics fromRaw(const RawBrownConrady& raw, DepthMode mode) {
+    return fromRaw(raw, geometry(mode));
+  }
 
   int width() const { return width_; }
   int height() const { return height_; }

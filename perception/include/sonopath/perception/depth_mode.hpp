@@ -1,24 +1,16 @@
 #pragma once
-// Azure Kinect depth modes and how each maps the 1024×1024 calibration image to its output image
-// (the SDK's mode-specific calibration: scale, then crop).
+// Azure Kinect depth modes and how each maps the 1024×1024 calibration image to its output image.
 
 #include <string>
 #include <utility>
+
+#include "sonopath/perception/sensor_mode_geometry.hpp"
 
 namespace sonopath::perception {
 
 enum class DepthMode { kNfovUnbinned, kNfov2x2Binned, kWfov2x2Binned, kWfovUnbinned };
 
-struct DepthModeGeometry {
-  int scaled_width;  // calibration image scaled to this size ...
-  int scaled_height;
-  int crop_x;  // ... then cropped by this offset ...
-  int crop_y;
-  int width;  // ... to the output image
-  int height;
-};
-
-DepthModeGeometry geometry(DepthMode mode);
+SensorModeGeometry geometry(DepthMode mode);
 // The mode's specified operating range (hardware specification), metres: {min, max}.
 std::pair<double, double> operatingRangeM(DepthMode mode);
 std::string toString(DepthMode mode);

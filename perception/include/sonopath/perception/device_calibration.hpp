@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sonopath/perception/camera_intrinsics.hpp"
+#include "sonopath/perception/colour_mode.hpp"
 
 namespace sonopath::perception {
 
@@ -25,6 +26,8 @@ struct DeviceCalibration {
   CameraIntrinsics depthIntrinsics(DepthMode mode) const {
     return CameraIntrinsics::fromRaw(depth.intrinsics, mode);
   }
+  // Throws InputError when the calibration has no colour camera.
+  CameraIntrinsics colourIntrinsics(ColourResolution resolution) const;
 
   // Throw InputError naming the source and the field.
   static DeviceCalibration fromFile(const std::string& path);

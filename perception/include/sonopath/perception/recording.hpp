@@ -4,12 +4,15 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <Eigen/Geometry>
 #include <memory>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sonopath/perception/body.hpp"
+#include "sonopath/perception/colour_mode.hpp"
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/recording_config.hpp"
 
@@ -19,10 +22,17 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
 struct RecordingFrame {
   int index = 0;
-  std::int64_t timestamp_usec = 0;
+  std::int64_t timestamp_usec = 0;  // device timestamp
   std::vector<Body> bodies;
   cv::Mat depth_mm;    // CV_16UC1 in mm, 0 = invalid; empty for point-cloud recordings
   Cloud::Ptr cloud_m;  // point-cloud recordings only: metres, depth-camera frame
+};
+
+// A recording's colour camera: its mode, its intrinsics in that mode and where it sits relative to depth.
+struct ColourStream {
+  ColourMode mode;
+  CameraIntrinsics intrinsics;
+  Eigen::Isometry3d depth_to_colour = Eigen::Isometry3d::Identity();  // metres
 };
 
 class Recording {
@@ -34,11 +44,20 @@ class Recording {
   virtual const RecordingConfig& config() const = 0;
   // Throws InputError when the frame's data is unreadable or inconsistent.
   virtual RecordingFrame frame(int index) const = 0;
+  // The colour camera, when the recording has a colour track.
+  virtual const std::optional<ColourStream>& colourStream() const = 0;
+  // The colour image (8-bit BGR) of frame `index`'s capture. Throws InputError when the recording has no
+  // colour track or that capture has no colour image.
+  virtual cv::Mat colourImage(int index) const = 0;
 
   CameraIntrinsics depthIntrinsics() const { return calibration().depthIntrinsics(config().depth_mode); }
 };
 
-// Opens a directory recording (docs/formats.md). Throws InputError naming what is missing or wrong.
-std::unique_ptr<Recording> openRecording(const std::string& path);
+// Opens a k4arecorder .mkv file or a directory recording (docs/formats.md). `bodies_json` is the body
+// tracking of the recording: frames are matched to it by device timestamp (MKV) or by order (directory,
+// where it replaces the directory's body_tracking.json); an MKV without it has no skeletons. Throws
+// InputError naming what is missing or wrong.
+std::unique_ptr<Recording> openRecording(const std::string& path,
+                                         const std::optional<std::string>& bodies_json = std::nullopt);
 
 }  // namespace sonopath::perception

@@ -1,0 +1,77 @@
+#include "export_command.hpp"
+
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "cli.hpp"
+#include "sonopath/perception/colour_registration.hpp"
+#include "sonopath/perception/depth_points.hpp"
+#include "sonopath/perception/input_error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace sonopath::apps {
+
+namespace {
+
+template <typename Point>
+void save(const std::string& out, bool ply, const pcl::PointCloud<Point>& cloud) {
+  const int rc = ply ? pcl::io::savePLYFileBinary(out, cloud) : pcl::io::savePCDFileBinary(out, cloud);
+  if (rc < 0) throw perception::InputError(out + ": cannot write the point cloud");
+}
+
+}  // namespace
+
+int exportCommand(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"frame", "out", "bodies"}, {"colour"});
+  if (args.positional.size() != 1) throw UsageError("export takes one RECORDING");
+  const std::string out = args.need("out");
+  auto ext = fs::path(out).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".ply" && ext != ".pcd") throw UsageError("--out must end in .ply or .pcd, got '" + out + "'");
+  const bool ply = ext == ".ply";
+
+  const auto recording = perception::openRecording(args.positional[0], args.get("bodies"));
+  const long index = toInteger(args.need("frame"), "--frame");
+  if (index < 0 || index >= recording->frameCount())
+    throw UsageError("--frame must be in 0.." + std::to_string(recording->frameCount() - 1));
+  const auto frame = recording->frame(static_cast<int>(index));
+  if (frame.depth_mm.empty())
+    throw perception::InputError(recording->path() + ": a point-cloud recording; its clouds are the export");
+  const perception::RayTable rays(recording->depthIntrinsics());
+  const auto cloud = perception::unprojectDepth(frame.depth_mm, rays);
+  if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
+
+  if (!args.has("colour")) {
+    save(out, ply, *cloud);
+    std::cout << "wrote " << cloud->size() << " points (frame " << index << ", " << frame.depth_mm.cols << "x"
+              << frame.depth_mm.rows << " depth, metres, depth-camera frame) to " << out << '\n';
+    return 0;
+  }
+  const auto& colour = recording->colourStream();
+  if (!colour)
+    throw perception::InputError(recording->path() + ": no colour track to colour the points with");
+  const auto registered = perception::registerColourToDepth(frame.depth_mm, rays, *colour,
+                                                            recording->colourImage(static_cast<int>(index)));
+  pcl::PointCloud<pcl::PointXYZRGB> coloured;
+  coloured.reserve(cloud->size());
+  int unseen = 0;
+  perception::forEachDepthPoint(frame.depth_mm, rays, [&](int u, int v, const Eigen::Vector3f& p) {
+    const auto bgr = registered.bgr.at<cv::Vec3b>(v, u);
+    pcl::PointXYZRGB q(bgr[2], bgr[1], bgr[0]);
+    q.getVector3fMap() = p;
+    coloured.push_back(q);
+    unseen += registered.seen.at<std::uint8_t>(v, u) == 0;
+  });
+  save(out, ply, coloured);
+  std::cout << "wrote " << coloured.size() << " coloured points (frame " << index << ", "
+            << toString(colour->mode) << "; " << unseen << " not seen by the colour camera, black) to " << out
+            << '\n';
+  return 0;
+}
+
+}  // namespace sonopath::apps

@@ -1,0 +1,9 @@
+#pragma once
+// `sonopath export REC --frame I --out cloud.ply|cloud.pcd [--colour]`: one frame's depth unprojected with
+// the recording's calibration, in metres in the depth-camera frame, pixels without a return dropped.
+
+namespace sonopath::apps {
+
+int exportCommand(int argc, char** argv);
+
+}  // namespace sonopath::apps
