@@ -27,7 +27,7 @@ void save(const std::string& out, bool ply, const pcl::PointCloud<Point>& cloud)
 }  // namespace
 
 int exportCommand(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"frame", "out", "bodies"}, {"colour"});
+  const Args args(argc, argv, 2, {"frame", "out"}, {"colour"});
   if (args.positional.size() != 1) throw UsageError("export takes one RECORDING");
   const std::string out = args.need("out");
   auto ext = fs::path(out).extension().string();
@@ -35,7 +35,7 @@ int exportCommand(int argc, char** argv) {
   if (ext != ".ply" && ext != ".pcd") throw UsageError("--out must end in .ply or .pcd, got '" + out + "'");
   const bool ply = ext == ".ply";
 
-  const auto recording = perception::openRecording(args.positional[0], args.get("bodies"));
+  const auto recording = perception::openRecording(args.positional[0]);
   const long index = toInteger(args.need("frame"), "--frame");
   if (index < 0 || index >= recording->frameCount())
     throw UsageError("--frame must be in 0.." + std::to_string(recording->frameCount() - 1));

@@ -181,11 +181,16 @@ void MkvRecording::index(std::int64_t start_offset_usec) {
     throw InputError(file_ + ": read error after " + std::to_string(captures_.size()) + " depth frames (" +
                      avError(rc) + ")");
   if (captures_.empty()) throw InputError(file_ + ": the DEPTH track holds no complete frame (truncated?)");
-  // FFmpeg drops a block cut off by the end of the file without a word: compare with the segment's duration.
+  // The capture period: from the timecodes when there are several frames, else the block's duration.
+  const auto n = std::ssize(captures_);
+  if (n > 1) depth_period_us = (captures_.back().timestamp_usec - captures_.front().timestamp_usec) / (n - 1);
+  // FFmpeg drops a block cut off by the end of the file without a word: compare with the segment's duration
+  // (the last block of any track; IMU and colour blocks may end up to a capture period after the last depth
+  // frame, so two periods are allowed).
   const std::int64_t last_us = captures_.back().timestamp_usec - start_offset_usec;
   if (ctx->duration != AV_NOPTS_VALUE) {
     const std::int64_t duration_us = av_rescale_q(ctx->duration, AV_TIME_BASE_Q, AVRational{1, 1000000});
-    if (last_us + std::max<std::int64_t>(depth_period_us, 1000) < duration_us)
+    if (last_us + 2 * std::max<std::int64_t>(depth_period_us, 1000) < duration_us)
       throw InputError(file_ + ": truncated: the recording lasts " + seconds(duration_us) +
                        " but its last complete depth frame is at " + seconds(last_us));
   }

@@ -220,8 +220,8 @@ TEST(MkvRecording, TruncatedFile) {
   TempDir dir;
   const auto bytes = sonopath::test::readText(kMkv);
   const auto out = (dir.path() / "cut.mkv").string();
-  // Cut inside the depth block, before it, and inside the header.
-  for (const std::size_t size : {std::size_t{900000}, std::size_t{300000}}) {
+  // Cut inside the depth block (bytes 224671–961951) and before it, in the colour block; then in the header.
+  for (const std::size_t size : {std::size_t{900000}, std::size_t{200000}}) {
     sonopath::test::writeText(out, bytes.substr(0, size));
     EXPECT_MESSAGE(openAndRead(out), "holds no complete frame (truncated?)");
   }
