@@ -55,8 +55,11 @@ int exportCommand(int argc, char** argv) {
   const auto& colour = recording->colourStream();
   if (!colour)
     throw perception::InputError(recording->path() + ": no colour track to colour the points with");
-  const auto registered = perception::registerColourToDepth(frame.depth_mm, rays, *colour,
-                                                            recording->colourImage(static_cast<int>(index)));
+  const auto image = recording->colourImage(static_cast<int>(index));
+  if (image.empty())
+    throw perception::InputError(recording->path() + ": frame " + std::to_string(index) +
+                                 "'s capture has no colour image");
+  const auto registered = perception::registerColourToDepth(frame.depth_mm, rays, *colour, image);
   pcl::PointCloud<pcl::PointXYZRGB> coloured;
   coloured.reserve(cloud->size());
   int unseen = 0;

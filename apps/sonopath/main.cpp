@@ -145,20 +145,27 @@ int process(int argc, char** argv) {
                             {"overrides", args.sets}};
   writeText(fs::path(out) / "summary.json", summary.dump(2));
 
+  bool colour_drawn = false;
   if (shown) {
     apps::drawDepthOverlay((fs::path(out) / "depth_overlay.png").string(), *shown_frame, *shown, intrinsics);
     apps::drawNeckCloud((fs::path(out) / "neck_cloud.png").string(), *shown);
     apps::drawTrajectoriesOverTime((fs::path(out) / "trajectories_over_time.png").string(), trajectories,
                                    *shown, intrinsics);
-    if (const auto& colour = recording->colourStream())
-      apps::drawColourOverlay((fs::path(out) / "colour_overlay.png").string(),
-                              recording->colourImage(shown_frame->index), *shown_frame, *shown, *colour,
-                              perception::RayTable(intrinsics));
+    if (const auto& colour = recording->colourStream()) {
+      const auto image = recording->colourImage(shown_frame->index);
+      if (image.empty())
+        std::cerr << "sonopath: note: frame " << shown_frame->index
+                  << "'s capture has no colour image: no colour_overlay.png\n";
+      else
+        apps::drawColourOverlay((fs::path(out) / "colour_overlay.png").string(), image, *shown_frame, *shown,
+                                *colour, perception::RayTable(intrinsics));
+      colour_drawn = !image.empty();
+    }
   }
   std::cout << valid << " of " << n << " frames valid; median " << median(total) << " ms per frame; wrote "
             << out
             << "/{trajectory.json,summary.json,depth_overlay.png,neck_cloud.png,trajectories_over_time.png"
-            << (recording->colourStream() ? ",colour_overlay.png" : "") << "}\n";
+            << (colour_drawn ? ",colour_overlay.png" : "") << "}\n";
   return 0;
 }
 

@@ -286,9 +286,7 @@ cv::Mat MkvRecording::colourImage(int index) const {
     throw InputError(file_ + ": frame " + std::to_string(index) + " out of range");
   if (!colour_) throw InputError(file_ + ": no COLOR track (or no colour camera in its calibration)");
   const auto& c = captures_[static_cast<std::size_t>(index)];
-  if (!c.colour_pts)
-    throw InputError(file_ + ": depth frame " + std::to_string(index) +
-                     " has no colour image in its capture");
+  if (!c.colour_pts) return {};
   auto data = readPacket(colour_stream_, *c.colour_pts);
   const auto g = geometry(colour_->mode.resolution);
   const auto raw = [&](int rows, int type, std::size_t bytes) {

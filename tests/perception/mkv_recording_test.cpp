@@ -323,6 +323,35 @@ TEST(MkvRecording, SameSessionAsTheDirectoryRecording) {
   EXPECT_GT(valid, n / 2);
 }
 
+// Colour and depth of a capture share a timecode; a capture the camera sent without colour has none.
+TEST(MkvRecording, ColourImagesPairWithTheirCaptures) {
+  sonopath::test::K4aMkvContent content;
+  const std::vector<int> grey = {40, 90, -1, 200};  // frame 2: no colour image
+  for (std::size_t i = 0; i < grey.size(); ++i) {
+    content.depth_mm.emplace_back(576, 640, CV_16UC1, cv::Scalar(1000));
+    content.timestamps_usec.push_back(2000000 + 33000 * static_cast<std::int64_t>(i));
+    std::vector<std::uint8_t> jpeg;
+    if (grey[i] >= 0) cv::imencode(".jpg", cv::Mat(720, 1280, CV_8UC3, cv::Scalar::all(grey[i])), jpeg);
+    content.colour_jpeg.push_back(jpeg);
+  }
+  content.calibration_json = sonopath::test::readText(sonopath::test::kCalibrationFile);
+  TempDir tmp;
+  const auto mkv = (tmp.path() / "colour.mkv").string();
+  sonopath::test::writeK4aMkv(mkv, content);
+  const auto rec = openRecording(mkv);
+  ASSERT_TRUE(rec->colourStream().has_value());
+  EXPECT_EQ(toString(rec->colourStream()->mode), "MJPG_720P");
+  for (int i : {3, 0, 1, 2}) {
+    const cv::Mat img = rec->colourImage(i);
+    if (grey[static_cast<std::size_t>(i)] < 0) {
+      EXPECT_TRUE(img.empty()) << i;
+      continue;
+    }
+    ASSERT_EQ(img.size(), cv::Size(1280, 720)) << i;
+    EXPECT_NEAR(cv::mean(img)[1], grey[static_cast<std::size_t>(i)], 2.0) << i;
+  }
+}
+
 TEST(MkvRecording, TruncatedAfterSomeFrames) {
   sonopath::test::K4aMkvContent content;
   for (int i = 0; i < 6; ++i) {

@@ -65,6 +65,18 @@ void writeK4aMkv(const std::string& path, const K4aMkvContent& c) {
   av_dict_set(&depth->metadata, "title", "DEPTH", 0);
   av_dict_set(&depth->metadata, "K4A_DEPTH_MODE", c.depth_mode.c_str(), 0);
 
+  AVStream* colour = nullptr;
+  if (!c.colour_jpeg.empty()) {
+    colour = avformat_new_stream(ctx, nullptr);
+    colour->codecpar->codec_type = AVMEDIA_TYPE_VIDEO;
+    colour->codecpar->codec_id = AV_CODEC_ID_MJPEG;
+    colour->codecpar->width = 1280;
+    colour->codecpar->height = 720;
+    colour->time_base = AVRational{1, 1000000};
+    av_dict_set(&colour->metadata, "title", "COLOR", 0);
+    av_dict_set(&colour->metadata, "K4A_COLOR_MODE", "MJPG_720P", 0);
+  }
+
   AVStream* att = avformat_new_stream(ctx, nullptr);
   att->codecpar->codec_type = AVMEDIA_TYPE_ATTACHMENT;
   att->codecpar->extradata = static_cast<std::uint8_t*>(av_mallocz(c.calibration_json.size() + 1 + 64));
@@ -97,7 +109,19 @@ void writeK4aMkv(const std::string& path, const K4aMkvContent& c) {
                                                              AVRational{1, 1000000}, depth->time_base)
                                               : 0;
     pkt->flags |= AV_PKT_FLAG_KEY;
-    const int rc = av_interleaved_write_frame(ctx, pkt);
+    const std::int64_t pts_us = c.timestamps_usec[i] - start_us;
+    int rc = av_interleaved_write_frame(ctx, pkt);
+    if (rc >= 0 && colour && i < c.colour_jpeg.size() && !c.colour_jpeg[i].empty()) {
+      const auto& jpeg = c.colour_jpeg[i];
+      rc = av_new_packet(pkt, static_cast<int>(jpeg.size()));
+      if (rc >= 0) {
+        std::memcpy(pkt->data, jpeg.data(), jpeg.size());
+        pkt->stream_index = colour->index;
+        pkt->pts = pkt->dts = av_rescale_q(pts_us, AVRational{1, 1000000}, colour->time_base);
+        pkt->flags |= AV_PKT_FLAG_KEY;
+        rc = av_interleaved_write_frame(ctx, pkt);
+      }
+    }
     if (rc < 0) av_packet_free(&pkt);
     check(rc, "write");
   }

@@ -16,6 +16,8 @@ struct K4aMkvContent {
   std::vector<std::int64_t> timestamps_usec;  // device timestamps, increasing; the first is the start offset
   std::string depth_mode = "NFOV_UNBINNED";
   std::string calibration_json;
+  // Optional COLOR track (MJPG_720P): one JPEG per capture, empty where that capture has no colour image.
+  std::vector<std::vector<std::uint8_t>> colour_jpeg;
 };
 
 // Throws std::runtime_error when FFmpeg refuses.

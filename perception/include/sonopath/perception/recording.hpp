@@ -46,8 +46,9 @@ class Recording {
   virtual RecordingFrame frame(int index) const = 0;
   // The colour camera, when the recording has a colour track.
   virtual const std::optional<ColourStream>& colourStream() const = 0;
-  // The colour image (8-bit BGR) of frame `index`'s capture. Throws InputError when the recording has no
-  // colour track or that capture has no colour image.
+  // The colour image (8-bit BGR) of frame `index`'s capture; empty when that capture has none (the camera
+  // drops colour frames now and then). Throws InputError when the recording has no colour track or the image
+  // does not decode.
   virtual cv::Mat colourImage(int index) const = 0;
 
   CameraIntrinsics depthIntrinsics() const { return calibration().depthIntrinsics(config().depth_mode); }
