@@ -100,7 +100,7 @@ void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cyc
   p->init();
   p->adv(0);
   p->schr(0, 0.75);
-  const double top = 0.965, bottom = 0.05, gap = 0.012;
+  const double top = 0.95, bottom = 0.05, gap = 0.012;
   const double h = (top - bottom - gap * (panels.size() - 1)) / static_cast<double>(panels.size());
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const auto& panel = panels[k];
@@ -116,7 +116,7 @@ void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cyc
       ymin -= pad, ymax += pad;
     }
     const double y1 = top - static_cast<double>(k) * (h + gap);
-    p->vpor(0.12, 0.95, y1 - h, y1);
+    p->vpor(0.15, 0.95, y1 - h, y1);
     p->wind(t0, t1, ymin, ymax);
     for (const auto& m : intervals) {  // the mode as the background
       PLFLT x[4] = {m.start_s, m.end_s + 1e-3, m.end_s + 1e-3, m.start_s}, y[4] = {ymin, ymin, ymax, ymax};
@@ -126,7 +126,8 @@ void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cyc
     p->col0(kGrid);
     p->box("g", 0, 0, "g", 0, 0);
     p->col0(kBlack);
-    p->box(k + 1 == panels.size() ? "bcnst" : "bcst", 0, 0, "bcnstv", 0, 0);
+    // Fixed-point y labels: PLplot's "(x10⁻³)" scale note would sit on the axis title.
+    p->box(k + 1 == panels.size() ? "bcnst" : "bcst", 0, 0, "bcnstvf", 0, 0);
     for (const auto& s : panel.series) {
       std::vector<PLFLT> y;
       for (const auto* r : rows) y.push_back(s.value(*r));
@@ -137,9 +138,10 @@ void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cyc
     }
     p->col0(kBlack);
     p->mtex("l", 6.0, 0.5, 0.5, panel.ylabel.c_str());
-    if (k == 0)
-      p->mtex("t", 1.2, 0.5, 0.5,
-              (title + ": green waiting, yellow recovery, red scanning, blue human-guided").c_str());
+    if (k == 0) {  // two lines: one is wider than the panel
+      p->mtex("t", 2.2, 0.5, 0.5, title.c_str());
+      p->mtex("t", 0.8, 0.5, 0.5, "green waiting, yellow recovery, red scanning, blue human-guided");
+    }
   }
   p->mtex("b", 3.0, 0.5, 0.5, "time [s]");
   p.reset();  // closes and writes the file
