@@ -9,7 +9,7 @@
 
 namespace sonopath::perception {
 
-// Calls f(u, v, point) for each such pixel of a CV_16UC1 depth image in mm.
+// Calls f(u, v, point) for each such pixel of a CV_16UC1 depth image in mm, of the ray table's size.
 template <typename F>
 void forEachDepthPoint(const cv::Mat& depth_mm, const RayTable& rays, F&& f) {
   for (int v = 0; v < depth_mm.rows; ++v) {
