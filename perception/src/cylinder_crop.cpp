@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sonopath/perception/depth_points.hpp"
+
 namespace sonopath::perception {
 
 bool CylinderCrop::contains(const Eigen::Vector3d& p) const {
@@ -45,15 +47,12 @@ cv::Rect CylinderCrop::imageBounds(const CameraIntrinsics& intr) const {
 Cloud::Ptr CylinderCrop::apply(const cv::Mat& depth_mm, const RayTable& rays,
                                const CameraIntrinsics& intr) const {
   auto out = std::make_shared<Cloud>();
-  const cv::Rect roi = imageBounds(intr);
-  for (int v = roi.y; v < roi.y + roi.height; ++v) {
-    const auto* row = depth_mm.ptr<std::uint16_t>(v);
-    for (int u = roi.x; u < roi.x + roi.width; ++u) {
-      if (row[u] == 0 || !rays.valid(u, v)) continue;
-      const Eigen::Vector3f p = rays.point(u, v, 1e-3f * static_cast<float>(row[u]));
-      if (contains(p.cast<double>())) out->emplace_back(p.x(), p.y(), p.z());
-    }
-  }
+  forEachDepthPoint(
+      depth_mm, rays,
+      [&](int, int, const Eigen::Vector3f& p) {
+        if (contains(p.cast<double>())) out->emplace_back(p.x(), p.y(), p.z());
+      },
+      imageBounds(intr));
   return out;
 }
 

@@ -44,6 +44,16 @@ std::string fourcc(std::uint32_t tag) {
   return s;
 }
 
+// Index of the element of `sorted` (increasing in key) whose key is nearest to t; nullopt when empty.
+template <typename T, typename Key>
+std::optional<std::size_t> nearest(const std::vector<T>& sorted, std::int64_t t, Key key) {
+  const auto it = std::partition_point(sorted.begin(), sorted.end(), [&](const T& e) { return key(e) < t; });
+  if (it == sorted.end() && it == sorted.begin()) return std::nullopt;
+  if (it == sorted.end() || (it != sorted.begin() && t - key(*(it - 1)) < key(*it) - t))
+    return static_cast<std::size_t>(it - 1 - sorted.begin());
+  return static_cast<std::size_t>(it - sorted.begin());
+}
+
 std::string seconds(std::int64_t usec) {
   return std::to_string(static_cast<double>(usec) * 1e-6) + " s";
 }
@@ -200,13 +210,10 @@ void MkvRecording::index(std::int64_t start_offset_usec) {
       colour_stream_ >= 0 ? ctx->streams[colour_stream_]->time_base : depth->time_base;
   for (auto& c : captures_) {
     const auto t = av_rescale_q(c.depth_pts, depth->time_base, colour_tb);
-    const auto it = std::lower_bound(colour_pts.begin(), colour_pts.end(), t);
-    std::optional<std::int64_t> best;
-    for (auto cand : {it, it == colour_pts.begin() ? it : it - 1})
-      if (cand != colour_pts.end() && (!best || std::llabs(*cand - t) < std::llabs(*best - t))) best = *cand;
+    const auto best = nearest(colour_pts, t, [](std::int64_t pts) { return pts; });
     const auto half =
         av_rescale_q(std::max<std::int64_t>(depth_period_us / 2, 1), AVRational{1, 1000000}, colour_tb);
-    if (best && std::llabs(*best - t) <= half) c.colour_pts = best;
+    if (best && std::llabs(colour_pts[*best] - t) <= half) c.colour_pts = colour_pts[*best];
   }
 }
 
@@ -214,21 +221,14 @@ void MkvRecording::matchBodies(const std::string& bodies_json) {
   const auto frames = readBodyTrackingJson(bodies_json);
   std::vector<bool> matched(captures_.size(), false);
   for (const auto& bf : frames) {
-    const auto it = std::lower_bound(captures_.begin(), captures_.end(), bf.timestamp_usec,
-                                     [](const Capture& c, std::int64_t t) { return c.timestamp_usec < t; });
-    std::size_t best = captures_.size();
-    for (auto cand : {it, it == captures_.begin() ? it : it - 1})
-      if (cand != captures_.end() &&
-          (best == captures_.size() || std::llabs(cand->timestamp_usec - bf.timestamp_usec) <
-                                           std::llabs(captures_[best].timestamp_usec - bf.timestamp_usec)))
-        best = static_cast<std::size_t>(cand - captures_.begin());
-    if (best == captures_.size() ||
-        std::llabs(captures_[best].timestamp_usec - bf.timestamp_usec) > kBodyMatchTolerance_us)
-      throw InputError(
-          bodies_json + ": frame_id " + std::to_string(bf.frame_id) + " has timestamp_usec " +
-          std::to_string(bf.timestamp_usec) + ", which no depth frame of " + file_ + " has (nearest " +
-          (best == captures_.size() ? std::string("none") : std::to_string(captures_[best].timestamp_usec)) +
-          "): body tracking of another recording?");
+    // captures_ is not empty (index() checked), so there is a nearest one.
+    const std::size_t best =
+        *nearest(captures_, bf.timestamp_usec, [](const Capture& c) { return c.timestamp_usec; });
+    if (std::llabs(captures_[best].timestamp_usec - bf.timestamp_usec) > kBodyMatchTolerance_us)
+      throw InputError(bodies_json + ": frame_id " + std::to_string(bf.frame_id) + " has timestamp_usec " +
+                       std::to_string(bf.timestamp_usec) + ", which no depth frame of " + file_ +
+                       " has (nearest " + std::to_string(captures_[best].timestamp_usec) +
+                       "): body tracking of another recording?");
     captures_[best].bodies = bf.bodies;
     matched[best] = true;
   }
