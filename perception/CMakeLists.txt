@@ -18,6 +18,7 @@ sonopath_module(perception
   src/recording.cpp
   src/recording_config.cpp
   src/scan_frame_estimator.cpp
+  src/scan_line_fit.cpp
   src/surface_slicer.cpp
   src/trajectory_builder.cpp
   src/trajectory_json.cpp

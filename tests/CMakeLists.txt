@@ -31,6 +31,7 @@ sonopath_test(perception_tests
     perception/patient_selector_test.cpp
     perception/perception_config_test.cpp
     perception/scan_frame_estimator_test.cpp
+    perception/scan_line_fit_test.cpp
     perception/surface_slicer_test.cpp
     perception/trajectory_json_test.cpp
     support/k4a_mkv_writer.cpp

@@ -60,6 +60,8 @@ control:
     stop_damping_Nms_per_rad: 5.0
 
 perception:
+  # method: reference   # reference (PCL MLS + CGAL slice, the paper's) or fast (scan_line_fit.hpp);
+  #                     # `process` runs reference unless set, `simulate` runs fast unless set
   artery_angle_rad: 1.0471975511965976   # α_artery = π/3
   joint_filter:
     noise_m: 0.008      # skeleton jitter per axis (1σ)
@@ -81,6 +83,11 @@ perception:
     points: 100         # = task.N
     depth_under_skin_m: 0.03
     normal_neighbours: 30
+  fast:                 # the fast path's fit window (half-sizes) and limits
+    window_x_m: 0.02    # along the neck
+    window_s_m: 0.045   # around it (arc length): wide enough to bridge the strip the probe hides
+    max_gap_m: 0.025    # nearest measured point to a trajectory point
+    min_points: 30
   validity:
     min_neck_points: 400
     max_surface_gap_m: 0.006

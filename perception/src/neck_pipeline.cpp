@@ -3,6 +3,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "sonopath/perception/scan_line_fit.hpp"
 #include "sonopath/perception/trajectory_builder.hpp"
 
 namespace sonopath::perception {
@@ -45,6 +46,13 @@ FrameResult NeckPipeline::process(const RecordingFrame& frame) {
     r.times.total_ms = total.lapMs();
     return r;
   };
+  const auto finishWith = [&](BuiltTrajectory built) {
+    if (!built.valid) return finish(built.reason);
+    t.skin_points_m = std::move(built.skin_points_m);
+    t.normals = std::move(built.normals);
+    t.poses = std::move(built.poses);
+    return finish("");
+  };
 
   r.roles = selectPatient(frame.bodies, recording_.patient_body_id, config_);
   t.hands_m = otherHands(frame.bodies, r.roles);
@@ -68,12 +76,19 @@ FrameResult NeckPipeline::process(const RecordingFrame& frame) {
   crop.x_max_m = config_.crop_x_max_m;
   crop.exclusions_m = t.hands_m;
   crop.exclusion_radius_m = config_.hand_exclusion_m;
+  crop.robot = frame.robot;
   r.neck_raw = frame.cloud_m ? crop.apply(*frame.cloud_m) : crop.apply(frame.depth_mm, rays_, intrinsics_);
   r.crop = crop;
   r.times.crop_ms = watch.lapMs();
   if (static_cast<int>(r.neck_raw->size()) < config_.min_neck_points)
     return finish("neck occluded or out of view: " + std::to_string(r.neck_raw->size()) +
                   " points in the neck cylinder (need " + std::to_string(config_.min_neck_points) + ")");
+
+  if (config_.method == PerceptionMethod::Fast) {
+    auto built = fitScanLine(*r.neck_raw, *scan_frame, config_);
+    r.times.trajectory_ms = watch.lapMs();
+    return finishWith(std::move(built));
+  }
 
   const auto smoothed = mls_.smooth(*r.neck_raw);
   r.neck_smoothed = smoothed.cloud;
@@ -92,11 +107,7 @@ FrameResult NeckPipeline::process(const RecordingFrame& frame) {
 
   auto built = buildTrajectory(r.slice, *r.neck_smoothed, *scan_frame, config_);
   r.times.trajectory_ms = watch.lapMs();
-  if (!built.valid) return finish(built.reason);
-  t.skin_points_m = std::move(built.skin_points_m);
-  t.normals = std::move(built.normals);
-  t.poses = std::move(built.poses);
-  return finish("");
+  return finishWith(std::move(built));
 }
 
 }  // namespace sonopath::perception

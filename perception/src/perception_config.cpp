@@ -12,6 +12,12 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
       throw core::ConfigError(t.source() + ": perception.scan_region_m must hold 3 numbers");
     c.scan_region_m = Eigen::Vector3d((*region)[0], (*region)[1], (*region)[2]);
   }
+  const std::string method = t.getString(p + "method", "reference");
+  if (method == "fast")
+    c.method = PerceptionMethod::Fast;
+  else if (method != "reference")
+    throw core::ConfigError(t.source() + ": perception.method is '" + method +
+                            "'; it must be 'reference' or 'fast'");
   c.artery_angle_rad = t.getDouble(p + "artery_angle_rad", c.artery_angle_rad);
   c.joint_noise_m = t.getPositive(p + "joint_filter.noise_m", c.joint_noise_m);
   c.axis_accel_mps2 = t.getPositive(p + "joint_filter.axis_accel_mps2", c.axis_accel_mps2);
@@ -29,6 +35,10 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   c.traj_points = t.getInt(p + "trajectory.points", c.traj_points);
   c.depth_under_skin_m = t.getDouble(p + "trajectory.depth_under_skin_m", c.depth_under_skin_m);
   c.normal_neighbours = t.getInt(p + "trajectory.normal_neighbours", c.normal_neighbours);
+  c.fast_window_x_m = t.getPositive(p + "fast.window_x_m", c.fast_window_x_m);
+  c.fast_window_s_m = t.getPositive(p + "fast.window_s_m", c.fast_window_s_m);
+  c.fast_max_gap_m = t.getPositive(p + "fast.max_gap_m", c.fast_max_gap_m);
+  c.fast_min_points = t.getInt(p + "fast.min_points", c.fast_min_points);
   c.min_neck_points = t.getInt(p + "validity.min_neck_points", c.min_neck_points);
   c.max_surface_gap_m = t.getPositive(p + "validity.max_surface_gap_m", c.max_surface_gap_m);
   c.max_fit_rms_m = t.getPositive(p + "validity.max_fit_rms_m", c.max_fit_rms_m);
@@ -44,6 +54,7 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   if (c.traj_points < 2) bad("trajectory.points must be at least 2");
   if (c.mls_order < 0 || c.mls_order > 4) bad("mls.polynomial_order must be 0..4");
   if (c.normal_neighbours < 3) bad("trajectory.normal_neighbours must be at least 3");
+  if (c.fast_min_points < 6) bad("fast.min_points must be at least 6 (a quadratic has six terms)");
   if (c.min_neck_points < 10) bad("validity.min_neck_points must be at least 10");
   if (!(std::abs(c.artery_angle_rad) < M_PI)) bad("artery_angle_rad must be within (-pi, pi)");
   return c;

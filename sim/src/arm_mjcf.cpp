@@ -1,11 +1,14 @@
 #include "sonopath/sim/arm_mjcf.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
 namespace sonopath::sim {
 
 namespace {
+
+constexpr double kTipRadius = 0.012, kHousingRadius = 0.02;
 
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream s;
@@ -67,7 +70,6 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   // The probe on the flange: its own body so that f_e can be read off its contacts and applied forces.
   const auto& t = arm.tool;
   const Eigen::Vector3d axis = t.tcp_m.normalized();
-  constexpr double kTipRadius = 0.012, kHousingRadius = 0.02;
   b << "<body name='" << kProbeBody << "'>\n";
   if (t.mass_kg > 0.0) b << inertial(t.mass_kg, t.com_m, t.inertia_kgm2.asDiagonal().toDenseMatrix()) << "\n";
   b << "<site name='" << kProbeMountSite << "' size='0.005'/>\n";
@@ -83,6 +85,17 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   out.actuators = a.str();
   out.sensors = std::string("<force name='") + kWristForceSensor + "' site='" + kProbeMountSite +
                 "'/>\n<torque name='" + kWristTorqueSensor + "' site='" + kProbeMountSite + "'/>\n";
+  return out;
+}
+
+std::vector<perception::ExclusionSphere> probeVolume(const control::ToolParams& tool, double margin_m) {
+  // In the TCP frame the probe lies along −axis: the tip ball, then the housing capsule back to the flange.
+  const Eigen::Vector3d axis = tool.tcp_m.normalized();
+  std::vector<perception::ExclusionSphere> out{{-kTipRadius * axis, kTipRadius + margin_m}};
+  const double start = kTipRadius + kHousingRadius, end = 0.85 * tool.tcp_m.norm();
+  const double step = kHousingRadius;  // spheres of radius ≥ housing + margin, one radius apart: no gaps
+  for (double d = start; d < end + step; d += step)
+    out.push_back({-std::min(d, end) * axis, kHousingRadius + margin_m});
   return out;
 }
 

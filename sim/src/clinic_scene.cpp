@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -311,6 +312,45 @@ double ClinicScene::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d
   const double t = mj_ray(model_, data_, origin.data(), dir.data(), nullptr, 1, -1, &g);
   if (geom) *geom = g;
   return t;
+}
+
+std::vector<int> ClinicScene::geomsInCone(const Eigen::Vector3d& origin, const Eigen::Vector3d& axis,
+                                          double half_angle_rad) const {
+  std::vector<int> out;
+  for (int g = 0; g < model_->ngeom; ++g) {
+    // mj_ray's own exclusions for a null geomgroup: invisible geoms (geom or material alpha 0).
+    const int mat = model_->geom_matid[g];
+    if (model_->geom_rgba[4 * g + 3] == 0 || (mat >= 0 && model_->mat_rgba[4 * mat + 3] == 0)) continue;
+    if (model_->geom_type[g] == mjGEOM_PLANE) {
+      out.push_back(g);
+      continue;
+    }
+    const Eigen::Vector3d to_centre = Eigen::Map<const Eigen::Vector3d>(data_->geom_xpos + 3 * g) - origin;
+    const double dist = to_centre.norm(), radius = model_->geom_rbound[g];
+    if (dist <= radius) {
+      out.push_back(g);
+      continue;
+    }
+    const double angle = std::acos(std::clamp(axis.dot(to_centre) / dist, -1.0, 1.0));
+    if (angle <= half_angle_rad + std::asin(radius / dist) + 1e-9) out.push_back(g);
+  }
+  return out;
+}
+
+double ClinicScene::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                            const std::vector<int>& among, int* geom) const {
+  double best = -1;
+  int best_geom = -1;
+  for (int g : among) {
+    const double t =
+        model_->geom_type[g] == mjGEOM_MESH
+            ? mj_rayMesh(model_, data_, g, origin.data(), dir.data())
+            : mju_rayGeom(data_->geom_xpos + 3 * g, data_->geom_xmat + 9 * g, model_->geom_size + 3 * g,
+                          origin.data(), dir.data(), model_->geom_type[g]);
+    if (t >= 0 && (best < 0 || t < best)) best = t, best_geom = g;
+  }
+  if (geom) *geom = best_geom;
+  return best;
 }
 
 double NeckSurface::distance(const Eigen::Vector3d& p_world, Eigen::Vector3d* inward_normal) const {

@@ -15,6 +15,7 @@
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/sim/arm_mjcf.hpp"
 #include "sonopath/sim/ground_truth.hpp"
 #include "sonopath/sim/scene_snapshot.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
@@ -122,7 +123,9 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
   const auto model = control::RobotModel::fromConfig(o.config, o.data_dir);
   const auto control_params = control::ControllerParams::fromConfig(o.config);
   const auto nav_params = navigation::NavigationParams::fromConfig(o.config);
-  const auto perception_config = perception::PerceptionConfig::fromConfig(o.config);
+  auto perception_config = perception::PerceptionConfig::fromConfig(o.config);
+  // The loop runs at camera rate: the fast path unless the config asks for the reference pipeline by name.
+  if (!o.config.has("perception.method")) perception_config.method = perception::PerceptionMethod::Fast;
   const auto calibration = perception::DeviceCalibration::fromFile(o.calibration_path);
   const auto intrinsics = calibration.depthIntrinsics(o.depth_mode);
 
@@ -160,6 +163,7 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
   auto buffer = std::make_unique<control::TrajectoryBuffer>();
   auto cycle = std::make_unique<control::ControlCycle>(model, control_params, nav_params, *buffer);
   PerceptionWorker worker(pipeline);
+  const auto probe_volume = probeVolume(model.description().tool, o.probe_filter_margin_m);
 
   std::mt19937_64 rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
   std::normal_distribution<double> gauss(0.0, 1.0);
@@ -195,6 +199,11 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
       f.depth_mm = camera.render(world.scene(), rng);
       if (people.patient_present) f.bodies.push_back(jitter(world.scene().patientJoints(cam_from_world)));
       if (people.doctor_present) f.bodies.push_back(jitter(world.scene().doctorJoints(cam_from_world)));
+      const Eigen::Isometry3d camera_from_tcp = cam_from_world * world.truth().tcp;
+      for (auto sphere : probe_volume) {
+        sphere.centre_m = camera_from_tcp * sphere.centre_m;
+        f.robot.push_back(sphere);
+      }
       worker.submit(std::move(f));
       in_flight.emplace_back(k + latency_cycles, t);
       FrameLog fl;

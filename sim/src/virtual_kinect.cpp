@@ -1,5 +1,6 @@
 #include "sonopath/sim/virtual_kinect.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -31,21 +32,44 @@ cv::Mat VirtualKinect::render(const ClinicScene& scene, std::mt19937_64& rng, bo
   cv::Mat z_m(h, w, CV_32F, cv::Scalar(0));
   const Eigen::Vector3d eye = world_from_camera_.translation();
   const Eigen::Matrix3d r = world_from_camera_.linear();
-  // Rows are independent: split them over the cores (mj_ray only reads the model and data).
-  const auto rows = [&](int v0, int v1) {
-    for (int v = v0; v < v1; ++v)
-      for (int u = 0; u < w; ++u) {
-        if (!rays_.valid(u, v)) continue;
-        const auto& ray = rays_.ray(u, v);
-        const Eigen::Vector3d dir = r * Eigen::Vector3d(ray.x(), ray.y(), 1.0);
-        // With the ray's camera z = 1, the distance in units of |dir| is the depth Z itself.
-        const double depth = scene.castRay(eye, dir, nullptr);
-        if (depth > 0) z_m.at<float>(v, u) = static_cast<float>(depth);
+  const auto direction = [&](int u, int v) -> Eigen::Vector3d {
+    const auto& ray = rays_.ray(u, v);
+    return r * Eigen::Vector3d(ray.x(), ray.y(), 1.0);
+  };
+  // Tiles of pixels are independent: split their rows over the cores (mj_ray's parts only read the model
+  // and data). Each tile casts only among the geoms its cone of rays can reach.
+  constexpr int kTile = 16;
+  const auto tile_rows = [&](int row0, int row1) {
+    std::vector<Eigen::Vector3d> dirs;
+    for (int v0 = row0 * kTile; v0 < std::min(h, row1 * kTile); v0 += kTile)
+      for (int u0 = 0; u0 < w; u0 += kTile) {
+        const int v1 = std::min(h, v0 + kTile), u1 = std::min(w, u0 + kTile);
+        Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+        for (int v = v0; v < v1; ++v)
+          for (int u = u0; u < u1; ++u)
+            if (rays_.valid(u, v)) axis += direction(u, v).normalized();
+        if (axis.squaredNorm() == 0) continue;
+        axis.normalize();
+        double min_cos = 1;
+        for (int v = v0; v < v1; ++v)
+          for (int u = u0; u < u1; ++u)
+            if (rays_.valid(u, v)) min_cos = std::min(min_cos, axis.dot(direction(u, v).normalized()));
+        const std::vector<int> geoms =
+            scene.geomsInCone(eye, axis, std::acos(std::clamp(min_cos, -1.0, 1.0)));
+        for (int v = v0; v < v1; ++v)
+          for (int u = u0; u < u1; ++u) {
+            if (!rays_.valid(u, v)) continue;
+            // With the ray's camera z = 1, the distance in units of |dir| is the depth Z itself.
+            const double depth = scene.castRay(eye, direction(u, v), geoms, nullptr);
+            if (depth > 0) z_m.at<float>(v, u) = static_cast<float>(depth);
+          }
       }
   };
   const int threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
-  for (int i = 0; i < threads; ++i) pool.emplace_back(rows, h * i / threads, h * (i + 1) / threads);
+  const int tiles_down = (h + kTile - 1) / kTile;
+  for (int i = 0; i < threads; ++i)
+    pool.emplace_back(tile_rows, tiles_down * i / threads, tiles_down * (i + 1) / threads);
   for (auto& t : pool) t.join();
 
   cv::Mat out(h, w, CV_16U, cv::Scalar(0));

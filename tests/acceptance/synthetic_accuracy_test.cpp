@@ -1,5 +1,6 @@
 // Acceptance on synthetic recordings rendered here with the real calibration's lens, depth noise and joint
-// noise: the reference pipeline against the ground truth of the scene (not against itself).
+// noise: the reference pipeline and the fast path, each on the same recording, against the ground truth of
+// the scene (not against themselves).
 
 #include <gtest/gtest.h>
 
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct PipelineRun {
   sim::EvaluationReport report;
   std::vector<core::ScanTrajectory> trajectories;
   sim::GroundTruth truth;
@@ -39,12 +40,14 @@ fs::path synthesize(const std::string& scenario, std::uint64_t seed, int frames 
   return dir;
 }
 
-std::vector<core::ScanTrajectory> processRecording(const fs::path& dir, bool configured_patient = true) {
+std::vector<core::ScanTrajectory> processRecording(const fs::path& dir, bool configured_patient = true,
+                                                   const std::string& method = "reference") {
   const auto recording = perception::openRecording(dir.string());
   auto rec_config = recording->config();
   if (!configured_patient) rec_config.patient_body_id.reset();
-  const auto config = perception::PerceptionConfig::fromConfig(
-      core::ConfigTree::fromFile(std::string(test::kDataDir) + "/config/default.yaml"));
+  auto tree = core::ConfigTree::fromFile(std::string(test::kDataDir) + "/config/default.yaml");
+  tree.applyOverride("perception.method=" + method);
+  const auto config = perception::PerceptionConfig::fromConfig(tree);
   perception::NeckPipeline pipeline(config, recording->depthIntrinsics(), rec_config);
   std::vector<core::ScanTrajectory> out;
   for (int i = 0; i < recording->frameCount(); ++i)
@@ -52,20 +55,27 @@ std::vector<core::ScanTrajectory> processRecording(const fs::path& dir, bool con
   return out;
 }
 
-Run runScenario(const std::string& scenario, std::uint64_t seed, bool configured_patient = true) {
+struct Runs {
+  PipelineRun reference, fast;
+};
+
+Runs runScenario(const std::string& scenario, std::uint64_t seed, bool configured_patient = true) {
   const fs::path dir = synthesize(scenario, seed);
-  Run run;
-  run.trajectories = processRecording(dir, configured_patient);
-  run.truth = sim::GroundTruth::fromFile((dir / "ground_truth.json").string());
-  run.report = sim::evaluateTrajectories(run.trajectories, run.truth);
-  std::cout << scenario << " (seed " << seed << "): " << run.report.toText();  // the figures, in the test log
+  Runs runs;
+  for (auto [run, method] : {std::pair{&runs.reference, "reference"}, std::pair{&runs.fast, "fast"}}) {
+    run->trajectories = processRecording(dir, configured_patient, method);
+    run->truth = sim::GroundTruth::fromFile((dir / "ground_truth.json").string());
+    run->report = sim::evaluateTrajectories(run->trajectories, run->truth);
+    std::cout << scenario << " (seed " << seed << ", " << method << "): " << run->report.toText();
+  }
   fs::remove_all(dir);
-  return run;
+  return runs;
 }
 
-// The accuracy figures, on every valid frame.
-void expectAccurate(const sim::EvaluationReport& r) {
-  EXPECT_EQ(r.false_valid_frames, 0) << r.toText();
+// The accuracy figures, on every valid frame. The fast path bridges the strip a hand or the probe
+// hides, so a frame the truth calls hidden may be valid there (and is then held to the same figures).
+void expectAccurate(const sim::EvaluationReport& r, bool bridges = false) {
+  if (!bridges) EXPECT_EQ(r.false_valid_frames, 0) << r.toText();
   EXPECT_LE(r.skin_rms_mm, 1.5) << r.toText();
   EXPECT_LE(r.skin_max_mm, 5.0) << r.toText();
   EXPECT_LE(r.normal_error_deg.median, 5.0) << r.toText();
@@ -74,13 +84,13 @@ void expectAccurate(const sim::EvaluationReport& r) {
 }
 
 // Most frames whose trajectory is in view give one (a few settle or sit at the edge of the view).
-void expectMostlyValid(const sim::EvaluationReport& r, double share) {
+void expectMostlyValid(const sim::EvaluationReport& r, double share = 0.8) {
   EXPECT_GE(r.valid_visible_frames, share * r.truth_visible_frames) << r.toText();
 }
 
 // Every frame where `hidden` holds for the truth is invalid, with `reason` (or any reason when empty).
 // Returns how many such frames there were.
-int expectInvalidWhere(const Run& run, const std::function<bool(const sim::TruthFrame&)>& hidden,
+int expectInvalidWhere(const PipelineRun& run, const std::function<bool(const sim::TruthFrame&)>& hidden,
                        const std::string& reason) {
   int count = 0;
   for (std::size_t i = 0; i < run.trajectories.size(); ++i) {
@@ -99,53 +109,60 @@ int expectInvalidWhere(const Run& run, const std::function<bool(const sim::Truth
 
 }  // namespace
 
+// Both pipelines: the figures, and most frames valid.
+void expectAccurateAndMostlyValid(const Runs& runs) {
+  for (const PipelineRun* run : {&runs.reference, &runs.fast}) {
+    expectAccurate(run->report, run == &runs.fast);
+    expectMostlyValid(run->report);
+  }
+}
+
 TEST(SyntheticAccuracy, StillPatient) {
-  const auto run = runScenario("static", 11);
-  expectAccurate(run.report);
-  expectMostlyValid(run.report, 0.8);
+  expectAccurateAndMostlyValid(runScenario("static", 11));
 }
 
 TEST(SyntheticAccuracy, StillPatientChosenWithoutABodyId) {
-  const auto run = runScenario("static", 12, false);
-  expectAccurate(run.report);  // the doctor is in view; the default choice must still be the patient
-  expectMostlyValid(run.report, 0.8);
+  // The doctor is in view; the default choice must still be the patient.
+  expectAccurateAndMostlyValid(runScenario("static", 12, false));
 }
 
 TEST(SyntheticAccuracy, HeadTurnIsFollowedWithinOneHundredMilliseconds) {
-  const auto run = runScenario("head_turn", 13);
-  expectAccurate(run.report);
-  expectMostlyValid(run.report, 0.8);
-  ASSERT_TRUE(run.report.head_angle_lag_ms.has_value());
-  EXPECT_LE(std::abs(*run.report.head_angle_lag_ms), 100.0) << run.report.toText();
-  EXPECT_LE(run.report.head_angle_rms_deg, 8.0) << run.report.toText();
+  const auto runs = runScenario("head_turn", 13);
+  expectAccurateAndMostlyValid(runs);
+  for (const PipelineRun* run : {&runs.reference, &runs.fast}) {
+    ASSERT_TRUE(run->report.head_angle_lag_ms.has_value());
+    EXPECT_LE(std::abs(*run->report.head_angle_lag_ms), 100.0) << run->report.toText();
+    EXPECT_LE(run->report.head_angle_rms_deg, 8.0) << run->report.toText();
+  }
 }
 
 TEST(SyntheticAccuracy, ForwardTilt) {
-  const auto run = runScenario("tilt", 14);
-  expectAccurate(run.report);
-  expectMostlyValid(run.report, 0.8);
+  expectAccurateAndMostlyValid(runScenario("tilt", 14));
 }
 
 TEST(SyntheticAccuracy, WholeBodySway) {
-  const auto run = runScenario("sway", 15);
-  expectAccurate(run.report);
-  expectMostlyValid(run.report, 0.8);
+  expectAccurateAndMostlyValid(runScenario("sway", 15));
 }
 
 TEST(SyntheticAccuracy, HandOcclusionIsInvalidWithAReason) {
-  const auto run = runScenario("occlusion", 16);
-  expectAccurate(run.report);
+  const auto runs = runScenario("occlusion", 16);
+  expectAccurate(runs.reference.report);
   const int hidden = expectInvalidWhere(
-      run, [](const sim::TruthFrame& t) { return !t.trajectory_visible; }, "");
+      runs.reference, [](const sim::TruthFrame& t) { return !t.trajectory_visible; }, "");
   EXPECT_GT(hidden, 3);  // the scenario does hide the trajectory
+  // The fast path bridges what it can under the hand (measured: 2 of the hidden frames) and stays on the
+  // skin.
+  expectAccurate(runs.fast.report, true);
 }
 
 TEST(SyntheticAccuracy, MissingPatientIsInvalidWithReasonNoPatient) {
-  const auto run = runScenario("patient_leaves", 17);
-  expectAccurate(run.report);
-  const int absent = expectInvalidWhere(
-      run, [](const sim::TruthFrame& t) { return !t.patient_present; }, "no patient");
-  EXPECT_GT(absent, 10);
+  const auto runs = runScenario("patient_leaves", 17);
+  for (const PipelineRun* run : {&runs.reference, &runs.fast}) {
+    expectAccurate(run->report, run == &runs.fast);
+    const int absent = expectInvalidWhere(
+        *run, [](const sim::TruthFrame& t) { return !t.patient_present; }, "no patient");
+    EXPECT_GT(absent, 10);
+  }
 }
 
 TEST(SyntheticAccuracy, PointCloudRecordingGivesTheSameTrajectoryAsDepth) {

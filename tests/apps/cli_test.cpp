@@ -235,7 +235,18 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
   EXPECT_LE(j["scanning"]["mean_fz_N"].get<double>(), 12.0);
   EXPECT_LE(j["scanning"]["max_err_m"].get<double>(), 0.04);
   EXPECT_GT(j["realtime_factor"].get<double>(), 0.0);
+  // The fast perception path gives a trajectory on nearly every frame that has a settled patient, probe in
+  // view or not (the reference pipeline managed ≈ 1 in 5 while scanning).
+  const auto& p = j["perception"];
+  const auto& reasons = p["invalid_reasons"];
+  const int patient_frames = p["frames"].get<int>() - reasons.value("no patient", 0) -
+                             reasons.value("scan frame settling", 0) - reasons.value("", 0);
+  EXPECT_GE(p["valid_frames"].get<int>(), 0.9 * patient_frames) << p.dump();
   for (const char* f : {"log.csv", "timeline.png", "snapshots.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  // Deterministic for a seed: the same run again logs the same cycles, byte for byte.
+  const auto again = dir.path() / "again";
+  ASSERT_EQ(run("simulate --scenario approach_only --duration 10 --out " + again.string()).code, 0);
+  EXPECT_EQ(sonopath::test::readText(out / "log.csv"), sonopath::test::readText(again / "log.csv"));
   const cv::Mat timeline = cv::imread((out / "timeline.png").string());
   EXPECT_EQ(timeline.cols, 1400);
   EXPECT_EQ(run("simulate --scenario nope --out " + out.string()).code, 2);

@@ -1,8 +1,11 @@
 #include "sonopath/sim/virtual_kinect.hpp"
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
+#include "sonopath/control/robot_model.hpp"
 #include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/sim/scan_world.hpp"
 #include "test_paths.hpp"
 
 using namespace sonopath;
@@ -79,4 +82,40 @@ TEST(VirtualKinect, MeasuresOnlyVisibleNonGrazingPoints) {
   neck.distance(*back, &nb);
   EXPECT_TRUE(r.cam.measures(r.scene, *front, nf));
   EXPECT_FALSE(r.cam.measures(r.scene, *back, nb));  // hidden behind the neck
+}
+
+// The tiled renderer casts each ray among the geoms its tile's cone can reach; every pixel must equal
+// MuJoCo's own mj_ray over all geoms, here with the arm (meshes) reaching across the neck.
+TEST(VirtualKinect, TiledRenderEqualsMjRayOverAllGeoms) {
+  const auto model =
+      control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
+  sim::ScanWorld world(model.description(), sim::PatientShape{}, sim::ScanWorldParams{}, 1);
+  core::JointVector q;
+  q << 0.3, 0.2, 0.0, -1.8, 0.0, 2.0, 0.8;
+  world.reset(q, sim::PeoplePose{});
+  const auto intr = perception::DeviceCalibration::fromFile(test::kCalibrationFile)
+                        .depthIntrinsics(perception::DepthMode::kNfov2x2Binned);
+  const sim::VirtualKinect cam(
+      intr, perception::DepthMode::kNfov2x2Binned,
+      sim::VirtualKinect::lookAt(world.scene().restNeck() + Eigen::Vector3d(0.7, -0.5, 0.1),
+                                 world.scene().restNeck()));
+  std::mt19937_64 rng(1);
+  const cv::Mat depth = cam.render(world.scene(), rng, true);
+  const perception::RayTable rays(intr);
+  const Eigen::Isometry3d pose = cam.worldFromCamera();
+  int compared = 0, arm = 0, differ = 0;
+  for (int v = 0; v < depth.rows; ++v)
+    for (int u = 0; u < depth.cols; ++u) {
+      if (!rays.valid(u, v)) continue;
+      int geom = -1;
+      const double t = world.scene().castRay(pose.translation(),
+                                             pose.linear() * rays.point(u, v, 1.0f).cast<double>(), &geom);
+      // The renderer keeps depth as float before rounding to mm: compare through the same steps.
+      const long want = t > 0 ? std::lround(static_cast<double>(static_cast<float>(t)) * 1000.0) : 0;
+      ++compared;
+      if (geom >= 0 && world.scene().mujocoModel()->geom_type[geom] == mjGEOM_MESH) ++arm;
+      if (depth.at<std::uint16_t>(v, u) != want) ++differ;
+    }
+  EXPECT_EQ(differ, 0) << "of " << compared;
+  EXPECT_GT(arm, 1000);  // the arm's and the neck's meshes are in the picture
 }

@@ -8,7 +8,14 @@
 
 namespace sonopath::perception {
 
+// Reference: the paper's pipeline, PCL MLS over the whole neck, CGAL reconstruction and slicing (offline,
+// 30–60 ms a frame). Fast: the scan line fitted directly (scan_line_fit.hpp), under a millisecond, and it
+// bridges the strip the probe hides; what the live loop and the simulator run.
+enum class PerceptionMethod { Reference, Fast };
+
 struct PerceptionConfig {
+  PerceptionMethod method = PerceptionMethod::Reference;
+
   // Patient choice when recording.yaml names none: the body whose NECK is nearest scan_region_m (camera
   // frame), or, without one, nearest the optical axis.
   std::optional<Eigen::Vector3d> scan_region_m;
@@ -42,10 +49,17 @@ struct PerceptionConfig {
   double depth_under_skin_m = 0.03;
   int normal_neighbours = 30;
 
+  // Fast path (scan_line_fit.hpp): half-sizes of the fit window along the neck and around it (arc length),
+  // how far the nearest measured point may lie from a trajectory point, and the fewest points a fit takes.
+  double fast_window_x_m = 0.02;
+  double fast_window_s_m = 0.045;
+  double fast_max_gap_m = 0.025;
+  int fast_min_points = 30;
+
   // Validity.
   int min_neck_points = 400;
   double max_surface_gap_m = 0.006;  // skin point farther than this from any measured point → occluded
-  double max_fit_rms_m = 0.004;      // MLS projection residual
+  double max_fit_rms_m = 0.004;      // MLS projection residual (fast path: the fit's weighted RMS)
 
   static PerceptionConfig fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
 };

@@ -53,6 +53,14 @@ class ClinicScene {
   Eigen::Isometry3d torsoPose() const;  // world ← patient torso (pelvis)
   // Distance along dir (any length; result in units of |dir|) to the first surface, or -1; geom id out.
   double castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, int* geom) const;
+  // The geoms a ray from `origin` within `half_angle_rad` of the unit `axis` can hit, by their bounding
+  // spheres (planes always). mj_ray tests every geom on every ray; a camera's rays come in small bundles that
+  // most geoms miss, so casting among these alone gives the same depth far faster.
+  std::vector<int> geomsInCone(const Eigen::Vector3d& origin, const Eigen::Vector3d& axis,
+                               double half_angle_rad) const;
+  // castRay over `among` only (from geomsInCone): same result as castRay when the ray lies in that cone.
+  double castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, const std::vector<int>& among,
+                 int* geom) const;
   bool isNeckGeom(int geom) const { return geom == neck_geom_; }
   // World position the camera looks at by default (slightly above NECK at rest).
   Eigen::Vector3d restNeck() const { return rest_neck_; }

@@ -31,8 +31,9 @@ struct ClosedLoopOptions {
   std::string calibration_path;  // a real calibration.json for the virtual Kinect
   perception::DepthMode depth_mode = perception::DepthMode::kNfov2x2Binned;
   double camera_rate_hz = 30.0;
-  double perception_latency_s = 0.05;  // capture → buffer, simulated
-  double joint_noise_m = 0.007;        // body tracking, per axis 1σ
+  double perception_latency_s = 0.05;    // capture → buffer, simulated
+  double joint_noise_m = 0.007;          // body tracking, per axis 1σ
+  double probe_filter_margin_m = 0.005;  // the self-filter's spheres exceed the probe's geoms by this
   ScanWorldParams world;
   std::vector<double> snapshot_times_s;  // pictures of the scene (scene_snapshot.hpp) at these times
 };

@@ -1,9 +1,11 @@
 #pragma once
-// A virtual Azure Kinect depth camera: casts MuJoCo rays (mj_ray) through the real lens model's per-pixel
+// A virtual Azure Kinect depth camera: casts MuJoCo rays through the real lens model's per-pixel
 // rays (Brown–Conrady, so the distortion is in the image exactly as a real device has it) and adds the
 // sensor's errors: noise σ = sigma_at_1m·(Z / 1 m)², rounding to whole mm, dropped pixels at grazing angles,
 // and no return outside the depth mode's operating range. Chosen over the OpenGL renderer because rays give
-// exact depth through a distorted lens with no resampling.
+// exact depth through a distorted lens with no resampling. Rays go in 16×16-pixel tiles, each tested only
+// against the geoms its cone can reach (ClinicScene::geomsInCone): the depth equals mj_ray's over all geoms,
+// pixel for pixel (tested), at about half the cost.
 
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
