@@ -1,5 +1,7 @@
 // Per-stage cost of the reference perception pipeline on one rendered frame of the clinic scene (NFOV
-// unbinned, neck at 0.85 m). Run: build/benchmarks/perception_benchmark [--benchmark_format=json].
+// unbinned, neck at 0.85 m), and of the fast path that replaces MLS + surface + trajectory (BM_ScanLineFit:
+// compare it with the sum of those three in the same run). Run: build/benchmarks/perception_benchmark
+// [--benchmark_format=json].
 
 #include <benchmark/benchmark.h>
 
@@ -7,6 +9,7 @@
 
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/perception/scan_line_fit.hpp"
 #include "sonopath/perception/trajectory_builder.hpp"
 #include "sonopath/sim/virtual_kinect.hpp"
 
@@ -75,10 +78,17 @@ void BM_Trajectory(benchmark::State& state) {
     benchmark::DoNotOptimize(perception::buildTrajectory(slice, *f.smoothed.cloud, f.crop.frame, f.config));
 }
 
+void BM_ScanLineFit(benchmark::State& state) {
+  const auto& f = frame();
+  for (auto _ : state) benchmark::DoNotOptimize(perception::fitScanLine(*f.neck, f.crop.frame, f.config));
+  state.counters["points"] = static_cast<double>(f.neck->size());
+}
+
 }  // namespace
 
 BENCHMARK(BM_CylinderCrop)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MlsPcl)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SurfaceAndSlice)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Trajectory)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScanLineFit)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -85,7 +85,7 @@ perception:
     normal_neighbours: 30
   fast:                 # the fast path's fit window (half-sizes) and limits
     window_x_m: 0.02    # along the neck
-    window_s_m: 0.045   # around it (arc length): wide enough to bridge the strip the probe hides
+    window_s_m: 0.06    # around it (arc length): wide enough to bridge the strip the probe hides
     max_gap_m: 0.025    # nearest measured point to a trajectory point
     min_points: 30
   validity:

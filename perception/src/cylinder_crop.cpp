@@ -12,8 +12,8 @@ bool CylinderCrop::contains(const Eigen::Vector3d& p) const {
   if (l.x() < x_min_m || l.x() > x_max_m || l.y() * l.y() + l.z() * l.z() > radius_m * radius_m) return false;
   for (const auto& e : exclusions_m)
     if ((p - e).squaredNorm() < exclusion_radius_m * exclusion_radius_m) return false;
-  for (const auto& s : robot)
-    if ((p - s.centre_m).squaredNorm() < s.radius_m * s.radius_m) return false;
+  for (const auto& c : robot)
+    if (c.contains(p)) return false;
   return true;
 }
 

@@ -9,6 +9,10 @@ namespace sonopath::perception {
 
 namespace {
 
+// Outlier passes: points beyond max(σ·rms, floor) of the fit are left out of the next one.
+constexpr int kRejectPasses = 3;
+constexpr double kRejectSigmas = 2.5, kRejectFloor_m = 0.0015;
+
 struct Sample {
   double x, s, r;  // scan-frame abscissa, arc length from the +y side, radius (m)
 };
@@ -99,7 +103,7 @@ BuiltTrajectory fitScanLine(const Cloud& neck, const core::ScanFrame& frame, con
 
   const double wx = c.fast_window_x_m, ws = c.fast_window_s_m;
   const Eigen::Vector3d axis = frame.rotation.col(0);
-  std::vector<Sample> window;
+  std::vector<Sample> window, kept;
   for (int i = 0; i < c.traj_points; ++i) {
     const double x = c.traj_x_start_m + (c.traj_x_end_m - c.traj_x_start_m) * i / (c.traj_points - 1);
     window.clear();
@@ -121,12 +125,16 @@ BuiltTrajectory fitScanLine(const Cloud& neck, const core::ScanFrame& frame, con
                    mm(c.fast_max_gap_m) + " (occluded)";
       return out;
     }
+    // Reweighting by hand: refit without the points far off the last fit, from the whole window each time so
+    // that a point wrongly dropped early comes back.
     LocalFit fit = fitWindow(window, x, wx, ws);
-    if (fit.solved) {
-      const double reject_m = std::max(3 * fit.rms_m, 0.0015);
-      std::erase_if(window,
-                    [&](const Sample& p) { return std::abs(residual(fit, p, x, wx, ws)) > reject_m; });
-      fit = fitWindow(window, x, wx, ws);
+    for (int pass = 0; pass < kRejectPasses && fit.solved; ++pass) {
+      const double reject_m = std::max(kRejectSigmas * fit.rms_m, kRejectFloor_m);
+      kept.clear();
+      for (const auto& p : window)
+        if (const double e = residual(fit, p, x, wx, ws); e >= -reject_m && e <= 2 * reject_m)
+          kept.push_back(p);
+      fit = fitWindow(kept, x, wx, ws);
     }
     if (!fit.solved) {
       out.reason = at + "the points there do not determine the skin's shape";

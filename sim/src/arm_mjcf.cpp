@@ -1,6 +1,5 @@
 #include "sonopath/sim/arm_mjcf.hpp"
 
-#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -9,6 +8,7 @@ namespace sonopath::sim {
 namespace {
 
 constexpr double kTipRadius = 0.012, kHousingRadius = 0.02;
+constexpr double kHousingStart = 0.15;  // where the housing starts, as a fraction of flange → TCP
 
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream s;
@@ -73,7 +73,7 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   b << "<body name='" << kProbeBody << "'>\n";
   if (t.mass_kg > 0.0) b << inertial(t.mass_kg, t.com_m, t.inertia_kgm2.asDiagonal().toDenseMatrix()) << "\n";
   b << "<site name='" << kProbeMountSite << "' size='0.005'/>\n";
-  b << "<geom name='probe_housing' type='capsule' fromto='" << vec(0.15 * t.tcp_m) << ' '
+  b << "<geom name='probe_housing' type='capsule' fromto='" << vec(kHousingStart * t.tcp_m) << ' '
     << vec(t.tcp_m - (kTipRadius + kHousingRadius) * axis) << "' size='" << kHousingRadius
     << "' rgba='0.2 0.3 0.55 1'/>\n";
   b << "<geom name='" << kProbeTipGeom << "' type='sphere' pos='" << vec(t.tcp_m - kTipRadius * axis)
@@ -88,15 +88,13 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   return out;
 }
 
-std::vector<perception::ExclusionSphere> probeVolume(const control::ToolParams& tool, double margin_m) {
-  // In the TCP frame the probe lies along −axis: the tip ball, then the housing capsule back to the flange.
+std::vector<perception::ExclusionCapsule> probeVolume(const control::ToolParams& tool, double margin_m) {
+  // The same geometry as the MJCF above, seen from the TCP: the probe lies along −axis.
   const Eigen::Vector3d axis = tool.tcp_m.normalized();
-  std::vector<perception::ExclusionSphere> out{{-kTipRadius * axis, kTipRadius + margin_m}};
-  const double start = kTipRadius + kHousingRadius, end = 0.85 * tool.tcp_m.norm();
-  const double step = kHousingRadius;  // spheres of radius ≥ housing + margin, one radius apart: no gaps
-  for (double d = start; d < end + step; d += step)
-    out.push_back({-std::min(d, end) * axis, kHousingRadius + margin_m});
-  return out;
+  const Eigen::Vector3d tip = -kTipRadius * axis;
+  return {{tip, tip, kTipRadius + margin_m},
+          {-(kTipRadius + kHousingRadius) * axis, -(1.0 - kHousingStart) * tool.tcp_m,
+           kHousingRadius + margin_m}};
 }
 
 }  // namespace sonopath::sim

@@ -338,15 +338,18 @@ std::vector<int> ClinicScene::geomsInCone(const Eigen::Vector3d& origin, const E
 }
 
 double ClinicScene::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
-                            const std::vector<int>& among, int* geom) const {
+                            const std::vector<int>& among, const NeckSurface& neck, int* geom) const {
   double best = -1;
   int best_geom = -1;
   for (int g : among) {
-    const double t =
-        model_->geom_type[g] == mjGEOM_MESH
-            ? mj_rayMesh(model_, data_, g, origin.data(), dir.data())
-            : mju_rayGeom(data_->geom_xpos + 3 * g, data_->geom_xmat + 9 * g, model_->geom_size + 3 * g,
-                          origin.data(), dir.data(), model_->geom_type[g]);
+    double t;
+    if (g == neck_geom_)
+      t = neck.castRay(origin, dir);
+    else if (model_->geom_type[g] == mjGEOM_MESH)
+      t = mj_rayMesh(model_, data_, g, origin.data(), dir.data());
+    else
+      t = mju_rayGeom(data_->geom_xpos + 3 * g, data_->geom_xmat + 9 * g, model_->geom_size + 3 * g,
+                      origin.data(), dir.data(), model_->geom_type[g]);
     if (t >= 0 && (best < 0 || t < best)) best = t, best_geom = g;
   }
   if (geom) *geom = best_geom;
@@ -378,6 +381,30 @@ double NeckSurface::distance(const Eigen::Vector3d& p_world, Eigen::Vector3d* in
     *inward_normal = -(pose.linear() * outward.normalized());
   }
   return (e - l.head<2>()).norm();
+}
+
+double NeckSurface::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const {
+  const Eigen::Isometry3d inv = pose.inverse();
+  const Eigen::Vector3d o = inv * origin, d = inv.linear() * dir;
+  const double a = semi_ap_m, b = semi_lateral_m;
+  const auto inside = [&](const Eigen::Vector3d& p) {
+    return p.x() * p.x() / (a * a) + p.y() * p.y() / (b * b) <= 1;
+  };
+  double best = -1;
+  const auto take = [&](double t) {
+    if (t >= 0 && (best < 0 || t < best)) best = t;
+  };
+  const double qa = d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b);
+  const double qb = 2 * (o.x() * d.x() / (a * a) + o.y() * d.y() / (b * b));
+  const double qc = o.x() * o.x() / (a * a) + o.y() * o.y() / (b * b) - 1;
+  const double disc = qb * qb - 4 * qa * qc;
+  if (qa > 0 && disc >= 0)
+    for (double t : {(-qb - std::sqrt(disc)) / (2 * qa), (-qb + std::sqrt(disc)) / (2 * qa)})
+      if (const double z = o.z() + t * d.z(); z >= z_min_m && z <= z_max_m) take(t);
+  if (d.z() != 0)
+    for (double z : {z_min_m, z_max_m})
+      if (const double t = (z - o.z()) / d.z(); inside(o + t * d)) take(t);
+  return best;
 }
 
 std::optional<Eigen::Vector3d> NeckSurface::exitPoint(const Eigen::Vector3d& origin,

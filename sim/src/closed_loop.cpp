@@ -200,9 +200,10 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
       if (people.patient_present) f.bodies.push_back(jitter(world.scene().patientJoints(cam_from_world)));
       if (people.doctor_present) f.bodies.push_back(jitter(world.scene().doctorJoints(cam_from_world)));
       const Eigen::Isometry3d camera_from_tcp = cam_from_world * world.truth().tcp;
-      for (auto sphere : probe_volume) {
-        sphere.centre_m = camera_from_tcp * sphere.centre_m;
-        f.robot.push_back(sphere);
+      for (auto part : probe_volume) {
+        part.a_m = camera_from_tcp * part.a_m;
+        part.b_m = camera_from_tcp * part.b_m;
+        f.robot.push_back(part);
       }
       worker.submit(std::move(f));
       in_flight.emplace_back(k + latency_cycles, t);

@@ -13,7 +13,35 @@ VirtualKinect::VirtualKinect(const perception::CameraIntrinsics& intrinsics, per
       rays_(intrinsics),
       world_from_camera_(world_from_camera),
       noise_(noise),
-      range_m_(perception::operatingRangeM(mode)) {}
+      range_m_(perception::operatingRangeM(mode)) {
+  // The rays in the world and, per 16×16 tile, the cone that holds them: fixed with the camera.
+  constexpr int kTile = 16;
+  const int w = rays_.width(), h = rays_.height();
+  directions_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), Eigen::Vector3d::Zero());
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u)
+      if (rays_.valid(u, v)) {
+        const auto& ray = rays_.ray(u, v);
+        directions_[static_cast<std::size_t>(v * w + u)] =
+            world_from_camera_.linear() * Eigen::Vector3d(ray.x(), ray.y(), 1.0);
+      }
+  for (int v0 = 0; v0 < h; v0 += kTile)
+    for (int u0 = 0; u0 < w; u0 += kTile) {
+      Tile tile{u0, v0, std::min(w, u0 + kTile), std::min(h, v0 + kTile)};
+      const auto each = [&](const auto& f) {
+        for (int v = tile.v0; v < tile.v1; ++v)
+          for (int u = tile.u0; u < tile.u1; ++u)
+            if (rays_.valid(u, v)) f(directions_[static_cast<std::size_t>(v * w + u)].normalized());
+      };
+      each([&](const Eigen::Vector3d& d) { tile.axis += d; });
+      if (tile.axis.squaredNorm() == 0) continue;
+      tile.axis.normalize();
+      double min_cos = 1;
+      each([&](const Eigen::Vector3d& d) { min_cos = std::min(min_cos, tile.axis.dot(d)); });
+      tile.half_angle_rad = std::acos(std::clamp(min_cos, -1.0, 1.0));
+      tiles_.push_back(tile);
+    }
+}
 
 Eigen::Isometry3d VirtualKinect::lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
   const Eigen::Vector3d z = (target - eye).normalized();
@@ -31,45 +59,27 @@ cv::Mat VirtualKinect::render(const ClinicScene& scene, std::mt19937_64& rng, bo
   const int w = rays_.width(), h = rays_.height();
   cv::Mat z_m(h, w, CV_32F, cv::Scalar(0));
   const Eigen::Vector3d eye = world_from_camera_.translation();
-  const Eigen::Matrix3d r = world_from_camera_.linear();
-  const auto direction = [&](int u, int v) -> Eigen::Vector3d {
-    const auto& ray = rays_.ray(u, v);
-    return r * Eigen::Vector3d(ray.x(), ray.y(), 1.0);
-  };
-  // Tiles of pixels are independent: split their rows over the cores (mj_ray's parts only read the model
-  // and data). Each tile casts only among the geoms its cone of rays can reach.
-  constexpr int kTile = 16;
-  const auto tile_rows = [&](int row0, int row1) {
-    std::vector<Eigen::Vector3d> dirs;
-    for (int v0 = row0 * kTile; v0 < std::min(h, row1 * kTile); v0 += kTile)
-      for (int u0 = 0; u0 < w; u0 += kTile) {
-        const int v1 = std::min(h, v0 + kTile), u1 = std::min(w, u0 + kTile);
-        Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-        for (int v = v0; v < v1; ++v)
-          for (int u = u0; u < u1; ++u)
-            if (rays_.valid(u, v)) axis += direction(u, v).normalized();
-        if (axis.squaredNorm() == 0) continue;
-        axis.normalize();
-        double min_cos = 1;
-        for (int v = v0; v < v1; ++v)
-          for (int u = u0; u < u1; ++u)
-            if (rays_.valid(u, v)) min_cos = std::min(min_cos, axis.dot(direction(u, v).normalized()));
-        const std::vector<int> geoms =
-            scene.geomsInCone(eye, axis, std::acos(std::clamp(min_cos, -1.0, 1.0)));
-        for (int v = v0; v < v1; ++v)
-          for (int u = u0; u < u1; ++u) {
-            if (!rays_.valid(u, v)) continue;
-            // With the ray's camera z = 1, the distance in units of |dir| is the depth Z itself.
-            const double depth = scene.castRay(eye, direction(u, v), geoms, nullptr);
-            if (depth > 0) z_m.at<float>(v, u) = static_cast<float>(depth);
-          }
-      }
+  const NeckSurface neck = scene.neckSurface();
+  // Tiles of pixels are independent: split them over the cores (mj_ray's parts only read the model and
+  // data). Each tile casts only among the geoms its cone of rays can reach.
+  const auto cast = [&](std::size_t t0, std::size_t t1) {
+    for (std::size_t t = t0; t < t1; ++t) {
+      const Tile& tile = tiles_[t];
+      const std::vector<int> geoms = scene.geomsInCone(eye, tile.axis, tile.half_angle_rad);
+      for (int v = tile.v0; v < tile.v1; ++v)
+        for (int u = tile.u0; u < tile.u1; ++u) {
+          if (!rays_.valid(u, v)) continue;
+          // With the ray's camera z = 1, the distance in units of |dir| is the depth Z itself.
+          const double depth =
+              scene.castRay(eye, directions_[static_cast<std::size_t>(v * w + u)], geoms, neck, nullptr);
+          if (depth > 0) z_m.at<float>(v, u) = static_cast<float>(depth);
+        }
+    }
   };
   const int threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
-  const int tiles_down = (h + kTile - 1) / kTile;
   for (int i = 0; i < threads; ++i)
-    pool.emplace_back(tile_rows, tiles_down * i / threads, tiles_down * (i + 1) / threads);
+    pool.emplace_back(cast, tiles_.size() * i / threads, tiles_.size() * (i + 1) / threads);
   for (auto& t : pool) t.join();
 
   cv::Mat out(h, w, CV_16U, cv::Scalar(0));

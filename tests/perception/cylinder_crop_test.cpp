@@ -34,6 +34,12 @@ TEST(CylinderCrop, ContainsIsTheCylinderMinusTheExclusions) {
   c.exclusion_radius_m = 0.02;
   EXPECT_FALSE(c.contains(c.frame.toParent({0.05, 0.07, 0.0})));
   EXPECT_TRUE(c.contains(c.frame.toParent({0.05, -0.07, 0.0})));
+  // The probe's volume, known from the joints: a capsule from (0.04, −0.07, 0) to (0.06, −0.07, 0), 1 cm.
+  c.robot = {{c.frame.toParent({0.04, -0.07, 0.0}), c.frame.toParent({0.06, -0.07, 0.0}), 0.01}};
+  EXPECT_FALSE(c.contains(c.frame.toParent({0.05, -0.07, 0.009})));
+  EXPECT_FALSE(c.contains(c.frame.toParent({0.065, -0.07, 0.0})));  // in the end cap
+  EXPECT_TRUE(c.contains(c.frame.toParent({0.05, -0.07, 0.011})));
+  EXPECT_TRUE(c.contains(c.frame.toParent({0.071, -0.07, 0.0})));
 }
 
 TEST(CylinderCrop, ImageBoundsHoldEveryProjectedPointOfTheCylinder) {

@@ -22,6 +22,9 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
   EXPECT_DOUBLE_EQ(c.axis_accel_mps2, builtin.axis_accel_mps2);
   EXPECT_DOUBLE_EQ(c.face_accel_mps2, builtin.face_accel_mps2);
   EXPECT_EQ(c.filter_settle_frames, builtin.filter_settle_frames);
+  EXPECT_EQ(c.method, perception::PerceptionMethod::Reference);  // `process` runs the paper's pipeline
+  EXPECT_DOUBLE_EQ(c.fast_window_s_m, builtin.fast_window_s_m);
+  EXPECT_DOUBLE_EQ(c.fast_max_gap_m, builtin.fast_max_gap_m);
 }
 
 TEST(PerceptionConfig, RejectsInconsistentSettings) {
@@ -33,4 +36,15 @@ TEST(PerceptionConfig, RejectsInconsistentSettings) {
   EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);  // beyond the crop
   t = core::ConfigTree::fromString("perception:\n  scan_region_m: [1, 2]\n", "bad.yaml");
   EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString("perception:\n  fast:\n    min_points: 5\n", "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString("perception:\n  method: quick\n", "bad.yaml");
+  try {
+    perception::PerceptionConfig::fromConfig(t);
+    ADD_FAILURE() << "an unknown method must be refused";
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("perception.method is 'quick'"), std::string::npos) << e.what();
+  }
+  t = core::ConfigTree::fromString("perception:\n  method: fast\n", "ok.yaml");
+  EXPECT_EQ(perception::PerceptionConfig::fromConfig(t).method, perception::PerceptionMethod::Fast);
 }

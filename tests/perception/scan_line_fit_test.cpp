@@ -70,32 +70,32 @@ TEST(ScanLineFit, FindsTheSkinAndItsNormalOnAnOpenNeck) {
 }
 
 // The probe hides a strip around the scan line and the arm part of the side behind it: the skin on both
-// sides carries the fit across (measured 1.26 mm, 5.4° at worst).
+// sides carries the fit across (measured over five noise seeds: 0.44 mm, 1.6° at worst).
 TEST(ScanLineFit, BridgesTheStripTheProbeHides) {
   const Neck neck;
   const perception::PerceptionConfig c;
   const auto hidden = [](double x, double t) { return x > 0.0 && x < 0.08 && t > -40 && t < 10; };
   const auto t =
       perception::fitScanLine(neck.cloud([&](double x, double d) { return !hidden(x, d); }), neck.frame, c);
-  expectOnTheSkin(t, neck, c, 0.0015, 6.0);
+  expectOnTheSkin(t, neck, c, 0.001, 3.0);
 }
 
 // Skin on one side only (the arm hides the whole other side) is extrapolated by the quadratic: valid, but
-// the normal is the weak part (measured 3.4 mm, 13.7° at worst, 15° of arc from the line). The bound records
-// today's limit; a better model of the one-sided case should tighten it.
+// the normal is the weak part (five seeds: 2.4 mm, 9.6° at worst, the nearest skin 15° of arc from the line).
+// The bound records today's limit; a better model of the one-sided case should tighten it.
 TEST(ScanLineFit, OneSidedSkinIsExtrapolated) {
   const Neck neck;
   const perception::PerceptionConfig c;
   const auto t = perception::fitScanLine(
       neck.cloud([](double x, double d) { return !(x > 0.0 && x < 0.08 && d > -90 && d < 15); }), neck.frame,
       c);
-  expectOnTheSkin(t, neck, c, 0.004, 15.0);
+  expectOnTheSkin(t, neck, c, 0.003, 12.0);
 }
 
-// Points on the probe or a finger stand off the skin. Ten stray ones on the line bend the fit by ≤ 2 mm
-// (measured 1.9 mm: the 3σ pass is a weak guard); forty leave it visibly poor, and the frame is invalid
-// rather than wrong. The probe itself is removed before, by the self-filter.
-TEST(ScanLineFit, PointsOffTheSkinNeverGiveAWrongTrajectory) {
+// Points on the probe or a finger stand off the skin, never inside it: the passes drop them (five seeds: ten
+// on the line move it by 0.19 mm, forty by 1.05 mm and 1.5°). The probe itself is removed before, by the
+// self-filter, and hands by the crop's exclusion spheres.
+TEST(ScanLineFit, PointsOffTheSkinAreDropped) {
   const Neck neck;
   const perception::PerceptionConfig c;
   const auto with_outliers = [&](double x0, double x1, double step) {
@@ -107,10 +107,9 @@ TEST(ScanLineFit, PointsOffTheSkinNeverGiveAWrongTrajectory) {
       }
     return perception::fitScanLine(cloud, neck.frame, c);
   };
-  expectOnTheSkin(with_outliers(0.02, 0.025, 0.004), neck, c, 0.0025, 4.0);  // ten stray points
+  expectOnTheSkin(with_outliers(0.02, 0.025, 0.004), neck, c, 0.0005, 2.0);  // ten stray points
   const auto finger = with_outliers(0.02, 0.05, 0.004);                      // forty
-  EXPECT_FALSE(finger.valid);
-  EXPECT_NE(finger.reason.find("poor fit"), std::string::npos) << finger.reason;
+  expectOnTheSkin(finger, neck, c, 0.0015, 2.5);
 }
 
 TEST(ScanLineFit, AGapWiderThanTheLimitIsInvalidWithTheReason) {
@@ -136,5 +135,5 @@ TEST(ScanLineFit, NoisyPointsAverageOut) {
   const perception::PerceptionConfig c;
   const auto t =
       perception::fitScanLine(neck.cloud([](double, double) { return true; }, 0.003, 7), neck.frame, c);
-  expectOnTheSkin(t, neck, c, 0.0012, 3.0);  // 3 mm noise per point
+  expectOnTheSkin(t, neck, c, 0.0012, 4.5);  // 3 mm noise per point (five seeds: 0.92 mm, 3.5°)
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <random>
 
@@ -77,4 +79,52 @@ TEST(ArmMjcf, MuJoCoDynamicsEqualTheControllersModel) {
   RecordProperty("bias_relative_error", ::testing::PrintToString(worst_bias));
   EXPECT_LT(worst_m, 1e-6);
   EXPECT_LT(worst_bias, 1e-6);
+}
+
+// The self-filter's volume covers every geom of the probe with the margin, so no probe point reaches the
+// neck cloud: points on the surfaces of the tip ball and the housing capsule as MuJoCo compiled them, pushed
+// out by just under the margin, all lie inside it; pushed out by more, none of the housing's does.
+TEST(ArmMjcf, ProbeVolumeCoversTheProbesGeoms) {
+  const auto model =
+      control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
+  const ArmWorld w(model.description());
+  ASSERT_NE(w.d, nullptr);
+  mj_kinematics(w.m, w.d);
+  const int tcp = mj_name2id(w.m, mjOBJ_SITE, sim::kTcpSite);
+  ASSERT_GE(tcp, 0);
+  Eigen::Isometry3d world_from_tcp = Eigen::Isometry3d::Identity();
+  world_from_tcp.translation() = Eigen::Map<const Eigen::Vector3d>(w.d->site_xpos + 3 * tcp);
+  world_from_tcp.linear() =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(w.d->site_xmat + 9 * tcp);
+  constexpr double kMargin = 0.005;
+  const auto volume = sim::probeVolume(model.description().tool, kMargin);
+  const auto covered = [&](const Eigen::Vector3d& p_world) {
+    const Eigen::Vector3d p = world_from_tcp.inverse() * p_world;
+    return std::any_of(volume.begin(), volume.end(), [&](const auto& c) { return c.contains(p); });
+  };
+  int checked = 0;
+  for (const char* name : {"probe_housing", sim::kProbeTipGeom}) {
+    const int g = mj_name2id(w.m, mjOBJ_GEOM, name);
+    ASSERT_GE(g, 0) << name;
+    const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(w.d->geom_xpos + 3 * g);
+    const Eigen::Vector3d axis(w.d->geom_xmat[9 * g + 2], w.d->geom_xmat[9 * g + 5],
+                               w.d->geom_xmat[9 * g + 8]);
+    const double r = w.m->geom_size[3 * g],
+                 half = w.m->geom_type[g] == mjGEOM_CAPSULE ? w.m->geom_size[3 * g + 1] : 0;
+    // Points on the geom's surface: rings along its axis and the two end caps' poles.
+    const Eigen::Vector3d e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+    for (double h = -half - r; h <= half + r + 1e-9; h += 0.002)
+      for (int k = 0; k < 24; ++k) {
+        const double along = std::clamp(h, -half, half), beyond = h - along;
+        const double ring = std::sqrt(std::max(0.0, r * r - beyond * beyond));
+        const double a = 2 * M_PI * k / 24;
+        const Eigen::Vector3d out = (h - along) * axis + ring * (std::cos(a) * e1 + std::sin(a) * e2);
+        const Eigen::Vector3d p = c + along * axis + out;
+        EXPECT_TRUE(covered(p + 0.99 * kMargin * out.normalized())) << name << " at h = " << h;
+        if (along == h)
+          EXPECT_FALSE(covered(p + 1.5 * kMargin * out.normalized())) << name << " at h = " << h;
+        ++checked;
+      }
+  }
+  EXPECT_GT(checked, 1000);
 }

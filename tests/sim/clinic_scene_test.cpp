@@ -49,6 +49,14 @@ TEST(NeckSurface, DistanceExitPointAndNormal) {
   // Along the front (semi_ap) axis.
   const auto front = s.exitPoint(axis_point, s.pose.linear() * Eigen::Vector3d(1, 0, 0));
   EXPECT_NEAR((*front - axis_point).norm(), s.semi_ap_m, 1e-12);
+  // From outside: the side where the exit point is, an end cap from above, and a miss.
+  const Eigen::Vector3d side = axis_point - 0.2 * dir;
+  EXPECT_NEAR(s.castRay(axis_point + 0.2 * dir, -2 * dir), (0.2 - s.semi_lateral_m) / 2, 1e-12);
+  EXPECT_NEAR(s.castRay(side, dir), 0.2 - s.semi_lateral_m, 1e-12);
+  const Eigen::Vector3d up = s.pose.linear() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d above = s.pose * Eigen::Vector3d(0.01, 0, s.z_max_m + 0.1);
+  EXPECT_NEAR(s.castRay(above, -up), 0.1, 1e-12);
+  EXPECT_EQ(s.castRay(above, up), -1);
 }
 
 TEST(ClinicScene, RaysHitTheNeckWhereTheTruthSaysItIs) {

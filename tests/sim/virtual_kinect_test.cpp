@@ -84,8 +84,10 @@ TEST(VirtualKinect, MeasuresOnlyVisibleNonGrazingPoints) {
   EXPECT_FALSE(r.cam.measures(r.scene, *back, nb));  // hidden behind the neck
 }
 
-// The tiled renderer casts each ray among the geoms its tile's cone can reach; every pixel must equal
-// MuJoCo's own mj_ray over all geoms, here with the arm (meshes) reaching across the neck.
+// The tiled renderer casts each ray among the geoms its tile's cone can reach, and meets the neck as the
+// exact surface its mesh approximates: off the neck every pixel equals MuJoCo's own mj_ray over all geoms,
+// on it they agree to the millimetre (the 96-sided mesh is ≤ 0.03 mm inside; only rounding can flip), here
+// with the arm reaching across the neck.
 TEST(VirtualKinect, TiledRenderEqualsMjRayOverAllGeoms) {
   const auto model =
       control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
@@ -103,7 +105,9 @@ TEST(VirtualKinect, TiledRenderEqualsMjRayOverAllGeoms) {
   const cv::Mat depth = cam.render(world.scene(), rng, true);
   const perception::RayTable rays(intr);
   const Eigen::Isometry3d pose = cam.worldFromCamera();
-  int compared = 0, arm = 0, differ = 0;
+  const mjModel* m = world.scene().mujocoModel();
+  const int arm_root = m->body_rootid[mj_name2id(m, mjOBJ_BODY, sim::kArmBaseBody)];
+  int off_neck = 0, on_neck = 0, arm = 0, off_differ = 0, on_flipped = 0, on_far = 0;
   for (int v = 0; v < depth.rows; ++v)
     for (int u = 0; u < depth.cols; ++u) {
       if (!rays.valid(u, v)) continue;
@@ -112,10 +116,20 @@ TEST(VirtualKinect, TiledRenderEqualsMjRayOverAllGeoms) {
                                              pose.linear() * rays.point(u, v, 1.0f).cast<double>(), &geom);
       // The renderer keeps depth as float before rounding to mm: compare through the same steps.
       const long want = t > 0 ? std::lround(static_cast<double>(static_cast<float>(t)) * 1000.0) : 0;
-      ++compared;
-      if (geom >= 0 && world.scene().mujocoModel()->geom_type[geom] == mjGEOM_MESH) ++arm;
-      if (depth.at<std::uint16_t>(v, u) != want) ++differ;
+      const long got = depth.at<std::uint16_t>(v, u);
+      if (geom >= 0 && m->body_rootid[m->geom_bodyid[geom]] == arm_root) ++arm;
+      if (world.scene().isNeckGeom(geom)) {
+        ++on_neck;
+        on_flipped += got != want;
+        on_far += std::abs(got - want) > 1;
+      } else {
+        ++off_neck;
+        off_differ += got != want;
+      }
     }
-  EXPECT_EQ(differ, 0) << "of " << compared;
-  EXPECT_GT(arm, 1000);  // the arm's and the neck's meshes are in the picture
+  EXPECT_EQ(off_differ, 0) << "of " << off_neck;
+  EXPECT_EQ(on_far, 0) << "of " << on_neck;
+  EXPECT_LT(on_flipped, on_neck / 20) << "of " << on_neck;  // measured: 46 of 1515
+  EXPECT_GT(on_neck, 1000);
+  EXPECT_GT(arm, 1000);  // the arm is in the picture
 }

@@ -21,7 +21,7 @@ struct CylinderCrop {
   // Points within exclusion_radius_m of these (other people's hands) are dropped.
   std::vector<Eigen::Vector3d> exclusions_m;
   double exclusion_radius_m = 0.0;
-  std::vector<ExclusionSphere> robot;  // and points inside these
+  std::vector<ExclusionCapsule> robot;  // and points inside these (the probe)
 
   bool contains(const Eigen::Vector3d& p) const;
   // Pixel rectangle that holds the cylinder's image, clipped to the image; empty if it is out of view.

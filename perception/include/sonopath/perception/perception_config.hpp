@@ -52,7 +52,7 @@ struct PerceptionConfig {
   // Fast path (scan_line_fit.hpp): half-sizes of the fit window along the neck and around it (arc length),
   // how far the nearest measured point may lie from a trajectory point, and the fewest points a fit takes.
   double fast_window_x_m = 0.02;
-  double fast_window_s_m = 0.045;
+  double fast_window_s_m = 0.06;
   double fast_max_gap_m = 0.025;
   int fast_min_points = 30;
 

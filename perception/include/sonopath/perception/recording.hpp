@@ -14,7 +14,7 @@
 #include "sonopath/perception/body.hpp"
 #include "sonopath/perception/colour_mode.hpp"
 #include "sonopath/perception/device_calibration.hpp"
-#include "sonopath/perception/exclusion_sphere.hpp"
+#include "sonopath/perception/exclusion_capsule.hpp"
 #include "sonopath/perception/recording_config.hpp"
 
 namespace sonopath::perception {
@@ -25,9 +25,9 @@ struct RecordingFrame {
   int index = 0;
   std::int64_t timestamp_usec = 0;  // device timestamp
   std::vector<Body> bodies;
-  cv::Mat depth_mm;                    // CV_16UC1 in mm, 0 = invalid; empty for point-cloud recordings
-  Cloud::Ptr cloud_m;                  // point-cloud recordings only: metres, depth-camera frame
-  std::vector<ExclusionSphere> robot;  // live and simulated frames: the probe's volume at capture
+  cv::Mat depth_mm;                     // CV_16UC1 in mm, 0 = invalid; empty for point-cloud recordings
+  Cloud::Ptr cloud_m;                   // point-cloud recordings only: metres, depth-camera frame
+  std::vector<ExclusionCapsule> robot;  // live and simulated frames: the probe's volume at capture
 };
 
 // A recording's colour camera: its mode, its intrinsics in that mode and where it sits relative to depth.

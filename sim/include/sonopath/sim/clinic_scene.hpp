@@ -27,6 +27,9 @@ struct NeckSurface {
   // Distance from a point to the (infinite) cylinder surface, and the inward unit normal at the closest
   // point.
   double distance(const Eigen::Vector3d& p_world, Eigen::Vector3d* inward_normal = nullptr) const;
+  // Distance along dir (in units of |dir|) to where the ray from `origin` (outside) first meets the closed
+  // neck — the cylinder between z_min and z_max and its two flat ends — or -1.
+  double castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
   // Where the ray from `origin` (inside) along `dir` leaves the surface; nullopt if it does not.
   std::optional<Eigen::Vector3d> exitPoint(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
 };
@@ -58,9 +61,10 @@ class ClinicScene {
   // most geoms miss, so casting among these alone gives the same depth far faster.
   std::vector<int> geomsInCone(const Eigen::Vector3d& origin, const Eigen::Vector3d& axis,
                                double half_angle_rad) const;
-  // castRay over `among` only (from geomsInCone): same result as castRay when the ray lies in that cone.
+  // castRay over `among` only (from geomsInCone), the same as castRay when the ray lies in that cone —
+  // except that the neck is `neck`, the exact surface its 96-sided mesh approximates (≤ 0.03 mm apart).
   double castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, const std::vector<int>& among,
-                 int* geom) const;
+                 const NeckSurface& neck, int* geom) const;
   bool isNeckGeom(int geom) const { return geom == neck_geom_; }
   // World position the camera looks at by default (slightly above NECK at rest).
   Eigen::Vector3d restNeck() const { return rest_neck_; }

@@ -4,12 +4,14 @@
 // sensor's errors: noise σ = sigma_at_1m·(Z / 1 m)², rounding to whole mm, dropped pixels at grazing angles,
 // and no return outside the depth mode's operating range. Chosen over the OpenGL renderer because rays give
 // exact depth through a distorted lens with no resampling. Rays go in 16×16-pixel tiles, each tested only
-// against the geoms its cone can reach (ClinicScene::geomsInCone): the depth equals mj_ray's over all geoms,
-// pixel for pixel (tested), at about half the cost.
+// against the geoms its cone can reach (ClinicScene::geomsInCone), and the neck is hit as the exact surface
+// (NeckSurface) its 96-sided mesh approximates: off the neck the depth equals mj_ray's over all geoms pixel
+// for pixel, on it to the millimetre (tested); a frame costs about a sixth of mj_ray per pixel.
 
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
 #include <random>
+#include <vector>
 
 #include "sonopath/perception/ray_table.hpp"
 #include "sonopath/sim/clinic_scene.hpp"
@@ -46,6 +48,13 @@ class VirtualKinect {
   Eigen::Isometry3d world_from_camera_;
   DepthNoise noise_;
   std::pair<double, double> range_m_;
+  struct Tile {
+    int u0, v0, u1, v1;  // pixels [u0, u1) × [v0, v1)
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    double half_angle_rad = 0;
+  };
+  std::vector<Tile> tiles_;                  // those with a valid pixel
+  std::vector<Eigen::Vector3d> directions_;  // per pixel, world frame, camera z = 1
 };
 
 }  // namespace sonopath::sim
