@@ -38,9 +38,9 @@ TEST(CarotidRestless, ScanningReachesThePapersFigures) {
   const auto& s = j["scanning"];
   EXPECT_GE(s["mean_fz_N"].get<double>(), 8.0);
   EXPECT_LE(s["mean_fz_N"].get<double>(), 12.0);
-  // The paper's a_f ≤ 0.3 is not reached yet: measured 0.31–0.35 (force ripple of ±1.5 N from perception's
-  // residual jitter at a 9.7 N mean; issue 5's note). This bound catches a regression to the ringing loop
-  // (0.46 unfiltered) until then.
+  // The paper's a_f ≤ 0.3 is not reached yet: measured 0.31–0.36 (force ripple from the skeleton's noise on
+  // the neck-axis joints, docs/simulation.md "What limits a_f"). This bound catches a regression to the
+  // ringing loop (0.46 unfiltered) until then.
   EXPECT_LE(s["max_af"].get<double>(), 0.4);
   EXPECT_LE(s["max_err_m"].get<double>(), 0.04);
   EXPECT_TRUE(j["progress_complete"].get<bool>()) << j["progress_max_s"];
