@@ -74,19 +74,28 @@ void drawAxes(cv::Mat& img, const Ortho& o, const core::ScanFrame& f, double len
   }
 }
 
+// The neck cloud a frame's result holds: MLS-smoothed (reference pipeline) or, from the fast path, which
+// smooths nothing, the cropped measurement itself.
+std::vector<Eigen::Vector3d> neckPoints(const perception::FrameResult& r) {
+  std::vector<Eigen::Vector3d> out;
+  if (r.neck_smoothed && !r.neck_smoothed->empty()) {
+    for (const auto& p : r.neck_smoothed->points) out.push_back(p.getVector3fMap().cast<double>());
+  } else if (r.neck_raw) {
+    for (const auto& p : r.neck_raw->points) out.push_back(p.getVector3fMap().cast<double>());
+  }
+  return out;
+}
+
 void drawCloudPanel(cv::Mat& img, const Ortho& o, const perception::FrameResult& r,
-                    const std::string& title) {
+                    const std::vector<Eigen::Vector3d>& cloud, const std::string& title) {
   // Shade by depth along the view so the surface's shape reads.
   double dmin = 1e9, dmax = -1e9;
-  for (const auto& p : r.neck_smoothed->points) {
-    const double d = o.depth(p.getVector3fMap().cast<double>());
+  for (const auto& q : cloud) {
+    const double d = o.depth(q);
     dmin = std::min(dmin, d), dmax = std::max(dmax, d);
   }
   std::vector<std::pair<double, cv::Point2d>> pts;
-  for (const auto& p : r.neck_smoothed->points) {
-    const Eigen::Vector3d q = p.getVector3fMap().cast<double>();
-    pts.emplace_back(o.depth(q), o(q));
-  }
+  for (const auto& q : cloud) pts.emplace_back(o.depth(q), o(q));
   std::sort(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.first > b.first; });  // far first
   for (const auto& [d, px] : pts) {
     const int g = static_cast<int>(230 - 170 * (d - dmin) / std::max(dmax - dmin, 1e-6));
@@ -228,21 +237,23 @@ void drawColourOverlay(const std::string& path, const cv::Mat& colour_bgr,
 void drawNeckCloud(const std::string& path, const perception::FrameResult& r) {
   constexpr int kPanel = 520;
   cv::Mat img(kPanel, 2 * kPanel, CV_8UC3, cv::Scalar(30, 30, 30));
-  if (!r.neck_smoothed || r.neck_smoothed->empty()) {
+  const auto cloud = neckPoints(r);
+  if (cloud.empty()) {
     label(img, "no neck cloud: " + r.trajectory.reason, {10, 40});
     save(path, img);
     return;
   }
+  const std::string kind = r.neck_smoothed && !r.neck_smoothed->empty() ? "" : "unsmoothed, ";
   const auto& f = r.trajectory.frame;
   const Eigen::Vector3d centre = f.toParent({0.04, 0, 0});
   constexpr double kScale = 2600;  // px per m
   const Eigen::Vector3d x = f.rotation.col(0), y = f.rotation.col(1);
   cv::Mat left = img(cv::Rect(0, 0, kPanel, kPanel)), right = img(cv::Rect(kPanel, 0, kPanel, kPanel));
   // Side view: at the scan site from outside (along −y), neck axis up. Top view: down the neck, y up.
-  drawCloudPanel(left, Ortho(-y, x, centre, kScale, {kPanel / 2, kPanel / 2}), r,
-                 "side view (toward the artery, neck axis up)");
-  drawCloudPanel(right, Ortho(-x, y, f.origin_m, kScale, {kPanel / 2, kPanel / 2}), r,
-                 "top view (down the neck, y up)");
+  drawCloudPanel(left, Ortho(-y, x, centre, kScale, {kPanel / 2, kPanel / 2}), r, cloud,
+                 kind + "side view (toward the artery, axis up)");
+  drawCloudPanel(right, Ortho(-x, y, f.origin_m, kScale, {kPanel / 2, kPanel / 2}), r, cloud,
+                 kind + "top view (down the neck, y up)");
   label(img, "red: skin trajectory, magenta: probe 3 cm under the skin, orange: inward normals; 1 cm = 26 px",
         {10, kPanel - 12}, 0.45);
   save(path, img);
@@ -276,9 +287,7 @@ void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::S
   o /= static_cast<double>(valid.size());
   cv::Mat left = img(cv::Rect(0, 0, kPanel, kPanel));
   const Ortho ortho(-x, o, o, 2600, {kPanel / 2, kPanel / 2});  // down the neck, the camera at the bottom
-  if (reference.neck_smoothed)
-    for (const auto& p : reference.neck_smoothed->points)
-      cv::circle(left, ortho(p.getVector3fMap().cast<double>()), 1, kGrey, -1);
+  for (const auto& p : neckPoints(reference)) cv::circle(left, ortho(p), 1, kGrey, -1);
   for (const auto* f : valid) {
     std::vector<cv::Point2d> pts;
     for (const auto& p : f->skin_points_m) pts.push_back(ortho(p));

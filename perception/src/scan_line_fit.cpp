@@ -126,7 +126,9 @@ BuiltTrajectory fitScanLine(const Cloud& neck, const core::ScanFrame& frame, con
       return out;
     }
     // Reweighting by hand: refit without the points far off the last fit, from the whole window each time so
-    // that a point wrongly dropped early comes back.
+    // that a point wrongly dropped early comes back. Nothing the camera sees lies inside the skin, while the
+    // probe, fingers and hair stand outside it: points outside (e < 0) go beyond reject_m, inside beyond
+    // twice that.
     LocalFit fit = fitWindow(window, x, wx, ws);
     for (int pass = 0; pass < kRejectPasses && fit.solved; ++pass) {
       const double reject_m = std::max(kRejectSigmas * fit.rms_m, kRejectFloor_m);

@@ -326,7 +326,9 @@ std::vector<int> ClinicScene::geomsInCone(const Eigen::Vector3d& origin, const E
       continue;
     }
     const Eigen::Vector3d to_centre = Eigen::Map<const Eigen::Vector3d>(data_->geom_xpos + 3 * g) - origin;
-    const double dist = to_centre.norm(), radius = model_->geom_rbound[g];
+    // 1 mm beyond the bounding sphere: the neck's exact surface bulges ≤ 0.03 mm past its mesh's, and a geom
+    // tested needlessly costs time, never a wrong depth.
+    const double dist = to_centre.norm(), radius = model_->geom_rbound[g] + 0.001;
     if (dist <= radius) {
       out.push_back(g);
       continue;

@@ -102,6 +102,19 @@ TEST(Cli, BundledSampleIsWhatTheDemoProcesses) {
   EXPECT_EQ(eval["false_valid_frames"], 0);
   EXPECT_GT(eval["valid_frames"].get<int>(), 30);
   EXPECT_LT(eval["skin_rms_mm"].get<double>(), 1.5);
+
+  // The fast path on the same sample (measured: 54 valid of 60, skin 0.17 mm RMS, the reference 47), with its
+  // neck picture drawn from the unsmoothed cloud.
+  const auto fast = (dir.path() / "fast").string();
+  r = run("process " + sample + " --out " + fast + " --set perception.method=fast");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run("evaluate " + fast + " --truth " + sample + "/ground_truth.json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto fast_eval = nlohmann::json::parse(sonopath::test::readText(fs::path(fast) / "evaluation.json"));
+  EXPECT_GE(fast_eval["valid_frames"].get<int>(), eval["valid_frames"].get<int>());
+  EXPECT_LT(fast_eval["skin_rms_mm"].get<double>(), 1.5);
+  EXPECT_EQ(cv::imread((fs::path(fast) / "neck_cloud.png").string()).cols, 1040);
+  EXPECT_EQ(run("process " + sample + " --out " + fast + " --set perception.method=quick").code, 2);
 }
 
 // The real Azure Kinect file as it comes from k4arecorder: processed straight from the .mkv (no person in it:

@@ -7,7 +7,8 @@
 // fixed to the scan line — gives the skin point (x_i, r, 0) and the inward normal from the fit's slopes.
 // The window is wide in s so that it bridges the strip the probe and arm hide on the scan line: the skin
 // beside the probe carries the fit across, one-sided if need be, up to fast_max_gap_m from the nearest
-// measured point. Points off the fit by more than 3σ (probe, fingers, hair) are dropped and the fit repeated.
+// measured point. Three outlier passes drop the points far off the fit (2.5σ, at least 1.5 mm; twice that
+// inside the skin, since the probe, fingers and hair stand outside it).
 
 #include "sonopath/core/scan_frame.hpp"
 #include "sonopath/perception/perception_config.hpp"
