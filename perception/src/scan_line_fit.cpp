@@ -3,7 +3,8 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include "millimetres.hpp"
 
 namespace sonopath::perception {
 
@@ -68,13 +69,6 @@ double residual(const LocalFit& f, const Sample& p, double x0, double wx, double
   return f.c.dot(basis((p.x - x0) / wx, p.s / ws)) - p.r;
 }
 
-std::string mm(double m) {
-  std::ostringstream s;
-  s.precision(1);
-  s << std::fixed << m * 1e3 << " mm";
-  return s.str();
-}
-
 }  // namespace
 
 BuiltTrajectory fitScanLine(const Cloud& neck, const core::ScanFrame& frame, const PerceptionConfig& c) {
@@ -105,7 +99,7 @@ BuiltTrajectory fitScanLine(const Cloud& neck, const core::ScanFrame& frame, con
   const Eigen::Vector3d axis = frame.rotation.col(0);
   std::vector<Sample> window, kept;
   for (int i = 0; i < c.traj_points; ++i) {
-    const double x = c.traj_x_start_m + (c.traj_x_end_m - c.traj_x_start_m) * i / (c.traj_points - 1);
+    const double x = c.trajectoryX(i);
     window.clear();
     double gap2 = 1e9;
     const auto lo =
@@ -150,9 +144,7 @@ BuiltTrajectory fitScanLine(const Cloud& neck, const core::ScanFrame& frame, con
     const double r = fit.c[0], r_x = fit.c[1] / wx, r_theta = fit.c[2] / ws * r_bar;
     const Eigen::Vector3d skin = frame.toParent({x, r, 0});
     const Eigen::Vector3d n = (frame.rotation * Eigen::Vector3d(r * r_x, -r, r_theta)).normalized();
-    out.skin_points_m.push_back(skin);
-    out.normals.push_back(n);
-    out.poses.push_back(core::probePoseAt(skin, n, axis, c.depth_under_skin_m));
+    out.add(skin, n, axis, c.depth_under_skin_m);
   }
   out.valid = true;
   return out;

@@ -5,18 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <sstream>
+
+#include "millimetres.hpp"
 
 namespace sonopath::perception {
 
 namespace {
-
-std::string mm(double m) {
-  std::ostringstream s;
-  s.precision(1);
-  s << std::fixed << m * 1e3 << " mm";
-  return s.str();
-}
 
 // Candidate skin points at scan-frame abscissa x: every slice segment crossing x on the +y side.
 std::vector<Eigen::Vector3d> branchCandidates(const std::vector<std::vector<Eigen::Vector3d>>& local_lines,
@@ -59,7 +53,7 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
 
   const Eigen::Vector3d axis = frame.rotation.col(0);
   for (int i = 0; i < c.traj_points; ++i) {
-    const double x = c.traj_x_start_m + (c.traj_x_end_m - c.traj_x_start_m) * i / (c.traj_points - 1);
+    const double x = c.trajectoryX(i);
     // The reconstruction may bridge gaps with triangles that no measurement supports (under the chin, across
     // a hole): of the crossings, take the one closest to the measured surface.
     std::optional<Eigen::Vector3d> local_point;
@@ -97,9 +91,7 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
       return out;
     }
     n.normalize();
-    out.skin_points_m.push_back(skin);
-    out.normals.push_back(n);
-    out.poses.push_back(core::probePoseAt(skin, n, axis, c.depth_under_skin_m));
+    out.add(skin, n, axis, c.depth_under_skin_m);
   }
   out.valid = true;
   return out;

@@ -61,6 +61,11 @@ struct PerceptionConfig {
   double max_surface_gap_m = 0.006;  // skin point farther than this from any measured point → occluded
   double max_fit_rms_m = 0.004;      // MLS projection residual (fast path: the fit's weighted RMS)
 
+  // Scan-frame abscissa of trajectory point i: traj_points evenly spaced over [traj_x_start, traj_x_end].
+  double trajectoryX(int i) const {
+    return traj_x_start_m + (traj_x_end_m - traj_x_start_m) * i / (traj_points - 1);
+  }
+
   static PerceptionConfig fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
 };
 

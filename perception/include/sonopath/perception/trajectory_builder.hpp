@@ -20,6 +20,14 @@ struct BuiltTrajectory {
   std::vector<Eigen::Vector3d> skin_points_m;
   std::vector<Eigen::Vector3d> normals;
   std::vector<core::ProbePose> poses;
+
+  // One trajectory point: the skin, its inward unit normal and the probe pose depth_m under it.
+  void add(const Eigen::Vector3d& skin_m, const Eigen::Vector3d& inward_normal,
+           const Eigen::Vector3d& neck_axis, double depth_m) {
+    skin_points_m.push_back(skin_m);
+    normals.push_back(inward_normal);
+    poses.push_back(core::probePoseAt(skin_m, inward_normal, neck_axis, depth_m));
+  }
 };
 
 BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& smoothed,
