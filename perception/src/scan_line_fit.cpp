@@ -111,13 +111,13 @@ BuiltTrajectory fitScanLine(const Cloud& neck, const core::ScanFrame& frame, con
       }
     const std::string at = "artery side not measured at x = " + mm(x) + ": ";
     if (static_cast<int>(window.size()) < c.fast_min_points) {
-      out.reason = at + std::to_string(window.size()) + " points in the fit window (occluded or out of view)";
-      return out;
+      out.miss(at + std::to_string(window.size()) + " points in the fit window (occluded or out of view)");
+      continue;
     }
     if (std::sqrt(gap2) > c.fast_max_gap_m) {
-      out.reason = at + "nearest measurement " + mm(std::sqrt(gap2)) + " away, limit " +
-                   mm(c.fast_max_gap_m) + " (occluded)";
-      return out;
+      out.miss(at + "nearest measurement " + mm(std::sqrt(gap2)) + " away, limit " + mm(c.fast_max_gap_m) +
+               " (occluded)");
+      continue;
     }
     // Reweighting by hand: refit without the points far off the last fit, from the whole window each time so
     // that a point wrongly dropped early comes back. Nothing the camera sees lies inside the skin, while the
@@ -133,12 +133,12 @@ BuiltTrajectory fitScanLine(const Cloud& neck, const core::ScanFrame& frame, con
       fit = fitWindow(kept, x, wx, ws);
     }
     if (!fit.solved) {
-      out.reason = at + "the points there do not determine the skin's shape";
-      return out;
+      out.miss(at + "the points there do not determine the skin's shape");
+      continue;
     }
     if (fit.rms_m > c.max_fit_rms_m) {
-      out.reason = at + "poor fit, " + mm(fit.rms_m) + " RMS (limit " + mm(c.max_fit_rms_m) + ")";
-      return out;
+      out.miss(at + "poor fit, " + mm(fit.rms_m) + " RMS (limit " + mm(c.max_fit_rms_m) + ")");
+      continue;
     }
     // Skin P(x, θ) = (x, r cos θ, r sin θ); at θ = 0, P_x × P_θ = (r r_x, −r, r_θ) points inward.
     const double r = fit.c[0], r_x = fit.c[1] / wx, r_theta = fit.c[2] / ws * r_bar;
@@ -146,7 +146,7 @@ BuiltTrajectory fitScanLine(const Cloud& neck, const core::ScanFrame& frame, con
     const Eigen::Vector3d n = (frame.rotation * Eigen::Vector3d(r * r_x, -r, r_theta)).normalized();
     out.add(skin, n, axis, c.depth_under_skin_m);
   }
-  out.valid = true;
+  out.finish();
   return out;
 }
 

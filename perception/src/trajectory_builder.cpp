@@ -64,15 +64,13 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
       if (tree.nearestKSearch(q, 1, idx, d2) > 0 && d2[0] < gap2) gap2 = d2[0], local_point = cand;
     }
     if (!local_point) {
-      out.reason =
-          "artery side not measured at x = " + mm(x) + ": no surface there (occluded or out of view)";
-      return out;
+      out.miss("artery side not measured at x = " + mm(x) + ": no surface there (occluded or out of view)");
+      continue;
     }
     if (std::sqrt(gap2) > c.max_surface_gap_m) {
-      out.reason = "artery side not measured at x = " + mm(x) + ": nearest measurement " +
-                   mm(std::sqrt(gap2)) + " away, limit " + mm(c.max_surface_gap_m) +
-                   " (occluded or out of view)";
-      return out;
+      out.miss("artery side not measured at x = " + mm(x) + ": nearest measurement " + mm(std::sqrt(gap2)) +
+               " away, limit " + mm(c.max_surface_gap_m) + " (occluded or out of view)");
+      continue;
     }
     const Eigen::Vector3d skin = frame.toParent(*local_point);
     pcl::PointNormal q;
@@ -87,13 +85,13 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
       n += nj.dot(to_axis) < 0 ? -nj : nj;
     }
     if (!(n.norm() > 1e-9)) {
-      out.reason = "no surface normal at x = " + mm(x);
-      return out;
+      out.miss("no surface normal at x = " + mm(x));
+      continue;
     }
     n.normalize();
     out.add(skin, n, axis, c.depth_under_skin_m);
   }
-  out.valid = true;
+  out.finish();
   return out;
 }
 

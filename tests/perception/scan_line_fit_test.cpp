@@ -123,6 +123,33 @@ TEST(ScanLineFit, AGapWiderThanTheLimitIsInvalidWithTheReason) {
   EXPECT_TRUE(t.skin_points_m.empty());
 }
 
+// The frame anchor still gets the skin where it was measured when an abscissa in the middle is hidden.
+TEST(ScanLineFit, AHiddenStretchLeavesTheRestMeasured) {
+  const Neck neck;
+  const perception::PerceptionConfig c;
+  const auto t = perception::fitScanLine(
+      neck.cloud([](double x, double d) { return !(x > 0.0 && x < 0.08 && std::abs(d) < 45); }), neck.frame,
+      c);
+  EXPECT_FALSE(t.valid);
+  EXPECT_NE(t.reason.find("nearest measurement"), std::string::npos) << t.reason;
+  EXPECT_TRUE(t.poses.empty());
+  ASSERT_EQ(static_cast<int>(t.measured_skin_m.size()), c.traj_points);
+  int missed = 0;
+  for (int i = 0; i < c.traj_points; ++i) {
+    if (!t.measured_skin_m[i].allFinite()) {
+      ++missed;
+      // Only inside the hole (x 0 to 80 mm), less what its edges bridge.
+      EXPECT_GT(c.trajectoryX(i), 0.02);
+      EXPECT_LT(c.trajectoryX(i), 0.065);
+      continue;
+    }
+    EXPECT_LT((t.measured_skin_m[i] - neck.skin(c.trajectoryX(i))).norm(), 0.002)
+        << "x = " << c.trajectoryX(i);
+  }
+  EXPECT_GT(missed, 10);
+  EXPECT_LT(missed, c.traj_points - 20);
+}
+
 TEST(ScanLineFit, NoNeckIsInvalid) {
   const perception::PerceptionConfig c;
   const auto t = perception::fitScanLine(perception::Cloud{}, core::ScanFrame{}, c);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "sonopath/perception/trajectory_builder.hpp"
 
 using namespace sonopath;
@@ -84,9 +86,18 @@ TEST(TrajectoryBuilder, HoleInTheMeasuredSurfaceIsOccluded) {
   for (const auto& p : full.points)
     if ((p.getVector3fMap().cast<double>() - frame.toParent({0.04, 0.06, 0})).norm() > 0.025)
       holed.push_back(p);
-  const auto t = buildTrajectory(sliceSurface(holed, frame), holed, frame, PerceptionConfig{});
+  const PerceptionConfig c;
+  const auto t = buildTrajectory(sliceSurface(holed, frame), holed, frame, c);
   EXPECT_FALSE(t.valid);
   EXPECT_FALSE(t.reason.empty());
+  EXPECT_TRUE(t.poses.empty());
+  // Around the hole the skin is missing; on either side it is measured (the frame anchor's input).
+  ASSERT_EQ(static_cast<int>(t.measured_skin_m.size()), c.traj_points);
+  EXPECT_FALSE(t.measured_skin_m.front().hasNaN());
+  EXPECT_FALSE(t.measured_skin_m.back().hasNaN());
+  const auto hidden = std::count_if(t.measured_skin_m.begin(), t.measured_skin_m.end(),
+                                    [](const Eigen::Vector3d& p) { return p.hasNaN(); });
+  EXPECT_GT(hidden, 0);
 }
 
 TEST(TrajectoryBuilder, ArterySideOutOfView) {

@@ -3,6 +3,7 @@
 // evenly spaced x in [x_start, x_end] of the scan frame, take inward unit normals from the MLS normals around
 // each skin point, and place the desired probe poses depth_under_skin below the skin.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,13 +21,31 @@ struct BuiltTrajectory {
   std::vector<Eigen::Vector3d> skin_points_m;
   std::vector<Eigen::Vector3d> normals;
   std::vector<core::ProbePose> poses;
+  // The skin at every abscissa, NaN where it was not measured — also when the trajectory as a whole is
+  // invalid (then skin_points_m, normals and poses are empty): the frame anchor's input
+  // (scan_frame_anchor.hpp). Empty when nothing was measured.
+  std::vector<Eigen::Vector3d> measured_skin_m;
 
   // One trajectory point: the skin, its inward unit normal and the probe pose depth_m under it.
   void add(const Eigen::Vector3d& skin_m, const Eigen::Vector3d& inward_normal,
            const Eigen::Vector3d& neck_axis, double depth_m) {
+    measured_skin_m.push_back(skin_m);
     skin_points_m.push_back(skin_m);
     normals.push_back(inward_normal);
     poses.push_back(core::probePoseAt(skin_m, inward_normal, neck_axis, depth_m));
+  }
+  // An abscissa that could not be measured; the first one missed gives the reason.
+  void miss(std::string why) {
+    if (reason.empty()) reason = std::move(why);
+    measured_skin_m.push_back(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  }
+  // After the last abscissa: valid when none was missed, and only then with poses.
+  void finish() {
+    valid = reason.empty();
+    if (valid) return;
+    skin_points_m.clear();
+    normals.clear();
+    poses.clear();
   }
 };
 
