@@ -69,6 +69,8 @@ perception:
     face_accel_mps2: 0.5  # NOSE, EYEs, EARs: follow a head turn (≈ 30 ms behind a 63°/s turn)
     reset_s: 0.5        # a gap this long restarts the filter
     settle_frames: 5    # a frame is valid once this many have been filtered since a (re)start
+  frame_anchor:         # the skin on the scan line holds the frame's origin along y (docs/conventions.md)
+    time_constant_s: 2.0  # the skeleton places the origin over this time, the skin faster; 0: skeleton only
   crop:                 # cylinder about NECK→HEAD, scan-frame coordinates
     radius_m: 0.10
     x_min_m: -0.03

@@ -32,6 +32,7 @@ NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsic
       rays_(intrinsics),
       recording_(recording),
       estimator_(config, recording.artery_side),
+      anchor_(config.anchor_time_constant_s, config.filter_reset_s),
       mls_(config.mls_radius_m, config.mls_order) {}
 
 FrameResult NeckPipeline::process(const RecordingFrame& frame) {
@@ -40,13 +41,16 @@ FrameResult NeckPipeline::process(const RecordingFrame& frame) {
   t.index = frame.index;
   t.timestamp_usec = frame.timestamp_usec;
   Stopwatch total, watch;
+  std::vector<Eigen::Vector3d> measured_skin;  // the frame anchor's input, per abscissa
   const auto finish = [&](std::string reason) {
     t.valid = reason.empty();
     t.reason = std::move(reason);
+    if (t.frame_valid) t.frame = anchor_.update(t.frame, measured_skin, frame.timestamp_usec);
     r.times.total_ms = total.lapMs();
     return r;
   };
   const auto finishWith = [&](BuiltTrajectory built) {
+    measured_skin = std::move(built.measured_skin_m);
     if (!built.valid) return finish(built.reason);
     t.skin_points_m = std::move(built.skin_points_m);
     t.normals = std::move(built.normals);
@@ -58,6 +62,7 @@ FrameResult NeckPipeline::process(const RecordingFrame& frame) {
   t.hands_m = otherHands(frame.bodies, r.roles);
   if (!r.roles.patient) {
     estimator_.reset();
+    anchor_.reset();
     return finish("no patient");
   }
   const auto scan_frame = estimator_.update(frame.bodies[*r.roles.patient], frame.timestamp_usec);

@@ -38,10 +38,11 @@ TEST(CarotidRestless, ScanningReachesThePapersFigures) {
   const auto& s = j["scanning"];
   EXPECT_GE(s["mean_fz_N"].get<double>(), 8.0);
   EXPECT_LE(s["mean_fz_N"].get<double>(), 12.0);
-  // The paper's a_f ≤ 0.3 is not reached yet: measured 0.31–0.36 (force ripple from the skeleton's noise on
-  // the neck-axis joints, docs/simulation.md "What limits a_f"). This bound catches a regression to the
-  // ringing loop (0.46 unfiltered) until then.
-  EXPECT_LE(s["max_af"].get<double>(), 0.4);
+  // The paper's a_f ≤ 0.3 is not reached everywhere yet: 0.34 on this seed (0.30–0.35 over five), at the head
+  // turns while the arm hides the neck from the camera; ≤ 0.25 while the neck is seen (docs/simulation.md
+  // "What limits a_f"; Cli.FrameAnchorSteadiesTheScanningForce holds that part to ≤ 0.3). This bound
+  // catches a regression to the skeleton's wander (0.36) or the ringing loop (0.46 unfiltered) until then.
+  EXPECT_LE(s["max_af"].get<double>(), 0.36);
   EXPECT_LE(s["max_err_m"].get<double>(), 0.04);
   EXPECT_TRUE(j["progress_complete"].get<bool>()) << j["progress_max_s"];
 }

@@ -6,9 +6,11 @@
 #include <pcl/io/ply_io.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "recording_fixture.hpp"
 #include "run_command.hpp"
@@ -268,6 +270,52 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
                 " --set simulation.sensor.force_noise_N=-1")
                 .code,
             2);
+}
+
+namespace {
+
+// Standard deviation of ᴱf_z over the scanning cycles after t0_s, from a run's log.csv.
+double scanningForceSpreadN(const fs::path& log_csv, double t0_s) {
+  std::istringstream in(sonopath::test::readText(log_csv));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t t_col = column("t_s"), mode_col = column("mode"), fz_col = column("fz_N");
+  double n = 0, sum = 0, sum2 = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    for (std::istringstream row(line); std::getline(row, line, ',');) f.push_back(line);
+    // (getline drops an empty last field: the flags column is often empty)
+    if (f.size() <= std::max({t_col, mode_col, fz_col}) || f[mode_col] != "scanning" ||
+        std::stod(f[t_col]) < t0_s)
+      continue;
+    const double fz = std::stod(f[fz_col]);
+    ++n, sum += fz, sum2 += fz * fz;
+  }
+  return n > 1 ? std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n))) : -1.0;
+}
+
+}  // namespace
+
+// The frame anchor (scan_frame_anchor.hpp) in the loop: the same still patient with and without it. The
+// skeleton's wander no longer reaches the force (measured ᴱf_z spread 0.27 against 0.60 N, max a_f 0.25
+// against 0.32, the paper's ≤ 0.3 reached only with it).
+TEST(Cli, FrameAnchorSteadiesTheScanningForce) {
+  TempDir dir;
+  const auto on = dir.path() / "anchored", off = dir.path() / "skeleton";
+  const std::string scan = "simulate --scenario approach_only --duration 20 --out ";
+  ASSERT_EQ(run(scan + on.string()).code, 0);
+  ASSERT_EQ(run(scan + off.string() + " --set perception.frame_anchor.time_constant_s=0").code, 0);
+  const double spread_on = scanningForceSpreadN(on / "log.csv", 10.0);
+  const double spread_off = scanningForceSpreadN(off / "log.csv", 10.0);
+  ASSERT_GT(spread_on, 0.0);
+  EXPECT_LT(spread_on, 0.7 * spread_off) << spread_on << " vs " << spread_off << " N";
+  const auto summary = nlohmann::json::parse(sonopath::test::readText(on / "summary.json"));
+  EXPECT_LE(summary["scanning"]["max_af"].get<double>(), 0.3);
 }
 
 int main(int argc, char** argv) {

@@ -25,6 +25,7 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
   EXPECT_EQ(c.method, perception::PerceptionMethod::Reference);  // `process` runs the paper's pipeline
   EXPECT_DOUBLE_EQ(c.fast_window_s_m, builtin.fast_window_s_m);
   EXPECT_DOUBLE_EQ(c.fast_max_gap_m, builtin.fast_max_gap_m);
+  EXPECT_DOUBLE_EQ(c.anchor_time_constant_s, builtin.anchor_time_constant_s);
 }
 
 TEST(PerceptionConfig, RejectsInconsistentSettings) {
@@ -38,6 +39,10 @@ TEST(PerceptionConfig, RejectsInconsistentSettings) {
   EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
   t = core::ConfigTree::fromString("perception:\n  fast:\n    min_points: 5\n", "bad.yaml");
   EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString("perception:\n  frame_anchor:\n    time_constant_s: -1\n", "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString("perception:\n  frame_anchor:\n    time_constant_s: 0\n", "ok.yaml");
+  EXPECT_EQ(perception::PerceptionConfig::fromConfig(t).anchor_time_constant_s, 0.0);  // the skeleton's frame
   t = core::ConfigTree::fromString("perception:\n  method: quick\n", "bad.yaml");
   try {
     perception::PerceptionConfig::fromConfig(t);

@@ -1,7 +1,8 @@
 #pragma once
 // The reference perception pipeline, one frame at a time (paper "3D Vision"): patient → filtered scan frame →
-// cylinder crop → PCL MLS → CGAL surface ∩ XY plane → trajectory. A frame that cannot give a trustworthy
-// trajectory is marked invalid with a reason, never given a wrong one.
+// cylinder crop → PCL MLS → CGAL surface ∩ XY plane → trajectory (or the fast path's scan-line fit) → the
+// frame's origin anchored to that skin. A frame that cannot give a trustworthy trajectory is marked invalid
+// with a reason, never given a wrong one.
 
 #include <memory>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/perception/ray_table.hpp"
 #include "sonopath/perception/recording.hpp"
+#include "sonopath/perception/scan_frame_anchor.hpp"
 #include "sonopath/perception/scan_frame_estimator.hpp"
 #include "sonopath/perception/surface_slicer.hpp"
 
@@ -49,6 +51,7 @@ class NeckPipeline {
   RayTable rays_;
   RecordingConfig recording_;
   ScanFrameEstimator estimator_;
+  ScanFrameAnchor anchor_;
   MlsSmoother mls_;
 };
 

@@ -31,6 +31,9 @@ struct PerceptionConfig {
   double face_accel_mps2 = 0.5;
   double filter_reset_s = 0.5;   // a gap longer than this restarts the filter
   int filter_settle_frames = 5;  // frames to filter after a (re)start before the frame is trusted
+  // Frame anchor (scan_frame_anchor.hpp): over this time the skeleton places the origin along y, faster the
+  // skin measured on the scan line; 0 keeps the skeleton's origin.
+  double anchor_time_constant_s = 2.0;
 
   // Cylinder fixed to the skeleton, in scan-frame coordinates (x along NECK→HEAD).
   double crop_radius_m = 0.10;
