@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "recording_fixture.hpp"
 #include "run_command.hpp"
@@ -30,6 +31,33 @@ sonopath::test::CommandResult run(const std::string& args) {
     return {};
   }
   return sonopath::test::runCommand(g_binary + " " + args);
+}
+
+// Standard deviation of ᴱf_z over the scanning cycles after t0_s, from a run's log.csv.
+double scanningForceSpreadN(const fs::path& log_csv, double t0_s) {
+  std::istringstream in(sonopath::test::readText(log_csv));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error(log_csv.string() + " has no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t t_col = column("t_s"), mode_col = column("mode"), fz_col = column("fz_N");
+  double n = 0, sum = 0, sum2 = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    for (std::istringstream row(line); std::getline(row, line, ',');) f.push_back(line);
+    // (getline drops an empty last field: the flags column is often empty)
+    if (f.size() <= std::max({t_col, mode_col, fz_col}) || f[mode_col] != "scanning" ||
+        std::stod(f[t_col]) < t0_s)
+      continue;
+    const double fz = std::stod(f[fz_col]);
+    ++n, sum += fz, sum2 += fz * fz;
+  }
+  return n > 1 ? std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n))) : -1.0;
 }
 
 }  // namespace
@@ -271,35 +299,6 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
                 .code,
             2);
 }
-
-namespace {
-
-// Standard deviation of ᴱf_z over the scanning cycles after t0_s, from a run's log.csv.
-double scanningForceSpreadN(const fs::path& log_csv, double t0_s) {
-  std::istringstream in(sonopath::test::readText(log_csv));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
-  const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const std::size_t t_col = column("t_s"), mode_col = column("mode"), fz_col = column("fz_N");
-  double n = 0, sum = 0, sum2 = 0;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    for (std::istringstream row(line); std::getline(row, line, ',');) f.push_back(line);
-    // (getline drops an empty last field: the flags column is often empty)
-    if (f.size() <= std::max({t_col, mode_col, fz_col}) || f[mode_col] != "scanning" ||
-        std::stod(f[t_col]) < t0_s)
-      continue;
-    const double fz = std::stod(f[fz_col]);
-    ++n, sum += fz, sum2 += fz * fz;
-  }
-  return n > 1 ? std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n))) : -1.0;
-}
-
-}  // namespace
 
 // The frame anchor (scan_frame_anchor.hpp) in the loop: the same still patient with and without it. The
 // skeleton's wander no longer reaches the force (measured ᴱf_z spread 0.27 against 0.60 N, max a_f 0.25
