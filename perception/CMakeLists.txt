@@ -17,6 +17,7 @@ sonopath_module(perception
   src/ray_table.cpp
   src/recording.cpp
   src/recording_config.cpp
+  src/rigid_segment.cpp
   src/scan_frame_anchor.cpp
   src/scan_frame_estimator.cpp
   src/scan_line_fit.cpp

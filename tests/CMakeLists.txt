@@ -30,6 +30,7 @@ sonopath_test(perception_tests
     perception/mls_smoother_test.cpp
     perception/patient_selector_test.cpp
     perception/perception_config_test.cpp
+    perception/rigid_segment_test.cpp
     perception/scan_frame_anchor_test.cpp
     perception/scan_frame_estimator_test.cpp
     perception/scan_line_fit_test.cpp

@@ -69,6 +69,10 @@ perception:
     face_accel_mps2: 0.5  # NOSE, EYEs, EARs: follow a head turn (≈ 30 ms behind a 63°/s turn)
     reset_s: 0.5        # a gap this long restarts the filter
     settle_frames: 5    # a frame is valid once this many have been filtered since a (re)start
+  rigid_segments:       # upper torso (NECK, SPINE_CHEST, CLAVICLEs, SHOULDERs) and head (HEAD, face) fitted
+                        # as rigid bodies before the joint filter (docs/conventions.md)
+    shape_time_constant_s: 5.0          # their shapes are learned over this time; 0: no fit
+    torso_rotation_time_constant_s: 0.5 # the torso's fitted rotation is smoothed over this time
   frame_anchor:         # the skin on the scan line holds the frame's origin along y (docs/conventions.md)
     time_constant_s: 2.0  # the skeleton places the origin over this time, the skin faster; 0: skeleton only
   crop:                 # cylinder about NECK→HEAD, scan-frame coordinates

@@ -24,6 +24,10 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   c.face_accel_mps2 = t.getPositive(p + "joint_filter.face_accel_mps2", c.face_accel_mps2);
   c.filter_reset_s = t.getPositive(p + "joint_filter.reset_s", c.filter_reset_s);
   c.filter_settle_frames = t.getInt(p + "joint_filter.settle_frames", c.filter_settle_frames);
+  c.segment_shape_time_constant_s =
+      t.getNonNegative(p + "rigid_segments.shape_time_constant_s", c.segment_shape_time_constant_s);
+  c.torso_rotation_time_constant_s =
+      t.getNonNegative(p + "rigid_segments.torso_rotation_time_constant_s", c.torso_rotation_time_constant_s);
   c.anchor_time_constant_s = t.getNonNegative(p + "frame_anchor.time_constant_s", c.anchor_time_constant_s);
   c.crop_radius_m = t.getPositive(p + "crop.radius_m", c.crop_radius_m);
   c.crop_x_min_m = t.getDouble(p + "crop.x_min_m", c.crop_x_min_m);

@@ -54,11 +54,24 @@ ScanFrameEstimator::ScanFrameEstimator(const PerceptionConfig& c, ArterySide sid
       face_filter_(c.joint_noise_m, c.face_accel_mps2, c.filter_reset_s),
       side_(side),
       artery_angle_rad_(c.artery_angle_rad),
-      settle_frames_(c.filter_settle_frames) {}
+      settle_frames_(c.filter_settle_frames) {
+  if (c.segment_shape_time_constant_s > 0.0) {
+    torso_.emplace(std::vector{JointId::kNeck, JointId::kSpineChest, JointId::kClavicleLeft,
+                               JointId::kClavicleRight, JointId::kShoulderLeft, JointId::kShoulderRight},
+                   c.segment_shape_time_constant_s, c.torso_rotation_time_constant_s, c.filter_reset_s);
+    // The head turns quickly: its rotation is taken as fitted.
+    head_.emplace(std::vector{JointId::kHead, JointId::kNose, JointId::kEyeLeft, JointId::kEyeRight,
+                              JointId::kEarLeft, JointId::kEarRight},
+                  c.segment_shape_time_constant_s, 0.0, c.filter_reset_s);
+  }
+}
 
 std::optional<core::ScanFrame> ScanFrameEstimator::update(const Body& patient, std::int64_t timestamp_usec) {
-  Body filtered = axis_filter_.update(patient, timestamp_usec);
-  const Body face = face_filter_.update(patient, timestamp_usec);
+  Body fitted = patient;
+  for (auto* s : {&torso_, &head_})
+    if (*s) (*s)->apply(fitted, timestamp_usec);
+  Body filtered = axis_filter_.update(fitted, timestamp_usec);
+  const Body face = face_filter_.update(fitted, timestamp_usec);
   for (auto j :
        {JointId::kNose, JointId::kEyeLeft, JointId::kEyeRight, JointId::kEarLeft, JointId::kEarRight})
     filtered.joint(j) = face.joint(j);

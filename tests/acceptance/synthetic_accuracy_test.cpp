@@ -75,7 +75,9 @@ Runs runScenario(const std::string& scenario, std::uint64_t seed, bool configure
 // The accuracy figures, on every valid frame. The fast path bridges the strip a hand or the probe
 // hides, so a frame the truth calls hidden may be valid there (and is then held to the same figures).
 void expectAccurate(const sim::EvaluationReport& r, bool bridges = false) {
-  if (!bridges) EXPECT_EQ(r.false_valid_frames, 0) << r.toText();
+  if (!bridges) {
+    EXPECT_EQ(r.false_valid_frames, 0) << r.toText();
+  }
   EXPECT_LE(r.skin_rms_mm, 1.5) << r.toText();
   EXPECT_LE(r.skin_max_mm, 5.0) << r.toText();
   EXPECT_LE(r.normal_error_deg.median, 5.0) << r.toText();

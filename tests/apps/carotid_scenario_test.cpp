@@ -38,11 +38,9 @@ TEST(CarotidRestless, ScanningReachesThePapersFigures) {
   const auto& s = j["scanning"];
   EXPECT_GE(s["mean_fz_N"].get<double>(), 8.0);
   EXPECT_LE(s["mean_fz_N"].get<double>(), 12.0);
-  // The paper's a_f ≤ 0.3 is not reached everywhere yet: 0.34 on this seed (0.30–0.35 over five), at the head
-  // turns while the arm hides the neck from the camera; ≤ 0.25 while the neck is seen (docs/simulation.md
-  // "What limits a_f"; Cli.FrameAnchorSteadiesTheScanningForce holds that part to ≤ 0.3). This bound
-  // catches a regression to the skeleton's wander (0.36) or the ringing loop (0.46 unfiltered) until then.
-  EXPECT_LE(s["max_af"].get<double>(), 0.36);
+  // The paper's a_f ≤ 0.3: measured 0.25 on this seed. Seeds 2–5 reach 0.26–0.33 (docs/simulation.md "What
+  // limits a_f"): what remains is the skeleton's wander while the arm hides the neck.
+  EXPECT_LE(s["max_af"].get<double>(), 0.3);
   EXPECT_LE(s["max_err_m"].get<double>(), 0.04);
   EXPECT_TRUE(j["progress_complete"].get<bool>()) << j["progress_max_s"];
 }

@@ -300,20 +300,27 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
             2);
 }
 
-// The frame anchor (scan_frame_anchor.hpp) in the loop: the same still patient with and without it. The
-// skeleton's wander no longer reaches the force (measured ᴱf_z spread 0.27 against 0.60 N, max a_f 0.25
-// against 0.32, the paper's ≤ 0.3 reached only with it).
-TEST(Cli, FrameAnchorSteadiesTheScanningForce) {
+// The scan frame's two steadiers in the loop, on the same still patient: the rigid segments
+// (rigid_segment.hpp) and the frame anchor (scan_frame_anchor.hpp). Without either, the skeleton's jitter
+// wanders the frame and navigation carries x_d, and the force, with it.
+TEST(Cli, SteadyScanFrameSteadiesTheScanningForce) {
   TempDir dir;
-  const auto on = dir.path() / "anchored", off = dir.path() / "skeleton";
   const std::string scan = "simulate --scenario approach_only --duration 20 --out ";
-  ASSERT_EQ(run(scan + on.string()).code, 0);
-  ASSERT_EQ(run(scan + off.string() + " --set perception.frame_anchor.time_constant_s=0").code, 0);
-  const double spread_on = scanningForceSpreadN(on / "log.csv", 10.0);
-  const double spread_off = scanningForceSpreadN(off / "log.csv", 10.0);
-  ASSERT_GT(spread_on, 0.0);
-  EXPECT_LT(spread_on, 0.7 * spread_off) << spread_on << " vs " << spread_off << " N";
-  const auto summary = nlohmann::json::parse(sonopath::test::readText(on / "summary.json"));
+  const auto spreadN = [&](const std::string& name, const std::string& settings) {
+    const auto out = dir.path() / name;
+    EXPECT_EQ(run(scan + out.string() + settings).code, 0) << name;
+    return scanningForceSpreadN(out / "log.csv", 10.0);
+  };
+  const double both = spreadN("both", "");
+  const double segments = spreadN("segments", " --set perception.frame_anchor.time_constant_s=0");
+  const double neither = spreadN("neither",
+                                 " --set perception.frame_anchor.time_constant_s=0"
+                                 " --set perception.rigid_segments.shape_time_constant_s=0");
+  ASSERT_GT(both, 0.0);
+  // measured ᴱf_z spread 0.26 (both), 0.36 (segments alone), 0.60 N (neither); max a_f 0.24, 0.27, 0.32
+  EXPECT_LT(segments, 0.7 * neither) << segments << " vs " << neither << " N";
+  EXPECT_LT(both, segments) << both << " vs " << segments << " N";
+  const auto summary = nlohmann::json::parse(sonopath::test::readText(dir.path() / "both" / "summary.json"));
   EXPECT_LE(summary["scanning"]["max_af"].get<double>(), 0.3);
 }
 

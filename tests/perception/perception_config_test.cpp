@@ -26,6 +26,8 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
   EXPECT_DOUBLE_EQ(c.fast_window_s_m, builtin.fast_window_s_m);
   EXPECT_DOUBLE_EQ(c.fast_max_gap_m, builtin.fast_max_gap_m);
   EXPECT_DOUBLE_EQ(c.anchor_time_constant_s, builtin.anchor_time_constant_s);
+  EXPECT_DOUBLE_EQ(c.segment_shape_time_constant_s, builtin.segment_shape_time_constant_s);
+  EXPECT_DOUBLE_EQ(c.torso_rotation_time_constant_s, builtin.torso_rotation_time_constant_s);
 }
 
 TEST(PerceptionConfig, RejectsInconsistentSettings) {
@@ -43,6 +45,15 @@ TEST(PerceptionConfig, RejectsInconsistentSettings) {
   EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
   t = core::ConfigTree::fromString("perception:\n  frame_anchor:\n    time_constant_s: 0\n", "ok.yaml");
   EXPECT_EQ(perception::PerceptionConfig::fromConfig(t).anchor_time_constant_s, 0.0);  // the skeleton's frame
+  t = core::ConfigTree::fromString("perception:\n  rigid_segments:\n    shape_time_constant_s: -1\n",
+                                   "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString(
+      "perception:\n  rigid_segments:\n    torso_rotation_time_constant_s: -0.5\n", "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString("perception:\n  rigid_segments:\n    shape_time_constant_s: 0\n",
+                                   "ok.yaml");
+  EXPECT_EQ(perception::PerceptionConfig::fromConfig(t).segment_shape_time_constant_s, 0.0);  // no fit
   t = core::ConfigTree::fromString("perception:\n  method: quick\n", "bad.yaml");
   try {
     perception::PerceptionConfig::fromConfig(t);

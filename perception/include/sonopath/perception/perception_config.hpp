@@ -31,6 +31,10 @@ struct PerceptionConfig {
   double face_accel_mps2 = 0.5;
   double filter_reset_s = 0.5;   // a gap longer than this restarts the filter
   int filter_settle_frames = 5;  // frames to filter after a (re)start before the frame is trusted
+  // Rigid segments (rigid_segment.hpp), fitted before the joint filter: their shapes are learned over this
+  // time (0 turns the fit off), and the upper torso's rotation is smoothed over the second.
+  double segment_shape_time_constant_s = 5.0;
+  double torso_rotation_time_constant_s = 0.5;
   // Frame anchor (scan_frame_anchor.hpp): over this time the skeleton places the origin along y, faster the
   // skin measured on the scan line; 0 keeps the skeleton's origin.
   double anchor_time_constant_s = 2.0;

@@ -15,6 +15,7 @@
 #include "sonopath/perception/joint_filter.hpp"
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/perception/recording_config.hpp"
+#include "sonopath/perception/rigid_segment.hpp"
 
 namespace sonopath::perception {
 
@@ -22,13 +23,15 @@ namespace sonopath::perception {
 std::optional<core::ScanFrame> scanFrameFromJoints(const Body& body, ArterySide side,
                                                    double artery_angle_rad);
 
-// Filters the patient's joints over time (axis and face joints with their own dynamics, see
-// PerceptionConfig), then builds the frame.
+// Fits the upper torso and the head as rigid segments (rigid_segment.hpp), filters the joints over time (axis
+// and face joints with their own dynamics, see PerceptionConfig), then builds the frame.
 class ScanFrameEstimator {
  public:
   ScanFrameEstimator(const PerceptionConfig& config, ArterySide side);
   std::optional<core::ScanFrame> update(const Body& patient, std::int64_t timestamp_usec);
   void reset() {
+    for (auto* s : {&torso_, &head_})
+      if (*s) (*s)->reset();
     axis_filter_.reset();
     face_filter_.reset();
   }
@@ -36,6 +39,7 @@ class ScanFrameEstimator {
   bool settled() const { return axis_filter_.updatesSinceReset() >= settle_frames_; }
 
  private:
+  std::optional<RigidSegment> torso_, head_;  // none when the config turns the segments off
   JointFilter axis_filter_;
   JointFilter face_filter_;
   ArterySide side_;

@@ -1,0 +1,92 @@
+#include "sonopath/perception/rigid_segment.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sonopath::perception {
+
+namespace {
+
+// The rigid motion taking the columns `use` of shape onto those of measured (least squares, no scale).
+Eigen::Isometry3d fitOn(const Eigen::Matrix3Xd& shape, const Eigen::Matrix3Xd& measured,
+                        const std::vector<int>& use) {
+  Eigen::Matrix3Xd s(3, static_cast<Eigen::Index>(use.size())), m(3, s.cols());
+  for (std::size_t k = 0; k < use.size(); ++k) {
+    s.col(static_cast<Eigen::Index>(k)) = shape.col(use[k]);
+    m.col(static_cast<Eigen::Index>(k)) = measured.col(use[k]);
+  }
+  return Eigen::Isometry3d(Eigen::umeyama(s, m, false));
+}
+
+}  // namespace
+
+RigidSegment::RigidSegment(std::vector<JointId> joints, double shape_time_constant_s,
+                           double rotation_time_constant_s, double reset_s)
+    : joints_(std::move(joints)),
+      shape_time_constant_s_(shape_time_constant_s),
+      rotation_time_constant_s_(rotation_time_constant_s),
+      reset_s_(reset_s) {
+  if (joints_.size() < 3)
+    throw std::invalid_argument("RigidSegment: a rigid fit needs at least three joints");
+  if (!(shape_time_constant_s > 0.0) || !(rotation_time_constant_s >= 0.0) || !(reset_s > 0.0))
+    throw std::invalid_argument(
+        "RigidSegment: the shape time constant and the reset gap must be > 0, the rotation's ≥ 0");
+}
+
+void RigidSegment::restart(const Body& body, std::int64_t timestamp_usec) {
+  shape_.resize(3, static_cast<Eigen::Index>(joints_.size()));
+  for (std::size_t i = 0; i < joints_.size(); ++i)
+    shape_.col(static_cast<Eigen::Index>(i)) = body.joint(joints_[i]);
+  rotation_ = Eigen::Quaterniond::Identity();
+  started_ = true;
+  body_id_ = body.id;
+  frames_ = 1;
+  last_usec_ = timestamp_usec;
+}
+
+void RigidSegment::apply(Body& body, std::int64_t timestamp_usec) {
+  const int n = static_cast<int>(joints_.size());
+  Eigen::Matrix3Xd measured(3, n);
+  for (int i = 0; i < n; ++i) measured.col(i) = body.joint(joints_[static_cast<std::size_t>(i)]);
+  if (!measured.allFinite()) return;
+  const double dt = 1e-6 * static_cast<double>(timestamp_usec - last_usec_);
+  if (!started_ || body.id != body_id_ || !(dt > 0.0) || dt > reset_s_) {
+    restart(body, timestamp_usec);
+    return;
+  }
+
+  std::vector<int> use(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) use[static_cast<std::size_t>(i)] = i;
+  Eigen::Isometry3d pose = fitOn(shape_, measured, use);
+  std::erase_if(use, [&](int i) { return (pose * shape_.col(i) - measured.col(i)).norm() > kOutlierM; });
+  // Fewer than three joints agree with the shape: the posture changed beyond it, so learn it again.
+  if (use.size() < 3) {
+    restart(body, timestamp_usec);
+    return;
+  }
+  if (static_cast<int>(use.size()) < n) pose = fitOn(shape_, measured, use);
+
+  const Eigen::Quaterniond fitted_rotation(pose.linear());
+  rotation_ =
+      rotation_time_constant_s_ > 0.0
+          ? rotation_.slerp(1.0 - std::exp(-dt / rotation_time_constant_s_), fitted_rotation).normalized()
+          : fitted_rotation;
+  const Eigen::Matrix3d r = rotation_.toRotationMatrix();
+  // The translation follows this frame at once: the centroids under the (smoothed) rotation.
+  Eigen::Vector3d shape_mean = Eigen::Vector3d::Zero(), measured_mean = Eigen::Vector3d::Zero();
+  for (int i : use) shape_mean += shape_.col(i), measured_mean += measured.col(i);
+  const Eigen::Vector3d t = (measured_mean - r * shape_mean) / static_cast<double>(use.size());
+  for (int i : use) body.joint(joints_[static_cast<std::size_t>(i)]) = r * shape_.col(i) + t;
+
+  // The shape learns from this frame's own fit: a running mean at first, then an exponential average.
+  ++frames_;
+  const double eta =
+      std::max(1.0 / static_cast<double>(frames_), 1.0 - std::exp(-dt / shape_time_constant_s_));
+  const Eigen::Isometry3d to_shape = pose.inverse();
+  for (int i = 0; i < n; ++i) shape_.col(i) += eta * (to_shape * measured.col(i) - shape_.col(i));
+  last_usec_ = timestamp_usec;
+}
+
+}  // namespace sonopath::perception
