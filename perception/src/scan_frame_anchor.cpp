@@ -70,6 +70,8 @@ core::ScanFrame ScanFrameAnchor::update(const core::ScanFrame& frame,
       depth_m_[i] = remembered(i) ? depth + fade * (depth_m_[i] - depth) : depth - correction_m_;
       seen_usec_[i] = timestamp_usec;
     }
+  } else {
+    correction_m_ *= fade;  // blind: the skeleton's error it made up for is not the one of this frame
   }
   core::ScanFrame out = frame;
   out.origin_m += correction_m_ * frame.rotation.col(1);

@@ -191,9 +191,10 @@ TEST(ScanFrameAnchor, MovesOnlyTheOriginAlongY) {
               0.0, 0.001);
 }
 
-// Blind frames keep the correction (nothing says the neck moved); measured skin then averages it away at the
-// time constant's rate; a gap longer than reset_s restarts.
-TEST(ScanFrameAnchor, WithoutSkinTheCorrectionHoldsAndAGapRestarts) {
+// Blind frames let the correction fade at the time constant (the skeleton's error it made up for is not
+// this frame's); seen again, measured skin goes on averaging it away at the same rate; a gap longer than
+// reset_s restarts.
+TEST(ScanFrameAnchor, WithoutSkinTheCorrectionFadesAndAGapRestarts) {
   ScanFrameAnchor anchor(kTau_s, kReset_s);
   std::mt19937 rng(5);
   const core::ScanFrame truth = trueFrame({0.1, 0.2, 0.3});
@@ -207,16 +208,17 @@ TEST(ScanFrameAnchor, WithoutSkinTheCorrectionHoldsAndAGapRestarts) {
   const double c0 = anchor.correctionM();
   EXPECT_NEAR(c0, -0.004 * f, 2e-9);  // (timestamps in whole microseconds)
 
-  for (const int end = k + 60; k < end; ++k) {  // two seconds unseen
+  for (int n = 1; n <= 60; ++n, ++k) {  // two seconds unseen
     const core::ScanFrame a = anchor.update(jumped, {}, usec(k));
-    EXPECT_EQ(anchor.correctionM(), c0);
-    EXPECT_NEAR(y.dot(a.origin_m - truth.origin_m), 0.004 + c0, 1e-12);
+    EXPECT_NEAR(anchor.correctionM(), c0 * std::pow(f, n), 2e-9) << n;
+    EXPECT_NEAR(y.dot(a.origin_m - truth.origin_m), 0.004 + anchor.correctionM(), 1e-12);
   }
-  // Seen again after longer than reset_s: every abscissa rejoins at the depth the held correction implies
-  // (no jump), and from the next frame the skeleton's place returns at the time constant.
+  // Seen again after longer than reset_s: every abscissa rejoins at the depth the correction implies (no
+  // jump), and from the next frame the fade goes on.
+  const double c1 = anchor.correctionM();
   for (int n = 0; n < 60; ++n, ++k) {
     anchor.update(jumped, skinOf(truth, rng, 0.0), usec(k));
-    EXPECT_NEAR(anchor.correctionM(), c0 * std::pow(f, n), 2e-9) << n;
+    EXPECT_NEAR(anchor.correctionM(), c1 * std::pow(f, n), 2e-9) << n;
   }
 
   const core::ScanFrame after = anchor.update(jumped, skinOf(truth, rng, 0.0), usec(k + 30));
@@ -225,7 +227,7 @@ TEST(ScanFrameAnchor, WithoutSkinTheCorrectionHoldsAndAGapRestarts) {
 }
 
 // Fits beside the probe's shadow that land on the arm (2 cm out) move the median not at all; a frame that
-// measures less than half the line is blind and keeps the correction.
+// measures less than half the line is blind: its scraps do not count, the correction only fades.
 TEST(ScanFrameAnchor, BadFitsAndScrapsOfTheLineDoNotMoveTheOrigin) {
   ScanFrameAnchor anchor(kTau_s, kReset_s);
   std::mt19937 rng(5);
@@ -241,12 +243,14 @@ TEST(ScanFrameAnchor, BadFitsAndScrapsOfTheLineDoNotMoveTheOrigin) {
     anchor.update(truth, skin, usec(k));
     EXPECT_LT(std::abs(anchor.correctionM()), 0.001);  // measured ≤ 0.67 mm; their mean would be 6.6 mm
   }
-  const double held = anchor.correctionM();
+  double held = anchor.correctionM();
+  const double f = std::exp(-1.0 / (kRate_hz * kTau_s));
   for (const int end = k + 30; k < end; ++k) {
     auto skin = skinOf(truth, rng, 0.0, [](int i) { return i < 14; });  // six of twenty, all 1 cm out
     for (int i = 14; i < 20; ++i) skin[i] -= 0.01 * y;
     anchor.update(truth, skin, usec(k));
-    EXPECT_EQ(anchor.correctionM(), held);
+    held *= f;                                      // blind: it only fades
+    EXPECT_NEAR(anchor.correctionM(), held, 1e-9);  // (timestamps in whole microseconds)
   }
 }
 

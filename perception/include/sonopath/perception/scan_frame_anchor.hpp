@@ -9,9 +9,10 @@
 // departure of the measured depths from those averages, so it holds while the probe hides part of the line
 // and a few bad fits beside it do not decide it. A frame that measures less than half the line counts as
 // blind. x, z, the axes and α_head stay the skeleton's: the scan plane and the trajectory cut from it do not
-// move. A blind frame keeps the last correction, so the origin moves only as the skeleton does: fading it
-// would move the trajectory with no evidence that anything moved (the arm hides the neck during a head turn,
-// and x_d would sink into it). The correction returns to zero only as measured skin averages it away.
+// move. A blind frame lets the correction fade at the time constant: it made up for the skeleton's error of
+// the moment, which the rigid segments keep to about a millimetre and the joint filter forgets within a
+// second, so held through seconds of blindness it becomes an error of its own (in the simulator, 6 mm along
+// the normal as the neck came back into view after a head turn the arm had hidden).
 
 #include <cstdint>
 #include <vector>
