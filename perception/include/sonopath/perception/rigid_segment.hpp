@@ -1,6 +1,6 @@
 #pragma once
 // Joints that move as one rigid body, measured as one (docs/conventions.md, "Rigid segments"). The Kinect's
-// joints jitter by about a centimetre each, largely independently; the scan frame's origin is one of them
+// joints jitter by about a centimetre each, in part independently; the scan frame's origin is one of them
 // (NECK) and its x-axis ends on another (HEAD), and navigation carries the trajectory with that frame, so
 // their jitter after the joint filter reaches x_d and the probe force. NECK sits on the upper torso with
 // SPINE_CHEST, the clavicles and the shoulders; HEAD on the head with the face joints. Each frame the
