@@ -43,3 +43,10 @@ TEST(OffsetBlend, APureOffsetDecaysMonotonically) {
   }
   EXPECT_NEAR(b.at(0.25)[0], 0.02, 1e-12);  // half way at half time
 }
+
+// A blend never started is zero at any time, before its (zero) start too: the first navigation step samples
+// t − 1 ms.
+TEST(OffsetBlend, NeverStartedIsZeroEverywhere) {
+  const OffsetBlend blend;
+  for (const double t : {-1.0, -1e-3, 0.0, 1e-3, 5.0}) EXPECT_TRUE(blend.at(t).isZero(0.0)) << t;
+}

@@ -21,8 +21,16 @@ class OffsetBlend {
   bool active(double time_s) const noexcept { return time_s < start_s_ + duration_s_; }
 
  private:
+  static std::array<Vector6d, 6> zero() noexcept {
+    std::array<Vector6d, 6> c;
+    c.fill(Vector6d::Zero());
+    return c;
+  }
+
   double start_s_ = 0.0, duration_s_ = 0.0;
-  std::array<Vector6d, 6> c_{};  // polynomial coefficients in (t − start)
+  // Polynomial coefficients in (t − start). Eigen leaves its types unset, and at() evaluates the polynomial
+  // before the start too: a blend never started must be zero there.
+  std::array<Vector6d, 6> c_ = zero();
 };
 
 }  // namespace sonopath::navigation
