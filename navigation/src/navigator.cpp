@@ -208,15 +208,18 @@ Mode Navigator::debounce(Mode wanted, double time_s) noexcept {
   return wanted;
 }
 
-void Navigator::enterMode(Mode next, const NavigationInput& in) noexcept {
+void Navigator::enterMode(Mode next, const NavigationInput& in, const core::ProbePose* reference) noexcept {
   const double t = in.time_s, tp = progressAt(t);
   // alg_1 line eq_tp: t_p advances only while scanning.
   progress0_s_ = tp;
   progress_time0_s_ = t;
   progress_rate_ = next == Mode::Scanning && tp < p_.task_duration_s ? 1.0 : 0.0;
-  // x_i of a new recovery (every entry starts a fresh profile from where the probe is), the pose held in
-  // waiting, the pose followed in human-guided.
-  anchor_ = {in.probe_position_m, in.probe_orientation.normalized()};
+  // x_i of a new recovery (every entry starts a fresh profile from where the probe is), the pose followed in
+  // human-guided, and the pose held in waiting: table_mode fixes x_d on entering, so the reference of this
+  // instant is held (the probe stays pressed as it was) — the probe's own pose only at start-up.
+  anchor_ = next == Mode::Waiting && reference
+                ? *reference
+                : core::ProbePose{in.probe_position_m, in.probe_orientation.normalized()};
   recovery_start_s_ = t;
   mode_ = next;
   cycles_in_mode_ = 0;
@@ -241,7 +244,7 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
   fz_filtered_N_ += k_force * (in.fz_probe_N - fz_filtered_N_);
   if (!started_) {
     started_ = true;
-    enterMode(Mode::Waiting, in);
+    enterMode(Mode::Waiting, in, nullptr);
   }
   last_time_s_ = t;
   const Samples before = sampleOutput(t);
@@ -261,7 +264,7 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
 
   const Mode next = debounce(chooseMode(in), t);
   if (next != mode_) {
-    enterMode(next, in);
+    enterMode(next, in, &before[1]);
     mode_changed = true;
   } else if (mode_ == Mode::HumanGuided) {
     anchor_ = {in.probe_position_m, in.probe_orientation.normalized()};  // x_d = x, at rest

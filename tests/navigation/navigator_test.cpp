@@ -107,6 +107,34 @@ TEST(Navigator, RecoveryIsAMinimumJerkMoveWithSlerp) {
   EXPECT_DOUBLE_EQ(end.progress_s, 0.0);  // no progress outside scanning
 }
 
+// table_mode's waiting mode fixes x_d on entering: when the camera stops mid-approach, the reference stops
+// where it was (the approach's speed fades within the switch's blend) instead of jumping to the probe, which
+// lags it.
+TEST(Navigator, WaitingHoldsTheReferenceWhereItWas) {
+  Navigator nav({});
+  auto u = neckUpdate(0.0);
+  const Eigen::Vector3d x0(0.25, 0.05, 0.4);
+  const Eigen::Vector3d lag(0.01, 0.0, -0.02);  // the probe behind its reference
+  nav.step(at(0.0, x0), u.get());
+  double t = kDt;
+  for (; t < 3.0; t += kDt)
+    ASSERT_EQ(nav.step(at(t, nav.output().desired.position_m + lag), republish(*u, t)).mode, Mode::Recovery);
+  // The camera stops: stale 0.5 s after the last capture.
+  Eigen::Vector3d before = nav.output().desired.position_m;
+  for (; nav.output().mode != Mode::Waiting && t < 4.0; t += kDt) {
+    before = nav.output().desired.position_m;
+    nav.step(at(t, before + lag), nullptr);
+  }
+  ASSERT_EQ(nav.output().mode, Mode::Waiting);
+  const Eigen::Vector3d entered = nav.output().desired.position_m;
+  EXPECT_LT((entered - before).norm(), 1e-4);  // continuous
+  for (const double end = t + 2.0; t < end; t += kDt) nav.step(at(t, entered + lag), nullptr);
+  const auto& held = nav.output().desired;
+  EXPECT_LT((held.position_m - entered).norm(), 2e-3);          // the approach's speed faded …
+  EXPECT_GT((held.position_m - (entered + lag)).norm(), 0.02);  // … not the lag taken
+  EXPECT_TRUE(held.velocity.isZero(1e-9));
+}
+
 // An interrupted recovery starts afresh from where the probe is when it is triggered again.
 TEST(Navigator, RecoveryRestartsFromTheProbeWhenRetriggered) {
   Navigator nav({});

@@ -82,7 +82,8 @@ class Navigator {
   void smoothPath(const TrajectoryUpdate& u) noexcept;
   Mode chooseMode(const NavigationInput& in) noexcept;
   Mode debounce(Mode wanted, double time_s) noexcept;
-  void enterMode(Mode next, const NavigationInput& in) noexcept;
+  // `reference`: x_d at this instant (nullptr on the first cycle).
+  void enterMode(Mode next, const NavigationInput& in, const core::ProbePose* reference) noexcept;
   // After a change of the raw reference at time_s: the offset that keeps the output equal to `before`.
   void rebaseModeOffset(double time_s, const Samples& before) noexcept;
   void rebaseUpdateOffset(double time_s, const Samples& before) noexcept;
