@@ -3,9 +3,12 @@ sonopath_module(control
   src/controller_params.cpp
   src/impedance_controller.cpp
   src/inverse_kinematics.cpp
+  src/kinematic_backend.cpp
+  src/periodic_clock.cpp
   src/pseudo_inverse.cpp
+  src/realtime_thread.cpp
   src/robot_description.cpp
   src/robot_model.cpp)
 target_link_libraries(sonopath_control PUBLIC sonopath::core sonopath::navigation Eigen3::Eigen
-  PRIVATE ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
+  PRIVATE Threads::Threads ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(sonopath_control SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

@@ -9,6 +9,11 @@ ControlCycle::ControlCycle(const RobotModel& model, const ControllerParams& cont
 const CycleOutput& ControlCycle::step(const RobotState& s) noexcept {
   bool fresh = false;
   const navigation::TrajectoryUpdate* newest = perception_.readLatest(&fresh);
+  return step(s, fresh ? newest : nullptr);
+}
+
+const CycleOutput& ControlCycle::step(const RobotState& s,
+                                      const navigation::TrajectoryUpdate* update) noexcept {
   if (!(s.q.allFinite() && s.dq.allFinite())) {
     out_.control = controller_.fail(s, nullptr, StopReason::NonFiniteInput);
     return out_;
@@ -23,7 +28,7 @@ const CycleOutput& ControlCycle::step(const RobotState& s) noexcept {
   in.probe_orientation = out_.terms.tcp_orientation;
   in.q = s.q;
   in.fz_probe_N = probePushForce(s.wrench_ext_base, out_.terms.tcp_orientation);
-  out_.navigation = navigator_.step(in, fresh ? newest : nullptr);
+  out_.navigation = navigator_.step(in, update);
   if (out_.navigation.status == navigation::NavigationStatus::Ok)
     out_.control = controller_.step(s, out_.terms, out_.navigation);
   else

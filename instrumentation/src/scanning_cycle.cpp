@@ -4,20 +4,25 @@
 
 namespace sonopath::instrumentation {
 
-ScanningCycle::ScanningCycle(const control::RobotModel& model, const control::ControllerParams& control,
-                             const navigation::NavigationParams& navigation)
-    : buffer_(std::make_unique<control::TrajectoryBuffer>()),
-      cycle_(std::make_unique<control::ControlCycle>(model, control, navigation, *buffer_)),
-      update_(std::make_unique<navigation::TrajectoryUpdate>()),
-      home_((core::JointVector() << 0.1, -0.2, 0.1, -1.9, 0.05, 1.7, 0.6).finished()) {
-  const Eigen::Isometry3d tcp = model.tcpPose(home_);
-  auto& u = *update_;
+navigation::TrajectoryUpdate scanningUpdate(const control::RobotModel& model, const core::JointVector& q) {
+  const Eigen::Isometry3d tcp = model.tcpPose(q);
+  navigation::TrajectoryUpdate u;
   u.frame_valid = u.path_valid = true;
   u.frame_origin_m = tcp.translation();
   u.frame_orientation = Eigen::Quaterniond(tcp.linear());
   u.path_points = 100;
   for (int i = 0; i < u.path_points; ++i)
     u.path_position_m[static_cast<std::size_t>(i)] = Eigen::Vector3d(0.04, 0.0001 * i, 0.0);
+  return u;
+}
+
+ScanningCycle::ScanningCycle(const control::RobotModel& model, const control::ControllerParams& control,
+                             const navigation::NavigationParams& navigation)
+    : buffer_(std::make_unique<control::TrajectoryBuffer>()),
+      cycle_(std::make_unique<control::ControlCycle>(model, control, navigation, *buffer_)),
+      update_(std::make_unique<navigation::TrajectoryUpdate>()),
+      home_((core::JointVector() << 0.1, -0.2, 0.1, -1.9, 0.05, 1.7, 0.6).finished()) {
+  *update_ = scanningUpdate(model, home_);
   state_.q = home_;
 }
 

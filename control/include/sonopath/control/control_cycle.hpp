@@ -27,7 +27,12 @@ class ControlCycle {
   ControlCycle(const RobotModel& model, const ControllerParams& control,
                const navigation::NavigationParams& nav, TrajectoryBuffer& perception);
 
+  // Reads the newest message from the buffer, then steps.
   const CycleOutput& step(const RobotState& state) noexcept;
+  // For a caller that read the buffer itself (live mode times the read): `fresh_update` is the newest
+  // message when it is new this cycle, else nullptr.
+  const CycleOutput& step(const RobotState& state, const navigation::TrajectoryUpdate* fresh_update) noexcept;
+  TrajectoryBuffer& buffer() noexcept { return perception_; }
   void resetStop() noexcept { controller_.reset(); }
   const CycleOutput& output() const noexcept { return out_; }
 

@@ -9,6 +9,10 @@
 
 namespace sonopath::instrumentation {
 
+// The message of a steady scan with the probe at q: the scan frame at the TCP, a 100-point path 4 cm ahead of
+// it along the probe's x (within ε all along), 0.1 mm apart.
+navigation::TrajectoryUpdate scanningUpdate(const control::RobotModel& model, const core::JointVector& q);
+
 class ScanningCycle {
  public:
   ScanningCycle(const control::RobotModel& model, const control::ControllerParams& control,

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 
 #include "sonopath/core/scan_trajectory.hpp"
 
@@ -21,8 +22,9 @@ struct TrajectoryUpdate {
     hands_m.fill(Eigen::Vector3d::Zero());
   }
 
-  double capture_time_s = 0.0;  // when the camera saw it, on the controller's clock
-  bool frame_valid = false;     // a settled scan frame (the skeleton was seen)
+  double capture_time_s = 0.0;            // when the camera saw it, on the controller's clock
+  std::int64_t capture_monotonic_ns = 0;  // the same instant on the host's CLOCK_MONOTONIC (latency figures)
+  bool frame_valid = false;               // a settled scan frame (the skeleton was seen)
   Eigen::Vector3d frame_origin_m = Eigen::Vector3d::Zero();               // scan frame in base
   Eigen::Quaterniond frame_orientation = Eigen::Quaterniond::Identity();  // scan → base
   bool path_valid = false;                                                // the poses below are usable
