@@ -1,5 +1,6 @@
 sonopath_module(sim
   src/arm_mjcf.cpp
+  src/clinic_camera.cpp
   src/clinic_scene.cpp
   src/closed_loop.cpp
   src/closed_loop_report.cpp
@@ -8,6 +9,7 @@ sonopath_module(sim
   src/scan_world.cpp
   src/scenario.cpp
   src/scene_snapshot.cpp
+  src/sim_robot_backend.cpp
   src/synthetic_recording.cpp
   src/tissue_model.cpp
   src/trajectory_evaluation.cpp

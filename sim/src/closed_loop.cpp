@@ -11,14 +11,13 @@
 
 #include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/controller_params.hpp"
-#include "sonopath/control/inverse_kinematics.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/sim/arm_mjcf.hpp"
+#include "sonopath/sim/clinic_camera.hpp"
 #include "sonopath/sim/ground_truth.hpp"
 #include "sonopath/sim/scene_snapshot.hpp"
-#include "sonopath/sim/synthetic_recording.hpp"
 #include "sonopath/sim/virtual_kinect.hpp"
 
 namespace sonopath::sim {
@@ -100,62 +99,67 @@ double polylineDistance(const Eigen::Vector3d& p, const std::vector<Eigen::Vecto
   return best;
 }
 
-// The probe's start: 22 cm out from the right side of the neck, its beam toward the neck.
-core::JointVector homePose(const control::RobotModel& model, const ScanWorld& world) {
-  const NeckSurface neck = world.scene().neckSurface();
-  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
-  tcp.translation() = neck.pose * Eigen::Vector3d(0.03, -(neck.semi_lateral_m + 0.22), 0.06);
-  tcp.linear().col(0) = Eigen::Vector3d::UnitZ();
-  tcp.linear().col(1) = Eigen::Vector3d::UnitX();
-  tcp.linear().col(2) = Eigen::Vector3d::UnitY();
-  const auto ik = control::solveInverseKinematicsFromSeeds(model, world.armBase().inverse() * tcp);
-  if (!ik.converged)
-    throw std::runtime_error(
-        "simulate: the arm cannot reach its start pose (" + std::to_string(ik.position_error_m) + " m, " +
-        std::to_string(ik.orientation_error_rad) + " rad off): move scan_world's arm base");
-  return ik.q;
+}  // namespace
+
+perception::PerceptionConfig cameraRatePerception(const core::ConfigTree& config) {
+  auto c = perception::PerceptionConfig::fromConfig(config);
+  if (!config.has("perception.method")) c.method = perception::PerceptionMethod::Fast;
+  return c;
 }
 
-}  // namespace
+CycleLog cycleLog(const control::RobotState& state, const control::CycleOutput& out) {
+  CycleLog c;
+  c.t_s = state.time_s;
+  c.mode = out.navigation.mode;
+  c.a_h = out.navigation.a_h;
+  c.a_p = out.navigation.a_p;
+  c.a_f = out.navigation.a_f;
+  c.k_d1 = out.control.stiffness[0];
+  c.err_m = out.control.error.head<3>().norm();
+  c.rot_err_rad = out.control.error.tail<3>().norm();
+  c.w_d_rad_s = out.navigation.desired.velocity.tail<3>().norm();
+  c.x_d = out.navigation.desired.position_m;
+  c.x = out.terms.tcp_position_m;
+  c.fz_N = out.control.fz_probe_N;
+  c.tau_Nm = out.control.tau_libfranka_Nm;
+  c.q = state.q;
+  c.t_p_s = out.navigation.progress_s;
+  c.progress_complete = out.navigation.progress_complete;
+  c.stopped = out.control.stopped;
+  c.stop_reason = out.control.reason;
+  c.flags = out.control.flags;
+  return c;
+}
+
+void addTruth(CycleLog& c, const ScanWorld& world, const ProbeDisturbance& disturbance) {
+  const auto& truth = world.truth();
+  c.touching = truth.contact.touching;
+  c.contact_force_N = truth.contact.force_on_probe_N.norm();
+  c.grabbed = disturbance.grabbed;
+  c.grip_gap_m = disturbance.grabbed ? (disturbance.grip_target_m - world.gripPoint()).norm() : 0.0;
+}
 
 ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void(double, double)>& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto model = control::RobotModel::fromConfig(o.config, o.data_dir);
   const auto control_params = control::ControllerParams::fromConfig(o.config);
   const auto nav_params = navigation::NavigationParams::fromConfig(o.config);
-  auto perception_config = perception::PerceptionConfig::fromConfig(o.config);
-  // The loop runs at camera rate: the fast path unless the config asks for the reference pipeline by name.
-  if (!o.config.has("perception.method")) perception_config.method = perception::PerceptionMethod::Fast;
+  const auto perception_config = cameraRatePerception(o.config);
   const auto calibration = perception::DeviceCalibration::fromFile(o.calibration_path);
   const auto intrinsics = calibration.depthIntrinsics(o.depth_mode);
 
   ScanWorld world(model.description(), PatientShape{}, o.world, o.seed);
+  const core::JointVector q0 = scanStartPose(model, world);
   ScanScript script(o.scenario);
   PeoplePose people;
   ProbeDisturbance disturbance;
   script.at(0.0, world, people, disturbance);
-  world.reset(core::JointVector::Zero(), PeoplePose{});  // the start pose is found against the seated patient
-  const core::JointVector q0 = homePose(model, world);
   world.reset(q0, people);
 
-  // The virtual Kinect where the synthetic recordings have it: 0.85 m from the neck, 35° toward the right.
-  const SynthOptions camera_defaults;
-  const double az = -camera_defaults.camera_azimuth_rad;
-  const Eigen::Vector3d neck = world.scene().restNeck();
-  const Eigen::Vector3d eye = neck + Eigen::Vector3d(camera_defaults.camera_distance_m * std::cos(az),
-                                                     camera_defaults.camera_distance_m * std::sin(az),
-                                                     camera_defaults.camera_height_m);
-  const VirtualKinect camera(intrinsics, o.depth_mode,
-                             VirtualKinect::lookAt(eye, neck + Eigen::Vector3d(0, 0, 0.04)),
-                             camera_defaults.depth_noise);
-  const Eigen::Isometry3d cam_from_world = camera.worldFromCamera().inverse();
-  const Eigen::Isometry3d base_from_camera = world.armBase().inverse() * camera.worldFromCamera();
-
-  perception::RecordingConfig rec;
-  rec.depth_mode = o.depth_mode;
-  rec.artery_side = perception::ArterySide::kRight;
-  rec.patient_body_id = ClinicScene::kPatientBodyId;
-  rec.camera_to_base = base_from_camera;
+  ClinicCamera camera(world, intrinsics, o.depth_mode, o.joint_noise_m);
+  const Eigen::Isometry3d& cam_from_world = camera.cameraFromWorld();
+  const Eigen::Isometry3d& base_from_camera = camera.baseFromCamera();
+  const perception::RecordingConfig& rec = camera.recordingConfig();
   perception::NeckPipeline pipeline(perception_config, intrinsics, rec);
   TruthSettings truth_settings;
   truth_settings.side = rec.artery_side;
@@ -166,11 +170,6 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
   const auto probe_volume = probeVolume(model.description().tool, o.probe_filter_margin_m);
 
   std::mt19937_64 rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  const auto jitter = [&](perception::Body b) {
-    for (auto& p : b.joints_m) p += o.joint_noise_m * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
-    return b;
-  };
 
   const double dt = world.timestep();
   const double duration = o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s;
@@ -193,18 +192,9 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
     script.at(t, world, people, disturbance);
 
     if (k % frame_every == 0) {  // the camera: depth and skeletons of this instant
-      perception::RecordingFrame f;
-      f.index = static_cast<int>(run.frames.size());
-      f.timestamp_usec = static_cast<std::int64_t>(std::llround(t * 1e6));
-      f.depth_mm = camera.render(world.scene(), rng);
-      if (people.patient_present) f.bodies.push_back(jitter(world.scene().patientJoints(cam_from_world)));
-      if (people.doctor_present) f.bodies.push_back(jitter(world.scene().doctorJoints(cam_from_world)));
-      const Eigen::Isometry3d camera_from_tcp = cam_from_world * world.truth().tcp;
-      for (auto part : probe_volume) {
-        part.a_m = camera_from_tcp * part.a_m;
-        part.b_m = camera_from_tcp * part.b_m;
-        f.robot.push_back(part);
-      }
+      perception::RecordingFrame f =
+          camera.capture(world, people, rng, static_cast<int>(run.frames.size()), t);
+      f.robot = ClinicCamera::inCamera(probe_volume, cam_from_world * world.truth().tcp);
       worker.submit(std::move(f));
       in_flight.emplace_back(k + latency_cycles, t);
       FrameLog fl;
@@ -214,7 +204,8 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
         const TruthFrame truth = truthFromScene(world.scene(), cam_from_world, truth_settings);
         if (truth.trajectory.valid) {
           std::vector<Eigen::Vector3d> line;
-          for (const auto& p : truth.trajectory.skin_points_m) line.push_back(camera.worldFromCamera() * p);
+          for (const auto& p : truth.trajectory.skin_points_m)
+            line.push_back(camera.kinect().worldFromCamera() * p);
           const Eigen::Vector3d skin =
               world.truth().tcp.translation() + contact.indentation_m * contact.skin_normal;
           fl.surface_err_m = polylineDistance(skin, line);
@@ -237,32 +228,9 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
     const control::RobotState state = world.robotState(t);
     const auto& out = cycle->step(state);
     mode = out.navigation.mode;
-    CycleLog c;
-    c.t_s = t;
-    c.mode = mode;
-    c.a_h = out.navigation.a_h;
-    c.a_p = out.navigation.a_p;
-    c.a_f = out.navigation.a_f;
-    c.k_d1 = out.control.stiffness[0];
-    c.err_m = out.control.error.head<3>().norm();
-    c.rot_err_rad = out.control.error.tail<3>().norm();
-    c.w_d_rad_s = out.navigation.desired.velocity.tail<3>().norm();
-    c.x_d = out.navigation.desired.position_m;
-    c.x = out.terms.tcp_position_m;
-    c.fz_N = out.control.fz_probe_N;
-    c.tau_Nm = out.control.tau_libfranka_Nm;
-    c.q = state.q;
-    c.t_p_s = out.navigation.progress_s;
-    c.progress_complete = out.navigation.progress_complete;
-    c.stopped = out.control.stopped;
-    c.stop_reason = out.control.reason;
-    c.flags = out.control.flags;
+    CycleLog c = cycleLog(state, out);
     world.step(out.control.tau_full_Nm, people, disturbance);
-    const auto& truth = world.truth();
-    c.touching = truth.contact.touching;
-    c.contact_force_N = truth.contact.force_on_probe_N.norm();
-    c.grabbed = disturbance.grabbed;
-    c.grip_gap_m = disturbance.grabbed ? (disturbance.grip_target_m - world.gripPoint()).norm() : 0.0;
+    addTruth(c, world, disturbance);
     run.cycles.push_back(c);
     while (snapshots && next_snapshot < snapshot_times.size() && snapshot_times[next_snapshot] <= t) {
       run.snapshots.push_back({t, mode, snapshots->render()});

@@ -14,12 +14,6 @@ namespace {
 
 using navigation::Mode;
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
-
 // Settled scanning: at least this long into a scanning interval (the figures the paper quotes are of steady
 // scanning, not of the switch into it).
 constexpr double kSettle_s = 1.0;
@@ -43,6 +37,12 @@ bool contactDisturbance(const ScanScenario& s, double t) {
 
 }  // namespace
 
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
 std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles) {
   std::vector<ModeInterval> out;
   for (const auto& c : cycles) {
@@ -50,6 +50,22 @@ std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles) {
     out.back().end_s = c.t_s;
   }
   return out;
+}
+
+SafetyFigures safetyFigures(const std::vector<CycleLog>& cs, double dt) {
+  SafetyFigures f;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    const auto& c = cs[i];
+    f.max_contact_force_N = std::max(f.max_contact_force_N, c.contact_force_N);
+    f.max_fz_N = std::max(f.max_fz_N, c.fz_N);
+    if (!c.tau_Nm.allFinite()) ++f.nan_torques;
+    if (i > 0 && ((c.tau_Nm - cs[i - 1].tau_Nm).cwiseAbs().array() > 1000.0 * dt + 1e-9).any())
+      ++f.torque_rate_violations;
+    f.torque_rate_limited_cycles += (c.flags & control::kTorqueRateLimited) != 0;
+    f.torque_limited_cycles += (c.flags & control::kTorqueLimited) != 0;
+    if (c.stopped && !f.stopped) f.stopped = true, f.stop_reason = c.stop_reason, f.stop_at_s = c.t_s;
+  }
+  return f;
 }
 
 std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, double k_g,
@@ -165,32 +181,17 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
   j["recoveries"] = std::count_if(intervals.begin(), intervals.end(),
                                   [](const ModeInterval& m) { return m.mode == Mode::Recovery; });
 
-  // Safety.
-  double max_force = 0.0, max_fz = 0.0;
-  long rate_violations = 0, nan_torques = 0, rate_limited = 0, torque_limited = 0;
-  const control::StopReason* stop = nullptr;
-  double stop_at = -1.0;
-  for (std::size_t i = 0; i < cs.size(); ++i) {
-    const auto& c = cs[i];
-    max_force = std::max(max_force, c.contact_force_N);
-    max_fz = std::max(max_fz, c.fz_N);
-    if (!c.tau_Nm.allFinite()) ++nan_torques;
-    if (i > 0 && ((c.tau_Nm - cs[i - 1].tau_Nm).cwiseAbs().array() > 1000.0 * dt + 1e-9).any())
-      ++rate_violations;
-    rate_limited += (c.flags & control::kTorqueRateLimited) != 0;
-    torque_limited += (c.flags & control::kTorqueLimited) != 0;
-    if (c.stopped && !stop) stop = &c.stop_reason, stop_at = c.t_s;
-  }
-  j["max_contact_force_N"] = max_force;
-  j["max_fz_N"] = max_fz;
+  const SafetyFigures safety = safetyFigures(cs, dt);
+  j["max_contact_force_N"] = safety.max_contact_force_N;
+  j["max_fz_N"] = safety.max_fz_N;
   j["safety_force_limit_N"] = force_limit;
-  j["estop"] = {{"stopped", stop != nullptr},
-                {"reason", stop ? control::stopReasonName(*stop) : "none"},
-                {"at_s", stop_at}};
-  j["torque_rate_violations"] = rate_violations;
-  j["torque_rate_limited_cycles"] = rate_limited;
-  j["torque_limited_cycles"] = torque_limited;
-  j["nan_torques"] = nan_torques;
+  j["estop"] = {{"stopped", safety.stopped},
+                {"reason", control::stopReasonName(safety.stop_reason)},
+                {"at_s", safety.stop_at_s}};
+  j["torque_rate_violations"] = safety.torque_rate_violations;
+  j["torque_rate_limited_cycles"] = safety.torque_rate_limited_cycles;
+  j["torque_limited_cycles"] = safety.torque_limited_cycles;
+  j["nan_torques"] = safety.nan_torques;
 
   double progress = 0.0;
   bool complete = false;

@@ -54,6 +54,20 @@ std::vector<ScanScenario> all() {
     out.push_back(s);
   }
   {
+    // What the controller does by itself (a fault's hold, its drift) shows only against a neck that does not
+    // move: a phantom on the chair.
+    ScanScenario s;
+    s.name = "phantom";
+    s.description =
+        "a neck phantom placed at 1 s that never moves (no breathing, no sway); approach and scan";
+    s.duration_s = 25.0;
+    s.patient_arrives_s = 1.0;
+    s.sway_m = 0.0;
+    s.breathes = false;
+    s.snapshot_times_s = {4.0, 8.0, 20.0};
+    out.push_back(s);
+  }
+  {
     ScanScenario s;
     s.name = "head_turn";
     s.description = "scanning while the head turns 35 deg left at 18 s and 25 deg right at 27 s";
@@ -100,9 +114,9 @@ std::vector<std::string> scanScenarioNames() {
 ScanScript::ScanScript(ScanScenario scenario) : s_(std::move(scenario)) {}
 
 void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDisturbance& d) {
-  p = breathing(t);
+  p = s_.breathes ? breathing(t) : PeoplePose{};
   p.patient_present = t >= s_.patient_arrives_s;
-  p.patient_offset_m.y() += 0.008 * std::sin(2.0 * M_PI * t / 7.0);  // a restless patient sways
+  p.patient_offset_m.y() += s_.sway_m * std::sin(2.0 * M_PI * t / 7.0);  // a restless patient sways
   for (const auto& h : s_.head_turns)
     p.head_yaw_rad += h.yaw_rad * (ramp(t, h.when.start_s, h.when.start_s + kTurn_s) -
                                    ramp(t, h.when.end_s - kTurn_s, h.when.end_s));

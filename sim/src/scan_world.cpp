@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "sonopath/control/inverse_kinematics.hpp"
 #include "sonopath/sim/arm_mjcf.hpp"
 
 namespace sonopath::sim {
@@ -151,6 +152,13 @@ void ScanWorld::readTruth() {
   truth_.tcp_velocity_mps = Eigen::Vector3d(v[3], v[4], v[5]);
 }
 
+core::JointVector ScanWorld::jointPositions() const {
+  const mjData* d = scene_->mujocoData();
+  core::JointVector q;
+  for (int i = 0; i < core::kJoints; ++i) q[i] = d->qpos[arm_qpos_ + i];
+  return q;
+}
+
 control::RobotState ScanWorld::robotState(double time_s) {
   const mjData* d = scene_->mujocoData();
   control::RobotState s;
@@ -195,6 +203,22 @@ control::RobotState ScanWorld::robotState(double time_s) {
   s.wrench_ext_base.head<3>() = base_from_world * f_env;
   s.wrench_ext_base.tail<3>() = base_from_world * t_env_tcp;
   return s;
+}
+
+core::JointVector scanStartPose(const control::RobotModel& model, ScanWorld& world) {
+  world.reset(core::JointVector::Zero(), PeoplePose{});  // against the seated patient at rest
+  const NeckSurface neck = world.scene().neckSurface();
+  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+  tcp.translation() = neck.pose * Eigen::Vector3d(0.03, -(neck.semi_lateral_m + 0.22), 0.06);
+  tcp.linear().col(0) = Eigen::Vector3d::UnitZ();
+  tcp.linear().col(1) = Eigen::Vector3d::UnitX();
+  tcp.linear().col(2) = Eigen::Vector3d::UnitY();
+  const auto ik = control::solveInverseKinematicsFromSeeds(model, world.armBase().inverse() * tcp);
+  if (!ik.converged)
+    throw std::runtime_error(
+        "scan world: the arm cannot reach its start pose (" + std::to_string(ik.position_error_m) + " m, " +
+        std::to_string(ik.orientation_error_rad) + " rad off): move scan_world's arm base");
+  return ik.q;
 }
 
 }  // namespace sonopath::sim

@@ -13,10 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/control_output.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/navigation/mode.hpp"
 #include "sonopath/perception/depth_mode.hpp"
+#include "sonopath/perception/perception_config.hpp"
 #include "sonopath/sim/scan_scenario.hpp"
 #include "sonopath/sim/scan_world.hpp"
 
@@ -84,6 +86,14 @@ struct ClosedLoopRun {
   double wall_s = 0;
   double control_rate_hz = 1000;
 };
+
+// Perception for runs at camera rate (`simulate`, `live`): the config's, with the fast path unless the config
+// names perception.method.
+perception::PerceptionConfig cameraRatePerception(const core::ConfigTree& config);
+
+// The log line of one control cycle (t_s is the state's time), and the simulator's truth beside it.
+CycleLog cycleLog(const control::RobotState& state, const control::CycleOutput& out);
+void addTruth(CycleLog& log, const ScanWorld& world, const ProbeDisturbance& disturbance);
 
 ClosedLoopRun runClosedLoop(const ClosedLoopOptions& options,
                             const std::function<void(double t_s, double duration_s)>& progress = nullptr);

@@ -9,11 +9,25 @@
 
 namespace sonopath::sim {
 
+// The q-quantile (0 ≤ q ≤ 1) of v as the element at rank ⌊q·n⌋; 0 for an empty v.
+double quantile(std::vector<double> v, double q);
+
 struct ModeInterval {
   double start_s = 0, end_s = 0;
   navigation::Mode mode = navigation::Mode::Waiting;
 };
 std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles);
+
+// The safety figures of a run's cycles (dt: the control period): the largest true contact force and ᴱf_z,
+// torque steps beyond 1000 N·m/s, torques that were not finite, and the first stop.
+struct SafetyFigures {
+  double max_contact_force_N = 0.0, max_fz_N = 0.0;
+  long torque_rate_violations = 0, torque_rate_limited_cycles = 0, torque_limited_cycles = 0, nan_torques = 0;
+  bool stopped = false;
+  control::StopReason stop_reason = control::StopReason::None;
+  double stop_at_s = -1.0;
+};
+SafetyFigures safetyFigures(const std::vector<CycleLog>& cycles, double dt);
 
 // `max_stiffness_N_per_m`: K_g's translational entry (guided latency: until k_d1 < 5 % of it);
 // `force_limit_N`: the controller's safety limit.

@@ -51,6 +51,8 @@ struct ScanScenario {
   std::string description;
   double duration_s = 0;
   double patient_arrives_s = 0;  // absent (not yet seated) before
+  double sway_m = 0.008;         // the restless patient's sideways sway (7 s period); 0: none
+  bool breathes = true;          // the chest's 3 mm / 2 mm breathing (4 s period) moves the neck
   std::vector<HeadTurn> head_turns;
   std::vector<Tilt> tilts;
   std::vector<Sneeze> sneezes;
@@ -61,7 +63,7 @@ struct ScanScenario {
   std::vector<double> snapshot_times_s;  // when `sonopath simulate` takes its pictures
 };
 
-// carotid_restless (the paper's experiment), approach_only, head_turn, doctor_grab, contact_loss.
+// carotid_restless (the paper's experiment), approach_only, phantom, head_turn, doctor_grab, contact_loss.
 // Throws std::invalid_argument otherwise.
 ScanScenario scanScenarioByName(const std::string& name);
 std::vector<std::string> scanScenarioNames();

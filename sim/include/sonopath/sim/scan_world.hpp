@@ -12,6 +12,7 @@
 #include <random>
 
 #include "sonopath/control/robot_description.hpp"
+#include "sonopath/control/robot_model.hpp"
 #include "sonopath/control/robot_state.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/sim/clinic_scene.hpp"
@@ -80,7 +81,8 @@ class ScanWorld {
   // What the robot reports: q, q̇ and f_e (the wrist sensor's estimate, at the TCP, base frame) at time_s.
   control::RobotState robotState(double time_s);
   const WorldTruth& truth() const { return truth_; }
-  Eigen::Vector3d gripPoint() const;  // world
+  core::JointVector jointPositions() const;  // the arm's q, exact (no sensor model)
+  Eigen::Vector3d gripPoint() const;         // world
 
  private:
   void applyForces(const ProbeDisturbance& d, const NeckSurface& neck_before);
@@ -94,5 +96,10 @@ class ScanWorld {
   WorldTruth truth_;
   std::mt19937_64 rng_;
 };
+
+// The probe's start: 22 cm out from the right side of the neck of the seated patient at rest, its beam toward
+// the neck (the IK of that pose from several seeds). Resets `world` to that patient with the arm at q = 0.
+// Throws std::runtime_error when the arm cannot reach it from its base.
+core::JointVector scanStartPose(const control::RobotModel& model, ScanWorld& world);
 
 }  // namespace sonopath::sim
