@@ -14,6 +14,14 @@ option(SONOPATH_BUILD_TESTS "Build the unit and acceptance tests" ON)
 option(SONOPATH_BUILD_APPS "Build the sonopath command-line tool" ON)
 option(SONOPATH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 
+# A sanitizer build of the whole tree (`make tsan` builds `sonopath` with "thread" out of tree): the flags
+# reach every target, so no sanitized object links against an unsanitized copy of ours.
+set(SONOPATH_SANITIZE "" CACHE STRING "Build everything with -fsanitize=<this> (e.g. thread)")
+if(SONOPATH_SANITIZE)
+  add_compile_options(-fsanitize=${SONOPATH_SANITIZE} -g -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SONOPATH_SANITIZE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SonopathDependencies)
 include(SonopathTargets)
@@ -23,6 +31,7 @@ add_subdirectory(perception)
 add_subdirectory(navigation)
 add_subdirectory(control)
 add_subdirectory(sim)
+add_subdirectory(live)
 add_subdirectory(instrumentation)
 if(SONOPATH_BUILD_APPS)
   add_subdirectory(apps)

@@ -19,17 +19,29 @@ demo: build
 	$(BUILD)/apps/sonopath evaluate out/demo --truth $(SAMPLE)/ground_truth.json
 	$(BUILD)/apps/sonopath simulate --scenario carotid_restless --out out/demo/simulate
 
-# Every test, the wait-free buffer under ThreadSanitizer, then a tiny project built against the installed
+# Every test, the threaded code under ThreadSanitizer, then a tiny project built against the installed
 # package (find_package(sonopath)).
 test: build
 	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure
 	$(MAKE) tsan
 	$(MAKE) consumer
 
+# ThreadSanitizer: the buffer and ring stress tests, then a 20-s `live` run of the whole threaded system
+# (camera, perception, 1 kHz control, logger) built with -fsanitize=thread; any report fails it (exit 66) but
+# those inside uninstrumented third-party libraries that tests/tsan/third_party.supp names.
+TSAN_LIVE := $(BUILD)/tsan-live
 tsan: deps
 	cmake -S tests/tsan -B $(BUILD)/tsan -G Ninja
 	cmake --build $(BUILD)/tsan
 	cd $(BUILD)/tsan && ctest --output-on-failure
+	cmake -S . -B $(TSAN_LIVE) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSONOPATH_SANITIZE=thread \
+	  -DSONOPATH_BUILD_TESTS=OFF -DSONOPATH_BUILD_BENCHMARKS=OFF
+	cmake --build $(TSAN_LIVE) -j $(JOBS) --target sonopath
+	rm -rf $(TSAN_LIVE)/run
+	TSAN_OPTIONS="halt_on_error=1 exitcode=66 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/tsan/third_party.supp" \
+	  $(TSAN_LIVE)/apps/sonopath live \
+	  --source sim --scenario approach_only --duration 20 --out $(TSAN_LIVE)/run
+	@echo "ThreadSanitizer: 0 reports in the 20-s live run ($(TSAN_LIVE)/run/live_summary.json)"
 
 consumer:
 	cmake --install $(BUILD) --prefix $(CURDIR)/$(BUILD)/install-test

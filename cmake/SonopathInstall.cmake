@@ -3,16 +3,19 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(SONOPATH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sonopath)
-install(TARGETS sonopath_core sonopath_perception sonopath_navigation sonopath_control sonopath_sim sonopath_pcl
+install(TARGETS sonopath_core sonopath_perception sonopath_navigation sonopath_control sonopath_sim sonopath_live sonopath_pcl
   EXPORT sonopathTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(module core perception navigation control sim)
+foreach(module core perception navigation control sim live)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 if(SONOPATH_BUILD_APPS)
   install(TARGETS sonopath RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(TARGET sonopath-bench)
+    install(TARGETS sonopath-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
 endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/calibration ${PROJECT_SOURCE_DIR}/data/config ${PROJECT_SOURCE_DIR}/data/robots
   DESTINATION ${CMAKE_INSTALL_DATADIR}/sonopath)

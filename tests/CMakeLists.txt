@@ -62,6 +62,16 @@ target_link_libraries(cli_tests PRIVATE sonopath::perception opencv_imgcodecs nl
 sonopath_warnings(cli_tests)
 gtest_discover_tests(cli_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
+# `sonopath live`: runs in wall-clock time with three busy threads, so each has the machine to itself
+# (PROCESSORS 2 of `make test`'s -j 2). The fault tests share one run, so they are one CTest test.
+add_executable(live_cli_tests apps/live_test.cpp support/recording_fixture.cpp support/run_command.cpp)
+target_include_directories(live_cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(live_cli_tests PRIVATE sonopath::perception nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest)
+sonopath_warnings(live_cli_tests)
+add_test(NAME LiveCli COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_filter=Live.*)
+add_test(NAME LiveFaults COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_filter=LiveFaults.*)
+set_tests_properties(LiveCli LiveFaults PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
+
 # The paper's experiment in the closed loop, once (≈ 4–6 min): the four tests share one run, so CTest runs them
 # as one test (all of the executable) that starts first.
 add_executable(carotid_scenario_tests apps/carotid_scenario_test.cpp support/recording_fixture.cpp
@@ -100,9 +110,11 @@ sonopath_test(control_tests
     control/controller_params_test.cpp
     control/impedance_controller_test.cpp
     control/inverse_kinematics_test.cpp
+    control/kinematic_backend_test.cpp
     control/latest_value_buffer_test.cpp
     control/pseudo_inverse_test.cpp
     control/robot_model_test.cpp
+    control/spsc_ring_test.cpp
   LIBS sonopath::control urdfdom::urdfdom_model Threads::Threads
   LABELS unit)
 # Real-time rules for the whole 1 kHz cycle: malloc interposed, and Eigen's own allocation check armed in a copy
@@ -120,3 +132,14 @@ target_include_directories(control_realtime_tests PRIVATE
   ${PROJECT_SOURCE_DIR}/control/include ${PROJECT_SOURCE_DIR}/navigation/include)
 target_compile_definitions(control_realtime_tests PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(control_realtime_tests PRIVATE -UNDEBUG)  # Eigen's check is an eigen_assert
+
+sonopath_test(live_tests
+  SOURCES live/fault_schedule_test.cpp live/live_controller_test.cpp live/live_cycle_fixture.cpp
+    live/live_report_test.cpp
+  LIBS sonopath::live sonopath_instrumentation
+  LABELS unit)
+# The live callback's real-time rule: malloc interposed, so a binary of its own.
+sonopath_test(live_realtime_tests
+  SOURCES live/live_controller_realtime_test.cpp live/live_cycle_fixture.cpp
+  LIBS sonopath::live sonopath_instrumentation sonopath_allocation_counter
+  LABELS unit realtime)

@@ -6,6 +6,14 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+
+#include "sonopath/control/robot_description.hpp"
+#include "sonopath/core/config_tree.hpp"
 #include "sonopath/perception/input_error.hpp"
 
 namespace fs = std::filesystem;
@@ -85,9 +93,49 @@ std::string dataDir() {
   return SONOPATH_DATA_DIR;
 }
 
+core::ConfigTree loadConfig(const Args& args) {
+  auto tree = core::ConfigTree::fromFile(args.get("config").value_or(dataDir() + "/config/default.yaml"));
+  for (const auto& s : args.sets) tree.applyOverride(s);
+  return tree;
+}
+
 void writeText(const fs::path& file, const std::string& text) {
   std::ofstream out(file);
   if (!(out << text << '\n')) throw perception::InputError(file.string() + ": cannot write");
+}
+
+int guarded(const std::function<int()>& command, const std::function<void(std::ostream&)>& usage) {
+  try {
+    return command();
+  } catch (const UsageError& e) {
+    std::cerr << "sonopath: " << e.what() << "\n";
+    usage(std::cerr);
+    return 2;
+  } catch (const perception::InputError& e) {
+    std::cerr << "sonopath: error: " << e.what() << '\n';
+    return 2;
+  } catch (const core::ConfigError& e) {
+    std::cerr << "sonopath: config error: " << e.what() << '\n';
+    return 2;
+  } catch (const control::ModelError& e) {
+    std::cerr << "sonopath: robot model error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sonopath: internal error: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+void execSibling(const std::string& name, int argc, char** argv, int first) {
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find this executable's directory: " + ec.message());
+  const std::string path = (exe.parent_path() / name).string();
+  std::vector<char*> args{const_cast<char*>(path.c_str())};
+  for (int i = first; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  execv(path.c_str(), args.data());
+  throw std::runtime_error("cannot start " + path + ": " + std::strerror(errno));
 }
 
 }  // namespace sonopath::apps

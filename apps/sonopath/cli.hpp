@@ -2,11 +2,15 @@
 // What every `sonopath` command shares: argument parsing, usage errors (exit 2), the data directory.
 
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "sonopath/core/config_tree.hpp"
 
 namespace sonopath::apps {
 
@@ -36,6 +40,16 @@ std::vector<double> toNumbers(const std::string& text, std::size_t count, const 
 // Data (config, calibration, robots): $SONOPATH_DATA_DIR, else the installed share/sonopath next to the
 // binary, else the source tree the binary was built from.
 std::string dataDir();
+// The system config: --config FILE (default: the data directory's default.yaml), then every --set.
+core::ConfigTree loadConfig(const Args& args);
 void writeText(const std::filesystem::path& file, const std::string& text);
+
+// Runs a command and maps what it throws to the exit codes, in one place: a usage error prints the message
+// and `usage`, exit 2; bad input, a bad config or robot description, exit 2; anything else, exit 1.
+int guarded(const std::function<int()>& command, const std::function<void(std::ostream&)>& usage);
+
+// Replaces this process with the executable `name` beside this one, passing argv[first..]; throws
+// std::runtime_error when it cannot be started.
+[[noreturn]] void execSibling(const std::string& name, int argc, char** argv, int first);
 
 }  // namespace sonopath::apps

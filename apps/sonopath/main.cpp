@@ -14,8 +14,9 @@
 #include "cli.hpp"
 #include "export_command.hpp"
 #include "figures.hpp"
+#include "live_command.hpp"
+#include "model_command.hpp"
 #include "progress_bar.hpp"
-#include "robot_commands.hpp"
 #include "simulate_command.hpp"
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
@@ -45,7 +46,12 @@ constexpr const char* kUsage = R"(usage:
   sonopath model --q q1,...,q7 [--dq dq1,...,dq7] [--config FILE] [--set key=value]... [--json]
   sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...
   sonopath simulate --scenario NAME --out DIR [--seed S] [--duration S] [--config FILE] [--set key=value]...
-                    (closed-loop scenarios: carotid_restless approach_only head_turn doctor_grab contact_loss)
+                    (closed-loop scenarios: carotid_restless approach_only phantom head_turn doctor_grab
+                     contact_loss)
+  sonopath live --source sim --scenario NAME --out DIR [--duration S] [--seed S] [--no-realtime]
+  sonopath live --source RECORDING [--bodies FILE] --out DIR [--duration S] [--no-realtime]
+                [--camera-blackout S:D[,S:D]] [--perception-stall S:D] [--skeleton-loss S:D]
+                [--config FILE] [--set key=value]...   (camera, perception, 1 kHz control in wall time)
 RECORDING: a k4arecorder .mkv (--bodies: its body-tracking JSON, matched by timestamp) or a recording
 directory (docs/formats.md).
 scenarios: )";
@@ -181,41 +187,34 @@ int evaluate(int argc, char** argv) {
   return 0;
 }
 
+void printUsage(std::ostream& out) {
+  out << kUsage;
+  for (const auto& s : sim::scenarioNames()) out << s << ' ';
+  out << '\n';
+}
+
+int run(int argc, char** argv) {
+  const std::string cmd = argc > 1 ? argv[1] : "";
+  if (cmd == "synth") return synth(argc, argv);
+  if (cmd == "process") return process(argc, argv);
+  if (cmd == "export") return apps::exportCommand(argc, argv);
+  if (cmd == "evaluate") return evaluate(argc, argv);
+  if (cmd == "model") return apps::modelCommand(argc, argv);
+  // Its own executable: it interposes malloc to count allocations, which no other command should run on.
+  if (cmd == "bench") apps::execSibling("sonopath-bench", argc, argv, 2);
+  if (cmd == "simulate") return apps::simulateCommand(argc, argv);
+  if (cmd == "live") return apps::liveCommand(argc, argv);
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::cout << kUsage << '\n';
+    for (const auto& name : sim::scenarioNames())
+      std::cout << "  " << name << ": " << sim::scenarioByName(name).description << '\n';
+    return 0;
+  }
+  throw UsageError(cmd.empty() ? "no command" : "unknown command '" + cmd + "'");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string cmd = argc > 1 ? argv[1] : "";
-  try {
-    if (cmd == "synth") return synth(argc, argv);
-    if (cmd == "process") return process(argc, argv);
-    if (cmd == "export") return apps::exportCommand(argc, argv);
-    if (cmd == "evaluate") return evaluate(argc, argv);
-    if (cmd == "model") return apps::modelCommand(argc, argv);
-    if (cmd == "bench") return apps::benchCommand(argc, argv);
-    if (cmd == "simulate") return apps::simulateCommand(argc, argv);
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-      std::cout << kUsage << '\n';
-      for (const auto& name : sim::scenarioNames())
-        std::cout << "  " << name << ": " << sim::scenarioByName(name).description << '\n';
-      return 0;
-    }
-    throw UsageError(cmd.empty() ? "no command" : "unknown command '" + cmd + "'");
-  } catch (const UsageError& e) {
-    std::cerr << "sonopath: " << e.what() << "\n" << kUsage;
-    for (const auto& s : sim::scenarioNames()) std::cerr << s << ' ';
-    std::cerr << '\n';
-    return 2;
-  } catch (const perception::InputError& e) {
-    std::cerr << "sonopath: error: " << e.what() << '\n';
-    return 2;
-  } catch (const core::ConfigError& e) {
-    std::cerr << "sonopath: config error: " << e.what() << '\n';
-    return 2;
-  } catch (const control::ModelError& e) {
-    std::cerr << "sonopath: robot model error: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "sonopath: internal error: " << e.what() << '\n';
-    return 1;
-  }
+  return apps::guarded([&] { return run(argc, argv); }, printUsage);
 }

@@ -32,8 +32,7 @@ int simulateCommand(int argc, char** argv) {
     if (o.duration_s <= 0.0) throw UsageError("--duration must be positive");
   }
   o.data_dir = dataDir();
-  o.config = core::ConfigTree::fromFile(args.get("config").value_or(o.data_dir + "/config/default.yaml"));
-  for (const auto& s : args.sets) o.config.applyOverride(s);
+  o.config = loadConfig(args);
   o.world = sim::ScanWorldParams::fromConfig(o.config);
   for (double t : o.scenario.snapshot_times_s)
     if (t < (o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s)) o.snapshot_times_s.push_back(t);

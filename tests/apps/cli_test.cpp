@@ -26,11 +26,7 @@ namespace {
 std::string g_binary;
 
 sonopath::test::CommandResult run(const std::string& args) {
-  if (g_binary.empty()) {
-    ADD_FAILURE() << "pass the path of the sonopath binary as the first argument";
-    return {};
-  }
-  return sonopath::test::runCommand(g_binary + " " + args);
+  return sonopath::test::runBinary(g_binary, args);
 }
 
 // Standard deviation of ᴱf_z over the scanning cycles after t0_s, from a run's log.csv.

@@ -18,4 +18,9 @@ CommandResult runCommand(const std::string& command) {
   return r;
 }
 
+CommandResult runBinary(const std::string& binary, const std::string& args) {
+  if (binary.empty()) return {-1, "pass the path of the sonopath binary as the first argument"};
+  return runCommand(binary + " " + args);
+}
+
 }  // namespace sonopath::test

@@ -11,5 +11,7 @@ struct CommandResult {
 };
 
 CommandResult runCommand(const std::string& command);
+// `binary args` (the sonopath binary the test was given); without a binary, code −1 and a message saying so.
+CommandResult runBinary(const std::string& binary, const std::string& args);
 
 }  // namespace sonopath::test

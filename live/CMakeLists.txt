@@ -1,0 +1,9 @@
+sonopath_module(live
+  src/fault_schedule.cpp
+  src/live_controller.cpp
+  src/live_report.cpp
+  src/live_runner.cpp
+)
+target_link_libraries(sonopath_live
+  PUBLIC sonopath::sim sonopath::control sonopath::perception
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,0 +1,76 @@
+#pragma once
+// The torque callback of live mode, on the backend's 1 kHz thread: reads the newest perception message from
+// the wait-free buffer (timed), steps ControlCycle, publishes the robot state for perception's self-filter,
+// and pushes one record per cycle into a preallocated ring that a low-priority thread writes out. Never
+// blocks, locks, allocates, logs or throws (the allocation test covers it).
+//
+// Ending: at `duration_s` on the robot's clock, when `interrupts` turns non-zero (Ctrl-C) or `abort` true (a
+// worker thread failed), the arm is
+// brought to rest before the callback says finished: perception's messages are no longer taken, so the
+// reference goes stale and navigation enters waiting mode, which holds the pose it entered with; once in
+// waiting with every joint slower than `rest_speed_rad_s` for `rest_hold_s` (or after `wind_down_limit_s`)
+// the callback finishes.
+
+#include <atomic>
+#include <cstdint>
+
+#include "sonopath/control/control_cycle.hpp"
+#include "sonopath/control/latest_value_buffer.hpp"
+#include "sonopath/control/robot_backend.hpp"
+#include "sonopath/control/spsc_ring.hpp"
+#include "sonopath/sim/closed_loop.hpp"
+#include "sonopath/sim/sim_robot_backend.hpp"
+
+namespace sonopath::live {
+
+// One control cycle as the logger receives it.
+struct LiveCycleRecord {
+  sim::CycleLog log;
+  std::int64_t period_ns = 0;    // since the previous cycle started
+  std::int64_t lateness_ns = 0;  // after its deadline
+  std::int64_t compute_ns = 0;   // the callback's own time: buffer read, ControlCycle, publishing, ring
+  std::int64_t read_ns = 0;      // the buffer read alone
+  double frame_to_reference_ms = -1.0;  // ≥ 0 on the cycle a new message became visible: capture → here
+  bool reference_available = false;     // navigation had a trajectory (not stale)
+};
+
+struct WindDown {
+  double rest_speed_rad_s = 0.02;
+  double rest_hold_s = 0.1;
+  double wind_down_limit_s = 3.0;  // after the stop request, whatever the arm does
+};
+
+class LiveController : public control::TorqueCallback {
+ public:
+  // `truth`: the simulated world's truth for the log (nullptr without one).
+  LiveController(control::ControlCycle& cycle, control::SpscRing<LiveCycleRecord>& log, double duration_s,
+                 const std::atomic<int>& interrupts, const std::atomic<bool>& abort,
+                 const sim::SimRobotBackend* truth, const WindDown& wind_down = {});
+
+  control::TorqueCommand operator()(const control::RobotState& state,
+                                    const control::CycleTiming& timing) noexcept override;
+
+  // Consumer: perception (the probe's self-filter).
+  control::LatestValueBuffer<control::RobotState>& robotStates() noexcept { return states_; }
+  // After control() has returned.
+  long droppedRecords() const noexcept { return dropped_; }
+  bool interrupted() const noexcept { return interrupted_; }
+  double stopRequestedAtS() const noexcept { return stop_at_s_; }
+
+ private:
+  control::ControlCycle& cycle_;
+  control::SpscRing<LiveCycleRecord>& log_;
+  double duration_s_;
+  const std::atomic<int>& interrupts_;
+  const std::atomic<bool>& abort_;
+  const sim::SimRobotBackend* truth_;
+  WindDown wind_down_;
+  control::LatestValueBuffer<control::RobotState> states_;
+  LiveCycleRecord record_;
+  long dropped_ = 0;
+  bool interrupted_ = false;
+  double stop_at_s_ = -1.0;  // < 0: running
+  double rest_since_s_ = -1.0;
+};
+
+}  // namespace sonopath::live

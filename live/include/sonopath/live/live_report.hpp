@@ -1,0 +1,30 @@
+#pragma once
+// live_summary.json: the timing figures of a live run (latency capture → reference, perception, the control
+// period and its jitter, the cycle's compute and buffer-read times), its frame counts, the safety figures
+// `simulate` reports, and for each injected fault when waiting mode came, how far the probe moved and when
+// scanning resumed (docs/live.md defines each key).
+
+#include <string>
+
+#include "sonopath/live/live_runner.hpp"
+
+namespace sonopath::live {
+
+// What happened around one fault window (times on the controller's clock, s).
+struct FaultOutcome {
+  FaultWindow window;
+  double waiting_after_s = -1.0;    // from the window's start to the first cycle in waiting; < 0: never
+  double probe_motion_m = 0.0;      // the largest distance of the TCP from where it was at the start
+  double hold_motion_m = 0.0;       // … from where it was on entering waiting, while waiting
+  double reference_motion_m = 0.0;  // x_d's largest distance from where waiting began, while waiting
+  double reference_after_s = -1.0;  // from the window's end to the first cycle with a trajectory; < 0: never
+  double scanning_after_s = -1.0;   // from the window's end to the first scanning cycle; < 0: never
+  bool scanning_at_start = false;   // the arm was scanning when the fault began
+};
+FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& window);
+
+// `late_threshold_us`: a cycle that starts later than this after its deadline is a missed deadline.
+std::string liveSummaryJson(const LiveRun& run, const LiveOptions& options, double force_limit_N,
+                            double late_threshold_us = 200.0);
+
+}  // namespace sonopath::live
