@@ -14,11 +14,11 @@ namespace {
 using navigation::Mode;
 using sim::quantile;
 
-nlohmann::json quantiles(const std::vector<double>& v, const std::vector<std::pair<const char*, double>>& qs,
-                         bool with_max) {
+nlohmann::json quantiles(const std::vector<double>& v,
+                         const std::vector<std::pair<const char*, double>>& qs) {
   nlohmann::json j;
   for (const auto& [name, q] : qs) j[name] = quantile(v, q);
-  if (with_max) j["max"] = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+  j["max"] = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
   j["n"] = v.size();
   return j;
 }
@@ -55,8 +55,8 @@ FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& w) {
   return f;
 }
 
-std::string liveSummaryJson(const LiveRun& run, const LiveOptions& o, double force_limit_N,
-                            double late_threshold_us) {
+std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>& logs, const LiveOptions& o,
+                            double force_limit_N, double late_threshold_us) {
   std::vector<double> latency_ms, period_us, compute_us, read_ns;
   long missed = 0, stale_events = 0;
   bool was_available = false;
@@ -99,25 +99,25 @@ std::string liveSummaryJson(const LiveRun& run, const LiveOptions& o, double for
                           {"pinned", run.realtime.pinned},
                           {"cpu", run.realtime.cpu},
                           {"warning", run.realtime.warning}};
-  j["frame_to_reference_ms"] = quantiles(latency_ms, {{"p50", 0.5}, {"p99", 0.99}}, true);
-  j["perception_ms"] = quantiles(perception_ms, {{"p50", 0.5}, {"p99", 0.99}}, true);
-  j["camera_ms"] = quantiles(camera_ms, {{"p50", 0.5}, {"p99", 0.99}}, true);
-  j["frame_wait_ms"] = quantiles(waited_ms, {{"p50", 0.5}, {"p99", 0.99}}, true);
+  j["frame_to_reference_ms"] = quantiles(latency_ms, {{"p50", 0.5}, {"p99", 0.99}});
+  j["perception_ms"] = quantiles(perception_ms, {{"p50", 0.5}, {"p99", 0.99}});
+  j["camera_ms"] = quantiles(camera_ms, {{"p50", 0.5}, {"p99", 0.99}});
+  j["frame_wait_ms"] = quantiles(waited_ms, {{"p50", 0.5}, {"p99", 0.99}});
   j["frames"] = {{"captured", run.frames_captured},       {"processed", run.frames.size()},
                  {"dropped", run.frames_dropped},         {"valid", valid},
                  {"blacked_out", run.frames_blacked_out}, {"invalid_reasons", reasons}};
-  j["control_period_us"] = quantiles(period_us, {{"p50", 0.5}, {"p99", 0.99}}, true);
+  j["control_period_us"] = quantiles(period_us, {{"p50", 0.5}, {"p99", 0.99}});
   j["missed_deadlines"] = missed;
   j["missed_deadline_threshold_us"] = late_threshold_us;
   j["cycles"] = run.cycles.size();
   j["log_dropped_cycles"] = run.log_dropped;
-  j["cycle_compute_us"] = quantiles(compute_us, {{"p50", 0.5}, {"p99.9", 0.999}}, true);
-  j["buffer_read_ns"] = quantiles(read_ns, {{"p50", 0.5}, {"p99.9", 0.999}}, true);
+  j["cycle_compute_us"] = quantiles(compute_us, {{"p50", 0.5}, {"p99.9", 0.999}});
+  j["buffer_read_ns"] = quantiles(read_ns, {{"p50", 0.5}, {"p99.9", 0.999}});
   j["stale_reference_events"] = stale_events;
   j["scanning_reached"] = first_scanning_s >= 0.0;
   j["first_scanning_s"] = first_scanning_s;
 
-  const auto safety = sim::safetyFigures(cycleLogs(run), dt);
+  const auto safety = sim::safetyFigures(logs, dt);
   j["nan_torques"] = safety.nan_torques;
   j["torque_rate_violations"] = safety.torque_rate_violations;
   j["estop"] = {{"stopped", safety.stopped},

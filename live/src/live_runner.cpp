@@ -143,7 +143,9 @@ void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pi
     }
     const std::int64_t taken_ns = control::monotonicNowNs();
     // A stall: the thread sleeps through the window; frames meanwhile are dropped.
-    while (o.faults.active(FaultKind::PerceptionStall, backend.timeS()) && !shared.stop.load())
+    // (The window is on the robot's clock: poll it, the robot may run behind the wall clock.)
+    const double stall_until = o.faults.activeUntil(FaultKind::PerceptionStall, backend.timeS());
+    while (backend.timeS() < stall_until && !shared.stop.load())
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     perception::RecordingFrame frame = f->frame;
     if (backend.visibleToCamera())
@@ -158,7 +160,6 @@ void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pi
     buffer.publish();
 
     LiveFrame lf;
-    lf.index = frame.index;
     lf.camera_ms = f->camera_ms;
     lf.waited_ms = static_cast<double>(taken_ns - f->capture_ns) * 1e-6;
     lf.log.capture_s = f->robot_time_s;

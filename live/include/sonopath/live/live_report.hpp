@@ -23,8 +23,10 @@ struct FaultOutcome {
 };
 FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& window);
 
-// `late_threshold_us`: a cycle that starts later than this after its deadline is a missed deadline.
-std::string liveSummaryJson(const LiveRun& run, const LiveOptions& options, double force_limit_N,
+// `logs`: cycleLogs(run), which the caller writes too; `late_threshold_us`: a cycle that starts later than
+// this after its deadline is a missed deadline.
+std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>& logs,
+                            const LiveOptions& options, double force_limit_N,
                             double late_threshold_us = 200.0);
 
 }  // namespace sonopath::live

@@ -52,7 +52,6 @@ struct LiveOptions {
 // One camera frame as perception saw it (capture_s on the controller's clock).
 struct LiveFrame {
   sim::FrameLog log;
-  int index = 0;           // the source's frame index (recordings) or the capture count (simulator)
   double camera_ms = 0.0;  // rendering or decoding before release
   double waited_ms = 0.0;  // from release until perception took it
 };
