@@ -14,7 +14,7 @@ sonopath_warnings(sonopath)
 # Not in a sanitizer build, whose runtime owns malloc.
 if(NOT SONOPATH_SANITIZE)
   add_executable(sonopath-bench sonopath/bench_main.cpp sonopath/cli.cpp)
-  target_link_libraries(sonopath-bench PRIVATE sonopath::perception sonopath::control sonopath_instrumentation
+  target_link_libraries(sonopath-bench PRIVATE sonopath::perception sonopath::sim sonopath::control sonopath_instrumentation
     sonopath_allocation_counter nlohmann_json::nlohmann_json)
   target_compile_definitions(sonopath-bench PRIVATE SONOPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   sonopath_warnings(sonopath-bench)

@@ -1,7 +1,9 @@
 // Per-stage cost of the reference perception pipeline on one rendered frame of the clinic scene (NFOV
-// unbinned, neck at 0.85 m), and of the fast path that replaces MLS + surface + trajectory (BM_ScanLineFit:
-// compare it with the sum of those three in the same run). Run: build/benchmarks/perception_benchmark
-// [--benchmark_format=json].
+// unbinned, neck at 0.85 m) beside the fast path's stages (BM_Fast*: its crop into a reused cloud, binning
+// and solving, which replace MLS + surface + trajectory), and both whole pipelines from the depth image and
+// skeleton to the trajectory (BM_Pipeline*: compare them as a ratio in the same run). Run:
+// build/benchmarks/perception_benchmark [--benchmark_format=json]; `sonopath bench perception` measures
+// the same on a recording.
 
 #include <benchmark/benchmark.h>
 
@@ -25,6 +27,7 @@ struct Frame {
   perception::Cloud::Ptr neck;
   perception::MlsResult smoothed;
   perception::PerceptionConfig config;
+  perception::Body patient;
 
   Frame() {
     const auto mode = perception::DepthMode::kNfovUnbinned;
@@ -36,7 +39,7 @@ struct Frame {
                                                                neck_w + Eigen::Vector3d(0, 0, 0.04)));
     std::mt19937_64 rng(1);
     depth = camera.render(scene, rng);
-    const auto patient = scene.patientJoints(camera.worldFromCamera().inverse());
+    patient = scene.patientJoints(camera.worldFromCamera().inverse());
     crop.frame =
         *perception::scanFrameFromJoints(patient, perception::ArterySide::kRight, config.artery_angle_rad);
     crop.radius_m = config.crop_radius_m;
@@ -78,10 +81,63 @@ void BM_Trajectory(benchmark::State& state) {
     benchmark::DoNotOptimize(perception::buildTrajectory(slice, *f.smoothed.cloud, f.crop.frame, f.config));
 }
 
-void BM_ScanLineFit(benchmark::State& state) {
+void BM_FastCrop(benchmark::State& state) {
   const auto& f = frame();
-  for (auto _ : state) benchmark::DoNotOptimize(perception::fitScanLine(*f.neck, f.crop.frame, f.config));
+  const perception::RayTable rays(f.intrinsics);
+  perception::Cloud out;
+  for (auto _ : state) {
+    f.crop.apply(f.depth, rays, f.intrinsics, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+
+void BM_FastBin(benchmark::State& state) {
+  const auto& f = frame();
+  perception::ScanLineFit fit(f.config);
+  perception::BuiltTrajectory out;
+  for (auto _ : state) benchmark::DoNotOptimize(fit.bin(*f.neck, f.crop.frame, out));
   state.counters["points"] = static_cast<double>(f.neck->size());
+}
+
+// Each iteration solves from freshly binned columns (the reweighting changes them): bin is timed apart.
+void BM_FastSolve(benchmark::State& state) {
+  const auto& f = frame();
+  perception::ScanLineFit fit(f.config);
+  perception::BuiltTrajectory out;
+  for (auto _ : state) {
+    state.PauseTiming();
+    fit.bin(*f.neck, f.crop.frame, out);
+    state.ResumeTiming();
+    fit.solve(f.crop.frame, out);
+    benchmark::DoNotOptimize(out.poses.data());
+  }
+}
+
+// One frame through NeckPipeline::process, from the depth image and skeleton to the trajectory; the
+// timestamps advance at 30 Hz so that the filters run as on a recording.
+void pipelineBenchmark(benchmark::State& state, perception::PerceptionMethod method) {
+  const auto& f = frame();
+  auto config = f.config;
+  config.method = method;
+  perception::NeckPipeline pipeline(config, f.intrinsics, perception::RecordingConfig{});
+  perception::RecordingFrame in;
+  in.depth_mm = f.depth;
+  in.bodies = {f.patient};
+  perception::FrameResult out;
+  for (int k = 0; k < config.filter_settle_frames; ++k, in.timestamp_usec += 33333) pipeline.process(in, out);
+  for (auto _ : state) {
+    in.timestamp_usec += 33333;
+    pipeline.process(in, out);
+    if (!out.trajectory.valid) state.SkipWithError("the benchmark frame gives no trajectory");
+  }
+}
+
+void BM_PipelineReference(benchmark::State& state) {
+  pipelineBenchmark(state, perception::PerceptionMethod::Reference);
+}
+
+void BM_PipelineFast(benchmark::State& state) {
+  pipelineBenchmark(state, perception::PerceptionMethod::Fast);
 }
 
 }  // namespace
@@ -90,5 +146,9 @@ BENCHMARK(BM_CylinderCrop)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MlsPcl)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SurfaceAndSlice)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Trajectory)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScanLineFit)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastCrop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastBin)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastSolve)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PipelineReference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PipelineFast)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -41,6 +41,11 @@ sonopath_test(perception_tests
   LIBS sonopath::perception opencv_imgcodecs opencv_calib3d ${SONOPATH_FFMPEG_LINK_LIBRARIES}
   LABELS unit)
 target_include_directories(perception_tests SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
+# The fast path's real-time rule: malloc interposed, so a binary of its own.
+sonopath_test(perception_realtime_tests
+  SOURCES perception/neck_pipeline_realtime_test.cpp
+  LIBS sonopath::perception sonopath::sim sonopath_allocation_counter
+  LABELS unit realtime)
 
 sonopath_test(sim_tests
   SOURCES sim/arm_mjcf_test.cpp sim/clinic_scene_test.cpp sim/closed_loop_report_test.cpp sim/scan_world_test.cpp sim/virtual_kinect_test.cpp

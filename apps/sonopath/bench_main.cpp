@@ -1,9 +1,14 @@
 // sonopath-bench: the timing commands, an executable of its own because it interposes malloc to count the
-// heap allocations of the 1 kHz cycle (instrumentation/); `sonopath bench …` runs it.
+// heap allocations of the 1 kHz cycle and of a perception frame (instrumentation/); `sonopath bench …`
+// runs it.
 //   sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...
+//   sonopath bench perception RECORDING [--bodies FILE] [--frames N] [--json FILE] [--config FILE]
+//                             [--set key=value]...
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -14,18 +19,27 @@
 #include "sonopath/instrumentation/allocation_counter.hpp"
 #include "sonopath/instrumentation/scanning_cycle.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
+#include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/sim/closed_loop_report.hpp"
+#include "sonopath/sim/trajectory_evaluation.hpp"
 
 namespace sonopath::apps {
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...\n";
+    "usage: sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...\n"
+    "       sonopath bench perception RECORDING [--bodies FILE] [--frames N] [--json FILE] [--config FILE]\n"
+    "                                 [--set key=value]...\n";
 
-int benchCommand(int argc, char** argv) {
-  const Args args(argc, argv, 1, {"steps", "json", "config", "set"});
-  if (args.positional.size() != 1 || args.positional[0] != "controller")
-    throw UsageError("bench takes one subject: controller");
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+int benchController(const Args& args) {
+  if (args.positional.size() != 1) throw UsageError("bench controller takes no RECORDING");
+  for (const char* key : {"frames", "bodies"})
+    if (args.has(key)) throw UsageError(std::string("--") + key + " is for bench perception");
   const long steps = args.has("steps") ? toInteger(args.need("steps"), "--steps") : 200000;
   if (steps < 1000) throw UsageError("--steps must be at least 1000");
   const auto tree = loadConfig(args);
@@ -68,6 +82,190 @@ int benchCommand(int argc, char** argv) {
             << " % of cycles scanning\n";
   if (auto file = args.get("json")) writeText(*file, j.dump(2));
   return stopped == 0 ? 0 : 1;
+}
+
+json spreadMs(const std::vector<double>& ms) {
+  return {{"median", sim::quantile(ms, 0.5)}, {"p99", sim::quantile(ms, 0.99)}};
+}
+
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+}
+
+// One method's run over the frames: stage times, trajectories, allocations per frame.
+struct MethodRun {
+  std::vector<double> total, scan_frame, crop, mls, surface, trajectory;
+  std::vector<core::ScanTrajectory> trajectories;
+  std::vector<std::int64_t> allocations;
+
+  void add(const perception::FrameResult& r, std::int64_t allocated) {
+    total.push_back(r.times.total_ms);
+    scan_frame.push_back(r.times.frame_ms);
+    crop.push_back(r.times.crop_ms);
+    mls.push_back(r.times.mls_ms);
+    surface.push_back(r.times.surface_ms);
+    trajectory.push_back(r.times.trajectory_ms);
+    trajectories.push_back(r.trajectory);
+    allocations.push_back(allocated);
+  }
+  // Mean and largest count over the frames after the first (which sizes the buffers).
+  json allocationFigures() const {
+    std::int64_t sum = 0, most = 0;
+    for (std::size_t i = 1; i < allocations.size(); ++i)
+      sum += allocations[i], most = std::max(most, allocations[i]);
+    const auto later = static_cast<double>(allocations.size() > 1 ? allocations.size() - 1 : 1);
+    return {{"mean", static_cast<double>(sum) / later},
+            {"max", most},
+            {"first_frame", allocations.empty() ? 0 : allocations[0]}};
+  }
+  json toJson(bool reference, const sim::GroundTruth* truth) const {
+    json stages = {{"scan_frame", spreadMs(scan_frame)}, {"cylinder_crop", spreadMs(crop)}};
+    if (reference) {
+      stages["mls"] = spreadMs(mls);
+      stages["surface_and_slice"] = spreadMs(surface);
+      stages["trajectory"] = spreadMs(trajectory);
+    } else {
+      stages["scan_line_fit"] = spreadMs(trajectory);
+    }
+    const auto valid =
+        std::count_if(trajectories.begin(), trajectories.end(), [](auto& t) { return t.valid; });
+    json j = {{"total_ms", spreadMs(total)}, {"stages_ms", stages}, {"valid_frames", valid}};
+    if (truth) {
+      const auto report = sim::evaluateTrajectories(trajectories, *truth);
+      j["rms_mm"] = report.skin_rms_mm;
+      j["normal_median_deg"] = report.normal_error_deg.median;
+      j["normal_p95_deg"] = report.normal_error_deg.p95;
+      j["false_valid_frames"] = report.false_valid_frames;
+      // The ends of the line, where the visible neck ends (under the chin, toward the shoulders).
+      std::vector<double> ends;
+      for (std::size_t i = 0; i < trajectories.size(); ++i) {
+        const auto& t = trajectories[i];
+        if (!t.valid || t.normals.empty()) continue;
+        for (const std::size_t k : {std::size_t{0}, t.normals.size() - 1}) {
+          Eigen::Vector3d n;
+          truth->frames[i].neck.distance(t.skin_points_m[k], &n);
+          ends.push_back(angleDeg(t.normals[k], n));
+        }
+      }
+      j["normal_ends_deg"] = {{"median", sim::quantile(ends, 0.5)},
+                              {"max", ends.empty() ? 0.0 : *std::max_element(ends.begin(), ends.end())}};
+    }
+    return j;
+  }
+};
+
+// The fast path against the reference on the frames both found valid: point by point.
+json agreement(const MethodRun& reference, const MethodRun& fast) {
+  std::vector<double> skin_mm, normal_deg;
+  int frames = 0;
+  for (std::size_t i = 0; i < reference.trajectories.size(); ++i) {
+    const auto& r = reference.trajectories[i];
+    const auto& f = fast.trajectories[i];
+    if (!r.valid || !f.valid || r.skin_points_m.size() != f.skin_points_m.size()) continue;
+    ++frames;
+    for (std::size_t k = 0; k < r.skin_points_m.size(); ++k) {
+      skin_mm.push_back(1e3 * (r.skin_points_m[k] - f.skin_points_m[k]).norm());
+      normal_deg.push_back(angleDeg(r.normals[k], f.normals[k]));
+    }
+  }
+  const auto spread = [](const std::vector<double>& v) {
+    return json{
+        {"median", sim::quantile(v, 0.5)}, {"p95", sim::quantile(v, 0.95)}, {"max", sim::quantile(v, 1.0)}};
+  };
+  return {{"frames", frames}, {"skin_mm", spread(skin_mm)}, {"normal_deg", spread(normal_deg)}};
+}
+
+int benchPerception(const Args& args) {
+  if (args.positional.size() != 2) throw UsageError("bench perception takes one RECORDING");
+  if (args.has("steps")) throw UsageError("--steps is for bench controller");
+  const std::string path = args.positional[1];
+  const auto tree = loadConfig(args);
+  auto reference_config = perception::PerceptionConfig::fromConfig(tree);
+  reference_config.method = perception::PerceptionMethod::Reference;
+  auto fast_config = reference_config;
+  fast_config.method = perception::PerceptionMethod::Fast;
+
+  const auto recording = perception::openRecording(path, args.get("bodies"));
+  int frames = recording->frameCount();
+  if (auto n = args.get("frames")) {
+    const long wanted = toInteger(*n, "--frames");
+    if (wanted < 1) throw UsageError("--frames must be at least 1");
+    frames = static_cast<int>(std::min<long>(wanted, frames));
+  }
+  std::optional<sim::GroundTruth> truth;
+  if (const auto file = fs::path(path) / "ground_truth.json"; fs::is_regular_file(file)) {
+    truth = sim::GroundTruth::fromFile(file.string());
+    if (static_cast<int>(truth->frames.size()) < frames)
+      throw perception::InputError(file.string() + ": " + std::to_string(truth->frames.size()) +
+                                   " frames, the recording has " + std::to_string(recording->frameCount()));
+    truth->frames.resize(static_cast<std::size_t>(frames));
+  }
+
+  const auto intrinsics = recording->depthIntrinsics();
+  perception::NeckPipeline reference(reference_config, intrinsics, recording->config());
+  perception::NeckPipeline fast(fast_config, intrinsics, recording->config());
+  perception::FrameResult reference_result, fast_result;
+  MethodRun reference_run, fast_run;
+  std::vector<double> decode_ms;
+  // Both methods on each frame in turn, so that the machine's load falls on both alike.
+  for (int i = 0; i < frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto frame = recording->frame(i);
+    decode_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    std::int64_t allocated = 0;
+    {
+      instrumentation::CountAllocations count;
+      fast.process(frame, fast_result);
+      allocated = count.count();
+    }
+    fast_run.add(fast_result, allocated);
+    {
+      instrumentation::CountAllocations count;
+      reference.process(frame, reference_result);
+      allocated = count.count();
+    }
+    reference_run.add(reference_result, allocated);
+  }
+
+  const double ref_ms = sim::quantile(reference_run.total, 0.5), fast_ms = sim::quantile(fast_run.total, 0.5);
+  const sim::GroundTruth* t = truth ? &*truth : nullptr;
+  const auto fast_allocations = fast_run.allocationFigures();
+  json j = {{"recording", path},
+            {"frames", frames},
+            {"depth_size", {intrinsics.width(), intrinsics.height()}},
+            {"decode_ms", spreadMs(decode_ms)},
+            {"reference", reference_run.toJson(true, t)},
+            {"fast", fast_run.toJson(false, t)},
+            {"speedup_median", fast_ms > 0 ? ref_ms / fast_ms : 0.0},
+            {"fast_vs_reference", agreement(reference_run, fast_run)},
+            {"allocations_per_frame",
+             {{"fast", fast_allocations["mean"]},
+              {"fast_max", fast_allocations["max"]},
+              {"fast_first_frame", fast_allocations["first_frame"]},
+              {"reference", reference_run.allocationFigures()["mean"]}}}};
+  std::cout << std::fixed << std::setprecision(3) << "perception over " << frames << " frames of " << path
+            << " (" << intrinsics.width() << "x" << intrinsics.height() << "): reference median " << ref_ms
+            << " ms, fast median " << fast_ms << " ms (p99 " << sim::quantile(fast_run.total, 0.99)
+            << "), speedup " << std::setprecision(1) << j["speedup_median"].get<double>()
+            << "x; fast allocations per frame after the first " << fast_allocations["mean"].get<double>()
+            << std::setprecision(3);
+  if (t)
+    std::cout << "; skin RMS reference " << j["reference"]["rms_mm"].get<double>() << " / fast "
+              << j["fast"]["rms_mm"].get<double>() << " mm, normal median "
+              << j["reference"]["normal_median_deg"].get<double>() << " / "
+              << j["fast"]["normal_median_deg"].get<double>() << " deg";
+  std::cout << "; decoding " << sim::quantile(decode_ms, 0.5) << " ms a frame (apart)\n";
+  if (auto file = args.get("json")) writeText(*file, j.dump(2));
+  return 0;
+}
+
+int benchCommand(int argc, char** argv) {
+  const Args args(argc, argv, 1, {"steps", "json", "config", "set", "frames", "bodies"});
+  const std::string subject = args.positional.empty() ? "" : args.positional[0];
+  if (subject == "controller") return benchController(args);
+  if (subject == "perception") return benchPerception(args);
+  throw UsageError("bench takes a subject: controller or perception");
 }
 
 }  // namespace

@@ -135,9 +135,9 @@ void drawSceneLayers(cv::Mat& img, const Projector& project, const perception::R
       label(img, (patient ? "patient " : "other ") + std::to_string(body.id), *head + cv::Point2d(8, -8),
             0.45, c);
   }
-  if (r.crop) {
+  if (r.cropped) {
     // Cylinder outline: end rings and four generatrices.
-    const auto& cyl = *r.crop;
+    const auto& cyl = r.crop;
     for (double x : {cyl.x_min_m, cyl.x_max_m}) {
       std::vector<cv::Point2d> ring;
       for (int i = 0; i <= 48; ++i) {
@@ -165,9 +165,10 @@ void drawSceneLayers(cv::Mat& img, const Projector& project, const perception::R
           0.45);
   } else {
     // Reasons are long: the part after the first colon goes on a second line.
-    const auto colon = t.reason.find(": ");
-    label(img, "frame " + std::to_string(t.index) + " invalid: " + t.reason.substr(0, colon), {8, 20}, 0.45);
-    if (colon != std::string::npos) label(img, t.reason.substr(colon + 2), {8, 40}, 0.4);
+    const std::string reason = t.reasonText();
+    const auto colon = reason.find(": ");
+    label(img, "frame " + std::to_string(t.index) + " invalid: " + reason.substr(0, colon), {8, 20}, 0.45);
+    if (colon != std::string::npos) label(img, reason.substr(colon + 2), {8, 40}, 0.4);
   }
 }
 
@@ -239,7 +240,7 @@ void drawNeckCloud(const std::string& path, const perception::FrameResult& r) {
   cv::Mat img(kPanel, 2 * kPanel, CV_8UC3, cv::Scalar(30, 30, 30));
   const auto cloud = neckPoints(r);
   if (cloud.empty()) {
-    label(img, "no neck cloud: " + r.trajectory.reason, {10, 40});
+    label(img, "no neck cloud: " + r.trajectory.reasonText(), {10, 40});
     save(path, img);
     return;
   }
@@ -300,7 +301,7 @@ void drawTrajectoriesOverTime(const std::string& path, const std::vector<core::S
   // Camera view, zoomed so the neck cylinder fills the panel.
   cv::Mat cam = img(cv::Rect(kPanel, 0, kPanel, kPanel));
   const cv::Rect roi =
-      reference.crop ? reference.crop->imageBounds(intr) : cv::Rect(0, 0, intr.width(), intr.height());
+      reference.cropped ? reference.crop.imageBounds(intr) : cv::Rect(0, 0, intr.width(), intr.height());
   const double zoom = 0.9 * kPanel / std::max(1, std::max(roi.width, roi.height));
   const cv::Point2d roi_centre(roi.x + 0.5 * roi.width, roi.y + 0.5 * roi.height);
   const auto toPanel = [&](const Eigen::Vector3d& p) -> std::optional<cv::Point2d> {

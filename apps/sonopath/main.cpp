@@ -45,6 +45,8 @@ constexpr const char* kUsage = R"(usage:
   sonopath evaluate DIR --truth RECORDING/ground_truth.json
   sonopath model --q q1,...,q7 [--dq dq1,...,dq7] [--config FILE] [--set key=value]... [--json]
   sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...
+  sonopath bench perception RECORDING [--bodies FILE] [--frames N] [--json FILE] [--config FILE]
+                 [--set key=value]...   (reference and fast side by side: stages, speedup, accuracy)
   sonopath simulate --scenario NAME --out DIR [--seed S] [--duration S] [--config FILE] [--set key=value]...
                     (closed-loop scenarios: carotid_restless approach_only phantom head_turn doctor_grab
                      contact_loss)
@@ -127,7 +129,7 @@ int process(int argc, char** argv) {
       total.push_back(r.times.total_ms);
       frame_ms.push_back(r.times.frame_ms), crop.push_back(r.times.crop_ms), mls.push_back(r.times.mls_ms);
       surface.push_back(r.times.surface_ms), traj.push_back(r.times.trajectory_ms);
-      if (!r.trajectory.valid) ++reasons[r.trajectory.reason.substr(0, r.trajectory.reason.find(':'))];
+      if (!r.trajectory.valid) ++reasons[core::invalidReasonName(r.trajectory.reason)];
       const bool better = !shown || (!shown->trajectory.valid && r.trajectory.valid);
       if (show_frame ? i == *show_frame : better) shown = r, shown_frame = std::move(frame);
       bar.update(i + 1, n);

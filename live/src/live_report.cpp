@@ -80,8 +80,7 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>
     camera_ms.push_back(f.camera_ms);
     waited_ms.push_back(f.waited_ms);
     valid += f.log.valid;
-    if (!f.log.valid)
-      ++reasons[f.log.reason.substr(0, std::min(f.log.reason.find(':'), f.log.reason.find(" at ")))];
+    if (!f.log.valid) ++reasons[core::invalidReasonName(f.log.reason)];
   }
 
   nlohmann::json j;

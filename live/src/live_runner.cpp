@@ -132,6 +132,7 @@ void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pi
               control::LatestValueBuffer<control::RobotState>& states, control::TrajectoryBuffer& buffer,
               const Eigen::Isometry3d& base_from_camera, PerceptionResults& out) {
   const auto volume = sim::probeVolume(model.description().tool, o.probe_filter_margin_m);
+  perception::FrameResult result;  // reused: the pipeline refills its storage
   for (;;) {
     const std::uint32_t wake = shared.wake.load(std::memory_order_acquire);
     bool fresh = false;
@@ -152,7 +153,7 @@ void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pi
       if (const control::RobotState* s = states.readLatest())
         frame.robot = sim::ClinicCamera::inCamera(volume, base_from_camera.inverse() * model.tcpPose(s->q));
     const std::int64_t start_ns = control::monotonicNowNs();
-    auto result = pipeline.process(frame);
+    pipeline.process(frame, result);
     const double perception_ms = msSince(start_ns);
     navigation::TrajectoryUpdate& u = buffer.writeSlot();
     navigation::fillTrajectoryUpdate(result.trajectory, base_from_camera, f->robot_time_s, u);
@@ -167,7 +168,7 @@ void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pi
     lf.log.reason = result.trajectory.reason;
     lf.log.perception_ms = perception_ms;
     out.frames.push_back(std::move(lf));
-    out.trajectories.push_back(std::move(result.trajectory));
+    out.trajectories.push_back(result.trajectory);
   }
 }
 

@@ -9,7 +9,9 @@ namespace sonopath::perception {
 
 bool CylinderCrop::contains(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d l = frame.toLocal(p);
-  if (l.x() < x_min_m || l.x() > x_max_m || l.y() * l.y() + l.z() * l.z() > radius_m * radius_m) return false;
+  // Written so that a non-finite point (a PCD's invalid pixels) is outside.
+  if (!(l.x() >= x_min_m && l.x() <= x_max_m && l.y() * l.y() + l.z() * l.z() <= radius_m * radius_m))
+    return false;
   for (const auto& e : exclusions_m)
     if ((p - e).squaredNorm() < exclusion_radius_m * exclusion_radius_m) return false;
   for (const auto& c : robot)
@@ -49,20 +51,35 @@ cv::Rect CylinderCrop::imageBounds(const CameraIntrinsics& intr) const {
 Cloud::Ptr CylinderCrop::apply(const cv::Mat& depth_mm, const RayTable& rays,
                                const CameraIntrinsics& intr) const {
   auto out = std::make_shared<Cloud>();
+  apply(depth_mm, rays, intr, *out);
+  return out;
+}
+
+void CylinderCrop::apply(const cv::Mat& depth_mm, const RayTable& rays, const CameraIntrinsics& intr,
+                         Cloud& out) const {
+  out.clear();
   forEachDepthPoint(
       depth_mm, rays,
       [&](int, int, const Eigen::Vector3f& p) {
-        if (contains(p.cast<double>())) out->emplace_back(p.x(), p.y(), p.z());
+        if (contains(p.cast<double>())) out.transient_emplace_back(p.x(), p.y(), p.z());
       },
       imageBounds(intr));
-  return out;
+  out.width = static_cast<std::uint32_t>(out.size());
+  out.height = 1;
 }
 
 Cloud::Ptr CylinderCrop::apply(const Cloud& cloud) const {
   auto out = std::make_shared<Cloud>();
-  for (const auto& p : cloud.points)
-    if (contains(Eigen::Vector3d(p.x, p.y, p.z))) out->push_back(p);
+  apply(cloud, *out);
   return out;
+}
+
+void CylinderCrop::apply(const Cloud& cloud, Cloud& out) const {
+  out.clear();
+  for (const auto& p : cloud.points)
+    if (contains(Eigen::Vector3d(p.x, p.y, p.z))) out.transient_push_back(p);
+  out.width = static_cast<std::uint32_t>(out.size());
+  out.height = 1;
 }
 
 }  // namespace sonopath::perception

@@ -1,14 +1,14 @@
 #include "sonopath/perception/neck_pipeline.hpp"
 
 #include <chrono>
-#include <sstream>
-
-#include "sonopath/perception/scan_line_fit.hpp"
-#include "sonopath/perception/trajectory_builder.hpp"
 
 namespace sonopath::perception {
 
 namespace {
+
+// Room reserved up front so that a frame allocates nothing: people in view (the Kinect tracks up to six)
+// and exclusion capsules of the robot.
+constexpr std::size_t kReservedBodies = 6, kReservedCapsules = 8;
 
 class Stopwatch {
  public:
@@ -23,6 +23,11 @@ class Stopwatch {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+template <typename T>
+void assign(std::vector<T>& to, const std::vector<T>& from) {
+  to.assign(from.begin(), from.end());
+}
+
 }  // namespace
 
 NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsics& intrinsics,
@@ -33,86 +38,122 @@ NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsic
       recording_(recording),
       estimator_(config, recording.artery_side),
       anchor_(config.anchor_time_constant_s, config.filter_reset_s),
-      mls_(config.mls_radius_m, config.mls_order) {}
+      mls_(config.mls_radius_m, config.mls_order),
+      fast_(config),
+      max_points_(static_cast<std::size_t>(rays_.validCount())) {
+  const auto n = static_cast<std::size_t>(config.traj_points);
+  anchor_.reserve(n);
+  for (auto* v : {&built_.skin_points_m, &built_.normals, &built_.measured_skin_m}) v->reserve(n);
+  built_.poses.reserve(n);
+  if (config.method == PerceptionMethod::Fast) fast_.reserve(max_points_);
+}
 
-FrameResult NeckPipeline::process(const RecordingFrame& frame) {
-  FrameResult r;
+void NeckPipeline::prepare(FrameResult& r) const {
+  auto& t = r.trajectory;
+  const auto n = static_cast<std::size_t>(config_.traj_points);
+  const std::size_t hands = kReservedBodies * kHandJoints.size();
+  t.skin_points_m.reserve(n);
+  t.normals.reserve(n);
+  t.poses.reserve(n);
+  t.hands_m.reserve(hands);
+  r.roles.others.reserve(kReservedBodies);
+  r.crop.exclusions_m.reserve(hands);
+  r.crop.robot.reserve(kReservedCapsules);
+  // A cloud someone else still holds (a FrameResult kept for pictures) is theirs.
+  if (!r.neck_raw || r.neck_raw.use_count() > 1) r.neck_raw = std::make_shared<Cloud>();
+  if (config_.method == PerceptionMethod::Fast) r.neck_raw->reserve(max_points_);
+}
+
+void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
+  Stopwatch total, watch;
+  prepare(r);
   auto& t = r.trajectory;
   t.index = frame.index;
   t.timestamp_usec = frame.timestamp_usec;
-  Stopwatch total, watch;
-  std::vector<Eigen::Vector3d> measured_skin;  // the frame anchor's input, per abscissa
-  const auto finish = [&](std::string reason) {
-    t.valid = reason.empty();
-    t.reason = std::move(reason);
-    if (t.frame_valid) t.frame = anchor_.update(t.frame, measured_skin, frame.timestamp_usec);
+  t.frame_valid = false;
+  t.frame = {};
+  t.skin_points_m.clear();
+  t.normals.clear();
+  t.poses.clear();
+  r.cropped = false;
+  r.neck_raw->clear();
+  r.neck_smoothed.reset();
+  r.slice.polylines_m.clear();
+  r.slice.triangles = 0;
+  r.fit_rms_m = 0;
+  r.times = {};
+  built_.clear();
+
+  const auto finish = [&](core::InvalidReason reason, const core::ReasonDetail& detail = {}) {
+    t.valid = reason == core::InvalidReason::kNone;
+    t.reason = reason;
+    t.reason_detail = detail;
+    if (t.frame_valid) t.frame = anchor_.update(t.frame, built_.measured_skin_m, frame.timestamp_usec);
     r.times.total_ms = total.lapMs();
-    return r;
   };
-  const auto finishWith = [&](BuiltTrajectory built) {
-    measured_skin = std::move(built.measured_skin_m);
-    if (!built.valid) return finish(built.reason);
-    t.skin_points_m = std::move(built.skin_points_m);
-    t.normals = std::move(built.normals);
-    t.poses = std::move(built.poses);
-    return finish("");
+  const auto finishBuilt = [&] {
+    if (built_.valid) {
+      assign(t.skin_points_m, built_.skin_points_m);
+      assign(t.normals, built_.normals);
+      assign(t.poses, built_.poses);
+    }
+    finish(built_.reason, built_.detail);
   };
 
-  r.roles = selectPatient(frame.bodies, recording_.patient_body_id, config_);
-  t.hands_m = otherHands(frame.bodies, r.roles);
+  selectPatient(frame.bodies, recording_.patient_body_id, config_, r.roles);
+  otherHands(frame.bodies, r.roles, t.hands_m);
   if (!r.roles.patient) {
     estimator_.reset();
     anchor_.reset();
-    return finish("no patient");
+    return finish(core::InvalidReason::kNoPatient);
   }
   const auto scan_frame = estimator_.update(frame.bodies[*r.roles.patient], frame.timestamp_usec);
   r.times.frame_ms = watch.lapMs();
-  if (!scan_frame) return finish("degenerate skeleton: cannot build the scan frame");
+  if (!scan_frame) return finish(core::InvalidReason::kDegenerateSkeleton);
   t.frame = *scan_frame;
   if (!estimator_.settled())
-    return finish("scan frame settling: " + std::to_string(config_.filter_settle_frames) +
-                  " frames after the patient appeared are needed to filter the joints");
+    return finish(core::InvalidReason::kFrameSettling,
+                  {.limit = static_cast<double>(config_.filter_settle_frames)});
   t.frame_valid = true;
 
-  CylinderCrop crop;
+  auto& crop = r.crop;
   crop.frame = *scan_frame;
   crop.radius_m = config_.crop_radius_m;
   crop.x_min_m = config_.crop_x_min_m;
   crop.x_max_m = config_.crop_x_max_m;
-  crop.exclusions_m = t.hands_m;
+  assign(crop.exclusions_m, t.hands_m);
   crop.exclusion_radius_m = config_.hand_exclusion_m;
-  crop.robot = frame.robot;
-  r.neck_raw = frame.cloud_m ? crop.apply(*frame.cloud_m) : crop.apply(frame.depth_mm, rays_, intrinsics_);
-  r.crop = crop;
+  assign(crop.robot, frame.robot);
+  if (frame.cloud_m)
+    crop.apply(*frame.cloud_m, *r.neck_raw);
+  else
+    crop.apply(frame.depth_mm, rays_, intrinsics_, *r.neck_raw);
+  r.cropped = true;
   r.times.crop_ms = watch.lapMs();
   if (static_cast<int>(r.neck_raw->size()) < config_.min_neck_points)
-    return finish("neck occluded or out of view: " + std::to_string(r.neck_raw->size()) +
-                  " points in the neck cylinder (need " + std::to_string(config_.min_neck_points) + ")");
+    return finish(core::InvalidReason::kNeckOccluded,
+                  {.value = static_cast<double>(r.neck_raw->size()),
+                   .limit = static_cast<double>(config_.min_neck_points)});
 
   if (config_.method == PerceptionMethod::Fast) {
-    auto built = fitScanLine(*r.neck_raw, *scan_frame, config_);
+    fast_.fit(*r.neck_raw, *scan_frame, built_);
     r.times.trajectory_ms = watch.lapMs();
-    return finishWith(std::move(built));
+    return finishBuilt();
   }
 
   const auto smoothed = mls_.smooth(*r.neck_raw);
   r.neck_smoothed = smoothed.cloud;
   r.fit_rms_m = smoothed.residual_rms_m;
   r.times.mls_ms = watch.lapMs();
-  if (r.fit_rms_m > config_.max_fit_rms_m) {
-    std::ostringstream s;
-    s.precision(2);
-    s << std::fixed << "poor fit: MLS residual " << r.fit_rms_m * 1e3 << " mm RMS (limit "
-      << config_.max_fit_rms_m * 1e3 << " mm)";
-    return finish(s.str());
-  }
+  if (r.fit_rms_m > config_.max_fit_rms_m)
+    return finish(core::InvalidReason::kPoorFit, {.value = r.fit_rms_m, .limit = config_.max_fit_rms_m});
 
   r.slice = sliceSurface(*r.neck_smoothed, *scan_frame);
   r.times.surface_ms = watch.lapMs();
 
-  auto built = buildTrajectory(r.slice, *r.neck_smoothed, *scan_frame, config_);
+  built_ = buildTrajectory(r.slice, *r.neck_smoothed, *scan_frame, config_);
   r.times.trajectory_ms = watch.lapMs();
-  return finishWith(std::move(built));
+  finishBuilt();
 }
 
 }  // namespace sonopath::perception

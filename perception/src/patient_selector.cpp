@@ -4,9 +4,10 @@
 
 namespace sonopath::perception {
 
-BodyRoles selectPatient(const std::vector<Body>& bodies, const std::optional<int>& patient_body_id,
-                        const PerceptionConfig& config) {
-  BodyRoles roles;
+void selectPatient(const std::vector<Body>& bodies, const std::optional<int>& patient_body_id,
+                   const PerceptionConfig& config, BodyRoles& roles) {
+  roles.patient.reset();
+  roles.others.clear();
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const Eigen::Vector3d& neck = bodies[i].joint(JointId::kNeck);
@@ -24,14 +25,13 @@ BodyRoles selectPatient(const std::vector<Body>& bodies, const std::optional<int
   }
   for (std::size_t i = 0; i < bodies.size(); ++i)
     if (!roles.patient || i != *roles.patient) roles.others.push_back(i);
-  return roles;
 }
 
-std::vector<Eigen::Vector3d> otherHands(const std::vector<Body>& bodies, const BodyRoles& roles) {
-  std::vector<Eigen::Vector3d> hands;
+void otherHands(const std::vector<Body>& bodies, const BodyRoles& roles,
+                std::vector<Eigen::Vector3d>& hands) {
+  hands.clear();
   for (auto i : roles.others)
     for (auto j : kHandJoints) hands.push_back(bodies[i].joint(j));
-  return hands;
 }
 
 }  // namespace sonopath::perception

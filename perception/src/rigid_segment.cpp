@@ -2,20 +2,29 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 
 namespace sonopath::perception {
 
 namespace {
 
+using Points = RigidSegment::Points;
+
+// The joints a fit uses, as column indices.
+struct Used {
+  std::array<int, kJointCount> index;
+  int count = 0;
+};
+
 // The rigid motion taking the columns `use` of shape onto those of measured (least squares, no scale).
-Eigen::Isometry3d fitOn(const Eigen::Matrix3Xd& shape, const Eigen::Matrix3Xd& measured,
-                        const std::vector<int>& use) {
-  Eigen::Matrix3Xd s(3, static_cast<Eigen::Index>(use.size())), m(3, s.cols());
-  for (std::size_t k = 0; k < use.size(); ++k) {
-    s.col(static_cast<Eigen::Index>(k)) = shape.col(use[k]);
-    m.col(static_cast<Eigen::Index>(k)) = measured.col(use[k]);
+Eigen::Isometry3d fitOn(const Points& shape, const Points& measured, const Used& use) {
+  Points s(3, use.count), m(3, use.count);
+  for (int k = 0; k < use.count; ++k) {
+    s.col(k) = shape.col(use.index[static_cast<std::size_t>(k)]);
+    m.col(k) = measured.col(use.index[static_cast<std::size_t>(k)]);
   }
   return Eigen::Isometry3d(Eigen::umeyama(s, m, false));
 }
@@ -28,8 +37,9 @@ RigidSegment::RigidSegment(std::vector<JointId> joints, double shape_time_consta
       shape_time_constant_s_(shape_time_constant_s),
       rotation_time_constant_s_(rotation_time_constant_s),
       reset_s_(reset_s) {
-  if (joints_.size() < 3)
-    throw std::invalid_argument("RigidSegment: a rigid fit needs at least three joints");
+  if (joints_.size() < 3 || joints_.size() > static_cast<std::size_t>(kJointCount))
+    throw std::invalid_argument(
+        "RigidSegment: a rigid fit needs three joints or more, each joint at most once");
   if (!(shape_time_constant_s > 0.0) || !(rotation_time_constant_s >= 0.0) || !(reset_s > 0.0))
     throw std::invalid_argument(
         "RigidSegment: the shape time constant and the reset gap must be > 0, the rotation's ≥ 0");
@@ -48,7 +58,7 @@ void RigidSegment::restart(const Body& body, std::int64_t timestamp_usec) {
 
 void RigidSegment::apply(Body& body, std::int64_t timestamp_usec) {
   const int n = static_cast<int>(joints_.size());
-  Eigen::Matrix3Xd measured(3, n);
+  Points measured(3, n);
   for (int i = 0; i < n; ++i) measured.col(i) = body.joint(joints_[static_cast<std::size_t>(i)]);
   if (!measured.allFinite()) return;
   const double dt = 1e-6 * static_cast<double>(timestamp_usec - last_usec_);
@@ -57,16 +67,18 @@ void RigidSegment::apply(Body& body, std::int64_t timestamp_usec) {
     return;
   }
 
-  std::vector<int> use(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) use[static_cast<std::size_t>(i)] = i;
-  Eigen::Isometry3d pose = fitOn(shape_, measured, use);
-  std::erase_if(use, [&](int i) { return (pose * shape_.col(i) - measured.col(i)).norm() > kOutlierM; });
+  Used all, use;
+  for (int i = 0; i < n; ++i) all.index[static_cast<std::size_t>(all.count++)] = i;
+  Eigen::Isometry3d pose = fitOn(shape_, measured, all);
+  for (int i = 0; i < n; ++i)
+    if ((pose * shape_.col(i) - measured.col(i)).norm() <= kOutlierM)
+      use.index[static_cast<std::size_t>(use.count++)] = i;
   // Fewer than three joints agree with the shape: the posture changed beyond it, so learn it again.
-  if (use.size() < 3) {
+  if (use.count < 3) {
     restart(body, timestamp_usec);
     return;
   }
-  if (static_cast<int>(use.size()) < n) pose = fitOn(shape_, measured, use);
+  if (use.count < n) pose = fitOn(shape_, measured, use);
 
   const Eigen::Quaterniond fitted_rotation(pose.linear());
   rotation_ =
@@ -76,9 +88,10 @@ void RigidSegment::apply(Body& body, std::int64_t timestamp_usec) {
   const Eigen::Matrix3d r = rotation_.toRotationMatrix();
   // The translation follows this frame at once: the centroids under the (smoothed) rotation.
   Eigen::Vector3d shape_mean = Eigen::Vector3d::Zero(), measured_mean = Eigen::Vector3d::Zero();
-  for (int i : use) shape_mean += shape_.col(i), measured_mean += measured.col(i);
-  const Eigen::Vector3d t = (measured_mean - r * shape_mean) / static_cast<double>(use.size());
-  for (int i : use) body.joint(joints_[static_cast<std::size_t>(i)]) = r * shape_.col(i) + t;
+  const auto used = std::span(use.index).first(static_cast<std::size_t>(use.count));
+  for (int i : used) shape_mean += shape_.col(i), measured_mean += measured.col(i);
+  const Eigen::Vector3d t = (measured_mean - r * shape_mean) / static_cast<double>(use.count);
+  for (int i : used) body.joint(joints_[static_cast<std::size_t>(i)]) = r * shape_.col(i) + t;
 
   // The shape learns from this frame's own fit: a running mean at first, then an exponential average.
   ++frames_;

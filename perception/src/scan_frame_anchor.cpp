@@ -30,6 +30,12 @@ void ScanFrameAnchor::reset() {
   seen_usec_.clear();
 }
 
+void ScanFrameAnchor::reserve(std::size_t abscissae) {
+  depth_m_.reserve(abscissae);
+  seen_usec_.reserve(abscissae);
+  departures_m_.reserve(abscissae);
+}
+
 core::ScanFrame ScanFrameAnchor::update(const core::ScanFrame& frame,
                                         const std::vector<Eigen::Vector3d>& skin,
                                         std::int64_t timestamp_usec) {

@@ -6,8 +6,6 @@
 #include <limits>
 #include <optional>
 
-#include "millimetres.hpp"
-
 namespace sonopath::perception {
 
 namespace {
@@ -33,8 +31,7 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
                                 const core::ScanFrame& frame, const PerceptionConfig& c) {
   BuiltTrajectory out;
   if (slice.polylines_m.empty() || smoothed.empty()) {
-    out.reason =
-        "artery side not measured: the scan plane misses the measured surface (occluded or out of view)";
+    out.fail(core::InvalidReason::kScanPlaneMisses);
     return out;
   }
   std::vector<std::vector<Eigen::Vector3d>> local;
@@ -64,12 +61,12 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
       if (tree.nearestKSearch(q, 1, idx, d2) > 0 && d2[0] < gap2) gap2 = d2[0], local_point = cand;
     }
     if (!local_point) {
-      out.miss("artery side not measured at x = " + mm(x) + ": no surface there (occluded or out of view)");
+      out.miss(core::InvalidReason::kNoSurfaceAt, {.x_m = x});
       continue;
     }
     if (std::sqrt(gap2) > c.max_surface_gap_m) {
-      out.miss("artery side not measured at x = " + mm(x) + ": nearest measurement " + mm(std::sqrt(gap2)) +
-               " away, limit " + mm(c.max_surface_gap_m) + " (occluded or out of view)");
+      out.miss(core::InvalidReason::kMeasurementTooFar,
+               {.x_m = x, .value = std::sqrt(gap2), .limit = c.max_surface_gap_m});
       continue;
     }
     const Eigen::Vector3d skin = frame.toParent(*local_point);
@@ -85,7 +82,7 @@ BuiltTrajectory buildTrajectory(const SurfaceSlice& slice, const NormalCloud& sm
       n += nj.dot(to_axis) < 0 ? -nj : nj;
     }
     if (!(n.norm() > 1e-9)) {
-      out.miss("no surface normal at x = " + mm(x));
+      out.miss(core::InvalidReason::kNoNormal, {.x_m = x});
       continue;
     }
     n.normalize();

@@ -1,6 +1,8 @@
 #include "sonopath/perception/trajectory_json.hpp"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "sonopath/perception/input_error.hpp"
@@ -27,7 +29,14 @@ json trajectoryFrameToJson(const core::ScanTrajectory& f) {
   jf["index"] = f.index;
   jf["timestamp_usec"] = f.timestamp_usec;
   jf["valid"] = f.valid;
-  jf["reason"] = f.reason;
+  jf["reason"] = core::invalidReasonName(f.reason);
+  if (f.reason != core::InvalidReason::kNone) {
+    jf["reason_text"] = f.reasonText();
+    const auto number = [](double v) { return std::isnan(v) ? json() : json(v); };
+    jf["reason_detail"] = {{"x_m", number(f.reason_detail.x_m)},
+                           {"value", number(f.reason_detail.value)},
+                           {"limit", number(f.reason_detail.limit)}};
+  }
   jf["frame_valid"] = f.frame_valid;
   json rot = json::array();
   for (int i = 0; i < 9; ++i) rot.push_back(f.frame.rotation(i / 3, i % 3));
@@ -53,7 +62,18 @@ core::ScanTrajectory trajectoryFrameFromJson(const json& jf, const std::string& 
     f.index = jf.at("index").get<int>();
     f.timestamp_usec = jf.at("timestamp_usec").get<std::int64_t>();
     f.valid = jf.at("valid").get<bool>();
-    f.reason = jf.at("reason").get<std::string>();
+    f.reason = core::invalidReasonFromFile(jf.at("reason").get<std::string>());
+    if (f.valid && f.reason != core::InvalidReason::kNone)
+      throw InputError(path + ": frame " + std::to_string(f.index) + ": valid, but with the reason '" +
+                       jf.at("reason").get<std::string>() + "'");
+    if (!f.valid && f.reason == core::InvalidReason::kNone) f.reason = core::InvalidReason::kOther;
+    if (const auto d = jf.find("reason_detail"); d != jf.end()) {
+      const auto number = [&](const char* key) {
+        const auto v = d->find(key);
+        return v == d->end() || v->is_null() ? std::numeric_limits<double>::quiet_NaN() : v->get<double>();
+      };
+      f.reason_detail = {number("x_m"), number("value"), number("limit")};
+    }
     f.frame_valid = jf.value("frame_valid", f.valid);
     const auto& sf = jf.at("scan_frame");
     f.frame.origin_m = toVec(sf.at("origin"), path, "scan_frame.origin");

@@ -210,7 +210,9 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
     if (f.surface_err_m >= 0.0) surface.push_back(1e3 * f.surface_err_m);
     perception_ms.push_back(f.perception_ms);
     valid += f.valid;
-    if (!f.valid) ++reasons[f.reason.substr(0, std::min(f.reason.find(':'), f.reason.find(" at ")))];
+    // A frame still in perception when the run ended has no result, hence no reason.
+    if (!f.valid)
+      ++reasons[f.reason == core::InvalidReason::kNone ? "not_processed" : core::invalidReasonName(f.reason)];
   }
   j["scan_surface_err_mm"] = {
       {"median", quantile(surface, 0.5)},
@@ -252,7 +254,7 @@ void writeFrameCsv(const std::string& path, const std::vector<FrameLog>& frames)
   std::fputs("capture_s,valid,perception_ms,surface_err_mm,reason\n", f.get());
   for (const auto& fr : frames)
     std::fprintf(f.get(), "%.3f,%d,%.2f,%.2f,\"%s\"\n", fr.capture_s, fr.valid, fr.perception_ms,
-                 fr.surface_err_m < 0.0 ? -1.0 : 1e3 * fr.surface_err_m, fr.reason.c_str());
+                 fr.surface_err_m < 0.0 ? -1.0 : 1e3 * fr.surface_err_m, core::invalidReasonName(fr.reason));
   if (std::ferror(f.get())) throw std::runtime_error(path + ": write failed");
 }
 

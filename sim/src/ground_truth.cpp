@@ -44,7 +44,7 @@ TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& cam
     const auto skin = t.neck.exitPoint(f.toParent({xi, 0, 0}), f.rotation.col(1));
     if (!skin) {
       t.trajectory.valid = false;
-      t.trajectory.reason = "true plane misses the neck";
+      t.trajectory.reason = core::InvalidReason::kOutOfView;
       break;
     }
     Eigen::Vector3d n;

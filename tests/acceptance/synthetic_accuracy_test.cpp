@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -90,20 +92,20 @@ void expectMostlyValid(const sim::EvaluationReport& r, double share = 0.8) {
   EXPECT_GE(r.valid_visible_frames, share * r.truth_visible_frames) << r.toText();
 }
 
-// Every frame where `hidden` holds for the truth is invalid, with `reason` (or any reason when empty).
+// Every frame where `hidden` holds for the truth is invalid, with `reason` (or any reason without one).
 // Returns how many such frames there were.
 int expectInvalidWhere(const PipelineRun& run, const std::function<bool(const sim::TruthFrame&)>& hidden,
-                       const std::string& reason) {
+                       std::optional<core::InvalidReason> reason) {
   int count = 0;
   for (std::size_t i = 0; i < run.trajectories.size(); ++i) {
     if (!hidden(run.truth.frames[i])) continue;
     ++count;
     const auto& t = run.trajectories[i];
     EXPECT_FALSE(t.valid) << "frame " << i;
-    if (reason.empty()) {
-      EXPECT_FALSE(t.reason.empty()) << "frame " << i;
+    if (!reason) {
+      EXPECT_NE(t.reason, core::InvalidReason::kNone) << "frame " << i;
     } else {
-      EXPECT_EQ(t.reason, reason) << "frame " << i;
+      EXPECT_EQ(t.reason, *reason) << "frame " << i;
     }
   }
   return count;
@@ -111,12 +113,54 @@ int expectInvalidWhere(const PipelineRun& run, const std::function<bool(const si
 
 }  // namespace
 
-// Both pipelines: the figures, and most frames valid.
+// The fast path against the reference on the frames both found valid, point by point: most points agree
+// outright (skin within 0.3 mm, normal within 1°), and where they do not, the fast path is on average no
+// farther from the truth than the reference. The reference is an estimate too: in the head turn its normals
+// reach 6° off the truth (p95 3.5°) where the fast path's stay under 4° (p95 1.1°), and 85 % of the points
+// agree; in the still scenarios nearly all.
+void expectFastAgreesWithReference(const Runs& runs) {
+  const auto angleDeg = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / M_PI;
+  };
+  int points = 0, agreeing = 0;
+  double skin_r = 0, skin_f = 0, normal_r = 0, normal_f = 0;  // summed errors where the two differ
+  for (std::size_t i = 0; i < runs.reference.trajectories.size(); ++i) {
+    const auto& r = runs.reference.trajectories[i];
+    const auto& f = runs.fast.trajectories[i];
+    if (!r.valid || !f.valid) continue;
+    const auto& neck = runs.reference.truth.frames[i].neck;
+    ASSERT_EQ(r.skin_points_m.size(), f.skin_points_m.size());
+    for (std::size_t k = 0; k < r.skin_points_m.size(); ++k) {
+      ++points;
+      Eigen::Vector3d n_r, n_f;
+      const double d_r = std::abs(neck.distance(r.skin_points_m[k], &n_r));
+      const double d_f = std::abs(neck.distance(f.skin_points_m[k], &n_f));
+      if ((r.skin_points_m[k] - f.skin_points_m[k]).norm() <= 0.0003 &&
+          angleDeg(r.normals[k], f.normals[k]) <= 1.0) {
+        ++agreeing;
+        continue;
+      }
+      skin_r += d_r, skin_f += d_f;
+      normal_r += angleDeg(r.normals[k], n_r), normal_f += angleDeg(f.normals[k], n_f);
+    }
+  }
+  ASSERT_GT(points, 1000);
+  const int differing = points - agreeing;
+  EXPECT_GE(agreeing, 0.8 * points) << differing << " of " << points << " points differ";
+  if (differing == 0) return;
+  EXPECT_LE(skin_f, skin_r) << "mean skin error where they differ: fast " << 1e3 * skin_f / differing
+                            << " mm, reference " << 1e3 * skin_r / differing << " mm";
+  EXPECT_LE(normal_f, normal_r) << "mean normal error where they differ: fast " << normal_f / differing
+                                << "°, reference " << normal_r / differing << "°";
+}
+
+// Both pipelines: the figures, and most frames valid; and the fast one agrees with the reference.
 void expectAccurateAndMostlyValid(const Runs& runs) {
   for (const PipelineRun* run : {&runs.reference, &runs.fast}) {
     expectAccurate(run->report, run == &runs.fast);
     expectMostlyValid(run->report);
   }
+  expectFastAgreesWithReference(runs);
 }
 
 TEST(SyntheticAccuracy, StillPatient) {
@@ -150,7 +194,7 @@ TEST(SyntheticAccuracy, HandOcclusionIsInvalidWithAReason) {
   const auto runs = runScenario("occlusion", 16);
   expectAccurate(runs.reference.report);
   const int hidden = expectInvalidWhere(
-      runs.reference, [](const sim::TruthFrame& t) { return !t.trajectory_visible; }, "");
+      runs.reference, [](const sim::TruthFrame& t) { return !t.trajectory_visible; }, std::nullopt);
   EXPECT_GT(hidden, 3);  // the scenario does hide the trajectory
   // The fast path bridges what it can under the hand (measured: 2 of the hidden frames) and stays on the
   // skin.
@@ -162,7 +206,7 @@ TEST(SyntheticAccuracy, MissingPatientIsInvalidWithReasonNoPatient) {
   for (const PipelineRun* run : {&runs.reference, &runs.fast}) {
     expectAccurate(run->report, run == &runs.fast);
     const int absent = expectInvalidWhere(
-        *run, [](const sim::TruthFrame& t) { return !t.patient_present; }, "no patient");
+        *run, [](const sim::TruthFrame& t) { return !t.patient_present; }, core::InvalidReason::kNoPatient);
     EXPECT_GT(absent, 10);
   }
 }

@@ -154,7 +154,7 @@ TEST(Cli, RealKinectRecording) {
   const auto summary = nlohmann::json::parse(sonopath::test::readText(out / "summary.json"));
   EXPECT_EQ(summary["frames"], 1);
   EXPECT_EQ(summary["valid_frames"], 0);
-  EXPECT_EQ(summary["invalid_reasons"], nlohmann::json({{"no patient", 1}}));
+  EXPECT_EQ(summary["invalid_reasons"], nlohmann::json({{"no_patient", 1}}));
   EXPECT_EQ(cv::imread((out / "depth_overlay.png").string()).cols, 640);
   EXPECT_EQ(cv::imread((out / "colour_overlay.png").string()).size(), cv::Size(1280, 720));
 
@@ -257,6 +257,38 @@ TEST(Cli, BenchControllerWritesItsFigures) {
   EXPECT_EQ(run("bench controller --steps 10").code, 2);
 }
 
+// Both perception methods on the same frames of the bundled sample: the keys of issue 15, the accuracy
+// against its ground truth, and no allocation per frame on the fast path. Times are reported, not asserted.
+TEST(Cli, BenchPerceptionComparesBothMethods) {
+  TempDir dir;
+  const std::string sample = std::string(sonopath::test::kDataDir) + "/samples/restless";
+  const auto file = (dir.path() / "bench.json").string();
+  const auto r = run("bench perception " + sample + " --frames 10 --json " + file);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(sonopath::test::readText(file));
+  EXPECT_EQ(j["frames"], 10);
+  for (const char* method : {"reference", "fast"}) {
+    const auto& m = j[method];
+    EXPECT_GT(m["total_ms"]["median"].get<double>(), 0.0) << method;
+    EXPECT_LE(m["total_ms"]["median"].get<double>(), m["total_ms"]["p99"].get<double>()) << method;
+    for (const char* stage : {"scan_frame", "cylinder_crop"}) EXPECT_TRUE(m["stages_ms"].contains(stage));
+    EXPECT_GT(m["valid_frames"].get<int>(), 3) << method;
+    EXPECT_LT(m["rms_mm"].get<double>(), 0.5) << method;
+    EXPECT_LT(m["normal_median_deg"].get<double>(), 2.0) << method;
+    EXPECT_EQ(m["false_valid_frames"], 0) << method;
+  }
+  EXPECT_TRUE(j["reference"]["stages_ms"].contains("mls"));
+  EXPECT_TRUE(j["fast"]["stages_ms"].contains("scan_line_fit"));
+  EXPECT_GT(j["speedup_median"].get<double>(), 0.0);
+  EXPECT_EQ(j["allocations_per_frame"]["fast"].get<double>(), 0.0);
+  EXPECT_GT(j["allocations_per_frame"]["reference"].get<double>(), 0.0);  // the count does count
+  EXPECT_LE(j["fast_vs_reference"]["skin_mm"]["max"].get<double>(), 0.5);
+  EXPECT_EQ(run("bench perception " + sample + " --frames 0").code, 2);
+  EXPECT_EQ(run("bench perception").code, 2);
+  EXPECT_EQ(run("bench perception " + (dir.path() / "missing").string()).code, 2);
+  EXPECT_EQ(run("bench perception " + sample + " --steps 10").code, 2);
+}
+
 // The closed loop, short: approach, contact and settled scanning with the real perception in the loop; the
 // safety keys hold and every output is written.
 TEST(Cli, SimulateShortScenarioIsSafe) {
@@ -278,8 +310,9 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
   // view or not (the reference pipeline managed ≈ 1 in 5 while scanning).
   const auto& p = j["perception"];
   const auto& reasons = p["invalid_reasons"];
-  const int patient_frames = p["frames"].get<int>() - reasons.value("no patient", 0) -
-                             reasons.value("scan frame settling", 0) - reasons.value("", 0);
+  const int patient_frames =
+      p["frames"].get<int>() - reasons.value("no_patient", 0) - reasons.value("frame_settling", 0) -
+      reasons.value("not_processed", 0);
   EXPECT_GE(p["valid_frames"].get<int>(), 0.9 * patient_frames) << p.dump();
   for (const char* f : {"log.csv", "timeline.png", "snapshots.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   // Deterministic for a seed: the same run again logs the same cycles, byte for byte.

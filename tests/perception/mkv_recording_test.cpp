@@ -188,7 +188,7 @@ TEST(MkvRecording, NoPatientInTheRealFrame) {
   NeckPipeline pipeline(PerceptionConfig{}, rec->depthIntrinsics(), rec->config());
   const auto r = pipeline.process(rec->frame(0));
   EXPECT_FALSE(r.trajectory.valid);
-  EXPECT_EQ(r.trajectory.reason, "no patient");
+  EXPECT_EQ(r.trajectory.reason, sonopath::core::InvalidReason::kNoPatient);
 }
 
 TEST(MkvRecording, BodyTrackingMatchedByTimestamp) {

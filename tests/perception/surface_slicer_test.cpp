@@ -89,7 +89,7 @@ TEST(TrajectoryBuilder, HoleInTheMeasuredSurfaceIsOccluded) {
   const PerceptionConfig c;
   const auto t = buildTrajectory(sliceSurface(holed, frame), holed, frame, c);
   EXPECT_FALSE(t.valid);
-  EXPECT_FALSE(t.reason.empty());
+  EXPECT_NE(t.reason, core::InvalidReason::kNone);
   EXPECT_TRUE(t.poses.empty());
   // Around the hole the skin is missing; on either side it is measured (the frame anchor's input).
   ASSERT_EQ(static_cast<int>(t.measured_skin_m.size()), c.traj_points);
@@ -106,5 +106,7 @@ TEST(TrajectoryBuilder, ArterySideOutOfView) {
   const auto frame = frameAt(centre, 2.2);  // y points away from the camera: nothing measured there
   const auto t = buildTrajectory(sliceSurface(cloud, frame), cloud, frame, PerceptionConfig{});
   EXPECT_FALSE(t.valid);
-  EXPECT_NE(t.reason.find("artery side not measured"), std::string::npos) << t.reason;
+  EXPECT_TRUE(t.reason == core::InvalidReason::kScanPlaneMisses ||
+              t.reason == core::InvalidReason::kNoSurfaceAt)
+      << t.reason;
 }

@@ -3,9 +3,9 @@
 // trajectory.json (docs/formats.md) is this struct.
 
 #include <cstdint>
-#include <string>
 #include <vector>
 
+#include "sonopath/core/invalid_reason.hpp"
 #include "sonopath/core/probe_pose.hpp"
 #include "sonopath/core/scan_frame.hpp"
 
@@ -14,14 +14,17 @@ namespace sonopath::core {
 struct ScanTrajectory {
   int index = 0;
   std::int64_t timestamp_usec = 0;
-  bool valid = false;        // the trajectory (poses) is usable
-  std::string reason;        // why the frame is invalid; empty when valid
+  bool valid = false;                           // the trajectory (poses) is usable
+  InvalidReason reason = InvalidReason::kNone;  // why the frame is invalid; kNone when valid
+  ReasonDetail reason_detail;
   bool frame_valid = false;  // the scan frame is usable (settled), even when the neck itself is not seen
   ScanFrame frame;
   std::vector<Eigen::Vector3d> skin_points_m;  // on the skin, ordered from the neck base upward
   std::vector<Eigen::Vector3d> normals;        // unit, pointing into the neck
   std::vector<ProbePose> poses;                // desired probe poses, under the skin
   std::vector<Eigen::Vector3d> hands_m;  // hand, hand-tip and thumb joints of the other people (for a_h)
+
+  std::string reasonText() const { return describe(reason, reason_detail); }
 };
 
 }  // namespace sonopath::core

@@ -28,7 +28,11 @@ struct CylinderCrop {
   cv::Rect imageBounds(const CameraIntrinsics& intrinsics) const;
 
   Cloud::Ptr apply(const cv::Mat& depth_mm, const RayTable& rays, const CameraIntrinsics& intrinsics) const;
+  // The same into `out` (cleared first), reusing its storage: no allocation once it holds a crop's points.
+  void apply(const cv::Mat& depth_mm, const RayTable& rays, const CameraIntrinsics& intrinsics,
+             Cloud& out) const;
   Cloud::Ptr apply(const Cloud& cloud) const;
+  void apply(const Cloud& cloud, Cloud& out) const;
 };
 
 }  // namespace sonopath::perception

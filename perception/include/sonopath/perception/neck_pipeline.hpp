@@ -5,7 +5,6 @@
 // with a reason, never given a wrong one.
 
 #include <memory>
-#include <vector>
 
 #include "sonopath/core/scan_trajectory.hpp"
 #include "sonopath/perception/camera_intrinsics.hpp"
@@ -17,7 +16,9 @@
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/perception/scan_frame_anchor.hpp"
 #include "sonopath/perception/scan_frame_estimator.hpp"
+#include "sonopath/perception/scan_line_fit.hpp"
 #include "sonopath/perception/surface_slicer.hpp"
+#include "sonopath/perception/trajectory_builder.hpp"
 
 namespace sonopath::perception {
 
@@ -30,9 +31,10 @@ struct StageTimes {
 struct FrameResult {
   core::ScanTrajectory trajectory;
   BodyRoles roles;
-  std::optional<CylinderCrop> crop;  // what was segmented, for pictures
+  CylinderCrop crop;     // what was segmented, for pictures
+  bool cropped = false;  // crop holds this frame's segmentation
   Cloud::Ptr neck_raw;
-  NormalCloud::Ptr neck_smoothed;
+  NormalCloud::Ptr neck_smoothed;  // reference method only
   SurfaceSlice slice;
   double fit_rms_m = 0;
   StageTimes times;
@@ -42,10 +44,22 @@ class NeckPipeline {
  public:
   NeckPipeline(const PerceptionConfig& config, const CameraIntrinsics& intrinsics,
                const RecordingConfig& recording);
-  FrameResult process(const RecordingFrame& frame);
+  // One frame into `out`, reusing its storage. With the fast method a frame allocates nothing once `out` has
+  // been through one process() (the allocation-counting tests); the crop of a point-cloud recording may
+  // outgrow the room reserved for a depth image's worth of points.
+  void process(const RecordingFrame& frame, FrameResult& out);
+  FrameResult process(const RecordingFrame& frame) {
+    FrameResult r;
+    process(frame, r);
+    return r;
+  }
   const PerceptionConfig& config() const { return config_; }
 
  private:
+  void prepare(FrameResult& out) const;
+  void finish(FrameResult& r, core::InvalidReason reason, const core::ReasonDetail& detail,
+              std::int64_t timestamp_usec);
+
   PerceptionConfig config_;
   CameraIntrinsics intrinsics_;
   RayTable rays_;
@@ -53,6 +67,9 @@ class NeckPipeline {
   ScanFrameEstimator estimator_;
   ScanFrameAnchor anchor_;
   MlsSmoother mls_;
+  ScanLineFit fast_;
+  BuiltTrajectory built_;   // this frame's trajectory, either method
+  std::size_t max_points_;  // a depth image's worth
 };
 
 }  // namespace sonopath::perception

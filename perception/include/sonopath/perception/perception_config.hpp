@@ -9,8 +9,9 @@
 namespace sonopath::perception {
 
 // Reference: the paper's pipeline, PCL MLS over the whole neck, CGAL reconstruction and slicing (offline,
-// 30–60 ms a frame). Fast: the scan line fitted directly (scan_line_fit.hpp), under a millisecond, and it
-// bridges the strip the probe hides; what the live loop and the simulator run.
+// ≈ 0.6 s a frame NFOV unbinned on a 2-core machine). Fast: the scan line fitted directly
+// (scan_line_fit.hpp), ≈ 1 ms a frame, and it bridges the strip the probe hides; what the live loop and the
+// simulator run.
 enum class PerceptionMethod { Reference, Fast };
 
 struct PerceptionConfig {

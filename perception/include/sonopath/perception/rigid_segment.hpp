@@ -35,6 +35,8 @@ class RigidSegment {
 
   // A joint whose measured position lies this far from the fitted shape is left out (m).
   static constexpr double kOutlierM = 0.05;
+  // Joints as columns, at most every joint of a body: fixed storage, no allocation per frame.
+  using Points = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kJointCount>;
 
  private:
   void restart(const Body& body, std::int64_t timestamp_usec);
@@ -45,7 +47,7 @@ class RigidSegment {
   int body_id_ = -1;
   int frames_ = 0;
   std::int64_t last_usec_ = 0;
-  Eigen::Matrix3Xd shape_;  // the joints in the segment's own coordinates
+  Points shape_;  // the joints in the segment's own coordinates
   Eigen::Quaterniond rotation_ = Eigen::Quaterniond::Identity();  // segment → camera, smoothed
 };
 

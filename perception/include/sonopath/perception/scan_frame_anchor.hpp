@@ -33,6 +33,8 @@ class ScanFrameAnchor {
   core::ScanFrame update(const core::ScanFrame& skeleton_frame, const std::vector<Eigen::Vector3d>& skin,
                          std::int64_t timestamp_usec);
   void reset();
+  // Room for a line of this many abscissae, so that update() allocates nothing.
+  void reserve(std::size_t abscissae);
 
   // The origin's shift along y in the last update (m).
   double correctionM() const { return correction_m_; }

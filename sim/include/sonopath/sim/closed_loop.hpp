@@ -68,7 +68,7 @@ struct CycleLog {
 struct FrameLog {
   double capture_s = 0;
   bool valid = false;
-  std::string reason;
+  core::InvalidReason reason = core::InvalidReason::kNone;
   double perception_ms = 0;
   double surface_err_m = -1;  // while scanning: probe contact point to the true scan line; < 0 otherwise
 };
