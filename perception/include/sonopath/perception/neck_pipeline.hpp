@@ -56,9 +56,7 @@ class NeckPipeline {
   const PerceptionConfig& config() const { return config_; }
 
  private:
-  void prepare(FrameResult& out) const;
-  void finish(FrameResult& r, core::InvalidReason reason, const core::ReasonDetail& detail,
-              std::int64_t timestamp_usec);
+  void prepare(FrameResult& out) const;  // room for the largest frame, so that process() allocates nothing
 
   PerceptionConfig config_;
   CameraIntrinsics intrinsics_;
