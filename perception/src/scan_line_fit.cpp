@@ -20,7 +20,8 @@ constexpr int kColumnsPerHalfWindow = 5;
 // the scan line with at most this gap in v between them (15 mm of arc at the default w_s).
 constexpr double kCubicMaxGapV = 0.25;
 constexpr int kQuadraticSize = 6;
-// The least pivot of the normal matrix's LDLT, relative to the largest, of a window that is a measurement.
+// The least squared diagonal entry of the normal matrix's Cholesky factor, relative to the largest, of a
+// window that is a measurement.
 constexpr double kMinPivotRatio = 1e-10;
 
 // The basis u^a v^b, as exponent pairs.
