@@ -14,7 +14,7 @@ namespace {
 constexpr int kRejectPasses = 3;
 constexpr double kRejectSigmas = 2.5, kRejectFloor_m = 0.0015;
 // Columns per window half-width: the window's weight along x is taken at the column's centre, a step of
-// 0.2 in u (no change in accuracy against 0.1 on the synthetic recordings, a third less time).
+// 0.2 in u (the same accuracy as 0.1 on the synthetic recordings, with half the columns to sum).
 constexpr int kColumnsPerHalfWindow = 5;
 // The cubic terms are fitted when, within half the window along x, the skin is measured on both sides of
 // the scan line with at most this gap in v between them (15 mm of arc at the default w_s).
