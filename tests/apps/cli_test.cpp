@@ -310,9 +310,8 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
   // view or not (the reference pipeline managed ≈ 1 in 5 while scanning).
   const auto& p = j["perception"];
   const auto& reasons = p["invalid_reasons"];
-  const int patient_frames =
-      p["frames"].get<int>() - reasons.value("no_patient", 0) - reasons.value("frame_settling", 0) -
-      reasons.value("not_processed", 0);
+  const int patient_frames = p["frames"].get<int>() - reasons.value("no_patient", 0) -
+                             reasons.value("frame_settling", 0) - reasons.value("not_processed", 0);
   EXPECT_GE(p["valid_frames"].get<int>(), 0.9 * patient_frames) << p.dump();
   for (const char* f : {"log.csv", "timeline.png", "snapshots.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   // Deterministic for a seed: the same run again logs the same cycles, byte for byte.

@@ -32,7 +32,8 @@ TEST(CylinderCrop, ContainsIsTheCylinderMinusTheExclusions) {
   EXPECT_FALSE(c.contains(c.frame.toParent({0.05, 0.07, 0.04})));  // radius 0.081
   EXPECT_FALSE(c.contains(c.frame.toParent({0.13, 0.0, 0.0})));
   EXPECT_FALSE(c.contains(c.frame.toParent({-0.03, 0.0, 0.0})));
-  EXPECT_FALSE(c.contains(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())));  // PCD's holes
+  EXPECT_FALSE(
+      c.contains(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())));  // PCD's holes
   c.exclusions_m = {c.frame.toParent({0.05, 0.07, 0.0})};
   c.exclusion_radius_m = 0.02;
   EXPECT_FALSE(c.contains(c.frame.toParent({0.05, 0.07, 0.0})));
