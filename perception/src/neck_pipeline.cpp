@@ -23,11 +23,6 @@ class Stopwatch {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-template <typename T>
-void assign(std::vector<T>& to, const std::vector<T>& from) {
-  to.assign(from.begin(), from.end());
-}
-
 }  // namespace
 
 NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsics& intrinsics,
@@ -93,9 +88,9 @@ void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
   };
   const auto finishBuilt = [&] {
     if (built_.valid) {
-      assign(t.skin_points_m, built_.skin_points_m);
-      assign(t.normals, built_.normals);
-      assign(t.poses, built_.poses);
+      t.skin_points_m = built_.skin_points_m;
+      t.normals = built_.normals;
+      t.poses = built_.poses;
     }
     finish(built_.reason, built_.detail);
   };
@@ -121,9 +116,9 @@ void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
   crop.radius_m = config_.crop_radius_m;
   crop.x_min_m = config_.crop_x_min_m;
   crop.x_max_m = config_.crop_x_max_m;
-  assign(crop.exclusions_m, t.hands_m);
+  crop.exclusions_m = t.hands_m;
   crop.exclusion_radius_m = config_.hand_exclusion_m;
-  assign(crop.robot, frame.robot);
+  crop.robot = frame.robot;
   if (frame.cloud_m)
     crop.apply(*frame.cloud_m, *r.neck_raw);
   else
