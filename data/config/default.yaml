@@ -45,16 +45,16 @@ robot:
 # The impedance controller (docs/control.md). Pairs are [translational, rotational].
 control:
   desired_inertia: [3.0, 0.1]          # M_d: kg, kg·m²
-  max_stiffness: [630.0, 30.0]         # K_g: N/m, N·m/rad (≈ 10 N at 1 N/mm tissue, reference/paper-notes.md)
+  max_stiffness: [630.0, 30.0]         # K_g: N/m, N·m/rad (≈ 10 N at 1 N/mm tissue, docs/sources.md)
   max_nullspace_stiffness_per_s2: 25.0 # K_gn
   damping_floor: [20.0, 1.0]           # C_d never below this (N·s/m, N·m·s/rad): the released arm stops
   nullspace_damping_floor_per_s: 2.0   # K_vn never below this
   singular_value_threshold: 0.05       # σ_min(J) below this: damped J⁺
   max_pseudo_inverse_damping: 0.05     # λ at σ_min = 0
   safety:
-    max_force_N: 30.0                  # emergency stop above (reference/neck.md: up to 34.5 N in any exam)
+    max_force_N: 30.0                  # emergency stop above (up to 34.5 N in any exam: docs/sources.md)
     max_torque_Nm: 4.0
-    max_torque_rate_Nm_per_s: 1000.0   # Panda (reference/panda.md)
+    max_torque_rate_Nm_per_s: 1000.0   # Panda (docs/sources.md)
     joint_position_margin_rad: 0.02
     joint_velocity_fraction: 0.95
     stop_damping_Nms_per_rad: 5.0
@@ -107,7 +107,7 @@ simulation:
     force_bias_N: [0.0, 0.0, 0.0]
     torque_bias_Nm: [0.0, 0.0, 0.0]
   tissue:                       # f_n = k0 δ + ½ k1 δ² + c δ̇ (sim/tissue_model.hpp)
-    k0_N_per_m: 300.0           # 0.3 N/mm at first touch (reference/neck.md)
+    k0_N_per_m: 300.0           # 0.3 N/mm at first touch (docs/sources.md)
     k1_N_per_m2: 1.4e5          # 10 N at 10 mm
     damping_Ns_per_m: 20.0
     friction_coefficient: 0.2   # with coupling gel

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Franka Emika Panda arm up to the flange, written for sonopath from reference/panda.md (data/robots/README.md):
+<!-- Franka Emika Panda arm up to the flange, written for sonopath from the published figures in docs/sources.md (data/robots/README.md):
      joint origins from the modified-DH table of the FCI documentation, limits from its joint-limit table,
      inertials from Gaz et al. (RA-L 2019) with franka_ros' link-0 values and link-1 CoM z.
      Joint i: origin = RotX(alpha_{i-1}) TransX(a_{i-1}) TransZ(d_i), then rotation about z. -->

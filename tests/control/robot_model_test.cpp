@@ -60,7 +60,7 @@ class RobotModelTest : public ::testing::Test {
 }  // namespace
 
 TEST_F(RobotModelTest, FlangeAtHomeAndMassMatchTheReference) {
-  // reference/panda.md: the DH chain puts the flange at (0.5545, 0, 0.6245) m at the home pose.
+  // docs/sources.md (Panda): the DH chain puts the flange at (0.5545, 0, 0.6245) m at the home pose.
   const Eigen::Isometry3d f = model.flangePose(home());
   EXPECT_LT((f.translation() - Eigen::Vector3d(0.5545, 0.0, 0.6245)).norm(), 1e-4);
   EXPECT_NEAR(f.linear().col(2).z(), -1.0, 1e-9);  // flange pointing down

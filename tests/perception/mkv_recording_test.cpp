@@ -114,7 +114,7 @@ TEST(MkvRecording, CalibrationEqualsTheFactoryFile) {
   expectSameCamera(rec->calibration().depth, file.depth);
   ASSERT_TRUE(rec->calibration().colour && file.colour);
   expectSameCamera(*rec->calibration().colour, *file.colour);
-  EXPECT_NEAR(rec->depthIntrinsics().fx(), 504.608, 1e-3);  // reference/azure-kinect.md §3
+  EXPECT_NEAR(rec->depthIntrinsics().fx(), 504.608, 1e-3);  // the bundled factory calibration (docs/sources.md)
   EXPECT_NEAR(rec->depthIntrinsics().cy(), 348.830, 1e-3);
 }
 
@@ -140,7 +140,7 @@ TEST(MkvRecording, ColourTrack) {
   EXPECT_EQ(toString(colour->mode), "MJPG_720P");
   EXPECT_EQ(colour->intrinsics.width(), 1280);
   EXPECT_EQ(colour->intrinsics.height(), 720);
-  // Extrinsics from the calibration: depth → colour, 3.2 cm apart (reference/azure-kinect.md §3).
+  // Extrinsics from the calibration: depth → colour, 3.2 cm apart (docs/sources.md, Azure Kinect).
   EXPECT_NEAR(colour->depth_to_colour.translation().x(), -0.03208, 1e-5);
   const cv::Mat img = rec->colourImage(0);
   EXPECT_EQ(img.type(), CV_8UC3);

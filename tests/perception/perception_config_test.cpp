@@ -13,7 +13,7 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
   EXPECT_DOUBLE_EQ(c.artery_angle_rad, M_PI / 3);  // α_artery
   EXPECT_EQ(c.traj_points, tree.getInt("task.N", 0));
   EXPECT_DOUBLE_EQ(c.depth_under_skin_m, 0.03);  // x_d 3 cm under the skin
-  // The trajectory lies inside the a_p > a_pt band (paper-notes), inside [x_bottom, x_top].
+  // The trajectory lies inside the a_p > a_pt band (docs/sources.md), inside [x_bottom, x_top].
   EXPECT_GE(c.traj_x_start_m, tree.getDouble("task.x_bottom_m", 1));
   EXPECT_LE(c.traj_x_end_m, tree.getDouble("task.x_top_m", -1));
   EXPECT_DOUBLE_EQ(c.traj_x_start_m, 0.01);

@@ -11,7 +11,7 @@ namespace sonopath::control {
 struct SafetyLimits {
   double max_force_N = 30.0;   // |f_e| beyond this: emergency stop (the paper's "predefined safety range")
   double max_torque_Nm = 4.0;  // |τ_e| at the TCP beyond this: emergency stop
-  double max_torque_rate_Nm_per_s = 1000.0;  // Panda, every joint (reference/panda.md)
+  double max_torque_rate_Nm_per_s = 1000.0;  // Panda, every joint (docs/sources.md, Panda)
   double joint_position_margin_rad = 0.02;   // stop this close to a joint limit
   double joint_velocity_fraction = 0.95;     // stop above this fraction of dq_max
   double stop_damping_Nms_per_rad = 5.0;     // joint damping that brings the arm to rest after a stop

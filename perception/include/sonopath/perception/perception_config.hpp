@@ -50,7 +50,7 @@ struct PerceptionConfig {
   double mls_radius_m = 0.02;
   int mls_order = 2;
 
-  // Trajectory (paper-notes: its own extent, inside the a_p > a_pt band).
+  // Trajectory (docs/sources.md: its own extent, inside the a_p > a_pt band).
   double traj_x_start_m = 0.01;  // a_p ≥ 0.985 along the whole trajectory (docs/conventions.md)
   double traj_x_end_m = 0.07;
   int traj_points = 100;

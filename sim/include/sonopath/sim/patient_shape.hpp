@@ -3,7 +3,7 @@
 namespace sonopath::sim {
 
 // Parametric patient. Neck: an elliptic cylinder about the NECK→HEAD axis; defaults give a circumference of
-// ≈ 35 cm, between the 33.5 cm (women) and 38 cm (men) cut-offs in reference/neck.md, wider left–right.
+// ≈ 35 cm, between the 33.5 cm (women) and 38 cm (men) cut-offs of docs/sources.md (Neck), wider left–right.
 struct PatientShape {
   double neck_semi_lateral_m = 0.060;  // left–right semi-axis
   double neck_semi_ap_m = 0.050;       // front–back semi-axis
