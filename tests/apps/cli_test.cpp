@@ -210,8 +210,8 @@ TEST(Cli, BadKinectFilesExitWithTwo) {
   EXPECT_EQ(run("export " + rec + " --out " + (dir.path() / "c.ply").string()).code, 2);
 }
 
-// `sonopath model` at the home pose: the flange where the DH chain puts it (docs/sources.md), the probe tip 15 cm below,
-// M symmetric; bad joint vectors are usage errors.
+// `sonopath model` at the home pose: the flange where the DH chain puts it (docs/sources.md), the probe tip
+// 15 cm below, M symmetric; bad joint vectors are usage errors.
 TEST(Cli, ModelPrintsTheRobotAtAState) {
   const auto r = run("model --q 0,0,0,-1.5707963267948966,0,1.5707963267948966,-0.7853981633974483 --json");
   ASSERT_EQ(r.code, 0) << r.output;

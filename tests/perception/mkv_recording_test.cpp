@@ -114,7 +114,8 @@ TEST(MkvRecording, CalibrationEqualsTheFactoryFile) {
   expectSameCamera(rec->calibration().depth, file.depth);
   ASSERT_TRUE(rec->calibration().colour && file.colour);
   expectSameCamera(*rec->calibration().colour, *file.colour);
-  EXPECT_NEAR(rec->depthIntrinsics().fx(), 504.608, 1e-3);  // the bundled factory calibration (docs/sources.md)
+  // The bundled factory calibration's own values (docs/sources.md, Azure Kinect).
+  EXPECT_NEAR(rec->depthIntrinsics().fx(), 504.608, 1e-3);
   EXPECT_NEAR(rec->depthIntrinsics().cy(), 348.830, 1e-3);
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The neck's response to the probe tip. Soft tissue stiffens with load (docs/sources.md, Neck: ≈ 0.3 N/mm at
 // small indentation); with x_d 3 cm under the skin the controller and the tissue are springs in series, and
-// the paper's ≈ 10 N needs the tissue near 1 N/mm at that load (docs/sources.md, "Contact force at equilibrium"). So, normal to the
-// skin:
+// the paper's ≈ 10 N needs the tissue near 1 N/mm at that load (docs/sources.md, "Contact force at
+// equilibrium"). So, normal to the skin:
 //   f_n = k0 δ + ½ k1 δ² + c δ̇   (δ ≥ 0: indentation; never pulling),
 // with k0 = 300 N/m and k1 = 1.4e5 N/m²: 0.3 N/mm at first touch, 10 N at 10 mm (secant 1 N/mm, tangent
 // 1.7 N/mm). Tangentially, gel-lubricated skin: viscous friction capped at μ f_n. Computed analytically on
