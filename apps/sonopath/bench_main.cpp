@@ -88,10 +88,6 @@ json spreadMs(const std::vector<double>& ms) {
   return {{"median", sim::quantile(ms, 0.5)}, {"p99", sim::quantile(ms, 0.99)}};
 }
 
-double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
-}
-
 // One method's run over the frames: stage times, trajectories, allocations per frame.
 struct MethodRun {
   std::vector<double> total, scan_frame, crop, mls, surface, trajectory;
@@ -144,7 +140,7 @@ struct MethodRun {
         for (const std::size_t k : {std::size_t{0}, t.normals.size() - 1}) {
           Eigen::Vector3d n;
           truth->frames[i].neck.distance(t.skin_points_m[k], &n);
-          ends.push_back(angleDeg(t.normals[k], n));
+          ends.push_back(sim::angleDeg(t.normals[k], n));
         }
       }
       j["normal_ends_deg"] = {{"median", sim::quantile(ends, 0.5)},
@@ -165,7 +161,7 @@ json agreement(const MethodRun& reference, const MethodRun& fast) {
     ++frames;
     for (std::size_t k = 0; k < r.skin_points_m.size(); ++k) {
       skin_mm.push_back(1e3 * (r.skin_points_m[k] - f.skin_points_m[k]).norm());
-      normal_deg.push_back(angleDeg(r.normals[k], f.normals[k]));
+      normal_deg.push_back(sim::angleDeg(r.normals[k], f.normals[k]));
     }
   }
   const auto spread = [](const std::vector<double>& v) {

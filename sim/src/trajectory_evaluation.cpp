@@ -23,10 +23,6 @@ Spread spread(std::vector<double> v) {
   return {at(0.5), at(0.95), v.back()};
 }
 
-double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
-}
-
 // The delay τ (ms) minimising Σ (est(t) − truth(t − τ))², truth interpolated linearly.
 double bestLagMs(const std::vector<double>& t, const std::vector<double>& est,
                  const std::vector<double>& truth) {
@@ -56,6 +52,10 @@ nlohmann::json toJson(const Spread& s) {
 }
 
 }  // namespace
+
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
+}
 
 EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& est,
                                       const GroundTruth& truth) {

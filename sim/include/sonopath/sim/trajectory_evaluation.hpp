@@ -1,6 +1,7 @@
 #pragma once
 // `sonopath evaluate`: a perception run (trajectory.json) against the synthetic recording's ground truth.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,9 @@ struct EvaluationReport {
   std::string toJson() const;
   std::string toText() const;
 };
+
+// The angle between two directions, degrees: how every direction error here is measured.
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 // Frames are matched by index. Throws perception::InputError when the two do not belong together.
 EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& estimated,
