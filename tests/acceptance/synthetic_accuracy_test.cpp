@@ -119,9 +119,7 @@ int expectInvalidWhere(const PipelineRun& run, const std::function<bool(const si
 // reach 6° off the truth (p95 3.5°) where the fast path's stay under 4° (p95 1.1°), and 85 % of the points
 // agree; in the still scenarios nearly all.
 void expectFastAgreesWithReference(const Runs& runs) {
-  const auto angleDeg = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / M_PI;
-  };
+  using sim::angleDeg;
   int points = 0, agreeing = 0;
   double skin_r = 0, skin_f = 0, normal_r = 0, normal_f = 0;  // summed errors where the two differ
   for (std::size_t i = 0; i < runs.reference.trajectories.size(); ++i) {
