@@ -113,6 +113,20 @@ void BM_FastSolve(benchmark::State& state) {
   }
 }
 
+// The neck's cylinder on the crop: the fast least-squares fit and PCL's RANSAC (normals included).
+void BM_NeckCylinderFast(benchmark::State& state) {
+  const auto& f = frame();
+  perception::CylinderFit fit(f.config);
+  fit.reserve(f.neck->size());
+  for (auto _ : state) benchmark::DoNotOptimize(fit.fit(*f.neck, f.crop.frame));
+}
+
+void BM_NeckCylinderSac(benchmark::State& state) {
+  const auto& f = frame();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(perception::fitNeckCylinderSac(*f.neck, f.crop.frame, f.config));
+}
+
 // One frame through NeckPipeline::process, from the depth image and skeleton to the trajectory; the
 // timestamps advance at 30 Hz so that the filters run as on a recording.
 void pipelineBenchmark(benchmark::State& state, perception::PerceptionMethod method) {
@@ -124,7 +138,8 @@ void pipelineBenchmark(benchmark::State& state, perception::PerceptionMethod met
   in.depth_mm = f.depth;
   in.bodies = {f.patient};
   perception::FrameResult out;
-  for (int k = 0; k < config.filter_settle_frames; ++k, in.timestamp_usec += 33333) pipeline.process(in, out);
+  // A second of frames first: the estimate is trusted once its uncertainty has come down.
+  for (int k = 0; k < 30; ++k, in.timestamp_usec += 33333) pipeline.process(in, out);
   for (auto _ : state) {
     in.timestamp_usec += 33333;
     pipeline.process(in, out);
@@ -149,6 +164,8 @@ BENCHMARK(BM_Trajectory)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastCrop)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastBin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastSolve)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeckCylinderFast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeckCylinderSac)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipelineReference)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipelineFast)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

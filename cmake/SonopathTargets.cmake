@@ -7,7 +7,8 @@ endfunction()
 if(NOT TARGET sonopath_pcl)
   add_library(sonopath_pcl INTERFACE)
   target_include_directories(sonopath_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-  target_link_libraries(sonopath_pcl INTERFACE pcl_common pcl_io pcl_search pcl_kdtree pcl_surface)
+  target_link_libraries(sonopath_pcl INTERFACE pcl_common pcl_io pcl_search pcl_kdtree pcl_surface pcl_features
+    pcl_sample_consensus pcl_segmentation)
   target_compile_definitions(sonopath_pcl INTERFACE ${PCL_DEFINITIONS})
 endif()
 

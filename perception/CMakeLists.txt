@@ -8,7 +8,7 @@ sonopath_module(perception
   src/depth_points.cpp
   src/device_calibration.cpp
   src/directory_recording.cpp
-  src/joint_filter.cpp
+  src/neck_cylinder.cpp
   src/mkv_recording.cpp
   src/mls_smoother.cpp
   src/neck_pipeline.cpp
@@ -17,6 +17,7 @@ sonopath_module(perception
   src/ray_table.cpp
   src/recording.cpp
   src/recording_config.cpp
+  src/recording_processor.cpp
   src/rigid_segment.cpp
   src/scan_frame_anchor.cpp
   src/scan_frame_estimator.cpp

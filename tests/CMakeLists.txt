@@ -25,9 +25,9 @@ sonopath_test(perception_tests
     perception/cylinder_crop_test.cpp
     perception/device_calibration_test.cpp
     perception/directory_recording_test.cpp
-    perception/joint_filter_test.cpp
     perception/mkv_recording_test.cpp
     perception/mls_smoother_test.cpp
+    perception/neck_cylinder_test.cpp
     perception/patient_selector_test.cpp
     perception/perception_config_test.cpp
     perception/rigid_segment_test.cpp

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
@@ -178,6 +179,11 @@ int benchPerception(const Args& args) {
   const auto tree = loadConfig(args);
   auto reference_config = perception::PerceptionConfig::fromConfig(tree);
   reference_config.method = perception::PerceptionMethod::Reference;
+  // Every stage on every frame: a frame estimate not yet trusted would skip the surface's stages, so the
+  // bench lifts the uncertainty limits (its accuracy figures then include frames a live system would not
+  // yet have trusted; `process --causal` gives those).
+  reference_config.max_origin_sigma_m = std::numeric_limits<double>::infinity();
+  reference_config.max_azimuth_sigma_rad = std::numeric_limits<double>::infinity();
   auto fast_config = reference_config;
   fast_config.method = perception::PerceptionMethod::Fast;
 

@@ -22,6 +22,7 @@
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/perception/recording_processor.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
 #include "sonopath/sim/scenario.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
@@ -39,8 +40,10 @@ namespace {
 
 constexpr const char* kUsage = R"(usage:
   sonopath synth --scenario NAME --out DIR [--seed S] [--frames N] [--side left|right] [--calibration FILE]
+                 [--joint-noise-mm SIGMA]   (per axis, 1σ; default 7)
                  [--depth-mode NFOV_UNBINNED|NFOV_2X2BINNED|WFOV_2X2BINNED|WFOV_UNBINNED]
   sonopath process RECORDING --out DIR [--bodies FILE] [--config FILE] [--set key=value]... [--show-frame I]
+                   [--causal]   (default: scan frames smoothed over the whole recording)
   sonopath export RECORDING --frame I --out CLOUD.ply|CLOUD.pcd [--colour]
   sonopath evaluate DIR --truth RECORDING/ground_truth.json
   sonopath model --q q1,...,q7 [--dq dq1,...,dq7] [--config FILE] [--set key=value]... [--json]
@@ -65,7 +68,9 @@ double median(std::vector<double> v) {
 }
 
 int synth(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"scenario", "out", "seed", "frames", "side", "calibration", "depth-mode"});
+  const Args args(
+      argc, argv, 2,
+      {"scenario", "out", "seed", "frames", "side", "calibration", "depth-mode", "joint-noise-mm"});
   sim::SynthOptions o;
   o.scenario = args.need("scenario");
   o.out_dir = args.need("out");
@@ -73,6 +78,10 @@ int synth(int argc, char** argv) {
       args.get("calibration").value_or(dataDir() + "/calibration/azure-kinect-calibration-001514394512.json");
   if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
   if (auto f = args.get("frames")) o.max_frames = static_cast<int>(toInteger(*f, "--frames"));
+  if (auto j = args.get("joint-noise-mm")) {
+    o.joint_noise_m = 1e-3 * apps::toNumber(*j, "--joint-noise-mm");
+    if (!(o.joint_noise_m >= 0)) throw UsageError("--joint-noise-mm must be a number ≥ 0");
+  }
   if (auto side = args.get("side")) {
     if (*side != "left" && *side != "right") throw UsageError("--side must be left or right");
     o.side = *side == "left" ? perception::ArterySide::kLeft : perception::ArterySide::kRight;
@@ -91,7 +100,7 @@ int synth(int argc, char** argv) {
 }
 
 int process(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"out", "bodies", "config", "set", "show-frame"});
+  const Args args(argc, argv, 2, {"out", "bodies", "config", "set", "show-frame"}, {"causal"});
   if (args.positional.size() != 1) throw UsageError("process takes one RECORDING");
   const std::string out = args.need("out");
   const std::string config_path = args.get("config").value_or(dataDir() + "/config/default.yaml");
@@ -108,7 +117,7 @@ int process(int argc, char** argv) {
   fs::create_directories(out);
 
   std::vector<core::ScanTrajectory> trajectories;
-  std::vector<double> total, frame_ms, crop, mls, surface, traj;
+  std::vector<double> total, frame_ms, crop, cylinder, mls, surface, traj;
   std::map<std::string, int> reasons;
   // Pictures (a) and (b) show --show-frame, else the first valid frame, else the first frame.
   std::optional<perception::FrameResult> shown;
@@ -120,20 +129,23 @@ int process(int argc, char** argv) {
     if (*show_frame < 0 || *show_frame >= n)
       throw UsageError("--show-frame must be in 0.." + std::to_string(n - 1));
   }
+  const bool causal = args.has("causal");
   {
     apps::ProgressBar bar("process");
-    for (int i = 0; i < n; ++i) {
-      auto frame = recording->frame(i);
-      auto r = pipeline.process(frame);
-      trajectories.push_back(r.trajectory);
-      total.push_back(r.times.total_ms);
-      frame_ms.push_back(r.times.frame_ms), crop.push_back(r.times.crop_ms), mls.push_back(r.times.mls_ms);
-      surface.push_back(r.times.surface_ms), traj.push_back(r.times.trajectory_ms);
-      if (!r.trajectory.valid) ++reasons[core::invalidReasonName(r.trajectory.reason)];
-      const bool better = !shown || (!shown->trajectory.valid && r.trajectory.valid);
-      if (show_frame ? i == *show_frame : better) shown = r, shown_frame = std::move(frame);
-      bar.update(i + 1, n);
-    }
+    perception::processRecording(
+        *recording, pipeline,
+        causal ? perception::FrameSmoothing::kCausal : perception::FrameSmoothing::kWholeRecording,
+        [&](const perception::RecordingFrame& frame, perception::FrameResult& r) {
+          trajectories.push_back(r.trajectory);
+          total.push_back(r.times.total_ms);
+          frame_ms.push_back(r.times.frame_ms), crop.push_back(r.times.crop_ms);
+          cylinder.push_back(r.times.cylinder_ms), mls.push_back(r.times.mls_ms);
+          surface.push_back(r.times.surface_ms), traj.push_back(r.times.trajectory_ms);
+          if (!r.trajectory.valid) ++reasons[core::invalidReasonName(r.trajectory.reason)];
+          const bool better = !shown || (!shown->trajectory.valid && r.trajectory.valid);
+          if (show_frame ? frame.index == *show_frame : better) shown = r, shown_frame = frame;
+        },
+        [&](int done, int all) { bar.update(done, all); });
   }
   perception::writeTrajectoryJson((fs::path(out) / "trajectory.json").string(), trajectories);
   const int valid = static_cast<int>(
@@ -145,10 +157,12 @@ int process(int argc, char** argv) {
                             {"stage_median_ms",
                              {{"scan_frame", median(frame_ms)},
                               {"cylinder_crop", median(crop)},
+                              {"neck_cylinder", median(cylinder)},
                               {"mls", median(mls)},
                               {"surface_and_slice", median(surface)},
                               {"trajectory", median(traj)}}},
                             {"invalid_reasons", reasons},
+                            {"smoothing", causal ? "causal" : "whole_recording"},
                             {"config", config_path},
                             {"overrides", args.sets}};
   writeText(fs::path(out) / "summary.json", summary.dump(2));

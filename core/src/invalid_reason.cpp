@@ -10,11 +10,12 @@ namespace sonopath::core {
 
 namespace {
 
-constexpr std::array<std::pair<InvalidReason, const char*>, 15> kNames{{
+constexpr std::array<std::pair<InvalidReason, const char*>, 16> kNames{{
     {InvalidReason::kNone, "none"},
     {InvalidReason::kNoPatient, "no_patient"},
     {InvalidReason::kDegenerateSkeleton, "degenerate_skeleton"},
-    {InvalidReason::kFrameSettling, "frame_settling"},
+    {InvalidReason::kOriginUncertain, "origin_uncertain"},
+    {InvalidReason::kAzimuthUncertain, "azimuth_uncertain"},
     {InvalidReason::kNeckOccluded, "neck_occluded"},
     {InvalidReason::kPoorFit, "poor_fit"},
     {InvalidReason::kScanPlaneMisses, "scan_plane_misses"},
@@ -33,6 +34,13 @@ std::string mm(double m) {
   std::ostringstream s;
   s.precision(1);
   s << std::fixed << m * 1e3 << " mm";
+  return s.str();
+}
+
+std::string deg(double rad) {
+  std::ostringstream s;
+  s.precision(1);
+  s << std::fixed << rad * 180.0 / M_PI << "°";
   return s.str();
 }
 
@@ -72,9 +80,12 @@ std::string describe(InvalidReason reason, const ReasonDetail& d) {
       return "no patient";
     case InvalidReason::kDegenerateSkeleton:
       return "degenerate skeleton: cannot build the scan frame";
-    case InvalidReason::kFrameSettling:
-      return "scan frame settling: " + count(d.limit) +
-             " frames after the patient appeared are needed to filter the joints";
+    case InvalidReason::kOriginUncertain:
+      return "scan frame uncertain: its origin's standard deviation is " + mm(d.value) + " (trusted from " +
+             mm(d.limit) + ")";
+    case InvalidReason::kAzimuthUncertain:
+      return "scan frame uncertain: the trajectory's azimuth standard deviation is " + deg(d.value) +
+             " (trusted from " + deg(d.limit) + ")";
     case InvalidReason::kNeckOccluded:
       return "neck occluded or out of view: " + count(d.value) + " points in the neck cylinder (need " +
              count(d.limit) + ")";

@@ -21,6 +21,8 @@ navigation:
   stale_after_s: 0.5            # no scan frame for this long: no trajectory, waiting mode
   extrapolation_horizon_s: 0.15 # the scan frame moves on at constant velocity this long after an update
   frame_velocity_time_constant_s: 0.25  # memory of the scan frame's α-β tracker (pose and velocity)
+  trajectory_source: per_frame  # per_frame: each update's path; prescan (the paper's): the patient's first,
+                                #   carried with the scan frame (docs/conventions.md, "Trajectory source")
   path_smoothing_s: 0.6         # the path's poses (in the scan frame) smoothed across updates
   force_filter_s: 0.1           # ᴱf_z low-passed for a_f (a_f → stiffness → force is a loop; docs/navigation.md)
   blend:                        # x_d, ẋ_d, ẍ_d stay continuous: the old reference fades into the new one
@@ -63,12 +65,26 @@ perception:
   # method: reference   # reference (PCL MLS + CGAL slice, the paper's) or fast (scan_line_fit.hpp);
   #                     # `process` runs reference unless set, `simulate` runs fast unless set
   artery_angle_rad: 1.0471975511965976   # α_artery = π/3
-  joint_filter:
-    noise_m: 0.008      # skeleton jitter per axis (1σ)
-    axis_accel_mps2: 0.1  # NECK, HEAD, CLAVICLEs: lower smooths more and lags more
-    face_accel_mps2: 0.5  # NOSE, EYEs, EARs: follow a head turn (≈ 30 ms behind a 63°/s turn)
-    reset_s: 0.5        # a gap this long restarts the filter
-    settle_frames: 5    # a frame is valid once this many have been filtered since a (re)start
+  scan_frame:           # the frame's estimate from skeleton and neck cylinder, with its uncertainty
+    joint_noise_m: 0.010          # skeleton joint noise per axis (1σ): the skeleton measurements' weight
+    origin_accel_mps2: 0.03       # RMS accelerations the filters allow: the origin across the neck's axis,
+    origin_axial_accel_mps2: 0.02 #   along it,
+    axis_accel_radps2: 1.0        #   the axis's (and the torso's) turn,
+    face_accel_radps2: 1.5        #   the face's turn (a head turns fast)
+    reset_s: 0.5                  # a gap this long restarts the estimate
+    max_origin_sigma_m: 0.005     # a frame is trusted once its origin's σ (√trace) is within this
+    max_azimuth_sigma_rad: 0.05235987755982988  # and the trajectory's azimuth σ within this (3°)
+  cylinder:             # the neck segmented as a cylinder (docs/conventions.md, "Neck cylinder")
+    x_min_m: 0.0        # fitted to the crop's points between these scan-frame x
+    x_max_m: 0.08
+    min_points: 300
+    radius_min_m: 0.03
+    radius_max_m: 0.10
+    max_tilt_rad: 0.35  # from the skeleton's axis
+    max_rms_m: 0.004
+    ellipticity_sigma: 0.08
+    point_floor_m: 0.001    # added to the fit's own σ: a neck is not exactly a cylinder
+    axis_floor_rad: 0.01
   rigid_segments:       # upper torso (NECK, SPINE_CHEST, CLAVICLEs, SHOULDERs) and head (HEAD, face) fitted
                         # as rigid bodies before the joint filter (docs/conventions.md)
     shape_time_constant_s: 5.0          # their shapes are learned over this time; 0: no fit

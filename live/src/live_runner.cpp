@@ -235,8 +235,8 @@ LiveRun runLive(const LiveOptions& o, const std::atomic<int>& interrupts) {
     sim_backend = b.get();
     backend = std::move(b);
     base_from_camera = camera->baseFromCamera();
-    pipeline =
-        std::make_unique<perception::NeckPipeline>(perception_config, intrinsics, camera->recordingConfig());
+    pipeline = std::make_unique<perception::NeckPipeline>(
+        sim::virtualCameraPerception(o.config, o.joint_noise_m), intrinsics, camera->recordingConfig());
     if (duration_s <= 0.0) duration_s = o.scenario->duration_s;
     run.control_rate_hz = 1.0 / world->timestep();
   } else {

@@ -38,6 +38,11 @@ NavigationParams NavigationParams::fromConfig(const core::ConfigTree& t) {
       t.getPositive("navigation.blend.max_turn_rate_rad_s", p.blend_max_turn_rate_rad_s);
   p.force_filter_s = t.getNonNegative("navigation.force_filter_s", p.force_filter_s);
   p.path_smoothing_s = t.getNonNegative("navigation.path_smoothing_s", p.path_smoothing_s);
+  if (const auto source = t.getString("navigation.trajectory_source", "per_frame"); source == "prescan")
+    p.trajectory_source = TrajectorySource::kPrescan;
+  else if (source != "per_frame")
+    throw core::ConfigError(t.source() + ": navigation.trajectory_source must be per_frame or prescan, got " +
+                            source);
   p.recovery_qdn_period_cycles =
       t.getInt("navigation.recovery_qdn_period_cycles", p.recovery_qdn_period_cycles);
   if (p.recovery_qdn_period_cycles < 1)

@@ -142,7 +142,8 @@ bool Navigator::acceptUpdate(const TrajectoryUpdate& u) noexcept {
     out_.update_rejected = true;
     return false;
   }
-  if (u.path_valid) {  // finite() has checked its point count
+  // finite() has checked its point count. A pre-scan path is the patient's first; a gap (above) forgets it.
+  if (u.path_valid && (p_.trajectory_source == TrajectorySource::kPerFrame || !have_path_)) {
     smoothPath(u);
     if (path_.set(smooth_position_.data(), smooth_orientation_.data(), smooth_points_)) have_path_ = true;
   }

@@ -1,6 +1,7 @@
 #include "sonopath/perception/neck_pipeline.hpp"
 
 #include <chrono>
+#include <limits>
 
 namespace sonopath::perception {
 
@@ -35,12 +36,14 @@ NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsic
       anchor_(config.anchor_time_constant_s, config.filter_reset_s),
       mls_(config.mls_radius_m, config.mls_order),
       fast_(config),
+      cylinder_(config),
       max_points_(static_cast<std::size_t>(rays_.validCount())) {
   const auto n = static_cast<std::size_t>(config.traj_points);
   anchor_.reserve(n);
   for (auto* v : {&built_.skin_points_m, &built_.normals, &built_.measured_skin_m}) v->reserve(n);
   built_.poses.reserve(n);
   if (config.method == PerceptionMethod::Fast) fast_.reserve(max_points_);
+  cylinder_.reserve(max_points_);
 }
 
 void NeckPipeline::prepare(FrameResult& r) const {
@@ -60,6 +63,46 @@ void NeckPipeline::prepare(FrameResult& r) const {
 }
 
 void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
+  run(frame, Pass::kLive, std::nullopt, r);
+}
+
+void NeckPipeline::estimate(const RecordingFrame& frame, FrameResult& r) {
+  estimator_.keepHistory(true);
+  run(frame, Pass::kEstimate, std::nullopt, r);
+}
+
+void NeckPipeline::process(const RecordingFrame& frame, const std::optional<FrameEstimate>& estimate,
+                           FrameResult& r) {
+  run(frame, Pass::kGiven, estimate, r);
+}
+
+std::vector<std::optional<FrameEstimate>> NeckPipeline::smoothedEstimates() const {
+  const auto smoothed = estimator_.smoothed();
+  std::vector<std::optional<FrameEstimate>> out;
+  auto next = smoothed.begin();
+  for (const bool has : estimated_) out.push_back(has ? std::optional(*next++) : std::nullopt);
+  return out;
+}
+
+void NeckPipeline::crop(const RecordingFrame& frame, const core::ScanFrame& scan_frame,
+                        FrameResult& r) const {
+  auto& crop = r.crop;
+  crop.frame = scan_frame;
+  crop.radius_m = config_.crop_radius_m;
+  crop.x_min_m = config_.crop_x_min_m;
+  crop.x_max_m = config_.crop_x_max_m;
+  crop.exclusions_m = r.trajectory.hands_m;
+  crop.exclusion_radius_m = config_.hand_exclusion_m;
+  crop.robot = frame.robot;
+  if (frame.cloud_m)
+    crop.apply(*frame.cloud_m, *r.neck_raw);
+  else
+    crop.apply(frame.depth_mm, rays_, intrinsics_, *r.neck_raw);
+  r.cropped = true;
+}
+
+void NeckPipeline::run(const RecordingFrame& frame, Pass pass, const std::optional<FrameEstimate>& given,
+                       FrameResult& r) {
   Stopwatch total, watch;
   prepare(r);
   auto& t = r.trajectory;
@@ -67,6 +110,8 @@ void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
   t.timestamp_usec = frame.timestamp_usec;
   t.frame_valid = false;
   t.frame = {};
+  t.origin_sigma_m = t.azimuth_sigma_rad = std::numeric_limits<double>::quiet_NaN();
+  t.frame_from_surface = false;
   t.skin_points_m.clear();
   t.normals.clear();
   t.poses.clear();
@@ -97,41 +142,55 @@ void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
 
   selectPatient(frame.bodies, recording_.patient_body_id, config_, r.roles);
   otherHands(frame.bodies, r.roles, t.hands_m);
+  const bool estimating = pass != Pass::kGiven;
   if (!r.roles.patient) {
-    estimator_.reset();
+    if (estimating) estimator_.reset();
     anchor_.reset();
+    if (pass == Pass::kEstimate) estimated_.push_back(false);
     return finish(core::InvalidReason::kNoPatient);
   }
-  const auto scan_frame = estimator_.update(frame.bodies[*r.roles.patient], frame.timestamp_usec);
-  r.times.frame_ms = watch.lapMs();
-  if (!scan_frame) return finish(core::InvalidReason::kDegenerateSkeleton);
-  t.frame = *scan_frame;
-  if (!estimator_.settled())
-    return finish(core::InvalidReason::kFrameSettling,
-                  {.limit = static_cast<double>(config_.filter_settle_frames)});
-  t.frame_valid = true;
 
-  auto& crop = r.crop;
-  crop.frame = *scan_frame;
-  crop.radius_m = config_.crop_radius_m;
-  crop.x_min_m = config_.crop_x_min_m;
-  crop.x_max_m = config_.crop_x_max_m;
-  crop.exclusions_m = t.hands_m;
-  crop.exclusion_radius_m = config_.hand_exclusion_m;
-  crop.robot = frame.robot;
-  if (frame.cloud_m)
-    crop.apply(*frame.cloud_m, *r.neck_raw);
-  else
-    crop.apply(frame.depth_mm, rays_, intrinsics_, *r.neck_raw);
-  r.cropped = true;
-  r.times.crop_ms = watch.lapMs();
+  // The frame's estimate: the skeleton's prediction crops the neck, whose cylinder corrects it; or given.
+  std::optional<FrameEstimate> estimate = given;
+  if (estimating) {
+    const auto predicted = estimator_.predict(frame.bodies[*r.roles.patient], frame.timestamp_usec);
+    r.times.frame_ms = watch.lapMs();
+    if (pass == Pass::kEstimate) estimated_.push_back(predicted.has_value());
+    if (!predicted) return finish(core::InvalidReason::kDegenerateSkeleton);
+    crop(frame, predicted->frame, r);
+    r.times.crop_ms = watch.lapMs();
+    // Both methods: the frame is the estimate's, so that they differ only in the surface they cut.
+    estimate = estimator_.correct(cylinder_.occluded(predicted->frame, frame.robot, t.hands_m)
+                                      ? std::nullopt
+                                      : cylinder_.fit(*r.neck_raw, predicted->frame));
+    r.times.cylinder_ms = watch.lapMs();
+  } else if (!estimate) {
+    return finish(core::InvalidReason::kDegenerateSkeleton);
+  }
+  t.frame = estimate->frame;
+  t.origin_sigma_m = estimate->origin_sigma_m;
+  t.azimuth_sigma_rad = estimate->azimuth_sigma_rad;
+  t.frame_from_surface = estimate->surface;
+  if (pass == Pass::kEstimate) return finish(core::InvalidReason::kOther);
+  if (!(estimate->origin_sigma_m <= config_.max_origin_sigma_m))
+    return finish(core::InvalidReason::kOriginUncertain,
+                  {.value = estimate->origin_sigma_m, .limit = config_.max_origin_sigma_m});
+  if (!(estimate->azimuth_sigma_rad <= config_.max_azimuth_sigma_rad))
+    return finish(core::InvalidReason::kAzimuthUncertain,
+                  {.value = estimate->azimuth_sigma_rad, .limit = config_.max_azimuth_sigma_rad});
+  t.frame_valid = true;
+  const core::ScanFrame& scan_frame = estimate->frame;
+  if (!estimating) {
+    crop(frame, scan_frame, r);
+    r.times.crop_ms = watch.lapMs();
+  }
   if (static_cast<int>(r.neck_raw->size()) < config_.min_neck_points)
     return finish(core::InvalidReason::kNeckOccluded,
                   {.value = static_cast<double>(r.neck_raw->size()),
                    .limit = static_cast<double>(config_.min_neck_points)});
 
   if (config_.method == PerceptionMethod::Fast) {
-    fast_.fit(*r.neck_raw, *scan_frame, built_);
+    fast_.fit(*r.neck_raw, scan_frame, built_);
     r.times.trajectory_ms = watch.lapMs();
     return finishBuilt();
   }
@@ -143,10 +202,10 @@ void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
   if (r.fit_rms_m > config_.max_fit_rms_m)
     return finish(core::InvalidReason::kPoorFit, {.value = r.fit_rms_m, .limit = config_.max_fit_rms_m});
 
-  r.slice = sliceSurface(*r.neck_smoothed, *scan_frame);
+  r.slice = sliceSurface(*r.neck_smoothed, scan_frame);
   r.times.surface_ms = watch.lapMs();
 
-  built_ = buildTrajectory(r.slice, *r.neck_smoothed, *scan_frame, config_);
+  built_ = buildTrajectory(r.slice, *r.neck_smoothed, scan_frame, config_);
   r.times.trajectory_ms = watch.lapMs();
   finishBuilt();
 }

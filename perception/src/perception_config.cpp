@@ -19,11 +19,26 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
     throw core::ConfigError(t.source() + ": perception.method is '" + method +
                             "'; it must be 'reference' or 'fast'");
   c.artery_angle_rad = t.getDouble(p + "artery_angle_rad", c.artery_angle_rad);
-  c.joint_noise_m = t.getPositive(p + "joint_filter.noise_m", c.joint_noise_m);
-  c.axis_accel_mps2 = t.getPositive(p + "joint_filter.axis_accel_mps2", c.axis_accel_mps2);
-  c.face_accel_mps2 = t.getPositive(p + "joint_filter.face_accel_mps2", c.face_accel_mps2);
-  c.filter_reset_s = t.getPositive(p + "joint_filter.reset_s", c.filter_reset_s);
-  c.filter_settle_frames = t.getInt(p + "joint_filter.settle_frames", c.filter_settle_frames);
+  const std::string f = p + "scan_frame.";
+  c.joint_noise_m = t.getPositive(f + "joint_noise_m", c.joint_noise_m);
+  c.origin_accel_mps2 = t.getPositive(f + "origin_accel_mps2", c.origin_accel_mps2);
+  c.origin_axial_accel_mps2 = t.getPositive(f + "origin_axial_accel_mps2", c.origin_axial_accel_mps2);
+  c.axis_accel_radps2 = t.getPositive(f + "axis_accel_radps2", c.axis_accel_radps2);
+  c.face_accel_radps2 = t.getPositive(f + "face_accel_radps2", c.face_accel_radps2);
+  c.filter_reset_s = t.getPositive(f + "reset_s", c.filter_reset_s);
+  c.max_origin_sigma_m = t.getPositive(f + "max_origin_sigma_m", c.max_origin_sigma_m);
+  c.max_azimuth_sigma_rad = t.getPositive(f + "max_azimuth_sigma_rad", c.max_azimuth_sigma_rad);
+  const std::string cyl = p + "cylinder.";
+  c.cylinder_x_min_m = t.getDouble(cyl + "x_min_m", c.cylinder_x_min_m);
+  c.cylinder_x_max_m = t.getDouble(cyl + "x_max_m", c.cylinder_x_max_m);
+  c.cylinder_min_points = t.getInt(cyl + "min_points", c.cylinder_min_points);
+  c.cylinder_radius_min_m = t.getPositive(cyl + "radius_min_m", c.cylinder_radius_min_m);
+  c.cylinder_radius_max_m = t.getPositive(cyl + "radius_max_m", c.cylinder_radius_max_m);
+  c.cylinder_max_tilt_rad = t.getPositive(cyl + "max_tilt_rad", c.cylinder_max_tilt_rad);
+  c.cylinder_max_rms_m = t.getPositive(cyl + "max_rms_m", c.cylinder_max_rms_m);
+  c.cylinder_ellipticity_sigma = t.getPositive(cyl + "ellipticity_sigma", c.cylinder_ellipticity_sigma);
+  c.cylinder_point_floor_m = t.getPositive(cyl + "point_floor_m", c.cylinder_point_floor_m);
+  c.cylinder_axis_floor_rad = t.getPositive(cyl + "axis_floor_rad", c.cylinder_axis_floor_rad);
   c.segment_shape_time_constant_s =
       t.getNonNegative(p + "rigid_segments.shape_time_constant_s", c.segment_shape_time_constant_s);
   c.torso_rotation_time_constant_s =
@@ -55,7 +70,10 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   if (!(c.traj_x_start_m < c.traj_x_end_m)) bad("trajectory.x_start_m must be below trajectory.x_end_m");
   if (c.traj_x_start_m < c.crop_x_min_m || c.traj_x_end_m > c.crop_x_max_m)
     bad("the trajectory extent must lie inside the crop cylinder's extent");
-  if (c.filter_settle_frames < 1) bad("joint_filter.settle_frames must be at least 1");
+  if (!(c.cylinder_x_min_m < c.cylinder_x_max_m)) bad("cylinder.x_min_m must be below cylinder.x_max_m");
+  if (!(c.cylinder_radius_min_m < c.cylinder_radius_max_m))
+    bad("cylinder.radius_min_m must be below cylinder.radius_max_m");
+  if (c.cylinder_min_points < 10) bad("cylinder.min_points must be at least 10");
   if (c.traj_points < 2) bad("trajectory.points must be at least 2");
   if (c.mls_order < 0 || c.mls_order > 4) bad("mls.polynomial_order must be 0..4");
   if (c.normal_neighbours < 3) bad("trajectory.normal_neighbours must be at least 3");

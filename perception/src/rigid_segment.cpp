@@ -1,5 +1,6 @@
 #include "sonopath/perception/rigid_segment.hpp"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <array>
@@ -29,6 +30,30 @@ Eigen::Isometry3d fitOn(const Points& shape, const Points& measured, const Used&
   return Eigen::Isometry3d(Eigen::umeyama(s, m, false));
 }
 
+// Each fitted joint's σ over a joint's (isotropic, independent joint noise): the variance of the mean, 1/m;
+// the rotation's, whose information is Σ (|s|² I − s sᵀ) over the shape's offsets s from its centroid,
+// times α/(2 − α) when smoothed by α a frame (an exponential average's steady variance), at the joint's
+// lever arm; and the shape's own, shape_var.
+void fittedNoiseFactors(const Points& shape, std::span<const int> used, const Eigen::Matrix3d& r,
+                        double alpha, double shape_var, std::array<double, kJointCount>& factor) {
+  const double m = static_cast<double>(used.size());
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int i : used) centroid += shape.col(i) / m;
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  for (int i : used) {
+    const Eigen::Vector3d s = shape.col(i) - centroid;
+    information += s.squaredNorm() * Eigen::Matrix3d::Identity() - s * s.transpose();
+  }
+  const Eigen::Matrix3d rotation_var = r * information.inverse() * r.transpose() * (alpha / (2.0 - alpha));
+  for (int i : used) {
+    const Eigen::Vector3d lever = r * (shape.col(i) - centroid);
+    Eigen::Matrix3d cross;
+    cross << 0, -lever.z(), lever.y(), lever.z(), 0, -lever.x(), -lever.y(), lever.x(), 0;
+    const double var = 1.0 / m + (cross * rotation_var * cross.transpose()).trace() / 3.0 + shape_var;
+    factor[static_cast<std::size_t>(i)] = std::sqrt(var < 1.0 ? var : 1.0);  // NaN (collinear): as measured
+  }
+}
+
 }  // namespace
 
 RigidSegment::RigidSegment(std::vector<JointId> joints, double shape_time_constant_s,
@@ -45,7 +70,14 @@ RigidSegment::RigidSegment(std::vector<JointId> joints, double shape_time_consta
         "RigidSegment: the shape time constant and the reset gap must be > 0, the rotation's ≥ 0");
 }
 
+double RigidSegment::noiseFactor(JointId joint) const {
+  for (std::size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i] == joint) return started_ ? noise_factor_[i] : 1.0;
+  return 1.0;
+}
+
 void RigidSegment::restart(const Body& body, std::int64_t timestamp_usec) {
+  noise_factor_.fill(1.0);
   shape_.resize(3, static_cast<Eigen::Index>(joints_.size()));
   for (std::size_t i = 0; i < joints_.size(); ++i)
     shape_.col(static_cast<Eigen::Index>(i)) = body.joint(joints_[i]);
@@ -91,7 +123,18 @@ void RigidSegment::apply(Body& body, std::int64_t timestamp_usec) {
   const auto used = std::span(use.index).first(static_cast<std::size_t>(use.count));
   for (int i : used) shape_mean += shape_.col(i), measured_mean += measured.col(i);
   const Eigen::Vector3d t = (measured_mean - r * shape_mean) / static_cast<double>(use.count);
-  for (int i : used) body.joint(joints_[static_cast<std::size_t>(i)]) = r * shape_.col(i) + t;
+  // Until the shape has averaged kShapeFrames frames its own error, the same in every frame that follows,
+  // would outweigh the jitter the fit removes, and a filter downstream could not average it away: the
+  // joints stay as measured (their noise independent from frame to frame) while the shape is learned.
+  noise_factor_.fill(1.0);
+  if (frames_ >= kShapeFrames) {
+    for (int i : used) body.joint(joints_[static_cast<std::size_t>(i)]) = r * shape_.col(i) + t;
+    const double alpha =
+        rotation_time_constant_s_ > 0.0 ? 1.0 - std::exp(-dt / rotation_time_constant_s_) : 1.0;
+    const double window = 2.0 / (1.0 - std::exp(-dt / shape_time_constant_s_)) - 1.0;
+    fittedNoiseFactors(shape_, used, r, alpha, 1.0 / std::min(static_cast<double>(frames_), window),
+                       noise_factor_);
+  }
 
   // The shape learns from this frame's own fit: a running mean at first, then an exponential average.
   ++frames_;

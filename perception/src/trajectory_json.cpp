@@ -22,6 +22,12 @@ Eigen::Vector3d toVec(const json& j, const std::string& path, const std::string&
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
 
+// NaN where the key is missing or null.
+double optionalNumber(const json& object, const char* key) {
+  const auto v = object.find(key);
+  return v == object.end() || v->is_null() ? std::numeric_limits<double>::quiet_NaN() : v->get<double>();
+}
+
 }  // namespace
 
 json trajectoryFrameToJson(const core::ScanTrajectory& f) {
@@ -29,10 +35,10 @@ json trajectoryFrameToJson(const core::ScanTrajectory& f) {
   jf["index"] = f.index;
   jf["timestamp_usec"] = f.timestamp_usec;
   jf["valid"] = f.valid;
+  const auto number = [](double v) { return std::isnan(v) ? json() : json(v); };
   jf["reason"] = core::invalidReasonName(f.reason);
   if (f.reason != core::InvalidReason::kNone) {
     jf["reason_text"] = f.reasonText();
-    const auto number = [](double v) { return std::isnan(v) ? json() : json(v); };
     jf["reason_detail"] = {{"x_m", number(f.reason_detail.x_m)},
                            {"value", number(f.reason_detail.value)},
                            {"limit", number(f.reason_detail.limit)}};
@@ -40,8 +46,12 @@ json trajectoryFrameToJson(const core::ScanTrajectory& f) {
   jf["frame_valid"] = f.frame_valid;
   json rot = json::array();
   for (int i = 0; i < 9; ++i) rot.push_back(f.frame.rotation(i / 3, i % 3));
-  jf["scan_frame"] = {
-      {"origin", vec(f.frame.origin_m)}, {"rotation", rot}, {"head_angle_rad", f.frame.head_angle_rad}};
+  jf["scan_frame"] = {{"origin", vec(f.frame.origin_m)},
+                      {"rotation", rot},
+                      {"head_angle_rad", f.frame.head_angle_rad},
+                      {"origin_sigma_m", number(f.origin_sigma_m)},
+                      {"azimuth_sigma_rad", number(f.azimuth_sigma_rad)},
+                      {"from_surface", f.frame_from_surface}};
   jf["skin_points"] = json::array();
   jf["normals"] = json::array();
   jf["poses"] = json::array();
@@ -68,11 +78,7 @@ core::ScanTrajectory trajectoryFrameFromJson(const json& jf, const std::string& 
                        jf.at("reason").get<std::string>() + "'");
     if (!f.valid && f.reason == core::InvalidReason::kNone) f.reason = core::InvalidReason::kOther;
     if (const auto d = jf.find("reason_detail"); d != jf.end()) {
-      const auto number = [&](const char* key) {
-        const auto v = d->find(key);
-        return v == d->end() || v->is_null() ? std::numeric_limits<double>::quiet_NaN() : v->get<double>();
-      };
-      f.reason_detail = {number("x_m"), number("value"), number("limit")};
+      f.reason_detail = {optionalNumber(*d, "x_m"), optionalNumber(*d, "value"), optionalNumber(*d, "limit")};
     }
     f.frame_valid = jf.value("frame_valid", f.valid);
     const auto& sf = jf.at("scan_frame");
@@ -83,6 +89,9 @@ core::ScanTrajectory trajectoryFrameFromJson(const json& jf, const std::string& 
     for (int i = 0; i < 9; ++i)
       f.frame.rotation(i / 3, i % 3) = rot[static_cast<std::size_t>(i)].get<double>();
     f.frame.head_angle_rad = sf.value("head_angle_rad", 0.0);
+    f.origin_sigma_m = optionalNumber(sf, "origin_sigma_m");
+    f.azimuth_sigma_rad = optionalNumber(sf, "azimuth_sigma_rad");
+    f.frame_from_surface = sf.value("from_surface", false);
     for (const auto& p : jf.at("skin_points")) f.skin_points_m.push_back(toVec(p, path, "skin_points[]"));
     for (const auto& n : jf.at("normals")) f.normals.push_back(toVec(n, path, "normals[]"));
     if (const auto hands = jf.find("hands"); hands != jf.end())

@@ -18,6 +18,7 @@
 #include "sonopath/sim/clinic_camera.hpp"
 #include "sonopath/sim/ground_truth.hpp"
 #include "sonopath/sim/scene_snapshot.hpp"
+#include "sonopath/sim/trajectory_evaluation.hpp"
 #include "sonopath/sim/virtual_kinect.hpp"
 
 namespace sonopath::sim {
@@ -107,6 +108,12 @@ perception::PerceptionConfig cameraRatePerception(const core::ConfigTree& config
   return c;
 }
 
+perception::PerceptionConfig virtualCameraPerception(const core::ConfigTree& config, double joint_noise_m) {
+  auto c = cameraRatePerception(config);
+  c.joint_noise_m = joint_noise_m;
+  return c;
+}
+
 CycleLog cycleLog(const control::RobotState& state, const control::CycleOutput& out) {
   CycleLog c;
   c.t_s = state.time_s;
@@ -144,7 +151,7 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
   const auto model = control::RobotModel::fromConfig(o.config, o.data_dir);
   const auto control_params = control::ControllerParams::fromConfig(o.config);
   const auto nav_params = navigation::NavigationParams::fromConfig(o.config);
-  const auto perception_config = cameraRatePerception(o.config);
+  const auto perception_config = virtualCameraPerception(o.config, o.joint_noise_m);
   const auto calibration = perception::DeviceCalibration::fromFile(o.calibration_path);
   const auto intrinsics = calibration.depthIntrinsics(o.depth_mode);
 
@@ -186,6 +193,7 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
   std::sort(snapshot_times.begin(), snapshot_times.end());
   std::size_t next_snapshot = 0;
   navigation::Mode mode = navigation::Mode::Waiting;
+  std::vector<std::optional<core::ScanFrame>> truth_frames;  // per captured frame, camera coordinates
 
   for (long k = 0; k < cycles; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -200,11 +208,13 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
       FrameLog fl;
       fl.capture_s = t;
       const auto& contact = world.truth().contact;
-      if (mode == navigation::Mode::Scanning && contact.touching && people.patient_present) {
-        const TruthFrame truth = truthFromScene(world.scene(), cam_from_world, truth_settings);
-        if (truth.trajectory.valid) {
+      std::optional<TruthFrame> truth;
+      if (people.patient_present) truth = truthFromScene(world.scene(), cam_from_world, truth_settings);
+      truth_frames.push_back(truth ? std::optional(truth->trajectory.frame) : std::nullopt);
+      if (mode == navigation::Mode::Scanning && contact.touching && truth) {
+        if (truth->trajectory.valid) {
           std::vector<Eigen::Vector3d> line;
-          for (const auto& p : truth.trajectory.skin_points_m)
+          for (const auto& p : truth->trajectory.skin_points_m)
             line.push_back(camera.kinect().worldFromCamera() * p);
           const Eigen::Vector3d skin =
               world.truth().tcp.translation() + contact.indentation_m * contact.skin_normal;
@@ -219,6 +229,15 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
       fl.valid = result.trajectory.valid;
       fl.reason = result.trajectory.reason;
       fl.perception_ms = result.times.total_ms;
+      const auto& tr = result.trajectory;
+      fl.origin_sigma_m = std::isnan(tr.origin_sigma_m) ? -1.0 : tr.origin_sigma_m;
+      fl.azimuth_sigma_rad = std::isnan(tr.azimuth_sigma_rad) ? -1.0 : tr.azimuth_sigma_rad;
+      fl.from_surface = tr.frame_from_surface;
+      if (const auto& true_frame = truth_frames[static_cast<std::size_t>(tr.index)];
+          true_frame && !std::isnan(tr.origin_sigma_m)) {
+        fl.origin_err_m = (tr.frame.origin_m - true_frame->origin_m).norm();
+        if (tr.valid) fl.azimuth_err_rad = azimuthErrorRad(tr, *true_frame);
+      }
       navigation::fillTrajectoryUpdate(result.trajectory, base_from_camera, in_flight.front().second,
                                        buffer->writeSlot());
       buffer->publish();

@@ -251,10 +251,16 @@ void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles)
 void writeFrameCsv(const std::string& path, const std::vector<FrameLog>& frames) {
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
   if (!f) throw std::runtime_error(path + ": cannot write");
-  std::fputs("capture_s,valid,perception_ms,surface_err_mm,reason\n", f.get());
+  std::fputs(
+      "capture_s,valid,perception_ms,surface_err_mm,reason,origin_sigma_mm,azimuth_sigma_deg,from_surface,"
+      "origin_err_mm,azimuth_err_deg\n",
+      f.get());
+  const auto scaled = [](double v, double k) { return v < 0.0 ? -1.0 : k * v; };
   for (const auto& fr : frames)
-    std::fprintf(f.get(), "%.3f,%d,%.2f,%.2f,\"%s\"\n", fr.capture_s, fr.valid, fr.perception_ms,
-                 fr.surface_err_m < 0.0 ? -1.0 : 1e3 * fr.surface_err_m, core::invalidReasonName(fr.reason));
+    std::fprintf(f.get(), "%.3f,%d,%.2f,%.2f,\"%s\",%.2f,%.2f,%d,%.2f,%.2f\n", fr.capture_s, fr.valid,
+                 fr.perception_ms, scaled(fr.surface_err_m, 1e3), core::invalidReasonName(fr.reason),
+                 scaled(fr.origin_sigma_m, 1e3), scaled(fr.azimuth_sigma_rad, 180.0 / M_PI), fr.from_surface,
+                 scaled(fr.origin_err_m, 1e3), scaled(fr.azimuth_err_rad, 180.0 / M_PI));
   if (std::ferror(f.get())) throw std::runtime_error(path + ": write failed");
 }
 

@@ -10,6 +10,7 @@ namespace {
 
 using detail::bump;
 using detail::kDeg;
+using detail::ramp;
 
 // The doctor's hand sweeping in front of the patient's right neck and away again over [t0, t1].
 Eigen::Vector3d handPass(double t, double t0, double t1) {
@@ -23,6 +24,12 @@ std::vector<Scenario> all() {
   s.push_back({"head_turn", "head turns to +40° and -40° and back (4 s period)", 4.0, 30, [](double t) {
                  auto p = breathing(t);
                  p.head_yaw_rad = 40 * kDeg * std::sin(2 * M_PI * t / 4.0);
+                 return p;
+               }});
+  // A quick look away: 30° in the first 0.4 s (twelve frames), then held.
+  s.push_back({"look_away", "head turns 30° within 0.4 s and holds it", 2.0, 30, [](double t) {
+                 auto p = breathing(t);
+                 p.head_yaw_rad = 30 * kDeg * ramp(t, 0.0, 0.4);
                  return p;
                }});
   s.push_back({"tilt", "patient tilts the head forward by 20° and back", 3.0, 30, [](double t) {

@@ -53,6 +53,19 @@ nlohmann::json toJson(const Spread& s) {
 
 }  // namespace
 
+double azimuthErrorRad(const core::ScanTrajectory& e, const core::ScanFrame& truth) {
+  const Eigen::Vector3d x = truth.rotation.col(0), y = truth.rotation.col(1);
+  std::vector<double> angles;
+  for (const auto& p : e.skin_points_m) {
+    const Eigen::Vector3d d = p - truth.origin_m;
+    angles.push_back(std::atan2(y.cross(d).dot(x), y.dot(d)));
+  }
+  if (angles.empty()) return 0.0;
+  std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2),
+                   angles.end());
+  return std::abs(angles[angles.size() / 2]);
+}
+
 double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
 }
@@ -64,7 +77,7 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
                                  " frames but the ground truth has " + std::to_string(truth.frames.size()));
   EvaluationReport r;
   r.frames = static_cast<int>(est.size());
-  std::vector<double> normal, origin, xaxis, yaxis, pose, times, est_head, true_head;
+  std::vector<double> normal, origin, xaxis, yaxis, azimuths, pose, times, est_head, true_head;
   double sum2 = 0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < est.size(); ++i) {
@@ -78,9 +91,15 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
     if (!e.valid) continue;
     if (!visible) {
       ++r.false_valid_frames;
+      ++r.hidden_valid_frames;
       continue;
     }
     ++r.valid_visible_frames;
+    const double azimuth = azimuthErrorRad(e, t.trajectory.frame);
+    const double origin_m = (e.frame.origin_m - t.patient.joint(perception::JointId::kNeck)).norm();
+    if (origin_m > EvaluationReport::kFalseOriginM || azimuth > EvaluationReport::kFalseAzimuthRad)
+      ++r.false_valid_frames;
+    azimuths.push_back(azimuth * kRadToDeg);
     times.push_back(1e-6 * static_cast<double>(e.timestamp_usec));
     est_head.push_back(e.frame.head_angle_rad * kRadToDeg);
     true_head.push_back(t.trajectory.frame.head_angle_rad * kRadToDeg);
@@ -104,6 +123,7 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
   r.origin_error_mm = spread(origin);
   r.x_axis_error_deg = spread(xaxis);
   r.y_axis_error_deg = spread(yaxis);
+  r.azimuth_error_deg = spread(azimuths);
   r.pose_error_mm = spread(pose);
   double head2 = 0;
   for (std::size_t i = 0; i < times.size(); ++i)
@@ -123,12 +143,14 @@ std::string EvaluationReport::toJson() const {
       {"valid_frames", valid_frames},
       {"valid_visible_frames", valid_visible_frames},
       {"false_valid_frames", false_valid_frames},
+      {"hidden_valid_frames", hidden_valid_frames},
       {"skin_rms_mm", skin_rms_mm},
       {"skin_max_mm", skin_max_mm},
       {"normal_error_deg", sim::toJson(normal_error_deg)},
       {"origin_error_mm", sim::toJson(origin_error_mm)},
       {"x_axis_error_deg", sim::toJson(x_axis_error_deg)},
       {"y_axis_error_deg", sim::toJson(y_axis_error_deg)},
+      {"azimuth_error_deg", sim::toJson(azimuth_error_deg)},
       {"pose_error_mm", sim::toJson(pose_error_mm)},
       {"head_angle_rms_deg", head_angle_rms_deg},
       {"head_angle_lag_ms", head_angle_lag_ms ? nlohmann::json(*head_angle_lag_ms) : nlohmann::json()}};
@@ -144,12 +166,14 @@ std::string EvaluationReport::toText() const {
       << '\n';
   };
   s << "frames " << frames << ", truth visible " << truth_visible_frames << ", valid " << valid_frames
-    << " (on visible " << valid_visible_frames << ", false valid " << false_valid_frames << ")\n";
+    << " (on visible " << valid_visible_frames << ", false valid " << false_valid_frames
+    << ", of them hidden " << hidden_valid_frames << ")\n";
   s << "  skin to true surface: RMS " << skin_rms_mm << " mm, max " << skin_max_mm << " mm\n";
   row("normal error", normal_error_deg, "deg");
   row("origin error", origin_error_mm, "mm");
   row("x-axis error", x_axis_error_deg, "deg");
   row("y-axis error", y_axis_error_deg, "deg");
+  row("azimuth error", azimuth_error_deg, "deg");
   row("probe position error", pose_error_mm, "mm");
   s << "  head angle: RMS error " << head_angle_rms_deg << " deg, lag ";
   if (head_angle_lag_ms)

@@ -13,6 +13,7 @@
 #include <pcl/io/pcd_io.h>
 
 #include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/perception/recording_processor.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
 #include "sonopath/sim/trajectory_evaluation.hpp"
 #include "test_paths.hpp"
@@ -42,8 +43,10 @@ fs::path synthesize(const std::string& scenario, std::uint64_t seed, int frames 
   return dir;
 }
 
-std::vector<core::ScanTrajectory> processRecording(const fs::path& dir, bool configured_patient = true,
-                                                   const std::string& method = "reference") {
+// As `sonopath process` runs it: frame estimates smoothed over the whole recording, unless causal.
+std::vector<core::ScanTrajectory> processRecording(
+    const fs::path& dir, bool configured_patient = true, const std::string& method = "reference",
+    perception::FrameSmoothing smoothing = perception::FrameSmoothing::kWholeRecording) {
   const auto recording = perception::openRecording(dir.string());
   auto rec_config = recording->config();
   if (!configured_patient) rec_config.patient_body_id.reset();
@@ -52,8 +55,9 @@ std::vector<core::ScanTrajectory> processRecording(const fs::path& dir, bool con
   const auto config = perception::PerceptionConfig::fromConfig(tree);
   perception::NeckPipeline pipeline(config, recording->depthIntrinsics(), rec_config);
   std::vector<core::ScanTrajectory> out;
-  for (int i = 0; i < recording->frameCount(); ++i)
-    out.push_back(pipeline.process(recording->frame(i)).trajectory);
+  perception::processRecording(
+      *recording, pipeline, smoothing,
+      [&](const perception::RecordingFrame&, perception::FrameResult& r) { out.push_back(r.trajectory); });
   return out;
 }
 
@@ -77,9 +81,8 @@ Runs runScenario(const std::string& scenario, std::uint64_t seed, bool configure
 // The accuracy figures, on every valid frame. The fast path bridges the strip a hand or the probe
 // hides, so a frame the truth calls hidden may be valid there (and is then held to the same figures).
 void expectAccurate(const sim::EvaluationReport& r, bool bridges = false) {
-  if (!bridges) {
-    EXPECT_EQ(r.false_valid_frames, 0) << r.toText();
-  }
+  // The fast path may be valid where the truth calls the line hidden; never off the truth.
+  EXPECT_EQ(r.false_valid_frames - (bridges ? r.hidden_valid_frames : 0), 0) << r.toText();
   EXPECT_LE(r.skin_rms_mm, 1.5) << r.toText();
   EXPECT_LE(r.skin_max_mm, 5.0) << r.toText();
   EXPECT_LE(r.normal_error_deg.median, 5.0) << r.toText();

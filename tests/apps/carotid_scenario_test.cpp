@@ -38,8 +38,8 @@ TEST(CarotidRestless, ScanningReachesThePapersFigures) {
   const auto& s = j["scanning"];
   EXPECT_GE(s["mean_fz_N"].get<double>(), 8.0);
   EXPECT_LE(s["mean_fz_N"].get<double>(), 12.0);
-  // The paper's a_f ≤ 0.3: measured 0.25 on this seed, 0.25–0.28 on seeds 2–6 (docs/simulation.md "What
-  // limits a_f"; the maxima fall where the arm hides the neck from the camera).
+  // The paper's a_f ≤ 0.3: measured 0.267 on this seed, 0.25–0.30 on seeds 2–5
+  // (docs/experiments/2026-12-17-scan-frame-estimate.md).
   EXPECT_LE(s["max_af"].get<double>(), 0.3);
   EXPECT_LE(s["max_err_m"].get<double>(), 0.04);
   EXPECT_TRUE(j["progress_complete"].get<bool>()) << j["progress_max_s"];

@@ -97,7 +97,7 @@ TEST(Cli, BadConfigExitsWithTwo) {
 TEST(Cli, SynthProcessEvaluateEndToEnd) {
   TempDir dir;
   const auto rec = (dir.path() / "rec").string(), out = (dir.path() / "out").string();
-  auto r = run("synth --scenario static --frames 8 --seed 3 --out " + rec);
+  auto r = run("synth --scenario static --frames 12 --seed 3 --out " + rec);
   ASSERT_EQ(r.code, 0) << r.output;
   r = run("process " + rec + " --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
@@ -105,8 +105,11 @@ TEST(Cli, SynthProcessEvaluateEndToEnd) {
                         "trajectories_over_time.png"})
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   const auto summary = nlohmann::json::parse(sonopath::test::readText(fs::path(out) / "summary.json"));
-  EXPECT_EQ(summary["frames"], 8);
-  EXPECT_GE(summary["valid_frames"].get<int>(), 3);  // 5 settle
+  EXPECT_EQ(summary["frames"], 12);
+  // The middle ones (measured: 6): twelve frames of a NECK jittering by the config's 10 mm bring the origin's
+  // σ to 4.2 mm there, the ends' stay over the 5-mm limit.
+  EXPECT_GE(summary["valid_frames"].get<int>(), 3);
+  EXPECT_EQ(summary["smoothing"], "whole_recording");
   EXPECT_GT(summary["median_ms_per_frame"].get<double>(), 0.0);
   EXPECT_TRUE(summary["stage_median_ms"].contains("mls"));
   EXPECT_EQ(cv::imread((fs::path(out) / "neck_cloud.png").string()).cols, 1040);
@@ -306,12 +309,13 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
   EXPECT_LE(j["scanning"]["mean_fz_N"].get<double>(), 12.0);
   EXPECT_LE(j["scanning"]["max_err_m"].get<double>(), 0.04);
   EXPECT_GT(j["realtime_factor"].get<double>(), 0.0);
-  // The fast perception path gives a trajectory on nearly every frame that has a settled patient, probe in
-  // view or not (the reference pipeline managed ≈ 1 in 5 while scanning).
+  // The fast perception path gives a trajectory on nearly every frame whose scan frame estimate is trusted,
+  // probe in view or not (the reference pipeline managed ≈ 1 in 5 while scanning).
   const auto& p = j["perception"];
   const auto& reasons = p["invalid_reasons"];
   const int patient_frames = p["frames"].get<int>() - reasons.value("no_patient", 0) -
-                             reasons.value("frame_settling", 0) - reasons.value("not_processed", 0);
+                             reasons.value("origin_uncertain", 0) - reasons.value("azimuth_uncertain", 0) -
+                             reasons.value("not_processed", 0);
   EXPECT_GE(p["valid_frames"].get<int>(), 0.9 * patient_frames) << p.dump();
   for (const char* f : {"log.csv", "timeline.png", "snapshots.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   // Deterministic for a seed: the same run again logs the same cycles, byte for byte.
@@ -329,8 +333,9 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
 }
 
 // The scan frame's two steadiers in the loop, on the same still patient: the rigid segments
-// (rigid_segment.hpp) and the frame anchor (scan_frame_anchor.hpp). Without either, the skeleton's jitter
-// wanders the frame and navigation carries x_d, and the force, with it.
+// (rigid_segment.hpp) and the frame anchor (scan_frame_anchor.hpp). Without the segments the skeleton's
+// jitter keeps the frame estimate's σ over its limits at this joint noise, and it is never trusted: no scan;
+// without the anchor, the frame wanders more and navigation carries x_d, and the force, with it.
 TEST(Cli, SteadyScanFrameSteadiesTheScanningForce) {
   TempDir dir;
   const std::string scan = "simulate --scenario approach_only --duration 20 --out ";
@@ -345,8 +350,8 @@ TEST(Cli, SteadyScanFrameSteadiesTheScanningForce) {
                                  " --set perception.frame_anchor.time_constant_s=0"
                                  " --set perception.rigid_segments.shape_time_constant_s=0");
   ASSERT_GT(both, 0.0);
-  // measured ᴱf_z spread 0.26 (both), 0.36 (segments alone), 0.60 N (neither); max a_f 0.24, 0.27, 0.32
-  EXPECT_LT(segments, 0.7 * neither) << segments << " vs " << neither << " N";
+  ASSERT_GT(segments, 0.0);
+  EXPECT_LT(neither, 0.0) << "scanned without the rigid segments";  // no scanning sample
   EXPECT_LT(both, segments) << both << " vs " << segments << " N";
   const auto summary = nlohmann::json::parse(sonopath::test::readText(dir.path() / "both" / "summary.json"));
   EXPECT_LE(summary["scanning"]["max_af"].get<double>(), 0.3);

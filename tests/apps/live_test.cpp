@@ -138,15 +138,18 @@ TEST(LiveFaults, AreCounted) {
   EXPECT_GE(j["stale_reference_events"].get<long>(), 3);
 }
 
-// The same pipeline as `process` on the same frames, only the timing differs: no frame dropped, the same
-// valid frames and trajectories.
+// The same pipeline as `process --causal` on the same frames, only the timing differs: no frame dropped,
+// the same valid frames and trajectories. (On this sample's restless head the live azimuth σ sits at
+// 3–4°, over the default limit: a 4° limit, in both runs, gives the comparison valid frames to compare.)
 TEST(Live, ReplayGivesWhatProcessGives) {
   TempDir dir;
   const std::string sample = std::string(sonopath::test::kDataDir) + "/samples/restless";
   const auto live = dir.path() / "live", offline = dir.path() / "process";
-  auto r = run("live --source " + sample + " --set perception.method=fast --out " + live.string());
+  const std::string settings =
+      " --set perception.method=fast --set perception.scan_frame.max_azimuth_sigma_rad=0.07 --out ";
+  auto r = run("live --source " + sample + settings + live.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  r = run("process " + sample + " --set perception.method=fast --out " + offline.string());
+  r = run("process " + sample + " --causal" + settings + offline.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto j = summaryOf(live);
   EXPECT_EQ(j["backend"], "kinematic");
@@ -169,7 +172,7 @@ TEST(Live, ReplayGivesWhatProcessGives) {
         EXPECT_NEAR(pa[k][c].get<double>(), pb[k][c].get<double>(), 1e-9) << "frame " << i;
   }
   EXPECT_EQ(j["frames"]["valid"].get<int>(), valid);
-  EXPECT_GT(valid, 40);
+  EXPECT_GT(valid, 20);  // measured: 31 of 60
 }
 
 TEST(Live, InterruptBringsTheArmToRestAndWritesTheSummary) {

@@ -30,6 +30,11 @@ TEST(NavigationParams, DefaultConfigHoldsThePapersTable) {
   EXPECT_DOUBLE_EQ(p.frame.velocity_time_constant_s,
                    navigation::NavigationParams{}.frame.velocity_time_constant_s);
   EXPECT_DOUBLE_EQ(p.update_blend_s, navigation::NavigationParams{}.update_blend_s);
+  EXPECT_EQ(p.trajectory_source, navigation::TrajectorySource::kPerFrame);
+  auto prescan = tree;
+  prescan.applyOverride("navigation.trajectory_source=prescan");
+  EXPECT_EQ(navigation::NavigationParams::fromConfig(prescan).trajectory_source,
+            navigation::TrajectorySource::kPrescan);
 }
 
 TEST(NavigationParams, BadValuesNameTheKey) {
@@ -38,5 +43,5 @@ TEST(NavigationParams, BadValuesNameTheKey) {
       {"task.a_ht=1.5", "task.T_rec_s=0", "navigation.stale_after_s=-1",
        "navigation.recovery_qdn_period_cycles=0", "task.x_bottom_m=0.2", "navigation.switch_debounce_s=-0.1",
        "navigation.force_filter_s=-1", "navigation.path_smoothing_s=-1", "navigation.blend.max_speed_mps=0",
-       "navigation.blend.max_turn_rate_rad_s=-1"});
+       "navigation.blend.max_turn_rate_rad_s=-1", "navigation.trajectory_source=once"});
 }

@@ -268,6 +268,7 @@ TEST(Navigator, FeedForwardOfAMovingNeck) {
 // again after an occlusion): x_d follows, but never faster than the blend's rate bounds, and it gets there.
 TEST(Navigator, LargePerceptionJumpsAreAbsorbedAtBoundedRates) {
   navigation::NavigationParams p;
+  p.trajectory_source = navigation::TrajectorySource::kPerFrame;  // the path itself jumps
   p.path_smoothing_s = 0.0;  // the jump reaches the path at once: only the fade bounds the rates
   Navigator nav(p);
   auto u = neckUpdate(0.0);
@@ -304,7 +305,9 @@ TEST(Navigator, LargePerceptionJumpsAreAbsorbedAtBoundedRates) {
 // The path's poses are smoothed across updates: one outlier frame moves the reference by a fraction of its
 // error, not all of it.
 TEST(Navigator, PathSmoothingAttenuatesAnOutlierFrame) {
-  Navigator nav({});
+  navigation::NavigationParams p;
+  p.trajectory_source = navigation::TrajectorySource::kPerFrame;  // (a pre-scan path ignores it altogether)
+  Navigator nav(p);
   auto u = neckUpdate(0.0);
   const Eigen::Vector3d x = pathPoint(*u, 0);
   const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
@@ -324,4 +327,34 @@ TEST(Navigator, PathSmoothingAttenuatesAnOutlierFrame) {
   }
   EXPECT_LT(moved,
             0.2 * 0.02);  // α = 1 − e^(−1/30/0.6) ≈ 5 % of the outlier's 2 cm, plus the path's own motion
+}
+
+// The paper's pre-scan trajectory: the patient's first path is kept and carried with the scan frame, where
+// sonopath's own follows each update's; a gap in the scan frames forgets it.
+TEST(Navigator, PrescanKeepsThePatientsFirstPathUntilAGap) {
+  for (const auto source :
+       {navigation::TrajectorySource::kPerFrame, navigation::TrajectorySource::kPrescan}) {
+    navigation::NavigationParams p;
+    p.trajectory_source = source;
+    Navigator nav(p);
+    auto u = neckUpdate(0.0);
+    const Eigen::Vector3d x = pathPoint(*u, 0);
+    const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
+    const auto depthInFrame = [&] {  // x_d's scan-frame z: how deep under the first path it lies
+      return (u->frame_orientation.inverse() * (nav.output().desired.position_m - u->frame_origin_m)).z();
+    };
+    double t = 0.0;
+    for (; t < 3.0; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
+    ASSERT_EQ(nav.output().mode, Mode::Scanning);
+    EXPECT_NEAR(depthInFrame(), 0.0, 1e-3);
+    // Perception now sees the path 2 cm further along z.
+    for (int i = 0; i < 100; ++i) u->path_position_m[i].z() += 0.02;
+    for (const double end = t + 3.0; t < end; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
+    const bool prescan = source == navigation::TrajectorySource::kPrescan;
+    EXPECT_NEAR(depthInFrame(), prescan ? 0.0 : 0.02, 2e-3) << (prescan ? "prescan" : "per_frame");
+    // A second without scan frames, then the same updates: the pre-scan path is taken anew.
+    t += 1.0;
+    for (const double end = t + 3.0; t < end; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
+    EXPECT_NEAR(depthInFrame(), 0.02, 2e-3) << (prescan ? "prescan" : "per_frame");
+  }
 }

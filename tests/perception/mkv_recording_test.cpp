@@ -16,6 +16,7 @@
 #include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/recording.hpp"
+#include "sonopath/perception/recording_processor.hpp"
 #include "test_paths.hpp"
 
 using namespace sonopath::perception;
@@ -307,12 +308,21 @@ TEST(MkvRecording, SameSessionAsTheDirectoryRecording) {
     ASSERT_EQ(b.bodies.size(), a.bodies.size()) << i;
     for (std::size_t k = 0; k < a.bodies.size(); ++k) EXPECT_EQ(b.bodies[k].joints_m, a.bodies[k].joints_m);
   }
-  NeckPipeline from_dir(PerceptionConfig{}, dir_rec->depthIntrinsics(), dir_rec->config());
-  NeckPipeline from_mkv(PerceptionConfig{}, mkv_rec->depthIntrinsics(), mkv_rec->config());
+  // As `process` runs them: the scan frames smoothed over the whole recording.
+  const auto trajectories = [](const Recording& rec) {
+    NeckPipeline pipeline(PerceptionConfig{}, rec.depthIntrinsics(), rec.config());
+    std::vector<sonopath::core::ScanTrajectory> out;
+    processRecording(rec, pipeline, FrameSmoothing::kWholeRecording,
+                     [&](const RecordingFrame&, FrameResult& r) { out.push_back(r.trajectory); });
+    return out;
+  };
+  const auto from_dir = trajectories(*dir_rec), from_mkv = trajectories(*mkv_rec);
+  ASSERT_EQ(static_cast<int>(from_dir.size()), n);
+  ASSERT_EQ(static_cast<int>(from_mkv.size()), n);
   int valid = 0;
   for (int i = 0; i < n; ++i) {
-    const auto a = from_dir.process(dir_rec->frame(i)).trajectory;
-    const auto b = from_mkv.process(mkv_rec->frame(i)).trajectory;
+    const auto& a = from_dir[static_cast<std::size_t>(i)];
+    const auto& b = from_mkv[static_cast<std::size_t>(i)];
     ASSERT_EQ(a.valid, b.valid) << i;
     EXPECT_EQ(a.reason, b.reason) << i;
     valid += a.valid;

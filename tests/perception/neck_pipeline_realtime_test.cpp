@@ -30,6 +30,10 @@ TEST(NeckPipelineRealtime, TheFastPathAllocatesNothingAfterTheFirstFrame) {
   const auto recording = perception::openRecording(dir.string());
   auto tree = core::ConfigTree::fromFile(std::string(test::kDataDir) + "/config/default.yaml");
   tree.applyOverride("perception.method=fast");
+  // Wide limits: the surface's stages run from the first frames on (at the defaults the estimate is trusted
+  // only once the rigid segments have learned their shapes, 25 frames in).
+  tree.applyOverride("perception.scan_frame.max_origin_sigma_m=0.03");
+  tree.applyOverride("perception.scan_frame.max_azimuth_sigma_rad=0.3");
   const auto config = perception::PerceptionConfig::fromConfig(tree);
   perception::NeckPipeline reused(config, recording->depthIntrinsics(), recording->config());
   perception::NeckPipeline fresh(config, recording->depthIntrinsics(), recording->config());
@@ -60,6 +64,6 @@ TEST(NeckPipelineRealtime, TheFastPathAllocatesNothingAfterTheFirstFrame) {
   }
   // The recording took the pipeline down more than one path.
   EXPECT_GT(valid, 10);
-  EXPECT_GE(seen.size(), 3u) << "settling, valid and at least one occluded kind";
+  EXPECT_GE(seen.size(), 3u) << "uncertain, valid and at least one occluded kind";
   fs::remove_all(dir);
 }

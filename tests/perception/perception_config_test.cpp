@@ -19,9 +19,17 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
   EXPECT_DOUBLE_EQ(c.traj_x_start_m, 0.01);
   EXPECT_DOUBLE_EQ(c.traj_x_end_m, 0.07);
   EXPECT_DOUBLE_EQ(c.mls_radius_m, builtin.mls_radius_m);
-  EXPECT_DOUBLE_EQ(c.axis_accel_mps2, builtin.axis_accel_mps2);
-  EXPECT_DOUBLE_EQ(c.face_accel_mps2, builtin.face_accel_mps2);
-  EXPECT_EQ(c.filter_settle_frames, builtin.filter_settle_frames);
+  EXPECT_DOUBLE_EQ(c.joint_noise_m, builtin.joint_noise_m);
+  EXPECT_DOUBLE_EQ(c.origin_accel_mps2, builtin.origin_accel_mps2);
+  EXPECT_DOUBLE_EQ(c.origin_axial_accel_mps2, builtin.origin_axial_accel_mps2);
+  EXPECT_DOUBLE_EQ(c.axis_accel_radps2, builtin.axis_accel_radps2);
+  EXPECT_DOUBLE_EQ(c.face_accel_radps2, builtin.face_accel_radps2);
+  EXPECT_DOUBLE_EQ(c.max_origin_sigma_m, builtin.max_origin_sigma_m);
+  EXPECT_DOUBLE_EQ(c.max_azimuth_sigma_rad, builtin.max_azimuth_sigma_rad);
+  EXPECT_DOUBLE_EQ(c.cylinder_x_max_m, builtin.cylinder_x_max_m);
+  EXPECT_DOUBLE_EQ(c.cylinder_point_floor_m, builtin.cylinder_point_floor_m);
+  EXPECT_DOUBLE_EQ(c.cylinder_axis_floor_rad, builtin.cylinder_axis_floor_rad);
+  EXPECT_EQ(c.cylinder_min_points, builtin.cylinder_min_points);
   EXPECT_EQ(c.method, perception::PerceptionMethod::Reference);  // `process` runs the paper's pipeline
   EXPECT_DOUBLE_EQ(c.fast_window_s_m, builtin.fast_window_s_m);
   EXPECT_DOUBLE_EQ(c.fast_max_gap_m, builtin.fast_max_gap_m);
@@ -38,6 +46,10 @@ TEST(PerceptionConfig, RejectsInconsistentSettings) {
   t = core::ConfigTree::fromString("perception:\n  trajectory:\n    x_end_m: 0.5\n", "bad.yaml");
   EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);  // beyond the crop
   t = core::ConfigTree::fromString("perception:\n  scan_region_m: [1, 2]\n", "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString("perception:\n  cylinder:\n    radius_min_m: 0.2\n", "bad.yaml");
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  t = core::ConfigTree::fromString("perception:\n  scan_frame:\n    max_origin_sigma_m: 0\n", "bad.yaml");
   EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
   t = core::ConfigTree::fromString("perception:\n  fast:\n    min_points: 5\n", "bad.yaml");
   EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);

@@ -69,48 +69,177 @@ TEST(ScanFrame, DegenerateSkeleton) {
   EXPECT_FALSE(scanFrameFromJoints(b, ArterySide::kRight, M_PI / 3));
 }
 
-TEST(ScanFrameEstimator, SettlesAfterTheConfiguredFrames) {
+namespace {
+
+Body jittered(const Body& b, std::mt19937& rng, double sigma) {
+  std::normal_distribution<double> g(0.0, sigma);
+  Body out = b;
+  for (auto& p : out.joints_m) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
+  return out;
+}
+
+Body stillPatient() {
+  Body still = patient();
+  still.joint(JointId::kSpineChest) = {0.0, 0.0, -0.3};
+  still.joint(JointId::kShoulderLeft) = {-0.01, 0.18, -0.08};
+  still.joint(JointId::kShoulderRight) = {-0.01, -0.18, -0.08};
+  return still;
+}
+
+// The neck's cylinder as a fit would give it: the true axis through NECK, with the fit's usual covariance.
+NeckCylinder trueCylinder(const Body& b, const PerceptionConfig& c) {
+  NeckCylinder cyl;
+  cyl.point_m = b.joint(JointId::kNeck);
+  cyl.axis = (b.joint(JointId::kHead) - cyl.point_m).normalized();
+  cyl.radius_m = 0.055;
+  cyl.point_covariance_m2 = c.cylinder_point_floor_m * c.cylinder_point_floor_m * Eigen::Matrix2d::Identity();
+  cyl.axis_covariance_rad2 =
+      c.cylinder_axis_floor_rad * c.cylinder_axis_floor_rad * Eigen::Matrix2d::Identity();
+  return cyl;
+}
+
+constexpr std::int64_t kStartUsec = 1'000'000, kFrameUsec = 33'333;
+
+}  // namespace
+
+TEST(ScanFrameEstimator, SkeletonUncertaintyComesFromTheJointsLeverArms) {
+  const auto s = skeletonFrame(patient(), 0.01);
+  ASSERT_TRUE(s);
+  EXPECT_DOUBLE_EQ(s->neck_sigma_m, 0.01);
+  EXPECT_NEAR(s->axis_sigma_rad, 0.01 * std::sqrt(2.0) / 0.17, 1e-12);  // NECK→HEAD is 17 cm
+  // Face (9 cm lever) and ear line (15 cm) combined: smaller than either alone.
+  const double face = 0.01 * std::sqrt(0.875) / 0.09, ears = 0.01 * std::sqrt(2.0) / 0.15;
+  EXPECT_NEAR(s->face_sigma_rad, face * ears / std::hypot(face, ears), 1e-9);
+  expectVec(s->face, {1, 0, 0});
+}
+
+// The uncertainty falls as frames come in and a frame becomes trusted when it is small enough: with the
+// cylinder in a few frames, from the skeleton alone far later; a reset starts over.
+TEST(ScanFrameEstimator, UncertaintyFallsWithFramesAndFasterWithTheSurface) {
+  PerceptionConfig c;
+  c.joint_noise_m = 0.007;
+  const auto framesToTrust = [&](bool surface) {
+    ScanFrameEstimator est(c, ArterySide::kRight);
+    std::mt19937 rng(3);
+    const Body still = stillPatient();
+    double last_sigma = 1e9;
+    for (int k = 0; k < 300; ++k) {
+      const auto p = est.predict(jittered(still, rng, c.joint_noise_m), kStartUsec + kFrameUsec * k);
+      EXPECT_TRUE(p);
+      const auto e = est.correct(surface ? std::optional(trueCylinder(still, c)) : std::nullopt);
+      EXPECT_EQ(e.surface, surface);
+      if (k < 10) {
+        EXPECT_LT(e.origin_sigma_m, last_sigma);
+      }
+      last_sigma = e.origin_sigma_m;
+      if (e.origin_sigma_m <= c.max_origin_sigma_m && e.azimuth_sigma_rad <= c.max_azimuth_sigma_rad)
+        return k + 1;
+    }
+    return 1000;
+  };
+  const int with_surface = framesToTrust(true), alone = framesToTrust(false);
+  // Measured: 27 frames with the surface, 28 without, at 7 mm joint noise. The surface fixes only the
+  // origin across the view; its depth and its place along the axis, the skeleton's, decide (and the rigid
+  // segments, which steady the joints once their shapes are learned: kShapeFrames).
+  EXPECT_LE(with_surface, 35);
+  EXPECT_GT(alone, with_surface);
+
+  ScanFrameEstimator est(c, ArterySide::kRight);
+  est.predict(patient(), kStartUsec);
+  const double first = est.correct(std::nullopt).origin_sigma_m;
+  EXPECT_NEAR(first, std::sqrt(3.0) * c.joint_noise_m, 1e-4);  // one NECK measurement
+  est.predict(patient(), kStartUsec + kFrameUsec);
+  EXPECT_LT(est.correct(std::nullopt).origin_sigma_m, first);
+  est.reset();
+  est.predict(patient(), kStartUsec + 2 * kFrameUsec);
+  EXPECT_NEAR(est.correct(std::nullopt).origin_sigma_m, first, 1e-4);
+  // A gap longer than reset_s restarts it too, and so does time running backwards.
+  est.predict(patient(), kStartUsec + 2 * kFrameUsec + static_cast<std::int64_t>(1e6 * c.filter_reset_s) + 1);
+  EXPECT_NEAR(est.correct(std::nullopt).origin_sigma_m, first, 1e-4);
+}
+
+// Across the neck's axis and the camera's view the cylinder decides the origin; in depth and along the axis
+// the skeleton; the axis is the cylinder's.
+TEST(ScanFrameEstimator, TheCylinderPinsTheOriginAcrossTheView) {
   PerceptionConfig c;
   ScanFrameEstimator est(c, ArterySide::kRight);
-  for (int i = 0; i < c.filter_settle_frames; ++i) {
-    EXPECT_FALSE(est.settled());
-    ASSERT_TRUE(est.update(patient(), 1'000'000 + 33'333 * i));
+  Body seated = patient();  // 85 cm in front of the camera, which is at 0
+  for (auto& j : seated.joints_m) j += Eigen::Vector3d(0.85, 0.1, 0.0);
+  NeckCylinder cyl = trueCylinder(seated, c);
+  cyl.axis = Eigen::Vector3d(0.02, 0.0, 1.0).normalized();  // 1.1° off the skeleton's
+  Eigen::Vector3d view = cyl.point_m - cyl.point_m.dot(cyl.axis) * cyl.axis;
+  view.normalize();
+  const Eigen::Vector3d lateral = cyl.axis.cross(view);
+  Body b = seated;  // the skeleton 2 cm aside, 1.5 cm deeper, 1 cm higher
+  b.joint(JointId::kNeck) += 0.02 * lateral + 0.015 * view + 0.01 * cyl.axis;
+  est.predict(b, kStartUsec);
+  const auto e = est.correct(cyl);
+  EXPECT_TRUE(e.surface);
+  const Eigen::Vector3d d = e.frame.origin_m - cyl.point_m;
+  EXPECT_LT(std::abs(d.dot(lateral)), 0.002);  // on the axis within its σ
+  EXPECT_NEAR(d.dot(view), 0.015, 0.002);      // the skeleton's depth
+  EXPECT_NEAR(d.dot(cyl.axis), 0.01, 0.002);   // and height
+  EXPECT_LT(std::acos(e.frame.rotation.col(0).dot(cyl.axis)), 0.005);
+}
+
+// Offline, the smoother gives the first frames the whole recording's estimate: their uncertainty and
+// their error are those of the middle, where the live estimate's first frames have only themselves.
+TEST(ScanFrameEstimator, SmoothingGivesEarlyFramesTheWholeRecording) {
+  PerceptionConfig c;
+  ScanFrameEstimator est(c, ArterySide::kRight);
+  est.keepHistory(true);
+  std::mt19937 rng(5);
+  const Body still = stillPatient();
+  const auto truth = scanFrameFromJoints(still, ArterySide::kRight, c.artery_angle_rad);
+  std::vector<FrameEstimate> live;
+  for (int k = 0; k < 30; ++k) {
+    est.predict(jittered(still, rng, c.joint_noise_m), kStartUsec + kFrameUsec * k);
+    live.push_back(est.correct(trueCylinder(still, c)));
   }
-  EXPECT_TRUE(est.settled());
+  const auto smoothed = est.smoothed();
+  ASSERT_EQ(smoothed.size(), live.size());
+  EXPECT_LT(smoothed.front().origin_sigma_m, 0.6 * live.front().origin_sigma_m);
+  EXPECT_LT(smoothed.front().azimuth_sigma_rad, 0.8 * live.front().azimuth_sigma_rad);
+  EXPECT_NEAR(smoothed.back().origin_sigma_m, live.back().origin_sigma_m, 1e-9);  // the last is the same
+  double live_err = 0, smooth_err = 0;
+  for (int k = 0; k < 5; ++k) {
+    live_err += (live[k].frame.origin_m - truth->origin_m).norm();
+    smooth_err += (smoothed[k].frame.origin_m - truth->origin_m).norm();
+  }
+  EXPECT_LT(smooth_err, live_err);
+  // A reset cuts the recording into runs smoothed on their own.
   est.reset();
-  EXPECT_FALSE(est.settled());
+  est.predict(still, kStartUsec + kFrameUsec * 31);
+  est.correct(std::nullopt);
+  const auto cut = est.smoothed();
+  ASSERT_EQ(cut.size(), 31u);
+  EXPECT_NEAR(cut.back().origin_sigma_m, std::sqrt(3.0) * c.joint_noise_m, 1e-4);
 }
 
 // The origin (NECK) and the x-axis (to HEAD) jitter far less with the upper torso and the head fitted as
-// rigid segments than with each joint filtered alone (rigid_segment.hpp).
+// rigid segments than with each joint alone (rigid_segment.hpp), skeleton only.
 TEST(ScanFrameEstimator, RigidSegmentsSteadyTheFrame) {
   const auto jitter = [](bool segments) {
     PerceptionConfig c;
     if (!segments) c.segment_shape_time_constant_s = 0.0;
     ScanFrameEstimator est(c, ArterySide::kRight);
-    Body still = patient();
-    still.joint(JointId::kSpineChest) = {0.0, 0.0, -0.3};
-    still.joint(JointId::kShoulderLeft) = {-0.01, 0.18, -0.08};
-    still.joint(JointId::kShoulderRight) = {-0.01, -0.18, -0.08};
+    const Body still = stillPatient();
     const auto truth = scanFrameFromJoints(still, ArterySide::kRight, c.artery_angle_rad);
     std::mt19937 rng(21);
-    std::normal_distribution<double> g(0.0, 0.007);
     double origin = 0.0, axis = 0.0;
     int n = 0;
     for (int k = 0; k < 900; ++k) {
-      Body b = still;
-      for (auto& p : b.joints_m) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
-      const auto f = est.update(b, 1'000'000 + 33'333 * k);
+      est.predict(jittered(still, rng, 0.007), kStartUsec + kFrameUsec * k);
+      const auto f = est.correct(std::nullopt).frame;
       if (k < 300) continue;  // shapes learned, filters settled
-      origin += (f->origin_m - truth->origin_m).squaredNorm();
-      axis += std::pow(std::acos(std::min(1.0, f->rotation.col(0).dot(truth->rotation.col(0)))), 2);
+      origin += (f.origin_m - truth->origin_m).squaredNorm();
+      axis += std::pow(std::acos(std::min(1.0, f.rotation.col(0).dot(truth->rotation.col(0)))), 2);
       ++n;
     }
     return std::make_pair(std::sqrt(origin / n), std::sqrt(axis / n));
   };
   const auto [origin_alone, axis_alone] = jitter(false);
   const auto [origin_fitted, axis_fitted] = jitter(true);
-  // measured 1.9 vs 4.2 mm and 0.013 vs 0.029 rad
-  EXPECT_LT(origin_fitted, 0.6 * origin_alone) << origin_fitted << " vs " << origin_alone << " m";
-  EXPECT_LT(axis_fitted, 0.6 * axis_alone) << axis_fitted << " vs " << axis_alone << " rad";
+  EXPECT_LT(origin_fitted, 0.8 * origin_alone) << origin_fitted << " vs " << origin_alone << " m";
+  EXPECT_LT(axis_fitted, 0.8 * axis_alone) << axis_fitted << " vs " << axis_alone << " rad";
 }

@@ -34,6 +34,7 @@ TEST(TrajectoryEvaluation, TruthAgainstItselfIsPerfect) {
   EXPECT_LT(r.normal_error_deg.max, 1e-4);
   EXPECT_LT(r.origin_error_mm.max, 1e-9);
   EXPECT_LT(r.pose_error_mm.max, 1e-9);
+  EXPECT_LT(r.azimuth_error_deg.max, 1e-6);
 }
 
 TEST(TrajectoryEvaluation, MeasuresKnownErrors) {
@@ -53,6 +54,27 @@ TEST(TrajectoryEvaluation, CountsValidFramesWhereTheTruthIsHidden) {
   gt.frames[1].trajectory_visible = false;
   const auto r = sim::evaluateTrajectories(estimatesOf(gt), gt);
   EXPECT_EQ(r.false_valid_frames, 1);
+  EXPECT_EQ(r.hidden_valid_frames, 1);
   gt.frames.pop_back();
   EXPECT_THROW(sim::evaluateTrajectories(estimatesOf(truthOf(2)), gt), perception::InputError);
+}
+
+// Valid but off the truth is false-valid too: the skin line turned 6° about the true axis, or the origin
+// 11 mm away; 4° and 9 mm are not.
+TEST(TrajectoryEvaluation, CountsValidFramesOffTheTruth) {
+  const auto gt = truthOf(4);
+  auto est = estimatesOf(gt);
+  const auto turn = [&](core::ScanTrajectory& t, double deg) {
+    const auto& f = t.frame;
+    const Eigen::AngleAxisd r(deg * M_PI / 180, f.rotation.col(0));
+    for (auto& p : t.skin_points_m) p = f.origin_m + r * (p - f.origin_m);
+  };
+  turn(est[0], 6.0);
+  turn(est[1], 4.0);
+  est[2].frame.origin_m += Eigen::Vector3d(0.011, 0, 0);
+  est[3].frame.origin_m += Eigen::Vector3d(0, 0.009, 0);
+  const auto r = sim::evaluateTrajectories(est, gt);
+  EXPECT_EQ(r.false_valid_frames, 2);
+  EXPECT_EQ(r.hidden_valid_frames, 0);
+  EXPECT_NEAR(r.azimuth_error_deg.max, 6.0, 1e-6);
 }

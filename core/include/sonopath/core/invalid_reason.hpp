@@ -16,7 +16,8 @@ enum class InvalidReason : std::uint8_t {
   kNone,
   kNoPatient,           // no body chosen as the patient
   kDegenerateSkeleton,  // the joints give no scan frame (HEAD on NECK, facing along the spine)
-  kFrameSettling,       // value: the frames the joint filter still needs (limit: settle frames)
+  kOriginUncertain,     // value: the scan frame origin's standard deviation (m), limit: the largest trusted
+  kAzimuthUncertain,    // value: the trajectory azimuth's standard deviation (rad), limit: the largest
   kNeckOccluded,        // value: points in the neck cylinder, limit: the fewest accepted
   kPoorFit,             // value: the fit's RMS residual (m), limit: the largest accepted; x_m where (fast)
   kScanPlaneMisses,     // reference: the scan plane cuts no measured surface

@@ -8,6 +8,11 @@
 
 namespace sonopath::navigation {
 
+// Where the path comes from (docs/conventions.md, "Trajectory source"): each perception update's own (the
+// default), or the first one perception gives for a patient, before scanning starts, carried with the scan
+// frame from then on (the paper's "pre-scan" trajectory).
+enum class TrajectorySource { kPerFrame, kPrescan };
+
 struct NavigationParams {
   WeightingParams weights;
   double a_ht = 0.8;                 // human-guided when a_h ≥ a_ht
@@ -21,9 +26,9 @@ struct NavigationParams {
   double update_blend_s = 0.3;        // offset decay after a perception update (filters its jitter)
   double blend_max_speed_mps = 0.05;  // a blend lasts long enough to stay below these rates
   double blend_max_turn_rate_rad_s = 0.3;
-  double path_smoothing_s = 0.6;
-  double force_filter_s = 0.1;  // ᴱf_z low-pass for a_f; 0: none         // time constant of the path's
-                                // smoothing across updates; 0: none
+  TrajectorySource trajectory_source = TrajectorySource::kPerFrame;
+  double path_smoothing_s = 0.6;         // time constant of the path's smoothing across updates; 0: none
+  double force_filter_s = 0.1;           // ᴱf_z low-pass for a_f; 0: none
   int recovery_qdn_period_cycles = 100;  // table_mode: q_dn follows q every 100 cycles in recovery
   double switch_debounce_s = 0.05;       // scanning ↔ recovery only once alg_1's test has held this long
 

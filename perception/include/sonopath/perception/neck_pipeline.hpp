@@ -1,8 +1,11 @@
 #pragma once
-// The reference perception pipeline, one frame at a time (paper "3D Vision"): patient → filtered scan frame →
-// cylinder crop → PCL MLS → CGAL surface ∩ XY plane → trajectory (or the fast path's scan-line fit) → the
-// frame's origin anchored to that skin. A frame that cannot give a trustworthy trajectory is marked invalid
-// with a reason, never given a wrong one.
+// The reference perception pipeline, one frame at a time (paper "3D Vision"): patient → the skeleton's scan
+// frame, predicted → cylinder crop → the neck's cylinder fitted (neck_cylinder.hpp) into the frame's estimate
+// → PCL MLS → CGAL surface ∩ XY plane → trajectory (or the fast path's scan-line fit) → the frame's origin
+// anchored to that skin. A frame that cannot give a trustworthy trajectory is marked invalid with a reason,
+// never given a wrong one. Live, each frame is estimated from the frames before it (process()); offline the
+// frame estimates of the whole recording are smoothed first (estimate(), smoothedEstimates(), then
+// process() with the smoothed estimate: recording_processor.hpp runs the two passes).
 
 #include <memory>
 
@@ -10,6 +13,7 @@
 #include "sonopath/perception/camera_intrinsics.hpp"
 #include "sonopath/perception/cylinder_crop.hpp"
 #include "sonopath/perception/mls_smoother.hpp"
+#include "sonopath/perception/neck_cylinder.hpp"
 #include "sonopath/perception/patient_selector.hpp"
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/perception/ray_table.hpp"
@@ -24,7 +28,7 @@ namespace sonopath::perception {
 
 // Wall time per stage, milliseconds.
 struct StageTimes {
-  double frame_ms = 0, crop_ms = 0, mls_ms = 0, surface_ms = 0, trajectory_ms = 0;
+  double frame_ms = 0, crop_ms = 0, cylinder_ms = 0, mls_ms = 0, surface_ms = 0, trajectory_ms = 0;
   double total_ms = 0;
 };
 
@@ -53,10 +57,22 @@ class NeckPipeline {
     process(frame, r);
     return r;
   }
+  // Offline, first pass: the frame's estimate alone (patient, skeleton, crop, cylinder), kept for
+  // smoothedEstimates(); `out` holds the crop and the causal frame, no trajectory.
+  void estimate(const RecordingFrame& frame, FrameResult& out);
+  // One per estimate() call, smoothed over all of them; nullopt where that frame had no estimate (no
+  // patient, degenerate skeleton).
+  std::vector<std::optional<FrameEstimate>> smoothedEstimates() const;
+  // Second pass: the frame with its smoothed estimate (nullopt: none) instead of the filter's.
+  void process(const RecordingFrame& frame, const std::optional<FrameEstimate>& estimate, FrameResult& out);
   const PerceptionConfig& config() const { return config_; }
 
  private:
+  enum class Pass { kLive, kEstimate, kGiven };
+  void run(const RecordingFrame& frame, Pass pass, const std::optional<FrameEstimate>& given,
+           FrameResult& out);
   void prepare(FrameResult& out) const;  // room for the largest frame, so that process() allocates nothing
+  void crop(const RecordingFrame& frame, const core::ScanFrame& scan_frame, FrameResult& out) const;
 
   PerceptionConfig config_;
   CameraIntrinsics intrinsics_;
@@ -66,8 +82,10 @@ class NeckPipeline {
   ScanFrameAnchor anchor_;
   MlsSmoother mls_;
   ScanLineFit fast_;
-  BuiltTrajectory built_;   // this frame's trajectory, either method
-  std::size_t max_points_;  // a depth image's worth
+  CylinderFit cylinder_;
+  std::vector<bool> estimated_;  // offline: per estimate() call, whether it gave an estimate
+  BuiltTrajectory built_;        // this frame's trajectory, either method
+  std::size_t max_points_;       // a depth image's worth
 };
 
 }  // namespace sonopath::perception

@@ -23,15 +23,19 @@ struct PerceptionConfig {
 
   // Scan frame: y points at alpha_artery from the facing direction (paper: π/3).
   double artery_angle_rad = 1.0471975511965976;
-  // Joint filter (alpha-beta, steady-state Kalman for constant velocity): measurement noise per axis and the
-  // acceleration the filter expects; together they set how much jitter is removed and how much motion lags.
-  // The axis joints (NECK, HEAD, CLAVICLEs: x-axis and torso) move slowly with the body and are smoothed
-  // harder; a head turn moves only the face joints (NOSE, EYEs, EARs), which must follow it quickly.
-  double joint_noise_m = 0.008;
-  double axis_accel_mps2 = 0.1;
-  double face_accel_mps2 = 0.5;
-  double filter_reset_s = 0.5;   // a gap longer than this restarts the filter
-  int filter_settle_frames = 5;  // frames to filter after a (re)start before the frame is trusted
+  // Scan-frame estimate (scan_frame_estimator.hpp): the skeleton's joints' noise per axis (1σ), what each
+  // skeleton measurement's standard deviation is made of; the RMS accelerations the filters allow (the
+  // origin across the neck's axis and along it, the axis's and the torso's turn, the face's turn: a head
+  // turns fast); a gap this long restarts the estimate. A frame is trusted once the standard deviations of
+  // its origin and of the trajectory's azimuth are within the limits.
+  double joint_noise_m = 0.010;
+  double origin_accel_mps2 = 0.03;
+  double origin_axial_accel_mps2 = 0.02;
+  double axis_accel_radps2 = 1.0;
+  double face_accel_radps2 = 1.5;
+  double filter_reset_s = 0.5;
+  double max_origin_sigma_m = 0.005;
+  double max_azimuth_sigma_rad = 0.05235987755982988;  // 3°
   // Rigid segments (rigid_segment.hpp), fitted before the joint filter: their shapes are learned over this
   // time (0 turns the fit off), and the upper torso's rotation is smoothed over the second.
   double segment_shape_time_constant_s = 5.0;
@@ -39,6 +43,22 @@ struct PerceptionConfig {
   // Frame anchor (scan_frame_anchor.hpp): over this time the skeleton places the origin along y, faster the
   // skin measured on the scan line; 0 keeps the skeleton's origin.
   double anchor_time_constant_s = 2.0;
+
+  // Neck cylinder (neck_cylinder.hpp), fitted to the crop's points with scan-frame x in [x_min, x_max] (the
+  // neck between the shoulders and the jaw). A fit with fewer points, a radius outside the limits, an axis
+  // tilted further from the skeleton's or a larger residual is no measurement. The ellipse's eccentricity
+  // terms have a prior of this σ; the floors are added to the fit's
+  // own covariance for the neck's departure from a cylinder, which the residuals do not show as noise.
+  double cylinder_x_min_m = 0.0;
+  double cylinder_x_max_m = 0.08;
+  int cylinder_min_points = 300;
+  double cylinder_radius_min_m = 0.03;
+  double cylinder_radius_max_m = 0.10;
+  double cylinder_max_tilt_rad = 0.35;
+  double cylinder_max_rms_m = 0.004;
+  double cylinder_ellipticity_sigma = 0.08;
+  double cylinder_point_floor_m = 0.001;
+  double cylinder_axis_floor_rad = 0.01;
 
   // Cylinder fixed to the skeleton, in scan-frame coordinates (x along NECK→HEAD).
   double crop_radius_m = 0.10;

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -28,13 +29,21 @@ class RigidSegment {
   RigidSegment(std::vector<JointId> joints, double shape_time_constant_s, double rotation_time_constant_s,
                double reset_s);
 
-  // Replaces the segment's joints in `body` with their fitted positions. The first frame after a (re)start
-  // only starts the shape and leaves the body as it is.
+  // Replaces the segment's joints in `body` with their fitted positions once the shape has been learned
+  // (kShapeFrames); until then, and after a (re)start, it learns the shape and leaves the body as it is.
   void apply(Body& body, std::int64_t timestamp_usec);
   void reset() { started_ = false; }
+  // The σ of `joint`'s position as the last apply() left it, over a single joint's: the fit averages the
+  // jitter of the joints it used (σ²/n), adds that of its rotation at the joint's lever arm (reduced by the
+  // rotation's smoothing) and that of the shape learned so far. 1 for a joint the fit left as measured (a
+  // restart, an outlier) or that is not in the segment.
+  double noiseFactor(JointId joint) const;
 
   // A joint whose measured position lies this far from the fitted shape is left out (m).
   static constexpr double kOutlierM = 0.05;
+  // Frames the shape averages before the fitted positions replace the measured ones (its error is then a
+  // fifth of a joint's).
+  static constexpr int kShapeFrames = 25;
   // Joints as columns, at most every joint of a body: fixed storage, no allocation per frame.
   using Points = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kJointCount>;
 
@@ -49,6 +58,7 @@ class RigidSegment {
   std::int64_t last_usec_ = 0;
   Points shape_;  // the joints in the segment's own coordinates
   Eigen::Quaterniond rotation_ = Eigen::Quaterniond::Identity();  // segment → camera, smoothed
+  std::array<double, kJointCount> noise_factor_{};                // per joints_ entry
 };
 
 }  // namespace sonopath::perception

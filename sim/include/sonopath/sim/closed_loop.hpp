@@ -71,6 +71,11 @@ struct FrameLog {
   core::InvalidReason reason = core::InvalidReason::kNone;
   double perception_ms = 0;
   double surface_err_m = -1;  // while scanning: probe contact point to the true scan line; < 0 otherwise
+  double origin_sigma_m = -1, azimuth_sigma_rad = -1;  // the frame estimate's; < 0 without one
+  bool from_surface = false;                           // the neck's cylinder was fitted
+  // The estimate against the scene at capture: the origin's distance from the true NECK, and (valid
+  // trajectories) the azimuth error (trajectory_evaluation.hpp); < 0 when there is none.
+  double origin_err_m = -1, azimuth_err_rad = -1;
 };
 
 struct Snapshot {
@@ -90,6 +95,9 @@ struct ClosedLoopRun {
 // Perception for runs at camera rate (`simulate`, `live`): the config's, with the fast path unless the config
 // names perception.method.
 perception::PerceptionConfig cameraRatePerception(const core::ConfigTree& config);
+// The same, facing the virtual Kinect: told its skeletons' joint noise (ClinicCamera's), as one configures a
+// tracker's measured noise, so that the frame estimate's σ is the camera's (docs/simulation.md).
+perception::PerceptionConfig virtualCameraPerception(const core::ConfigTree& config, double joint_noise_m);
 
 // The log line of one control cycle (t_s is the state's time), and the simulator's truth beside it.
 CycleLog cycleLog(const control::RobotState& state, const control::CycleOutput& out);

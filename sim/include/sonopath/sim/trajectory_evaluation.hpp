@@ -20,13 +20,20 @@ struct EvaluationReport {
   int truth_visible_frames = 0;  // patient present and trajectory in view
   int valid_frames = 0;
   int valid_visible_frames = 0;  // valid where the truth is visible
-  int false_valid_frames = 0;    // valid although the patient is absent or the trajectory hidden: must be 0
-  double skin_rms_mm = 0;        // skin points to the true surface
+  // Valid although wrong: the patient absent or the trajectory hidden (hidden_valid_frames of them), or the
+  // frame off the truth (origin > kFalseOriginM or azimuth > kFalseAzimuthRad). Must be 0.
+  int false_valid_frames = 0;
+  int hidden_valid_frames = 0;
+  static constexpr double kFalseOriginM = 0.010;
+  static constexpr double kFalseAzimuthRad = 5.0 * M_PI / 180.0;
+  double skin_rms_mm = 0;  // skin points to the true surface
   double skin_max_mm = 0;
   Spread normal_error_deg;  // estimated normal vs the true surface normal at the closest point
   Spread origin_error_mm;   // scan-frame origin vs the true NECK joint
   Spread x_axis_error_deg;
   Spread y_axis_error_deg;
+  // Per valid frame: the median angle about the true axis from the true artery direction to the skin points.
+  Spread azimuth_error_deg;
   Spread pose_error_mm;  // desired probe positions vs the true ones, point by point
   // Head angle α_head: RMS error, and the delay (estimate behind truth) that best explains the estimate,
   // searched over ±300 ms; only when the true head angle spans at least 10°.
@@ -39,6 +46,10 @@ struct EvaluationReport {
 
 // The angle between two directions, degrees: how every direction error here is measured.
 double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+// The azimuth error: |median| over the trajectory's skin points of their angle about the true axis from the
+// true y (the artery direction); 0 without skin points.
+double azimuthErrorRad(const core::ScanTrajectory& estimated, const core::ScanFrame& truth);
 
 // Frames are matched by index. Throws perception::InputError when the two do not belong together.
 EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& estimated,

@@ -1,0 +1,31 @@
+#include "sonopath/perception/recording_processor.hpp"
+
+namespace sonopath::perception {
+
+void processRecording(const Recording& recording, NeckPipeline& pipeline, FrameSmoothing smoothing,
+                      const std::function<void(const RecordingFrame&, FrameResult&)>& each,
+                      const std::function<void(int, int)>& progress) {
+  const int n = recording.frameCount();
+  const bool smooth = smoothing == FrameSmoothing::kWholeRecording;
+  const int total = smooth ? 2 * n : n;
+  FrameResult r;
+  std::vector<std::optional<FrameEstimate>> estimates;
+  if (smooth) {
+    for (int i = 0; i < n; ++i) {
+      pipeline.estimate(recording.frame(i), r);
+      if (progress) progress(i + 1, total);
+    }
+    estimates = pipeline.smoothedEstimates();
+  }
+  for (int i = 0; i < n; ++i) {
+    const RecordingFrame frame = recording.frame(i);
+    if (smooth)
+      pipeline.process(frame, estimates[static_cast<std::size_t>(i)], r);
+    else
+      pipeline.process(frame, r);
+    each(frame, r);
+    if (progress) progress((smooth ? n : 0) + i + 1, total);
+  }
+}
+
+}  // namespace sonopath::perception
