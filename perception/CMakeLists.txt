@@ -7,6 +7,7 @@ sonopath_module(perception
   src/depth_mode.cpp
   src/depth_points.cpp
   src/device_calibration.cpp
+  src/cloud_header.cpp
   src/directory_recording.cpp
   src/neck_cylinder.cpp
   src/mkv_recording.cpp

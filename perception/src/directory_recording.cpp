@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "cloud_header.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"
 #include "sonopath/perception/input_error.hpp"
 
@@ -83,6 +84,7 @@ cv::Mat DirectoryRecording::readDepth(const std::string& file) const {
 
 Cloud::Ptr DirectoryRecording::readCloud(const std::string& file) const {
   auto raw = std::make_shared<Cloud>();
+  if (detail::readCloudHeader(file).points == 0) return raw;
   const bool ply = lowerExtension(file) == ".ply";
   const int rc = ply ? pcl::io::loadPLYFile(file, *raw) : pcl::io::loadPCDFile(file, *raw);
   if (rc < 0) throw InputError(file + ": cannot read point cloud");

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
+#include <tuple>
 
 #include "recording_fixture.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"
@@ -82,4 +84,33 @@ TEST(CorruptedInput, DepthPng) {
     writeText(file, bytes);
     perception::openRecording(dir.path().string())->frame(0);
   });
+}
+
+TEST(CorruptedInput, PointClouds) {
+  TempDir dir;
+  test::writeMinimalRecording(dir.path(), 1);
+  std::filesystem::remove_all(dir.path() / "depth");
+  std::filesystem::create_directories(dir.path() / "clouds");
+  std::string points;  // 16 points, binary float x y z
+  for (int i = 0; i < 16; ++i)
+    for (const float v : {0.01f * static_cast<float>(i), 0.02f, 0.9f})
+      points.append(reinterpret_cast<const char*>(&v), sizeof v);
+  const std::string pcd =
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 16\nHEIGHT 1\n"
+      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 16\nDATA binary\n" +
+      points;
+  const std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 16\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n" +
+      points;
+  for (const auto& [name, original, seed] :
+       {std::tuple{"000000.pcd", pcd, 4}, std::tuple{"000000.ply", ply, 5}}) {
+    const auto file = dir.path() / "clouds" / name;
+    expectCleanFailures(name, corruptions(original, static_cast<std::uint64_t>(seed)),
+                        [&](const std::string& bytes) {
+                          writeText(file, bytes);
+                          perception::openRecording(dir.path().string())->frame(0);
+                        });
+    std::filesystem::remove(file);
+  }
 }

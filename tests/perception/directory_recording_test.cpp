@@ -142,3 +142,76 @@ TEST(DirectoryRecording, PointCloudRecording) {
   ASSERT_TRUE(f.cloud_m);
   EXPECT_EQ(f.cloud_m->size(), 2u);  // the NaN "no return" point is dropped
 }
+
+namespace {
+
+// A one-frame recording whose cloud is `bytes` under `name`; the error message of reading it.
+std::string readCloudFile(const std::string& name, const std::string& bytes) {
+  TempDir dir;
+  writeMinimalRecording(dir.path(), 1);
+  fs::remove_all(dir.path() / "depth");
+  fs::create_directories(dir.path() / "clouds");
+  writeText(dir.path() / "clouds" / name, bytes);
+  return openAndRead(dir.path());
+}
+
+const std::string kPcdHead =
+    "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+    "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\n";
+const std::string kPlyHead = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n";
+
+}  // namespace
+
+// PCL 1.13's readers crash on an empty or garbage PCD and allocate what a header announces: the header is
+// checked first, and every bad one is an InputError that names the file and what is wrong.
+TEST(DirectoryRecording, BadCloudHeadersAreInputErrors) {
+  using namespace std::string_literals;
+  const struct {
+    const char* name;
+    std::string bytes, needle;
+  } cases[] = {
+      {"000000.pcd", "", "empty file"},
+      {"000000.pcd", "\x89\x12garbage\0\0\xff\n\x01"s, "not a PCD"},
+      {"000000.pcd", std::string(100000, 'q'), "does not end"},
+      {"000000.pcd", kPcdHead, "does not end"},                                // no DATA
+      {"000000.pcd", kPcdHead + "DATA binary\n" + std::string(24, '\0'), ""},  // a valid binary cloud
+      {"000000.pcd", "FIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nHEIGHT 1\nDATA ascii\n1 2\n", "no 'z'"},
+      {"000000.pcd",
+       "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1000000000000\nHEIGHT 1\nDATA binary\n" +
+           std::string(24, '\0'),
+       "announces 1000000000000 points"},
+      {"000000.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH -5\nHEIGHT 1\nDATA ascii\n",
+       "WIDTH is '-5'"},
+      {"000000.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nHEIGHT 1\nPOINTS 7\nDATA ascii\n1 2 3\n",
+       "POINTS is 7"},
+      {"000000.pcd", "FIELDS x y z\nSIZE 4 4 3\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nDATA ascii\n1 2 3\n",
+       "SIZE of z is 3"},
+      {"000000.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nDATA zipped\n",
+       "DATA is 'zipped'"},
+      {"000000.pcd",
+       "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nDATA binary_compressed\n\x10\0\0\0\x18\0\0\0"s,
+       "announces 16 bytes"},
+      {"000000.ply", "", "empty file"},
+      {"000000.ply", "plx\nformat ascii 1.0\n", "does not start with 'ply'"},
+      {"000000.ply", kPlyHead + "end_header\n1 2\n3 4\n", "no property 'z'"},
+      {"000000.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+       "property float y\nproperty float z\nend_header\n" +
+           std::string(12, '\0'),
+       "announces 4000000000 points"},
+      {"000000.ply", kPlyHead + "property quaternion z\nend_header\n", "type 'quaternion'"},
+      {"000000.ply",
+       "ply\nformat cbor 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+       "property float z\nend_header\n1 2 3\n",
+       "format is 'cbor'"},
+  };
+  for (const auto& c : cases) {
+    const std::string msg = readCloudFile(c.name, c.bytes);
+    if (c.needle.empty()) {
+      EXPECT_EQ(msg, "") << c.name;
+      continue;
+    }
+    EXPECT_MESSAGE(msg, c.needle);
+    EXPECT_MESSAGE(msg, c.name);
+  }
+}
