@@ -85,6 +85,9 @@ perception:
     ellipticity_sigma: 0.08
     point_floor_m: 0.001    # added to the fit's own σ: a neck is not exactly a cylinder
     axis_floor_rad: 0.01
+    depth_offset_sigma_m: 0.02            # the axis's depth is offset by the short-arc bias, learned
+    depth_offset_walk_m_per_sqrt_s: 0.005 #   against the skeleton as a random walk: its prior σ, its walk,
+    depth_floor_m: 0.002                  #   and a frame's scatter about it beyond the fit's covariance
   rigid_segments:       # upper torso (NECK, SPINE_CHEST, CLAVICLEs, SHOULDERs) and head (HEAD, face) fitted
                         # as rigid bodies before the joint filter (docs/conventions.md)
     shape_time_constant_s: 5.0          # their shapes are learned over this time; 0: no fit

@@ -39,6 +39,11 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   c.cylinder_ellipticity_sigma = t.getPositive(cyl + "ellipticity_sigma", c.cylinder_ellipticity_sigma);
   c.cylinder_point_floor_m = t.getPositive(cyl + "point_floor_m", c.cylinder_point_floor_m);
   c.cylinder_axis_floor_rad = t.getPositive(cyl + "axis_floor_rad", c.cylinder_axis_floor_rad);
+  c.cylinder_depth_offset_sigma_m =
+      t.getPositive(cyl + "depth_offset_sigma_m", c.cylinder_depth_offset_sigma_m);
+  c.cylinder_depth_offset_walk_m_per_sqrt_s =
+      t.getPositive(cyl + "depth_offset_walk_m_per_sqrt_s", c.cylinder_depth_offset_walk_m_per_sqrt_s);
+  c.cylinder_depth_floor_m = t.getPositive(cyl + "depth_floor_m", c.cylinder_depth_floor_m);
   c.segment_shape_time_constant_s =
       t.getNonNegative(p + "rigid_segments.shape_time_constant_s", c.segment_shape_time_constant_s);
   c.torso_rotation_time_constant_s =

@@ -10,6 +10,8 @@ namespace sonopath::perception {
 namespace {
 
 using detail::MotionFilter;
+// The origin with one more state: the depth offset of the cylinder's axis from the true one (see correct()).
+using OriginFilter = detail::BasicMotionFilter<1>;
 
 // Variance of a starting value no measurement has spoken for yet: the first measurement alone decides.
 constexpr double kVagueVariance = 1.0;
@@ -110,13 +112,15 @@ std::optional<core::ScanFrame> scanFrameFromJoints(const Body& body, ArterySide 
 }
 
 struct ScanFrameEstimator::State {
-  MotionFilter origin, axis, face, torso;
+  OriginFilter origin;
+  MotionFilter axis, face, torso;
   bool started = false, torso_started = false, surface = false;
   std::int64_t last_usec = 0;
   double radius_m = kDefaultRadiusM;
 
   struct Record {
-    MotionFilter::Step origin, axis, face, torso;
+    OriginFilter::Step origin;
+    MotionFilter::Step axis, face, torso;
     bool torso_started, surface;
     double radius_m;
   };
@@ -125,8 +129,8 @@ struct ScanFrameEstimator::State {
   Record record() const {
     // A torso not yet seen contributes nothing and cuts its run for the smoother.
     MotionFilter::Step no_torso;
-    no_torso.prior_p = no_torso.post_p = MotionFilter::Mat6::Identity();
-    no_torso.prior_x = no_torso.post_x = MotionFilter::Vec6::Zero();
+    no_torso.prior_p = no_torso.post_p = MotionFilter::Mat::Identity();
+    no_torso.prior_x = no_torso.post_x = MotionFilter::Vec::Zero();
     no_torso.start = true;
     return {origin.step(), axis.step(), face.step(), torso_started ? torso.step() : no_torso,
             torso_started, surface,     radius_m};
@@ -135,7 +139,7 @@ struct ScanFrameEstimator::State {
 
 namespace {
 
-FrameEstimate estimateFrom(const MotionFilter::Step& origin, const MotionFilter::Step& axis,
+FrameEstimate estimateFrom(const OriginFilter::Step& origin, const MotionFilter::Step& axis,
                            const MotionFilter::Step& face, const MotionFilter::Step* torso, double radius_m,
                            bool surface, ArterySide side, double artery_angle) {
   FrameEstimate e;
@@ -199,7 +203,9 @@ std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, st
   if (!st.started || !(dt > 0.0) || dt > config_.filter_reset_s) {
     st.origin.start(
         sk->neck_m, isotropic(std::sqrt(kVagueVariance)),
-        split(sk->axis, kOriginRateSigmaMps * kOriginRateSigmaMps, kAxialRateSigmaMps * kAxialRateSigmaMps));
+        split(sk->axis, kOriginRateSigmaMps * kOriginRateSigmaMps, kAxialRateSigmaMps * kAxialRateSigmaMps),
+        OriginFilter::BiasMat::Constant(config_.cylinder_depth_offset_sigma_m *
+                                        config_.cylinder_depth_offset_sigma_m));
     st.axis.start(sk->axis, isotropic(std::sqrt(kVagueVariance)), isotropic(kTurnRateSigmaRadps));
     st.face.start(sk->face, isotropic(std::sqrt(kVagueVariance)), isotropic(kFaceRateSigmaRadps));
     st.torso_started = false;
@@ -208,7 +214,8 @@ std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, st
     const Eigen::Vector3d axis = st.axis.value().normalized();
     const auto density = [](double accel) { return accel * accel; };  // q = a²·1 s
     st.origin.predict(
-        dt, split(axis, density(config_.origin_accel_mps2), density(config_.origin_axial_accel_mps2)));
+        dt, split(axis, density(config_.origin_accel_mps2), density(config_.origin_axial_accel_mps2)),
+        OriginFilter::BiasMat::Constant(density(config_.cylinder_depth_offset_walk_m_per_sqrt_s)));
     st.axis.predict(dt, density(config_.axis_accel_radps2) * Eigen::Matrix3d::Identity());
     st.face.predict(dt, density(config_.face_accel_radps2) * Eigen::Matrix3d::Identity());
     if (st.torso_started)
@@ -233,15 +240,18 @@ std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, st
 FrameEstimate ScanFrameEstimator::correct(const std::optional<NeckCylinder>& cylinder) {
   State& st = *state_;
   if (cylinder) {
-    // The fit fixes the axis's direction, and its position across the camera's view but not in depth
-    // (neck_cylinder.hpp): the origin is measured along the one direction perpendicular to both.
+    // The fit fixes the axis's direction, and its position across the camera's view; in depth (along the
+    // view, ⊥ the axis) it is offset by the short-arc bias (neck_cylinder.hpp), a state of its own that the
+    // skeleton's NECK anchors: the surface tells how the neck moves in depth, the skeleton where it is.
     const Eigen::Matrix<double, 3, 2> b = cylinder->perpendicular();
     if (const auto view = perpendicular(cylinder->point_m, cylinder->axis)) {  // the camera is at 0
       const Eigen::Vector3d lateral = cylinder->axis.cross(*view);
-      const Eigen::Vector2d in_basis = b.transpose() * lateral;
-      st.origin.update<1>(
-          lateral.transpose(), Eigen::Matrix<double, 1, 1>(lateral.dot(cylinder->point_m)),
-          Eigen::Matrix<double, 1, 1>(in_basis.dot(cylinder->point_covariance_m2 * in_basis)));
+      Eigen::Matrix<double, 2, 3> h;
+      h << lateral.transpose(), view->transpose();
+      const Eigen::Matrix2d in_basis = h * b;
+      Eigen::Matrix2d r = in_basis * cylinder->point_covariance_m2 * in_basis.transpose();
+      r(1, 1) += config_.cylinder_depth_floor_m * config_.cylinder_depth_floor_m;
+      st.origin.update<2>(h, h * cylinder->point_m, r, Eigen::Vector2d(0.0, 1.0));
     }
     st.axis.update<2>(b.transpose(), Eigen::Vector2d::Zero(), cylinder->axis_covariance_rad2);
     st.radius_m = cylinder->radius_m;
@@ -255,7 +265,7 @@ FrameEstimate ScanFrameEstimator::correct(const std::optional<NeckCylinder>& cyl
 
 std::vector<FrameEstimate> ScanFrameEstimator::smoothed() const {
   auto records = state_->history;
-  MotionFilter::smooth(records, [](State::Record& r) -> MotionFilter::Step& { return r.origin; });
+  OriginFilter::smooth(records, [](State::Record& r) -> OriginFilter::Step& { return r.origin; });
   MotionFilter::smooth(records, [](State::Record& r) -> MotionFilter::Step& { return r.axis; });
   MotionFilter::smooth(records, [](State::Record& r) -> MotionFilter::Step& { return r.face; });
   MotionFilter::smooth(records, [](State::Record& r) -> MotionFilter::Step& { return r.torso; });

@@ -29,6 +29,10 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
   EXPECT_DOUBLE_EQ(c.cylinder_x_max_m, builtin.cylinder_x_max_m);
   EXPECT_DOUBLE_EQ(c.cylinder_point_floor_m, builtin.cylinder_point_floor_m);
   EXPECT_DOUBLE_EQ(c.cylinder_axis_floor_rad, builtin.cylinder_axis_floor_rad);
+  EXPECT_DOUBLE_EQ(c.cylinder_depth_offset_sigma_m, builtin.cylinder_depth_offset_sigma_m);
+  EXPECT_DOUBLE_EQ(c.cylinder_depth_offset_walk_m_per_sqrt_s,
+                   builtin.cylinder_depth_offset_walk_m_per_sqrt_s);
+  EXPECT_DOUBLE_EQ(c.cylinder_depth_floor_m, builtin.cylinder_depth_floor_m);
   EXPECT_EQ(c.cylinder_min_points, builtin.cylinder_min_points);
   EXPECT_EQ(c.method, perception::PerceptionMethod::Reference);  // `process` runs the paper's pipeline
   EXPECT_DOUBLE_EQ(c.fast_window_s_m, builtin.fast_window_s_m);

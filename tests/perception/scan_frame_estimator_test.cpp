@@ -139,8 +139,9 @@ TEST(ScanFrameEstimator, UncertaintyFallsWithFramesAndFasterWithTheSurface) {
   };
   const int with_surface = framesToTrust(true), alone = framesToTrust(false);
   // Measured: 27 frames with the surface, 28 without, at 7 mm joint noise. The surface fixes only the
-  // origin across the view; its depth and its place along the axis, the skeleton's, decide (and the rigid
-  // segments, which steady the joints once their shapes are learned: kShapeFrames).
+  // origin across the view and its motion in depth; its mean depth and its place along the axis, the
+  // skeleton's, decide (and the rigid segments, which steady the joints once their shapes are learned:
+  // kShapeFrames).
   EXPECT_LE(with_surface, 35);
   EXPECT_GT(alone, with_surface);
 
@@ -158,8 +159,8 @@ TEST(ScanFrameEstimator, UncertaintyFallsWithFramesAndFasterWithTheSurface) {
   EXPECT_NEAR(est.correct(std::nullopt).origin_sigma_m, first, 1e-4);
 }
 
-// Across the neck's axis and the camera's view the cylinder decides the origin; in depth and along the axis
-// the skeleton; the axis is the cylinder's.
+// Across the neck's axis and the camera's view the cylinder decides the origin; along the axis the skeleton,
+// and in depth too while the fit's offset is unknown (one frame); the axis is the cylinder's.
 TEST(ScanFrameEstimator, TheCylinderPinsTheOriginAcrossTheView) {
   PerceptionConfig c;
   ScanFrameEstimator est(c, ArterySide::kRight);
@@ -177,9 +178,58 @@ TEST(ScanFrameEstimator, TheCylinderPinsTheOriginAcrossTheView) {
   EXPECT_TRUE(e.surface);
   const Eigen::Vector3d d = e.frame.origin_m - cyl.point_m;
   EXPECT_LT(std::abs(d.dot(lateral)), 0.002);  // on the axis within its σ
-  EXPECT_NEAR(d.dot(view), 0.015, 0.002);      // the skeleton's depth
-  EXPECT_NEAR(d.dot(cyl.axis), 0.01, 0.002);   // and height
+  // In depth the fit is offset by what its first frame cannot know (the short-arc bias, prior σ
+  // cylinder_depth_offset_sigma_m): one frame's depth is mostly the skeleton's, weighed by the variances.
+  const double offset_var = c.cylinder_depth_offset_sigma_m * c.cylinder_depth_offset_sigma_m +
+                            c.cylinder_depth_floor_m * c.cylinder_depth_floor_m +
+                            c.cylinder_point_floor_m * c.cylinder_point_floor_m;
+  const double neck_var = c.joint_noise_m * c.joint_noise_m;
+  EXPECT_NEAR(d.dot(view), 0.015 * offset_var / (offset_var + neck_var), 0.001);
+  EXPECT_NEAR(d.dot(cyl.axis), 0.01, 0.002);  // along the axis the skeleton's alone
   EXPECT_LT(std::acos(e.frame.rotation.col(0).dot(cyl.axis)), 0.005);
+}
+
+// The fitted axis is deeper than the true one by an offset it does not know (the short-arc bias), but it
+// follows the neck's motion in depth: the offset is learned against the skeleton, so the origin keeps the
+// skeleton's mean depth, and the surface pins the rate, which the skeleton alone leaves loose at the ends of
+// a recording.
+TEST(ScanFrameEstimator, TheSurfaceTracksDepthTheSkeletonPlacesIt) {
+  PerceptionConfig c;  // 10 mm joint noise
+  struct Run {
+    double mean_error_m = 0, rms_error_m = 0, end_sigma_m = 0;
+  };
+  const auto run = [&](bool surface, double offset_m) {
+    ScanFrameEstimator est(c, ArterySide::kRight);
+    est.keepHistory(true);
+    std::mt19937 rng(11);
+    std::normal_distribution<double> fit_noise(0.0, 0.001);
+    std::vector<Eigen::Vector3d> truth;
+    for (int k = 0; k < 12; ++k) {  // 0.4 s: the patient leans toward the camera at 2 cm/s
+      Body b = patient();
+      const double depth_m = 0.02 * 1e-6 * static_cast<double>(kFrameUsec * k);
+      for (auto& j : b.joints_m) j += Eigen::Vector3d(0.85 - depth_m, 0.1, 0.0);
+      truth.push_back(b.joint(JointId::kNeck));
+      NeckCylinder cyl = trueCylinder(b, c);
+      cyl.point_m += Eigen::Vector3d(offset_m + fit_noise(rng), 0.0, 0.0);
+      est.predict(jittered(b, rng, c.joint_noise_m), kStartUsec + kFrameUsec * k);
+      est.correct(surface ? std::optional(cyl) : std::nullopt);
+    }
+    const auto frames = est.smoothed();
+    Run r;
+    const double n = static_cast<double>(frames.size());
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const double e = frames[k].frame.origin_m.x() - truth[k].x();  // the camera looks along x here
+      r.mean_error_m += e / n, r.rms_error_m += e * e / n;
+    }
+    r.rms_error_m = std::sqrt(r.rms_error_m);
+    r.end_sigma_m = std::max(frames.front().origin_sigma_m, frames.back().origin_sigma_m);
+    return r;
+  };
+  const Run with_surface = run(true, 0.008), unbiased = run(true, 0.0), alone = run(false, 0.0);
+  // The same noise: an 8 mm deeper fit moves the origin by a fraction of a millimetre.
+  EXPECT_LT(std::abs(with_surface.mean_error_m - unbiased.mean_error_m), 0.001);
+  EXPECT_LT(with_surface.end_sigma_m, alone.end_sigma_m - 0.0005);
+  EXPECT_LT(with_surface.rms_error_m, std::max(alone.rms_error_m, with_surface.end_sigma_m));
 }
 
 // Offline, the smoother gives the first frames the whole recording's estimate: their uncertainty and

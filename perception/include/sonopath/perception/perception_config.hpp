@@ -59,6 +59,12 @@ struct PerceptionConfig {
   double cylinder_ellipticity_sigma = 0.08;
   double cylinder_point_floor_m = 0.001;
   double cylinder_axis_floor_rad = 0.01;
+  // The fitted axis's depth is offset from the true one by the short-arc bias (neck_cylinder.hpp), learned
+  // against the skeleton as a random walk: its σ before any measurement, its walk (m/√s), and the scatter of
+  // one frame's depth about it beyond the fit's own covariance.
+  double cylinder_depth_offset_sigma_m = 0.02;
+  double cylinder_depth_offset_walk_m_per_sqrt_s = 0.005;
+  double cylinder_depth_floor_m = 0.002;
 
   // Cylinder fixed to the skeleton, in scan-frame coordinates (x along NECK→HEAD).
   double crop_radius_m = 0.10;

@@ -2,8 +2,9 @@
 // The scan reference frame (paper "3D Vision", eq. tranMatrix), estimated with its uncertainty from the
 // skeleton and the neck's surface (docs/conventions.md, "Scan frame estimate"):
 //   x along the neck's axis, toward HEAD: the fitted cylinder's axis, fused with NECK→HEAD;
-//   origin: the skeleton's NECK, moved onto the cylinder's axis across it (along the axis only the skeleton
-//           knows where it is);
+//   origin: the skeleton's NECK, moved onto the cylinder's axis across it; in depth the skeleton's mean
+//           and the cylinder's motion (the fit's depth offset is a state learned against NECK); along the
+//           axis only the skeleton knows where it is;
 //   f: the head's facing direction ⊥ x, from NOSE/EYEs against the EARs and from the ear line;
 //   t: the torso's forward direction ⊥ x, from the clavicle line; α_head = signed angle t → f about x;
 //   y = R_x(±α_artery)·f toward the artery side, z = x × y.
