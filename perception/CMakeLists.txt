@@ -9,6 +9,7 @@ sonopath_module(perception
   src/device_calibration.cpp
   src/cloud_header.cpp
   src/directory_recording.cpp
+  src/input_file.cpp
   src/neck_cylinder.cpp
   src/mkv_recording.cpp
   src/mls_smoother.cpp

@@ -72,6 +72,14 @@ double toNumber(const std::string& text, const std::string& what) {
   throw UsageError(what + " must be a finite number, got '" + text + "'");
 }
 
+double toDuration(const std::string& text, const std::string& what) {
+  constexpr double kMinS = 0.1, kMaxS = 3600.0;
+  const double s = toNumber(text, what);
+  if (!(s >= kMinS && s <= kMaxS))
+    throw UsageError(what + " must be between 0.1 and 3600 s, got '" + text + "'");
+  return s;
+}
+
 std::vector<double> toNumbers(const std::string& text, std::size_t count, const std::string& what) {
   std::vector<double> v;
   std::stringstream in(text);

@@ -34,6 +34,9 @@ struct Args {
 
 long toInteger(const std::string& text, const std::string& what);
 double toNumber(const std::string& text, const std::string& what);
+// A run's length in seconds: at least a tenth of a second (a timeline needs cycles to draw), at most an hour
+// (the 1 kHz log of an hour is 3.6 million rows; beyond, memory runs out before the run ends).
+double toDuration(const std::string& text, const std::string& what);
 // "a,b,c" → numbers; UsageError naming `what` unless there are exactly `count`.
 std::vector<double> toNumbers(const std::string& text, std::size_t count, const std::string& what);
 

@@ -95,10 +95,7 @@ int liveCommand(int argc, char** argv) {
       std::cerr << "sonopath: note: no --bodies given: " << source
                 << " is replayed without skeletons (every frame: no patient)\n";
   }
-  if (auto d = args.get("duration")) {
-    o.duration_s = toNumber(*d, "--duration");
-    if (o.duration_s <= 0.0) throw UsageError("--duration must be positive, got '" + *d + "'");
-  }
+  if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
   if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
   addFaults(args, "camera-blackout", live::FaultKind::CameraBlackout, o.faults);
   addFaults(args, "perception-stall", live::FaultKind::PerceptionStall, o.faults);

@@ -27,10 +27,7 @@ int simulateCommand(int argc, char** argv) {
   }
   const std::string out = args.need("out");
   if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
-  if (auto d = args.get("duration")) {
-    o.duration_s = toNumber(*d, "--duration");
-    if (o.duration_s <= 0.0) throw UsageError("--duration must be positive");
-  }
+  if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
   o.data_dir = dataDir();
   o.config = loadConfig(args);
   o.world = sim::ScanWorldParams::fromConfig(o.config);
@@ -62,7 +59,8 @@ int simulateCommand(int argc, char** argv) {
             << j["scanning"]["max_af"].get<double>() << ", max error "
             << j["scanning"]["max_err_m"].get<double>() << " m; progress "
             << (j["progress_complete"].get<bool>() ? "complete" : "incomplete") << "; wrote " << out
-            << "/{log.csv,frames.csv,summary.json,timeline.png,snapshots.png}\n";
+            << "/{log.csv,frames.csv,summary.json,timeline.png"
+            << (run.snapshots.empty() ? "" : ",snapshots.png") << "}\n";
   return 0;
 }
 

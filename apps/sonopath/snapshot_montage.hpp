@@ -9,6 +9,7 @@
 
 namespace sonopath::apps {
 
+// Nothing is written when there are no snapshots (a run shorter than the scenario's first).
 void drawSnapshots(const std::string& path, const std::vector<sim::Snapshot>& snapshots);
 
 }  // namespace sonopath::apps

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace sonopath::core {
@@ -72,6 +73,9 @@ ConfigTree ConfigTree::fromString(const std::string& yaml, const std::string& so
 ConfigTree ConfigTree::fromFile(const std::string& path) {
   ConfigTree tree;
   tree.source_ = path;
+  // yaml-cpp opens a directory and fails only when it reads it (and leaks on that path).
+  if (std::error_code ec; std::filesystem::is_directory(path, ec))
+    throw ConfigError(path + ": cannot open config file (it is a directory)");
   try {
     YAML::Node root = YAML::LoadFile(path);
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/input_file.hpp"
 
 namespace sonopath::perception {
 
@@ -57,11 +58,10 @@ Body parseBody(const json& jb, const std::string& path, const std::string& where
 }  // namespace
 
 std::vector<BodyFrame> readBodyTrackingJson(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open body-tracking file");
+  const std::string text = readInputFile(path, "body-tracking file");
   json doc;
   try {
-    doc = json::parse(in);
+    doc = json::parse(text);
   } catch (const json::exception& e) {  // parse errors, and numbers out of range such as 1e999
     fail(path, std::string("malformed JSON (") + e.what() + ")");
   }

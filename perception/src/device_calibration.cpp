@@ -1,11 +1,10 @@
 #include "sonopath/perception/device_calibration.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/input_file.hpp"
 
 namespace sonopath::perception {
 
@@ -102,11 +101,7 @@ CameraIntrinsics DeviceCalibration::colourIntrinsics(ColourResolution resolution
 }
 
 DeviceCalibration DeviceCalibration::fromFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open calibration file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
+  std::string text = readInputFile(path, "calibration file");
   while (!text.empty() && text.back() == '\0') text.pop_back();  // k4arecorder attachments end in a NUL
   return fromJson(text, path);
 }

@@ -6,12 +6,17 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <limits>
+#include <optional>
+#include <utility>
 #include <opencv2/imgcodecs.hpp>
 
 #include "cloud_header.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/input_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -35,6 +40,19 @@ std::vector<std::string> listFiles(const fs::path& dir, const std::vector<std::s
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// A PNG's width and height from its signature and IHDR chunk; nullopt if the bytes do not start a PNG.
+std::optional<std::pair<std::uint32_t, std::uint32_t>> pngSize(const std::string& bytes) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes.size() < 24 || std::memcmp(bytes.data(), kSignature, 8) != 0 || bytes.compare(12, 4, "IHDR") != 0)
+    return std::nullopt;
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  return std::pair{be32(16), be32(20)};
 }
 
 }  // namespace
@@ -68,17 +86,30 @@ DirectoryRecording::DirectoryRecording(const std::string& dir, const std::option
 }
 
 cv::Mat DirectoryRecording::readDepth(const std::string& file) const {
-  const cv::Mat img = cv::imread(file, cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw InputError(file + ": cannot decode image (missing, truncated or not a PNG)");
+  const std::string bytes = readInputFile(file, "depth image");
+  const auto undecodable = [&] {
+    return InputError(file + ": cannot decode image (truncated or not a PNG)");
+  };
+  // The size from the PNG header before decoding: OpenCV asserts on a header that announces 60000 × 60000.
+  const auto size = pngSize(bytes);
+  if (!size || bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw undecodable();
+  const auto g = geometry(config_.depth_mode);
+  if (size->first != static_cast<std::uint32_t>(g.width) ||
+      size->second != static_cast<std::uint32_t>(g.height))
+    throw InputError(file + ": depth image is " + std::to_string(size->first) + "x" +
+                     std::to_string(size->second) + " but " + toString(config_.depth_mode) + " is " +
+                     std::to_string(g.width) + "x" + std::to_string(g.height));
+  cv::Mat img;
+  try {
+    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
+                       cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {  // a corrupt stream OpenCV does not simply refuse
+  }
+  if (img.empty() || img.cols != g.width || img.rows != g.height) throw undecodable();
   if (img.depth() != CV_16U || img.channels() != 1)
     throw InputError(file + ": depth image must be 16-bit single-channel (mm), got " +
                      std::to_string(img.elemSize1() * 8) + "-bit with " + std::to_string(img.channels()) +
                      " channel(s)");
-  const auto g = geometry(config_.depth_mode);
-  if (img.cols != g.width || img.rows != g.height)
-    throw InputError(file + ": depth image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
-                     " but " + toString(config_.depth_mode) + " is " + std::to_string(g.width) + "x" +
-                     std::to_string(g.height));
   return img;
 }
 

@@ -79,7 +79,9 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   if (!(c.cylinder_radius_min_m < c.cylinder_radius_max_m))
     bad("cylinder.radius_min_m must be below cylinder.radius_max_m");
   if (c.cylinder_min_points < 10) bad("cylinder.min_points must be at least 10");
-  if (c.traj_points < 2) bad("trajectory.points must be at least 2");
+  // Beyond 10 000 a path's points are closer than the depth pixels that measure them (0.06 m / 10⁴ = 6 µm).
+  if (c.traj_points < 2 || c.traj_points > 10000)
+    bad("trajectory.points is " + std::to_string(c.traj_points) + "; it must be in [2, 10000]");
   if (c.mls_order < 0 || c.mls_order > 4) bad("mls.polynomial_order must be 0..4");
   if (c.normal_neighbours < 3) bad("trajectory.normal_neighbours must be at least 3");
   if (c.fast_min_points < 6) bad("fast.min_points must be at least 6 (a quadratic has six terms)");

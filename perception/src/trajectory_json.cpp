@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/input_file.hpp"
 
 namespace sonopath::perception {
 
@@ -125,11 +126,10 @@ void writeTrajectoryJson(const std::string& path, const std::vector<core::ScanTr
 }
 
 std::vector<core::ScanTrajectory> readTrajectoryJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open trajectory file");
+  const std::string text = readInputFile(path, "trajectory file");
   std::vector<core::ScanTrajectory> out;
   try {
-    const json doc = json::parse(in);
+    const json doc = json::parse(text);
     if (doc.value("units", "") != "m") throw InputError(path + ": \"units\" must be \"m\"");
     for (const auto& jf : doc.at("frames")) out.push_back(trajectoryFrameFromJson(jf, path));
   } catch (const json::exception& e) {

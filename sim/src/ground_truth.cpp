@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/input_file.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
 
 namespace sonopath::sim {
@@ -111,11 +112,10 @@ void GroundTruth::writeFile(const std::string& path) const {
 }
 
 GroundTruth GroundTruth::fromFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw perception::InputError(path + ": cannot open ground truth");
+  const std::string text = perception::readInputFile(path, "ground truth");
   GroundTruth gt;
   try {
-    const json doc = json::parse(in);
+    const json doc = json::parse(text);
     gt.scenario = doc.value("scenario", "");
     gt.joint_noise_m = doc.value("joint_noise_m", 0.0);
     const auto& s = doc.at("settings");

@@ -92,6 +92,11 @@ TEST(Cli, BadConfigExitsWithTwo) {
                      " --set perception.mls.search_radius_m=-1");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("search_radius_m"), std::string::npos) << r.output;
+  // A size that would run away (2 GB and counting, before this check) is out of range, not a long run.
+  const auto huge = run("process " + (dir.path() / "rec").string() + " --out " +
+                        (dir.path() / "out").string() + " --set perception.trajectory.points=100000000");
+  EXPECT_EQ(huge.code, 2) << huge.output;
+  EXPECT_NE(huge.output.find("trajectory.points is 100000000"), std::string::npos) << huge.output;
 }
 
 TEST(Cli, SynthProcessEvaluateEndToEnd) {
@@ -326,6 +331,21 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
   EXPECT_EQ(timeline.cols, 1400);
   EXPECT_EQ(run("simulate --scenario nope --out " + out.string()).code, 2);
   EXPECT_EQ(run("simulate --scenario approach_only --duration -1 --out " + out.string()).code, 2);
+  // Shorter than the first snapshot: no snapshots.png, and none announced.
+  const auto brief = dir.path() / "brief";
+  const auto short_run = run("simulate --scenario approach_only --duration 0.2 --out " + brief.string());
+  ASSERT_EQ(short_run.code, 0) << short_run.output;
+  EXPECT_EQ(short_run.output.find("snapshots.png"), std::string::npos) << short_run.output;
+  EXPECT_FALSE(fs::exists(brief / "snapshots.png"));
+  EXPECT_TRUE(fs::exists(brief / "timeline.png"));
+  for (const char* d : {"1e9", "1e300", "0.001"}) {  // out of memory, or no cycle to draw
+    const auto bad = dir.path() / "bad";
+    const auto r =
+        run("simulate --scenario approach_only --duration " + std::string(d) + " --out " + bad.string());
+    EXPECT_EQ(r.code, 2) << d << "\n" << r.output;
+    EXPECT_NE(r.output.find("--duration must be between 0.1 and 3600 s"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(bad)) << d;
+  }
   EXPECT_EQ(run("simulate --scenario approach_only --out " + out.string() +
                 " --set simulation.sensor.force_noise_N=-1")
                 .code,

@@ -227,6 +227,8 @@ TEST(Live, BadInputExitsWithTwoAndWritesNothing) {
       {sim + " --duration -3" + o, "--duration"},
       {sim + " --duration abc" + o, "--duration"},
       {sim + " --duration nan" + o, "--duration"},
+      {sim + " --duration 1e300" + o, "--duration"},
+      {sim + " --duration 0.001" + o, "--duration"},
       {"live --source sim --scenario carotid_restles" + o, "carotid_restles"},
       {"live --source sim" + o, "--scenario"},
       {sim + " --camera-blackout 5" + o, "--camera-blackout"},

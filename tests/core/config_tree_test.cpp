@@ -49,6 +49,13 @@ TEST(ConfigTree, ErrorsNameTheSourceKeyAndValue) {
   EXPECT_THROW(ConfigTree::fromString("- 1\n- 2\n", "list.yaml"), ConfigError);
   EXPECT_THROW(ConfigTree::fromString("a: [1, 2\n", "broken.yaml"), ConfigError);
   EXPECT_THROW(ConfigTree::fromFile("/nonexistent/sonopath.yaml"), ConfigError);
+  try {
+    ConfigTree::fromFile("/tmp");  // a directory
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/tmp: cannot open config file (it is a directory)"),
+              std::string::npos);
+  }
   t.applyOverride("p=-1");
   EXPECT_THROW(t.getPositive("p", 1.0), ConfigError);
   t.applyOverride("q=.nan");

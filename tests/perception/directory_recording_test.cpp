@@ -91,6 +91,12 @@ TEST(DirectoryRecording, TruncatedPng) {
   const auto bytes = sonopath::test::readText(file);
   writeText(file, bytes.substr(0, bytes.size() / 3));
   EXPECT_MESSAGE(openAndRead(dir.path()), "cannot decode");
+  // A header that announces 60000 × 60000 (OpenCV would assert while allocating): the size is read first.
+  std::string huge = bytes;
+  for (const std::size_t at : {16u, 20u}) huge.replace(at, 4, std::string("\x00\x00\xea\x60", 4));
+  writeText(file, huge);
+  EXPECT_MESSAGE(openAndRead(dir.path()),
+                 "000000.png: depth image is 60000x60000 but NFOV_UNBINNED is 640x576");
 }
 
 TEST(DirectoryRecording, MismatchedFrameCounts) {
@@ -213,5 +219,19 @@ TEST(DirectoryRecording, BadCloudHeadersAreInputErrors) {
     }
     EXPECT_MESSAGE(msg, c.needle);
     EXPECT_MESSAGE(msg, c.name);
+  }
+}
+
+// An input file that is a directory (or is missing) is named in the error; the standard library's
+// "basic_filebuf::underflow" never reaches the user.
+TEST(DirectoryRecording, InputFilesThatAreDirectories) {
+  for (const char* name : {"calibration.json", "body_tracking.json", "recording.yaml"}) {
+    TempDir dir;
+    writeMinimalRecording(dir.path(), 1);
+    fs::remove(dir.path() / name);
+    fs::create_directories(dir.path() / name);
+    const std::string msg = openAndRead(dir.path());
+    EXPECT_MESSAGE(msg, (dir.path() / name).string());
+    EXPECT_MESSAGE(msg, "it is a directory");
   }
 }
