@@ -13,7 +13,8 @@ Vector6d pair(const core::ConfigTree& t, const std::string& key, const Vector6d&
   const auto v = t.getDoubles(key);
   if (!v) return fallback;
   if (v->size() != 2 || !((*v)[0] > 0.0) || !((*v)[1] > 0.0))
-    throw core::ConfigError(t.source() + ": " + key + " must be [translational, rotational], both positive");
+    throw core::ConfigError(t.sourceOf(key) + ": " + key +
+                            " must be [translational, rotational], both positive");
   Vector6d out;
   out << (*v)[0], (*v)[0], (*v)[0], (*v)[1], (*v)[1], (*v)[1];
   return out;
@@ -45,7 +46,8 @@ ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
   s.stop_damping_Nms_per_rad =
       t.getPositive("control.safety.stop_damping_Nms_per_rad", s.stop_damping_Nms_per_rad);
   if (s.joint_velocity_fraction > 1.0)
-    throw core::ConfigError(t.source() + ": control.safety.joint_velocity_fraction must not exceed 1");
+    throw core::ConfigError(t.sourceOf("control.safety.joint_velocity_fraction") +
+                            ": control.safety.joint_velocity_fraction must not exceed 1");
   return p;
 }
 

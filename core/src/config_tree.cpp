@@ -10,6 +10,7 @@ namespace sonopath::core {
 
 struct ConfigTree::Impl {
   YAML::Node root = YAML::Node(YAML::NodeType::Map);
+  std::vector<std::pair<std::string, std::string>> overrides;  // dotted key, the assignment as given
 };
 
 namespace {
@@ -45,10 +46,11 @@ YAML::Node lookup(const YAML::Node& root, const std::string& dotted) {
 ConfigTree::ConfigTree() : impl_(std::make_unique<Impl>()), source_("<defaults>") {}
 ConfigTree::~ConfigTree() = default;
 ConfigTree::ConfigTree(const ConfigTree& other)
-    : impl_(std::make_unique<Impl>(Impl{YAML::Clone(other.impl_->root)})), source_(other.source_) {}
+    : impl_(std::make_unique<Impl>(Impl{YAML::Clone(other.impl_->root), other.impl_->overrides})),
+      source_(other.source_) {}
 ConfigTree& ConfigTree::operator=(const ConfigTree& other) {
   if (this != &other) {
-    impl_ = std::make_unique<Impl>(Impl{YAML::Clone(other.impl_->root)});
+    impl_ = std::make_unique<Impl>(Impl{YAML::Clone(other.impl_->root), other.impl_->overrides});
     source_ = other.source_;
   }
   return *this;
@@ -108,6 +110,20 @@ void ConfigTree::applyOverride(const std::string& assignment) {
     node.reset(child);
   }
   node[parts.back()] = value;
+  std::string key = parts.front();
+  for (std::size_t i = 1; i < parts.size(); ++i) key += "." + parts[i];
+  impl_->overrides.emplace_back(key, assignment);
+}
+
+std::string ConfigTree::sourceOfAny(const std::vector<std::string>& keys) const {
+  const auto within = [](const std::string& key, const std::string& above) {
+    return key == above || (key.size() > above.size() && key.compare(0, above.size(), above) == 0 &&
+                            key[above.size()] == '.');
+  };
+  for (auto o = impl_->overrides.rbegin(); o != impl_->overrides.rend(); ++o)
+    for (const auto& key : keys)
+      if (within(key, o->first)) return "--set " + o->second;
+  return source_;
 }
 
 bool ConfigTree::has(const std::string& dotted_key) const {
@@ -129,50 +145,50 @@ T scalarAs(const YAML::Node& node, const std::string& source, const std::string&
 double ConfigTree::getDouble(const std::string& key, double fallback) const {
   const auto node = lookup(impl_->root, key);
   if (!node.IsDefined()) return fallback;
-  const double v = scalarAs<double>(node, source_, key, "number");
-  if (!std::isfinite(v)) throw ConfigError(source_ + ": key '" + key + "' must be finite");
+  const double v = scalarAs<double>(node, sourceOf(key), key, "number");
+  if (!std::isfinite(v)) throw ConfigError(sourceOf(key) + ": key '" + key + "' must be finite");
   return v;
 }
 
 double ConfigTree::getPositive(const std::string& key, double fallback) const {
   const double v = getDouble(key, fallback);
   if (!(v > 0.0))
-    throw ConfigError(source_ + ": key '" + key + "' must be positive, got " + std::to_string(v));
+    throw ConfigError(sourceOf(key) + ": key '" + key + "' must be positive, got " + std::to_string(v));
   return v;
 }
 
 double ConfigTree::getNonNegative(const std::string& key, double fallback) const {
   const double v = getDouble(key, fallback);
   if (!(v >= 0.0))
-    throw ConfigError(source_ + ": key '" + key + "' must not be negative, got " + std::to_string(v));
+    throw ConfigError(sourceOf(key) + ": key '" + key + "' must not be negative, got " + std::to_string(v));
   return v;
 }
 
 Eigen::Vector3d ConfigTree::getVector3(const std::string& key, const Eigen::Vector3d& fallback) const {
   const auto v = getDoubles(key);
   if (!v) return fallback;
-  if (v->size() != 3) throw ConfigError(source_ + ": " + key + " must hold 3 numbers");
+  if (v->size() != 3) throw ConfigError(sourceOf(key) + ": " + key + " must hold 3 numbers");
   return {(*v)[0], (*v)[1], (*v)[2]};
 }
 
 int ConfigTree::getInt(const std::string& key, int fallback) const {
   const auto node = lookup(impl_->root, key);
-  return node.IsDefined() ? scalarAs<int>(node, source_, key, "whole number") : fallback;
+  return node.IsDefined() ? scalarAs<int>(node, sourceOf(key), key, "whole number") : fallback;
 }
 
 std::string ConfigTree::getString(const std::string& key, const std::string& fallback) const {
   const auto node = lookup(impl_->root, key);
-  return node.IsDefined() ? scalarAs<std::string>(node, source_, key, "string") : fallback;
+  return node.IsDefined() ? scalarAs<std::string>(node, sourceOf(key), key, "string") : fallback;
 }
 
 std::optional<std::vector<double>> ConfigTree::getDoubles(const std::string& key) const {
   const auto node = lookup(impl_->root, key);
   if (!node.IsDefined()) return std::nullopt;
-  if (!node.IsSequence()) throw ConfigError(source_ + ": key '" + key + "' must be a list of numbers");
+  if (!node.IsSequence()) throw ConfigError(sourceOf(key) + ": key '" + key + "' must be a list of numbers");
   std::vector<double> out;
   for (const auto& item : node) {
-    const double v = scalarAs<double>(item, source_, key, "list of numbers");
-    if (!std::isfinite(v)) throw ConfigError(source_ + ": key '" + key + "' has a non-finite entry");
+    const double v = scalarAs<double>(item, sourceOf(key), key, "list of numbers");
+    if (!std::isfinite(v)) throw ConfigError(sourceOf(key) + ": key '" + key + "' has a non-finite entry");
     out.push_back(v);
   }
   return out;

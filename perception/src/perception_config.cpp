@@ -9,14 +9,15 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   const std::string p = "perception.";
   if (const auto region = t.getDoubles(p + "scan_region_m")) {
     if (region->size() != 3)
-      throw core::ConfigError(t.source() + ": perception.scan_region_m must hold 3 numbers");
+      throw core::ConfigError(t.sourceOf("perception.scan_region_m") +
+                              ": perception.scan_region_m must hold 3 numbers");
     c.scan_region_m = Eigen::Vector3d((*region)[0], (*region)[1], (*region)[2]);
   }
   const std::string method = t.getString(p + "method", "reference");
   if (method == "fast")
     c.method = PerceptionMethod::Fast;
   else if (method != "reference")
-    throw core::ConfigError(t.source() + ": perception.method is '" + method +
+    throw core::ConfigError(t.sourceOf("perception.method") + ": perception.method is '" + method +
                             "'; it must be 'reference' or 'fast'");
   c.artery_angle_rad = t.getDouble(p + "artery_angle_rad", c.artery_angle_rad);
   const std::string f = p + "scan_frame.";
@@ -68,25 +69,39 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   c.max_surface_gap_m = t.getPositive(p + "validity.max_surface_gap_m", c.max_surface_gap_m);
   c.max_fit_rms_m = t.getPositive(p + "validity.max_fit_rms_m", c.max_fit_rms_m);
 
-  const auto bad = [&](const std::string& what) {
-    throw core::ConfigError(t.source() + ": perception: " + what);
+  // A check on these keys (relative to "perception."): the error names the override that set one, else the
+  // file.
+  const auto bad = [&](std::vector<std::string> keys, const std::string& what) {
+    for (auto& k : keys) k = p + k;
+    throw core::ConfigError(t.sourceOfAny(keys) + ": perception: " + what);
   };
-  if (!(c.crop_x_min_m < c.crop_x_max_m)) bad("crop.x_min_m must be below crop.x_max_m");
-  if (!(c.traj_x_start_m < c.traj_x_end_m)) bad("trajectory.x_start_m must be below trajectory.x_end_m");
+  if (!(c.crop_x_min_m < c.crop_x_max_m))
+    bad({"crop.x_min_m", "crop.x_max_m"}, "crop.x_min_m must be below crop.x_max_m");
+  if (!(c.traj_x_start_m < c.traj_x_end_m))
+    bad({"trajectory.x_start_m", "trajectory.x_end_m"},
+        "trajectory.x_start_m must be below trajectory.x_end_m");
   if (c.traj_x_start_m < c.crop_x_min_m || c.traj_x_end_m > c.crop_x_max_m)
-    bad("the trajectory extent must lie inside the crop cylinder's extent");
-  if (!(c.cylinder_x_min_m < c.cylinder_x_max_m)) bad("cylinder.x_min_m must be below cylinder.x_max_m");
+    bad({"trajectory.x_start_m", "trajectory.x_end_m", "crop.x_min_m", "crop.x_max_m"},
+        "the trajectory extent must lie inside the crop cylinder's extent");
+  if (!(c.cylinder_x_min_m < c.cylinder_x_max_m))
+    bad({"cylinder.x_min_m", "cylinder.x_max_m"}, "cylinder.x_min_m must be below cylinder.x_max_m");
   if (!(c.cylinder_radius_min_m < c.cylinder_radius_max_m))
-    bad("cylinder.radius_min_m must be below cylinder.radius_max_m");
-  if (c.cylinder_min_points < 10) bad("cylinder.min_points must be at least 10");
+    bad({"cylinder.radius_min_m", "cylinder.radius_max_m"},
+        "cylinder.radius_min_m must be below cylinder.radius_max_m");
+  if (c.cylinder_min_points < 10) bad({"cylinder.min_points"}, "cylinder.min_points must be at least 10");
   // Beyond 10 000 a path's points are closer than the depth pixels that measure them (0.06 m / 10⁴ = 6 µm).
   if (c.traj_points < 2 || c.traj_points > 10000)
-    bad("trajectory.points is " + std::to_string(c.traj_points) + "; it must be in [2, 10000]");
-  if (c.mls_order < 0 || c.mls_order > 4) bad("mls.polynomial_order must be 0..4");
-  if (c.normal_neighbours < 3) bad("trajectory.normal_neighbours must be at least 3");
-  if (c.fast_min_points < 6) bad("fast.min_points must be at least 6 (a quadratic has six terms)");
-  if (c.min_neck_points < 10) bad("validity.min_neck_points must be at least 10");
-  if (!(std::abs(c.artery_angle_rad) < M_PI)) bad("artery_angle_rad must be within (-pi, pi)");
+    bad({"trajectory.points"},
+        "trajectory.points is " + std::to_string(c.traj_points) + "; it must be in [2, 10000]");
+  if (c.mls_order < 0 || c.mls_order > 4) bad({"mls.polynomial_order"}, "mls.polynomial_order must be 0..4");
+  if (c.normal_neighbours < 3)
+    bad({"trajectory.normal_neighbours"}, "trajectory.normal_neighbours must be at least 3");
+  if (c.fast_min_points < 6)
+    bad({"fast.min_points"}, "fast.min_points must be at least 6 (a quadratic has six terms)");
+  if (c.min_neck_points < 10)
+    bad({"validity.min_neck_points"}, "validity.min_neck_points must be at least 10");
+  if (!(std::abs(c.artery_angle_rad) < M_PI))
+    bad({"artery_angle_rad"}, "artery_angle_rad must be within (-pi, pi)");
   return c;
 }
 

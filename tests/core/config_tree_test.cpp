@@ -62,6 +62,28 @@ TEST(ConfigTree, ErrorsNameTheSourceKeyAndValue) {
   EXPECT_THROW(t.getDouble("q", 1.0), ConfigError);
 }
 
+// An error about a value set on the command line names that override, not the file under it.
+TEST(ConfigTree, ErrorsNameTheOverrideThatSetTheValue) {
+  auto t = ConfigTree::fromString("a:\n  b: 1\n  c: 2\n", "base.yaml");
+  t.applyOverride("a.b=oops");
+  const auto message = [&](const std::string& key) {
+    try {
+      t.getDouble(key, 0);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message("a.b"), "--set a.b=oops: key 'a.b' must be a number, got 'oops'");
+  EXPECT_EQ(t.sourceOf("a.c"), "base.yaml");
+  t.applyOverride("a={b: 1, c: x}");  // a map above the key
+  EXPECT_EQ(message("a.c"), "--set a={b: 1, c: x}: key 'a.c' must be a number, got 'x'");
+  EXPECT_EQ(t.sourceOfAny({"z", "a.b"}), "--set a={b: 1, c: x}");
+  EXPECT_EQ(t.sourceOf("ab"), "base.yaml");  // a prefix of the name is not a map above it
+  const ConfigTree copy = t;
+  EXPECT_EQ(copy.sourceOf("a.b"), t.sourceOf("a.b"));
+}
+
 TEST(ConfigTree, VectorsOfThreeAndNonNegativeNumbers) {
   auto t = ConfigTree::fromString("v: [1.0, -2.0, 3.5]\nw: [1, 2]\nz: 0\nn: -0.5\n", "v.yaml");
   EXPECT_EQ(t.getVector3("v", Eigen::Vector3d::Zero()), Eigen::Vector3d(1.0, -2.0, 3.5));

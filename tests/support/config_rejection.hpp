@@ -1,5 +1,6 @@
 #pragma once
-// Checks that a config reader rejects each override with a core::ConfigError naming the overridden key.
+// Checks that a config reader rejects each override with a core::ConfigError that names the override as the
+// value's source and, after it, the overridden key.
 
 #include <gtest/gtest.h>
 
@@ -20,7 +21,9 @@ void expectEachOverrideRejectedNamingItsKey(Reader read, std::initializer_list<c
       read(tree);
       ADD_FAILURE() << bad << " was accepted";
     } catch (const core::ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      const std::string message = e.what(), source = "--set " + std::string(bad);
+      ASSERT_EQ(message.rfind(source, 0), 0u) << message;
+      EXPECT_NE(message.find(key, source.size()), std::string::npos) << message;
     }
   }
 }

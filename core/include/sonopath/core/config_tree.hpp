@@ -45,6 +45,10 @@ class ConfigTree {
   Eigen::Vector3d getVector3(const std::string& dotted_key, const Eigen::Vector3d& fallback) const;
 
   const std::string& source() const { return source_; }
+  // Where the value of these keys came from: "--set key=value" for the newest override that set one of them
+  // (or a map above it), else source(). Errors about a value name it.
+  std::string sourceOfAny(const std::vector<std::string>& dotted_keys) const;
+  std::string sourceOf(const std::string& dotted_key) const { return sourceOfAny({dotted_key}); }
 
  private:
   struct Impl;
