@@ -10,6 +10,7 @@ sonopath_module(perception
   src/cloud_header.cpp
   src/directory_recording.cpp
   src/input_file.cpp
+  src/output_file.cpp
   src/neck_cylinder.cpp
   src/mkv_recording.cpp
   src/mls_smoother.cpp

@@ -27,6 +27,7 @@ sonopath_test(perception_tests
     perception/directory_recording_test.cpp
     perception/mkv_recording_test.cpp
     perception/mls_smoother_test.cpp
+    perception/output_file_test.cpp
     perception/neck_cylinder_test.cpp
     perception/patient_selector_test.cpp
     perception/perception_config_test.cpp

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include <unistd.h>
@@ -15,6 +14,7 @@
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/output_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -108,8 +108,31 @@ core::ConfigTree loadConfig(const Args& args) {
 }
 
 void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  if (!(out << text << '\n')) throw perception::InputError(file.string() + ": cannot write");
+  perception::writeOutputFile(file.string(), text + "\n", "file");
+}
+
+void checkOutputDirectory(const fs::path& dir) {
+  if (dir.empty()) throw UsageError("--out must name a directory, got ''");
+  for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
+    std::error_code ec;
+    const auto status = fs::status(p, ec);
+    if (fs::exists(status)) {
+      if (!fs::is_directory(status))
+        throw perception::InputError(dir.string() + ": cannot be the output directory: " + p.string() +
+                                     " is a file");
+      return;
+    }
+    if (p == p.parent_path()) return;
+  }
+}
+
+void createOutputDirectory(const fs::path& dir) {
+  checkOutputDirectory(dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw perception::InputError(dir.string() + ": cannot create the output directory (" + ec.message() +
+                                 ")");
 }
 
 int guarded(const std::function<int()>& command, const std::function<void(std::ostream&)>& usage) {

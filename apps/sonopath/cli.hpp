@@ -46,6 +46,10 @@ std::string dataDir();
 // The system config: --config FILE (default: the data directory's default.yaml), then every --set.
 core::ConfigTree loadConfig(const Args& args);
 void writeText(const std::filesystem::path& file, const std::string& text);
+// --out: checked before any work (InputError naming it when empty, or when it or a folder above it is a
+// file), created only once what it will hold is computed, so that a rejected run leaves nothing behind.
+void checkOutputDirectory(const std::filesystem::path& dir);
+void createOutputDirectory(const std::filesystem::path& dir);
 
 // Runs a command and maps what it throws to the exit codes, in one place: a usage error prints the message
 // and `usage`, exit 2; bad input, a bad config or robot description, exit 2; anything else, exit 1.

@@ -34,6 +34,8 @@ int exportCommand(int argc, char** argv) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext != ".ply" && ext != ".pcd") throw UsageError("--out must end in .ply or .pcd, got '" + out + "'");
   const bool ply = ext == ".ply";
+  const fs::path folder = fs::path(out).parent_path();
+  if (!folder.empty()) checkOutputDirectory(folder);
 
   const auto recording = perception::openRecording(args.positional[0]);
   const long index = toInteger(args.need("frame"), "--frame");
@@ -44,7 +46,7 @@ int exportCommand(int argc, char** argv) {
     throw perception::InputError(recording->path() + ": a point-cloud recording; its clouds are the export");
   const perception::RayTable rays(recording->depthIntrinsics());
   const auto cloud = perception::unprojectDepth(frame.depth_mm, rays);
-  if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
+  if (!folder.empty()) createOutputDirectory(folder);
 
   if (!args.has("colour")) {
     save(out, ply, *cloud);

@@ -77,6 +77,7 @@ int liveCommand(int argc, char** argv) {
     throw UsageError("live takes no positional arguments (the source is --source)");
   const std::string source = args.need("source");
   const std::string out = args.need("out");
+  checkOutputDirectory(out);
   live::LiveOptions o;
   if (source == "sim") {
     try {
@@ -114,7 +115,7 @@ int liveCommand(int argc, char** argv) {
     run = live::runLive(o, g_interrupts);
   }
 
-  fs::create_directories(out);
+  createOutputDirectory(out);
   const auto cycles = live::cycleLogs(run);
   std::vector<sim::FrameLog> frames;
   for (const auto& f : run.frames) frames.push_back(f.log);

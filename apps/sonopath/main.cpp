@@ -31,6 +31,8 @@
 namespace fs = std::filesystem;
 using namespace sonopath;
 using apps::Args;
+using apps::checkOutputDirectory;
+using apps::createOutputDirectory;
 using apps::dataDir;
 using apps::toInteger;
 using apps::UsageError;
@@ -74,6 +76,7 @@ int synth(int argc, char** argv) {
   sim::SynthOptions o;
   o.scenario = args.need("scenario");
   o.out_dir = args.need("out");
+  checkOutputDirectory(o.out_dir);
   o.calibration_path =
       args.get("calibration").value_or(dataDir() + "/calibration/azure-kinect-calibration-001514394512.json");
   if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
@@ -103,6 +106,7 @@ int process(int argc, char** argv) {
   const Args args(argc, argv, 2, {"out", "bodies", "config", "set", "show-frame"}, {"causal"});
   if (args.positional.size() != 1) throw UsageError("process takes one RECORDING");
   const std::string out = args.need("out");
+  checkOutputDirectory(out);
   const std::string config_path = args.get("config").value_or(dataDir() + "/config/default.yaml");
   auto tree = core::ConfigTree::fromFile(config_path);
   for (const auto& s : args.sets) tree.applyOverride(s);
@@ -114,7 +118,6 @@ int process(int argc, char** argv) {
               << " is processed without skeletons (every frame: no patient)\n";
   const auto intrinsics = recording->depthIntrinsics();
   perception::NeckPipeline pipeline(config, intrinsics, recording->config());
-  fs::create_directories(out);
 
   std::vector<core::ScanTrajectory> trajectories;
   std::vector<double> total, frame_ms, crop, cylinder, mls, surface, traj;
@@ -147,6 +150,7 @@ int process(int argc, char** argv) {
         },
         [&](int done, int all) { bar.update(done, all); });
   }
+  createOutputDirectory(out);
   perception::writeTrajectoryJson((fs::path(out) / "trajectory.json").string(), trajectories);
   const int valid = static_cast<int>(
       std::count_if(trajectories.begin(), trajectories.end(), [](auto& t) { return t.valid; }));

@@ -26,6 +26,7 @@ int simulateCommand(int argc, char** argv) {
     throw UsageError(e.what());
   }
   const std::string out = args.need("out");
+  checkOutputDirectory(out);
   if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
   if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
   o.data_dir = dataDir();
@@ -36,7 +37,6 @@ int simulateCommand(int argc, char** argv) {
   o.calibration_path = args.get("calibration")
                            .value_or(o.data_dir + "/calibration/azure-kinect-calibration-001514394512.json");
   const auto control = control::ControllerParams::fromConfig(o.config);
-  fs::create_directories(out);
 
   sim::ClosedLoopRun run;
   {
@@ -45,6 +45,7 @@ int simulateCommand(int argc, char** argv) {
       bar.update(static_cast<int>(t * 10), static_cast<int>(total * 10));
     });
   }
+  createOutputDirectory(out);
   sim::writeCycleCsv((fs::path(out) / "log.csv").string(), run.cycles);
   sim::writeFrameCsv((fs::path(out) / "frames.csv").string(), run.frames);
   const std::string summary = sim::summaryJson(run, o, control.max_stiffness[0], control.safety.max_force_N);

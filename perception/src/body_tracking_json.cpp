@@ -1,11 +1,11 @@
 #include "sonopath/perception/body_tracking_json.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/input_file.hpp"
+#include "sonopath/perception/output_file.hpp"
 
 namespace sonopath::perception {
 
@@ -79,6 +79,11 @@ std::vector<BodyFrame> readBodyTrackingJson(const std::string& path) {
     BodyFrame frame;
     frame.frame_id = static_cast<int>(integer(field(jf, "frame_id", path, where), path, where + ".frame_id"));
     frame.timestamp_usec = integer(field(jf, "timestamp_usec", path, where), path, where + ".timestamp_usec");
+    // A device clock from 0 (the camera's start) to 2⁵³ µs (285 years): time differences cannot overflow.
+    constexpr std::int64_t kMaxUsec = std::int64_t{1} << 53;
+    if (frame.timestamp_usec < 0 || frame.timestamp_usec > kMaxUsec)
+      fail(path, where + ".timestamp_usec is " + std::to_string(frame.timestamp_usec) +
+                     "; it must be within [0, 2^53]");
     const json& bodies = field(jf, "bodies", path, where);
     if (!bodies.is_array()) fail(path, where + ".bodies must be an array");
     if (const auto nb = jf.find("num_bodies"); nb != jf.end()) {
@@ -122,9 +127,7 @@ void writeBodyTrackingJson(const std::string& path, const std::vector<BodyFrame>
     }
     doc["frames"].push_back(std::move(jf));
   }
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write body-tracking file");
-  out << doc.dump(1) << '\n';
+  writeOutputFile(path, doc.dump(1) + "\n", "body-tracking file");
 }
 
 }  // namespace sonopath::perception

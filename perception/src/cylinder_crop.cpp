@@ -43,6 +43,13 @@ cv::Rect CylinderCrop::imageBounds(const CameraIntrinsics& intr) const {
   if (!any) return {};
   if (clipped) return image;  // part of the box is behind the camera or off the lens model: search everything
   constexpr int kMargin = 2;
+  // Clamped to a band around the image before the integer box: a projection far off it (or not finite) is
+  // no pixel, and would overflow an int.
+  const auto pixel = [](double v, int size) {
+    return std::isfinite(v) ? std::clamp(v, -1.0 * size, 2.0 * size) : (v > 0 ? 2.0 * size : -1.0 * size);
+  };
+  u0 = pixel(u0, intr.width()), u1 = pixel(u1, intr.width());
+  v0 = pixel(v0, intr.height()), v1 = pixel(v1, intr.height());
   const int x0 = static_cast<int>(std::floor(u0)) - kMargin, y0 = static_cast<int>(std::floor(v0)) - kMargin;
   const int x1 = static_cast<int>(std::ceil(u1)) + kMargin, y1 = static_cast<int>(std::ceil(v1)) + kMargin;
   return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) & image;

@@ -1,6 +1,7 @@
 #include "sonopath/perception/device_calibration.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "sonopath/perception/input_error.hpp"
@@ -47,6 +48,26 @@ CameraCalibration parseCamera(const json& cam, const std::string& src, const std
   r.k1 = p[4], r.k2 = p[5], r.k3 = p[6], r.k4 = p[7], r.k5 = p[8], r.k6 = p[9];
   r.codx = p[10], r.cody = p[11], r.p2 = p[12], r.p1 = p[13];
   if (!(r.fx > 0 && r.fy > 0)) fail(src, where + ": focal lengths must be positive");
+  // Normalised by the sensor's size: a principal point on the sensor (with room), a field of view over 5°,
+  // distortion terms no lens has beyond. Larger values are no camera, and overflow the pixel arithmetic.
+  static constexpr struct {
+    const char* name;
+    double limit;
+  } kRanges[14] = {{"cx", 1.5},   {"cy", 1.5},   {"fx", 10.0}, {"fy", 10.0}, {"k1", 1e3},
+                   {"k2", 1e3},   {"k3", 1e3},   {"k4", 1e3},  {"k5", 1e3},  {"k6", 1e3},
+                   {"codx", 1.0}, {"cody", 1.0}, {"p2", 1.0},  {"p1", 1.0}};
+  const auto text = [](double v) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%g", v);
+    return std::string(s);
+  };
+  for (std::size_t i = 0; i < 14; ++i) {
+    const double lo = i < 2 ? -0.5 : -kRanges[i].limit;
+    if (!(p[i] >= lo && p[i] <= kRanges[i].limit))
+      fail(src, where + ".Intrinsics.ModelParameters[" + std::to_string(i) + "] (" + kRanges[i].name +
+                    ") is " + text(p[i]) + "; it must be within [" + text(lo) + ", " +
+                    text(kRanges[i].limit) + "]");
+  }
   const json& mr = need(cam, "MetricRadius", src, where);
   if (!mr.is_number() || !(mr.get<double>() >= 0))
     fail(src, where + ".MetricRadius must be a non-negative number");

@@ -9,9 +9,9 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <utility>
-#include <opencv2/imgcodecs.hpp>
 
 #include "cloud_header.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"

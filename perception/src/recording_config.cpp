@@ -1,11 +1,12 @@
 #include "sonopath/perception/recording_config.hpp"
 
 #include <Eigen/LU>
-#include <fstream>
 #include <iomanip>
+#include <sstream>
 
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/output_file.hpp"
 
 namespace sonopath::perception {
 
@@ -47,8 +48,7 @@ RecordingConfig RecordingConfig::fromFile(const std::string& path) {
 }
 
 void RecordingConfig::writeFile(const std::string& path) const {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write recording config");
+  std::ostringstream out;
   out << std::setprecision(10);
   out << "depth_mode: " << toString(depth_mode) << "\n";
   out << "artery_side: " << toString(artery_side) << "\n";
@@ -60,6 +60,7 @@ void RecordingConfig::writeFile(const std::string& path) const {
     for (int i = 0; i < 9; ++i) out << r(i / 3, i % 3) << (i < 8 ? ", " : "]\n");
     out << "  translation: [" << t.x() << ", " << t.y() << ", " << t.z() << "]\n";
   }
+  writeOutputFile(path, out.str(), "recording config");
 }
 
 }  // namespace sonopath::perception

@@ -1,12 +1,12 @@
 #include "sonopath/perception/trajectory_json.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/input_file.hpp"
+#include "sonopath/perception/output_file.hpp"
 
 namespace sonopath::perception {
 
@@ -120,9 +120,7 @@ void writeTrajectoryJson(const std::string& path, const std::vector<core::ScanTr
   doc["frame"] = "depth_camera";
   doc["frames"] = json::array();
   for (const auto& f : frames) doc["frames"].push_back(trajectoryFrameToJson(f));
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write trajectory file");
-  out << doc.dump() << '\n';
+  writeOutputFile(path, doc.dump() + "\n", "trajectory file");
 }
 
 std::vector<core::ScanTrajectory> readTrajectoryJson(const std::string& path) {

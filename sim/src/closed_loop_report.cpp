@@ -6,7 +6,9 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
+#include <utility>
+
+#include "sonopath/perception/input_error.hpp"
 
 namespace sonopath::sim {
 
@@ -226,9 +228,22 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
   return j.dump(2);
 }
 
+namespace {
+
+using File = std::unique_ptr<FILE, int (*)(FILE*)>;
+
+// A full disk shows only when the buffer is flushed: the close is checked too.
+void closeChecked(File f, const std::string& path) {
+  FILE* raw = f.release();
+  const bool failed = std::ferror(raw) != 0;
+  if (std::fclose(raw) != 0 || failed) throw perception::InputError(path + ": cannot write (a write failed)");
+}
+
+}  // namespace
+
 void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles) {
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!f) throw std::runtime_error(path + ": cannot write");
+  File f(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!f) throw perception::InputError(path + ": cannot write");
   std::fputs(
       "t_s,mode,a_h,a_p,a_f,k_d1_N_per_m,err_m,rot_err_rad,w_d_rad_per_s,xd_x_m,xd_y_m,xd_z_m,x_x_m,x_y_m,x_"
       "z_m,fz_N",
@@ -245,12 +260,12 @@ void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles)
     std::fprintf(f.get(), ",%.3f,%d,%.3f,%d,%d\n", c.t_p_s, c.touching, c.contact_force_N, c.grabbed,
                  c.stopped);
   }
-  if (std::ferror(f.get())) throw std::runtime_error(path + ": write failed");
+  closeChecked(std::move(f), path);
 }
 
 void writeFrameCsv(const std::string& path, const std::vector<FrameLog>& frames) {
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!f) throw std::runtime_error(path + ": cannot write");
+  File f(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!f) throw perception::InputError(path + ": cannot write");
   std::fputs(
       "capture_s,valid,perception_ms,surface_err_mm,reason,origin_sigma_mm,azimuth_sigma_deg,from_surface,"
       "origin_err_mm,azimuth_err_deg\n",
@@ -261,7 +276,7 @@ void writeFrameCsv(const std::string& path, const std::vector<FrameLog>& frames)
                  fr.perception_ms, scaled(fr.surface_err_m, 1e3), core::invalidReasonName(fr.reason),
                  scaled(fr.origin_sigma_m, 1e3), scaled(fr.azimuth_sigma_rad, 180.0 / M_PI), fr.from_surface,
                  scaled(fr.origin_err_m, 1e3), scaled(fr.azimuth_err_rad, 180.0 / M_PI));
-  if (std::ferror(f.get())) throw std::runtime_error(path + ": write failed");
+  closeChecked(std::move(f), path);
 }
 
 }  // namespace sonopath::sim

@@ -1,11 +1,11 @@
 #include "sonopath/sim/ground_truth.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/input_file.hpp"
+#include "sonopath/perception/output_file.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
 
 namespace sonopath::sim {
@@ -106,9 +106,7 @@ void GroundTruth::writeFile(const std::string& path) const {
                           {"z_max_m", f.neck.z_max_m}};
     doc["frames"].push_back(std::move(jf));
   }
-  std::ofstream out(path);
-  if (!out) throw perception::InputError(path + ": cannot write ground truth");
-  out << doc.dump() << '\n';
+  perception::writeOutputFile(path, doc.dump() + "\n", "ground truth");
 }
 
 GroundTruth GroundTruth::fromFile(const std::string& path) {

@@ -78,11 +78,32 @@ TEST(Cli, BadRecordingExitsWithTwoAndNamesTheFile) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("000000.png"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("16-bit"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(dir.path() / "out" / "trajectory.json"));  // nothing half-written
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));  // nothing half-written, not even the folder
   const auto missing =
       run("process " + (dir.path() / "nothing").string() + " --out " + (dir.path() / "out").string());
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.output.find("does not exist"), std::string::npos);
+}
+
+// An --out that is a file, or lies under one, is refused before any work, naming the file.
+TEST(Cli, OutputDirectoryInTheWayExitsWithTwo) {
+  TempDir dir;
+  sonopath::test::writeMinimalRecording(dir.path() / "rec");
+  const auto file = dir.path() / "a_file";
+  sonopath::test::writeText(file, "x");
+  const std::string rec = (dir.path() / "rec").string();
+  for (const auto& out : {file, file / "sub"}) {
+    for (const std::string& cmd :
+         std::vector<std::string>{"process " + rec + " --out ", "synth --scenario static --frames 2 --out ",
+                                  "simulate --scenario approach_only --duration 1 --out ",
+                                  "export " + rec + " --frame 0 --out "}) {
+      const bool cloud = cmd.rfind("export", 0) == 0;
+      const auto r = run(cmd + (cloud ? (out / "c.ply").string() : out.string()));
+      EXPECT_EQ(r.code, 2) << cmd << out << "\n" << r.output;
+      EXPECT_NE(r.output.find(file.string() + " is a file"), std::string::npos) << cmd << "\n" << r.output;
+    }
+  }
+  EXPECT_EQ(sonopath::test::readText(file), "x");
 }
 
 TEST(Cli, BadConfigExitsWithTwo) {
@@ -96,7 +117,10 @@ TEST(Cli, BadConfigExitsWithTwo) {
   const auto huge = run("process " + (dir.path() / "rec").string() + " --out " +
                         (dir.path() / "out").string() + " --set perception.trajectory.points=100000000");
   EXPECT_EQ(huge.code, 2) << huge.output;
-  EXPECT_NE(huge.output.find("trajectory.points is 100000000"), std::string::npos) << huge.output;
+  EXPECT_NE(huge.output.find("--set perception.trajectory.points=100000000: perception: trajectory.points is "
+                             "100000000; it must be in [2, 10000]"),
+            std::string::npos)
+      << huge.output;  // the override named, not the file it overrides
 }
 
 TEST(Cli, SynthProcessEvaluateEndToEnd) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "recording_fixture.hpp"
 #include "sonopath/perception/input_error.hpp"
 
@@ -117,6 +119,11 @@ TEST(BodyTrackingJson, NumBodiesMismatch) {
   std::string f = frameJson(jointsJson(32));
   f.replace(f.find("\"num_bodies\":1"), 14, "\"num_bodies\":2");
   expectError(R"({"frames":[)" + f + "]}", "num_bodies");
+}
+TEST(BodyTrackingJson, TimestampOutOfRange) {  // −2⁶³ overflowed the nearest-capture search (UBSan)
+  expectError(
+      R"({"frames":[)" + frameJson(jointsJson(32), 0, std::numeric_limits<std::int64_t>::min()) + "]}",
+      "timestamp_usec is -9223372036854775808; it must be within [0, 2^53]");
 }
 TEST(BodyTrackingJson, TimestampsGoingBackwards) {
   expectError(

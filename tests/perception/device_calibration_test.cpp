@@ -44,4 +44,7 @@ TEST(DeviceCalibration, BadFilesNameTheField) {
   };
   expectError(replaced("CALIBRATION_CameraLocationD0", "CALIBRATION_CameraLocationXX"), "no depth camera");
   expectError(replaced("[0.51296979188919067,", "["), "ModelParameters");
+  // Finite but no camera: a principal point at 1e300 overflowed the crop's pixel box (UBSan).
+  expectError(replaced("[0.51296979188919067,", "[1e300,"), "ModelParameters[0] (cx) is 1e+300");
+  expectError(replaced("0.54793977737426758,", "-5e6,"), "(k1) is -5e+06; it must be within [-1000, 1000]");
 }

@@ -1,0 +1,55 @@
+#include "sonopath/perception/output_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "recording_fixture.hpp"
+#include "sonopath/perception/input_error.hpp"
+
+using sonopath::perception::InputError;
+using sonopath::perception::writeOutputFile;
+using sonopath::test::readText;
+using sonopath::test::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string failure(const std::string& path, const std::string& text) {
+  try {
+    writeOutputFile(path, text, "test file");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(OutputFile, ReplacesAFileWholeAndLeavesNoTemporary) {
+  TempDir dir;
+  const auto file = dir.path() / "out.json";
+  writeOutputFile(file.string(), "first", "test file");
+  writeOutputFile(file.string(), "second, longer", "test file");
+  EXPECT_EQ(readText(file), "second, longer");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+// A full device fails only when the buffer is flushed: the close is checked. Nothing is renamed over a
+// device.
+TEST(OutputFile, AFullDiskIsAnError) {
+  ASSERT_TRUE(fs::exists("/dev/full"));
+  EXPECT_EQ(failure("/dev/full", std::string(1 << 16, 'x')), "/dev/full: cannot write test file");
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  EXPECT_EQ(failure("/dev/null", "fine"), "");
+}
+
+TEST(OutputFile, AMissingFolderOrADirectoryIsAnErrorAndWritesNothing) {
+  TempDir dir;
+  EXPECT_NE(failure((dir.path() / "no" / "out.json").string(), "x").find("cannot write test file"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(dir.path() / "no"));
+  EXPECT_EQ(failure(dir.path().string(), "x"),
+            dir.path().string() + ": cannot write test file (it is a directory)");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 0);
+}
