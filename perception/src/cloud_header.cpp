@@ -84,7 +84,7 @@ std::vector<std::vector<std::string>> headerLines(const Text& t, const char* for
               std::to_string(std::min<std::uint64_t>(t.size, kMaxHeaderBytes)) + " bytes");
 }
 
-// The number of bytes of data the points need at least; a checked product.
+// Whether `points` of at least `bytes_per_point` fit in `data_bytes` (divided, so no product overflows).
 void checkFits(const Text& t, const char* format, std::uint64_t points, std::uint64_t bytes_per_point,
                std::uint64_t data_bytes, const std::string& encoding) {
   if (bytes_per_point == 0) return;
