@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -267,12 +266,9 @@ CloudHeader readPly(const Text& t) {
 
 }  // namespace
 
-CloudHeader readCloudHeader(const std::string& file) {
-  std::string ext = std::filesystem::path(file).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext != ".pcd" && ext != ".ply") throw InputError(file + ": a point cloud must be .pcd or .ply");
+CloudHeader readCloudHeader(const std::string& file, CloudFormat format) {
   const Text t = readHead(file);
-  return ext == ".pcd" ? readPcd(t) : readPly(t);
+  return format == CloudFormat::kPcd ? readPcd(t) : readPly(t);
 }
 
 }  // namespace sonopath::perception::detail

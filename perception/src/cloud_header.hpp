@@ -14,8 +14,9 @@ struct CloudHeader {
   std::uint64_t data_bytes = 0;  // after the header
 };
 
-// By the file's extension (.pcd or .ply, any case). Throws InputError naming the file, the header field and
-// its value.
-CloudHeader readCloudHeader(const std::string& file);
+enum class CloudFormat { kPcd, kPly };
+
+// Throws InputError naming the file, the header field and its value.
+CloudHeader readCloudHeader(const std::string& file, CloudFormat format);
 
 }  // namespace sonopath::perception::detail

@@ -115,8 +115,9 @@ cv::Mat DirectoryRecording::readDepth(const std::string& file) const {
 
 Cloud::Ptr DirectoryRecording::readCloud(const std::string& file) const {
   auto raw = std::make_shared<Cloud>();
-  if (detail::readCloudHeader(file).points == 0) return raw;
   const bool ply = lowerExtension(file) == ".ply";
+  if (detail::readCloudHeader(file, ply ? detail::CloudFormat::kPly : detail::CloudFormat::kPcd).points == 0)
+    return raw;
   const int rc = ply ? pcl::io::loadPLYFile(file, *raw) : pcl::io::loadPCDFile(file, *raw);
   if (rc < 0) throw InputError(file + ": cannot read point cloud");
   // NaN is PCL's "no return" marker in organised clouds: drop those points.
