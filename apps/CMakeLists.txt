@@ -1,13 +1,18 @@
 find_package(PkgConfig REQUIRED)
 # PLplot's C++ binding has no CMake config; its cairo PNG driver is the package plplot-driver-cairo.
 pkg_check_modules(plplot REQUIRED IMPORTED_TARGET plplot-c++)
-add_executable(sonopath sonopath/main.cpp sonopath/cli.cpp sonopath/export_command.cpp sonopath/figures.cpp
-  sonopath/live_command.cpp sonopath/model_command.cpp sonopath/progress_bar.cpp sonopath/simulate_command.cpp
+# The campaign's ranks (mpi_session.hpp): Open MPI, C API.
+find_package(MPI REQUIRED COMPONENTS C)
+add_executable(sonopath sonopath/main.cpp sonopath/campaign_command.cpp sonopath/campaign_plot.cpp
+  sonopath/cli.cpp sonopath/export_command.cpp sonopath/figures.cpp sonopath/live_command.cpp
+  sonopath/model_command.cpp sonopath/mpi_session.cpp sonopath/progress_bar.cpp sonopath/simulate_command.cpp
   sonopath/snapshot_montage.cpp sonopath/timeline_plot.cpp)
 target_link_libraries(sonopath PRIVATE sonopath::perception sonopath::sim sonopath::control sonopath::live
-  opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+  opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json MPI::MPI_C)
 target_link_libraries(sonopath PRIVATE PkgConfig::plplot)
-target_compile_definitions(sonopath PRIVATE SONOPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# The C API only: mpi.h would otherwise pull in the deprecated C++ bindings, which MPI::MPI_C does not link.
+target_compile_definitions(sonopath PRIVATE SONOPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/data" OMPI_SKIP_MPICXX
+  MPICH_SKIP_MPICXX)
 sonopath_warnings(sonopath)
 
 # `sonopath bench …` runs this one: it interposes malloc (the allocation counter), which no other command may.

@@ -8,7 +8,8 @@ sonopath_module(control
   src/pseudo_inverse.cpp
   src/realtime_thread.cpp
   src/robot_description.cpp
-  src/robot_model.cpp)
+  src/robot_model.cpp
+  src/wrench_guard.cpp)
 target_link_libraries(sonopath_control PUBLIC sonopath::core sonopath::navigation Eigen3::Eigen
   PRIVATE Threads::Threads ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(sonopath_control SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

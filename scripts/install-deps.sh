@@ -11,6 +11,8 @@ packages=(
   liborocos-kdl-dev liburdfdom-dev
   libplplot-dev plplot-driver-cairo
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin       # the campaign's ranks (mpirun -n K sonopath campaign)
+  clang libclang-rt-14-dev valgrind  # fuzzing (libFuzzer), the memcheck step
 )
 
 missing=()

@@ -1,5 +1,7 @@
 sonopath_module(sim
   src/arm_mjcf.cpp
+  src/campaign_episode.cpp
+  src/campaign_report.cpp
   src/clinic_camera.cpp
   src/clinic_scene.cpp
   src/closed_loop.cpp
@@ -9,6 +11,7 @@ sonopath_module(sim
   src/scan_world.cpp
   src/scenario.cpp
   src/scene_snapshot.cpp
+  src/sensor_faults.cpp
   src/sim_robot_backend.cpp
   src/synthetic_recording.cpp
   src/tissue_model.cpp

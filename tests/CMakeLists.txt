@@ -7,6 +7,11 @@ configure_file(support/test_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/t
 
 function(sonopath_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  # The real-time tests count allocations by replacing malloc, which a sanitizer's runtime owns: plain build
+  # only (the sanitizer build runs every other unit test).
+  if(SONOPATH_SANITIZE AND "realtime" IN_LIST T_LABELS)
+    return()
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
@@ -49,7 +54,8 @@ sonopath_test(perception_realtime_tests
   LABELS unit realtime)
 
 sonopath_test(sim_tests
-  SOURCES sim/arm_mjcf_test.cpp sim/clinic_scene_test.cpp sim/closed_loop_report_test.cpp sim/scan_world_test.cpp sim/virtual_kinect_test.cpp
+  SOURCES sim/arm_mjcf_test.cpp sim/campaign_episode_test.cpp sim/campaign_report_test.cpp sim/clinic_scene_test.cpp
+    sim/closed_loop_report_test.cpp sim/scan_world_test.cpp sim/sensor_faults_test.cpp sim/virtual_kinect_test.cpp
     sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp
   LIBS sonopath::sim sonopath::control mujoco::mujoco
   LABELS unit)
@@ -90,6 +96,17 @@ add_test(NAME CarotidRestless COMMAND carotid_scenario_tests $<TARGET_FILE:sonop
   ${CMAKE_BINARY_DIR}/carotid_restless)
 set_tests_properties(CarotidRestless PROPERTIES LABELS scenario COST 5000 TIMEOUT 2400)
 
+# The fault campaign, in one process and on two MPI ranks (docs/campaign.md, "In CI"): ≈ 2 min.
+find_package(MPI REQUIRED COMPONENTS C)
+add_executable(campaign_tests apps/campaign_test.cpp support/recording_fixture.cpp support/run_command.cpp)
+target_include_directories(campaign_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(campaign_tests PRIVATE sonopath::perception nlohmann_json::nlohmann_json opencv_imgcodecs
+  GTest::gtest)
+sonopath_warnings(campaign_tests)
+add_test(NAME CampaignMpi COMMAND campaign_tests $<TARGET_FILE:sonopath> ${MPIEXEC_EXECUTABLE}
+  ${CMAKE_BINARY_DIR}/campaign)
+set_tests_properties(CampaignMpi PROPERTIES LABELS campaign PROCESSORS 2 COST 2000 TIMEOUT 1200)
+
 sonopath_test(navigation_tests
   SOURCES
     navigation/clinic_world.cpp
@@ -121,6 +138,7 @@ sonopath_test(control_tests
     control/pseudo_inverse_test.cpp
     control/robot_model_test.cpp
     control/spsc_ring_test.cpp
+    control/wrench_guard_test.cpp
   LIBS sonopath::control urdfdom::urdfdom_model Threads::Threads
   LABELS unit)
 # Real-time rules for the whole 1 kHz cycle: malloc interposed, and Eigen's own allocation check armed in a copy
@@ -134,10 +152,12 @@ sonopath_test(control_realtime_tests
     ${control_sources} ${navigation_sources}
   LIBS sonopath::core ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model sonopath_allocation_counter
   LABELS unit realtime)
-target_include_directories(control_realtime_tests PRIVATE
-  ${PROJECT_SOURCE_DIR}/control/include ${PROJECT_SOURCE_DIR}/navigation/include)
-target_compile_definitions(control_realtime_tests PRIVATE EIGEN_RUNTIME_NO_MALLOC)
-target_compile_options(control_realtime_tests PRIVATE -UNDEBUG)  # Eigen's check is an eigen_assert
+if(TARGET control_realtime_tests)
+  target_include_directories(control_realtime_tests PRIVATE
+    ${PROJECT_SOURCE_DIR}/control/include ${PROJECT_SOURCE_DIR}/navigation/include)
+  target_compile_definitions(control_realtime_tests PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+  target_compile_options(control_realtime_tests PRIVATE -UNDEBUG)  # Eigen's check is an eigen_assert
+endif()
 
 sonopath_test(live_tests
   SOURCES live/fault_schedule_test.cpp live/live_controller_test.cpp live/live_cycle_fixture.cpp

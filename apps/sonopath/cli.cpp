@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -60,6 +61,18 @@ long toInteger(const std::string& text, const std::string& what) {
   } catch (const std::exception&) {
   }
   throw UsageError(what + " must be a whole number, got '" + text + "'");
+}
+
+std::uint64_t toSeed(const std::string& text, const std::string& what) {
+  try {
+    std::size_t used = 0;
+    if (!text.empty() && std::isdigit(static_cast<unsigned char>(text[0]))) {
+      const unsigned long long v = std::stoull(text, &used);
+      if (used == text.size()) return v;
+    }
+  } catch (const std::exception&) {
+  }
+  throw UsageError(what + " must be a whole number in [0, 2^64), got '" + text + "'");
 }
 
 double toNumber(const std::string& text, const std::string& what) {

@@ -1,6 +1,7 @@
 #pragma once
 // What every `sonopath` command shares: argument parsing, usage errors (exit 2), the data directory.
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
@@ -33,6 +34,7 @@ struct Args {
 };
 
 long toInteger(const std::string& text, const std::string& what);
+std::uint64_t toSeed(const std::string& text, const std::string& what);  // a random generator's seed
 double toNumber(const std::string& text, const std::string& what);
 // A run's length in seconds: at least a tenth of a second (a timeline needs cycles to draw), at most an hour
 // (the 1 kHz log of an hour is 3.6 million rows; beyond, memory runs out before the run ends).

@@ -97,7 +97,7 @@ int liveCommand(int argc, char** argv) {
                 << " is replayed without skeletons (every frame: no patient)\n";
   }
   if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
-  if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
+  if (auto s = args.get("seed")) o.seed = toSeed(*s, "--seed");
   addFaults(args, "camera-blackout", live::FaultKind::CameraBlackout, o.faults);
   addFaults(args, "perception-stall", live::FaultKind::PerceptionStall, o.faults);
   addFaults(args, "skeleton-loss", live::FaultKind::SkeletonLoss, o.faults);

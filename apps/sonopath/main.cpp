@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign_command.hpp"
 #include "cli.hpp"
 #include "export_command.hpp"
 #include "figures.hpp"
@@ -55,6 +56,9 @@ constexpr const char* kUsage = R"(usage:
   sonopath simulate --scenario NAME --out DIR [--seed S] [--duration S] [--config FILE] [--set key=value]...
                     (closed-loop scenarios: carotid_restless approach_only phantom head_turn doctor_grab
                      contact_loss)
+  sonopath simulate --episode-seed S --out DIR [--duration S] ...   (replays one campaign episode)
+  sonopath campaign --episodes N --out DIR [--seed S] [--duration S] [--jobs J] [--config FILE]
+                    [--set key=value]...   (randomized fault episodes; under mpirun/srun the ranks split them)
   sonopath live --source sim --scenario NAME --out DIR [--duration S] [--seed S] [--no-realtime]
   sonopath live --source RECORDING [--bodies FILE] --out DIR [--duration S] [--no-realtime]
                 [--camera-blackout S:D[,S:D]] [--perception-stall S:D] [--skeleton-loss S:D]
@@ -79,7 +83,7 @@ int synth(int argc, char** argv) {
   checkOutputDirectory(o.out_dir);
   o.calibration_path =
       args.get("calibration").value_or(dataDir() + "/calibration/azure-kinect-calibration-001514394512.json");
-  if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
+  if (auto s = args.get("seed")) o.seed = apps::toSeed(*s, "--seed");
   if (auto f = args.get("frames")) o.max_frames = static_cast<int>(toInteger(*f, "--frames"));
   if (auto j = args.get("joint-noise-mm")) {
     o.joint_noise_m = 1e-3 * apps::toNumber(*j, "--joint-noise-mm");
@@ -223,6 +227,7 @@ int run(int argc, char** argv) {
   // Its own executable: it interposes malloc to count allocations, which no other command should run on.
   if (cmd == "bench") apps::execSibling("sonopath-bench", argc, argv, 2);
   if (cmd == "simulate") return apps::simulateCommand(argc, argv);
+  if (cmd == "campaign") return apps::campaignCommand(argc, argv);
   if (cmd == "live") return apps::liveCommand(argc, argv);
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
     std::cout << kUsage << '\n';

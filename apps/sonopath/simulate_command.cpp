@@ -8,6 +8,7 @@
 #include "progress_bar.hpp"
 #include "snapshot_montage.hpp"
 #include "sonopath/control/controller_params.hpp"
+#include "sonopath/sim/campaign_episode.hpp"
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
 #include "timeline_plot.hpp"
@@ -16,26 +17,42 @@ namespace fs = std::filesystem;
 
 namespace sonopath::apps {
 
-int simulateCommand(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"scenario", "out", "seed", "duration", "config", "set", "calibration"});
-  if (!args.positional.empty()) throw UsageError("simulate takes no positional arguments");
+sim::ClosedLoopOptions closedLoopOptions(const Args& args) {
   sim::ClosedLoopOptions o;
-  try {
-    o.scenario = sim::scanScenarioByName(args.need("scenario"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  const std::string out = args.need("out");
-  checkOutputDirectory(out);
-  if (auto s = args.get("seed")) o.seed = static_cast<std::uint64_t>(toInteger(*s, "--seed"));
-  if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
   o.data_dir = dataDir();
   o.config = loadConfig(args);
   o.world = sim::ScanWorldParams::fromConfig(o.config);
-  for (double t : o.scenario.snapshot_times_s)
-    if (t < (o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s)) o.snapshot_times_s.push_back(t);
   o.calibration_path = args.get("calibration")
                            .value_or(o.data_dir + "/calibration/azure-kinect-calibration-001514394512.json");
+  return o;
+}
+
+int simulateCommand(int argc, char** argv) {
+  const Args args(argc, argv, 2,
+                  {"scenario", "episode-seed", "out", "seed", "duration", "config", "set", "calibration"});
+  if (!args.positional.empty()) throw UsageError("simulate takes no positional arguments");
+  if (args.has("scenario") == args.has("episode-seed"))
+    throw UsageError("simulate takes one of --scenario NAME or --episode-seed S");
+  if (args.has("episode-seed") && args.has("seed"))
+    throw UsageError("--seed: an episode's seed is its --episode-seed");
+  const std::string out = args.need("out");
+  checkOutputDirectory(out);
+  sim::ClosedLoopOptions o = closedLoopOptions(args);
+  if (auto e = args.get("episode-seed")) {
+    const double duration_s =
+        args.get("duration") ? toDuration(*args.get("duration"), "--duration") : sim::kEpisodeDuration_s;
+    o = sim::episodeOptions(o, sim::drawEpisode(toSeed(*e, "--episode-seed")), duration_s);
+  } else {
+    try {
+      o.scenario = sim::scanScenarioByName(args.need("scenario"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
+  if (auto s = args.get("seed")) o.seed = toSeed(*s, "--seed");
+  if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
+  for (double t : o.scenario.snapshot_times_s)
+    if (t < (o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s)) o.snapshot_times_s.push_back(t);
   const auto control = control::ControllerParams::fromConfig(o.config);
 
   sim::ClosedLoopRun run;

@@ -8,44 +8,13 @@
 #include <memory>
 #include <stdexcept>
 
+#include "mode_colours.hpp"
 #include "sonopath/perception/input_error.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
 
 namespace sonopath::apps {
 
 namespace {
-
-using navigation::Mode;
-
-// Colour map 0 indices.
-enum Colour { kBackground, kBlack, kWaiting, kRecovery, kScanning, kGuided, kX, kY, kZ, kGrid };
-
-void setColours(plstream& p) {
-  p.scol0(kBackground, 255, 255, 255);
-  p.scol0(kBlack, 0, 0, 0);
-  p.scol0(kWaiting, 198, 239, 198);
-  p.scol0(kRecovery, 255, 243, 176);
-  p.scol0(kScanning, 255, 205, 205);
-  p.scol0(kGuided, 200, 215, 255);
-  p.scol0(kX, 200, 30, 30);
-  p.scol0(kY, 30, 150, 30);
-  p.scol0(kZ, 30, 60, 200);
-  p.scol0(kGrid, 150, 150, 150);
-}
-
-int modeColour(Mode m) {
-  switch (m) {
-    case Mode::Waiting:
-      return kWaiting;
-    case Mode::Recovery:
-      return kRecovery;
-    case Mode::Scanning:
-      return kScanning;
-    case Mode::HumanGuided:
-      return kGuided;
-  }
-  return kBackground;
-}
 
 struct Series {
   std::string label;

@@ -4,7 +4,11 @@ namespace sonopath::control {
 
 ControlCycle::ControlCycle(const RobotModel& model, const ControllerParams& control,
                            const navigation::NavigationParams& nav, TrajectoryBuffer& perception)
-    : data_(model), navigator_(nav), controller_(control, model.limits()), perception_(perception) {}
+    : data_(model),
+      navigator_(nav),
+      controller_(control, model.limits()),
+      guard_(control.safety),
+      perception_(perception) {}
 
 const CycleOutput& ControlCycle::step(const RobotState& s) noexcept {
   bool fresh = false;
@@ -12,8 +16,10 @@ const CycleOutput& ControlCycle::step(const RobotState& s) noexcept {
   return step(s, fresh ? newest : nullptr);
 }
 
-const CycleOutput& ControlCycle::step(const RobotState& s,
+const CycleOutput& ControlCycle::step(const RobotState& raw,
                                       const navigation::TrajectoryUpdate* update) noexcept {
+  RobotState s = raw;
+  const bool held = guard_.filter(raw.wrench_ext_base, s.wrench_ext_base) == WrenchGuard::Status::Held;
   if (!(s.q.allFinite() && s.dq.allFinite())) {
     out_.control = controller_.fail(s, nullptr, StopReason::NonFiniteInput);
     return out_;
@@ -36,6 +42,7 @@ const CycleOutput& ControlCycle::step(const RobotState& s,
                                     out_.navigation.status == navigation::NavigationStatus::NotFinite
                                         ? StopReason::NonFiniteInput
                                         : StopReason::TimeNotIncreasing);
+  if (held) out_.control.flags |= kWrenchHeld;
   return out_;
 }
 

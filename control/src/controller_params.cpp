@@ -45,6 +45,11 @@ ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
       t.getPositive("control.safety.joint_velocity_fraction", s.joint_velocity_fraction);
   s.stop_damping_Nms_per_rad =
       t.getPositive("control.safety.stop_damping_Nms_per_rad", s.stop_damping_Nms_per_rad);
+  s.wrench_hold_cycles = t.getInt("control.safety.wrench_hold_cycles", s.wrench_hold_cycles);
+  if (s.wrench_hold_cycles < 0 || s.wrench_hold_cycles > 50)
+    throw core::ConfigError(t.sourceOf("control.safety.wrench_hold_cycles") +
+                            ": control.safety.wrench_hold_cycles must be in [0, 50], not " +
+                            std::to_string(s.wrench_hold_cycles));
   if (s.joint_velocity_fraction > 1.0)
     throw core::ConfigError(t.sourceOf("control.safety.joint_velocity_fraction") +
                             ": control.safety.joint_velocity_fraction must not exceed 1");

@@ -60,6 +60,8 @@ control:
     joint_position_margin_rad: 0.02
     joint_velocity_fraction: 0.95
     stop_damping_Nms_per_rad: 5.0
+    wrench_hold_cycles: 3              # a NaN or over-limit F/T sample: the last good one for ≤ this many cycles
+                                       #   (a dropped packet or a spike is not a collision; docs/control.md)
 
 perception:
   # method: reference   # reference (PCL MLS + CGAL slice, the paper's) or fast (scan_line_fit.hpp);

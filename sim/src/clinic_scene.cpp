@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -211,7 +212,13 @@ ClinicScene::ClinicScene(const PatientShape& shape, const ArmMjcf* arm) : shape_
   const int idx = mj_findFileVFS(vfs.get(), name);
   std::copy(mjcf.begin(), mjcf.end(), static_cast<char*>(vfs->filedata[idx]));
   char error[1000] = "";
-  model_ = mj_loadXML(name, vfs.get(), error, sizeof error);
+  {
+    // MuJoCo 2.2's XML loader keeps the last model in a global (for mj_saveLastXML): scenes are built one at
+    // a time, as the campaign runs episodes on several threads.
+    static std::mutex loading;
+    const std::lock_guard lock(loading);
+    model_ = mj_loadXML(name, vfs.get(), error, sizeof error);
+  }
   mj_deleteVFS(vfs.get());
   if (!model_) throw std::runtime_error(std::string("MuJoCo: cannot compile the clinic scene: ") + error);
   data_ = mj_makeData(model_);

@@ -177,6 +177,8 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
   const auto probe_volume = probeVolume(model.description().tool, o.probe_filter_margin_m);
 
   std::mt19937_64 rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
+  std::mt19937_64 fault_rng(o.seed ^ 0x5851f42d4c957f2dULL);  // its own stream: no fault, no change
+  double previous_capture_s = -1.0;
 
   const double dt = world.timestep();
   const double duration = o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s;
@@ -199,12 +201,15 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
     const double t = static_cast<double>(k) * dt;
     script.at(t, world, people, disturbance);
 
-    if (k % frame_every == 0) {  // the camera: depth and skeletons of this instant
+    if (k % frame_every == 0 && !o.faults.cameraDark(t)) {  // the camera: depth and skeletons of this instant
       perception::RecordingFrame f =
           camera.capture(world, people, rng, static_cast<int>(run.frames.size()), t);
+      o.faults.corrupt(f, t, previous_capture_s, ClinicScene::kPatientBodyId, camera.kinect().rays());
+      previous_capture_s = t;
       f.robot = ClinicCamera::inCamera(probe_volume, cam_from_world * world.truth().tcp);
       worker.submit(std::move(f));
-      in_flight.emplace_back(k + latency_cycles, t);
+      const double due_s = o.faults.deliveredAt(static_cast<double>(k + latency_cycles) * dt);
+      in_flight.emplace_back(std::max(k + latency_cycles, static_cast<long>(std::llround(due_s / dt))), t);
       FrameLog fl;
       fl.capture_s = t;
       const auto& contact = world.truth().contact;
@@ -244,7 +249,8 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
       in_flight.pop_front();
     }
 
-    const control::RobotState state = world.robotState(t);
+    control::RobotState state = world.robotState(t);
+    o.faults.corrupt(state, fault_rng);
     const auto& out = cycle->step(state);
     mode = out.navigation.mode;
     CycleLog c = cycleLog(state, out);
@@ -256,6 +262,7 @@ ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void
       ++next_snapshot;
     }
     if (progress && k % 1000 == 0) progress(t, duration);
+    if (o.end_when_complete_after_s >= 0.0 && t > o.end_when_complete_after_s && c.progress_complete) break;
   }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return run;

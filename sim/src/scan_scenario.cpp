@@ -116,7 +116,8 @@ ScanScript::ScanScript(ScanScenario scenario) : s_(std::move(scenario)) {}
 void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDisturbance& d) {
   p = s_.breathes ? breathing(t) : PeoplePose{};
   p.patient_present = t >= s_.patient_arrives_s;
-  p.patient_offset_m.y() += s_.sway_m * std::sin(2.0 * M_PI * t / 7.0);  // a restless patient sways
+  p.patient_offset_m.y() +=
+      s_.sway_m * std::sin(2.0 * M_PI * t / s_.sway_period_s);  // a restless patient sways
   for (const auto& h : s_.head_turns)
     p.head_yaw_rad += h.yaw_rad * (ramp(t, h.when.start_s, h.when.start_s + kTurn_s) -
                                    ramp(t, h.when.end_s - kTurn_s, h.when.end_s));

@@ -12,6 +12,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "recording_fixture.hpp"
 #include "run_command.hpp"
@@ -67,6 +69,27 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("synth --scenario nope --out /tmp/x").code, 2);
   EXPECT_EQ(run("process /tmp --out /tmp/y --bogus 1").code, 2);
   EXPECT_EQ(run("--help").code, 0);
+}
+
+// The campaign's and the replay's options are range-checked before any episode runs; nothing is written.
+TEST(Cli, CampaignOptionsAreCheckedFirst) {
+  TempDir dir;
+  const std::string out = " --out " + (dir.path() / "c").string();
+  for (const auto& [args, named] : std::vector<std::pair<std::string, std::string>>{
+           {"campaign --episodes 0" + out, "--episodes"},
+           {"campaign --episodes 1e9" + out, "--episodes"},
+           {"campaign --episodes 2 --jobs 0" + out, "--jobs"},
+           {"campaign --episodes 2 --duration 0" + out, "--duration"},
+           {"campaign --episodes 2 --seed -4" + out, "--seed"},
+           {"campaign --episodes 2 --set control.safety.wrench_hold_cycles=99" + out, "wrench_hold_cycles"},
+           {"simulate --episode-seed x" + out, "--episode-seed"},
+           {"simulate --episode-seed 3 --scenario approach_only" + out, "--scenario"},
+           {"simulate --episode-seed 3 --seed 4" + out, "--seed"}}) {
+    const auto r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir.path() / "c")) << args;
+  }
 }
 
 TEST(Cli, BadRecordingExitsWithTwoAndNamesTheFile) {

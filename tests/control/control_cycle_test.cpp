@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 
 #include "arm_simulation.hpp"
@@ -18,17 +19,29 @@ JointVector home() {
   return (JointVector() << 0, 0, 0, -M_PI / 2, 0, M_PI / 2, -M_PI / 4).finished();
 }
 
+// A default-configured cycle on the Panda and a simulated arm at home.
+struct Rig {
+  std::unique_ptr<control::TrajectoryBuffer> buffer = std::make_unique<control::TrajectoryBuffer>();
+  std::unique_ptr<control::ControlCycle> cycle = std::make_unique<control::ControlCycle>(
+      model(), control::ControllerParams{}, navigation::NavigationParams{}, *buffer);
+  testsupport::ArmSimulation arm{model(), home()};
+
+  static const control::RobotModel& model() {
+    static const auto m =
+        control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
+    return m;
+  }
+};
+
 }  // namespace
 
 // The whole cycle: nothing from perception → waiting, holding the pose; a trajectory arrives through the
 // wait-free buffer → recovery toward it; the camera stops → waiting again once the reference is stale.
 TEST(ControlCycle, PerceptionDrivesTheModesThroughTheBuffer) {
-  const auto model =
-      control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
-  auto buffer = std::make_unique<control::TrajectoryBuffer>();
-  auto cycle = std::make_unique<control::ControlCycle>(model, control::ControllerParams{},
-                                                       navigation::NavigationParams{}, *buffer);
-  testsupport::ArmSimulation arm(model, home());
+  Rig rig;
+  auto& buffer = rig.buffer;
+  auto& cycle = rig.cycle;
+  auto& arm = rig.arm;
   const Eigen::Vector3d start = arm.terms().tcp_position_m;
 
   // A neck 10 cm in front of the probe: its first trajectory point 10 cm away along base x.
@@ -67,4 +80,32 @@ TEST(ControlCycle, PerceptionDrivesTheModesThroughTheBuffer) {
   EXPECT_EQ(mode_at_8s, navigation::Mode::Waiting);   // camera gone since 6 s
   // Half way through the approach, the probe has come half the way (φ(0.5) = 0.5) toward the target.
   EXPECT_GT((arm.terms().tcp_position_m - start).x(), 0.03);
+}
+
+// The cycle's wrench passes the guard: a 2-cycle 80 N spike and a 3-cycle NaN burst from the wrist sensor
+// leave the arm running (flagged), a 4-cycle over-limit force stops it as external_force.
+TEST(ControlCycle, SensorGlitchesAreBridgedACollisionStops) {
+  Rig rig;
+  auto& cycle = rig.cycle;
+  auto& arm = rig.arm;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  int held = 0;
+  for (int k = 0; k < 400; ++k) {
+    control::RobotState s = arm.state();
+    s.time_s = k * kDt;
+    if (k == 100 || k == 101) s.wrench_ext_base[0] = 80.0;
+    if (k >= 200 && k < 203) s.wrench_ext_base[2] = nan;
+    if (k >= 300) s.wrench_ext_base[1] = 40.0;
+    const auto& out = cycle->step(s);
+    held += (out.control.flags & control::kWrenchHeld) != 0;
+    if (k < 303) {
+      ASSERT_FALSE(out.control.stopped) << k << ": " << control::stopReasonName(out.control.reason);
+      ASSERT_TRUE(out.control.tau_full_Nm.allFinite()) << k;
+    } else {
+      ASSERT_TRUE(out.control.stopped) << k;
+      EXPECT_EQ(out.control.reason, control::StopReason::ExternalForce);
+    }
+    arm.step(out.control.tau_full_Nm, control::Vector6d::Zero(), kDt);
+  }
+  EXPECT_EQ(held, 2 + 3 + 3);
 }

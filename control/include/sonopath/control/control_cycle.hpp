@@ -1,6 +1,7 @@
 #pragma once
 // The whole 1 kHz cycle: newest perception message from the wait-free buffer → robot model at (q, q̇) →
-// navigation (reference, modes, stiffness scale) → impedance controller (torques, safety). Construct it, and
+// navigation (reference, modes, stiffness scale) → impedance controller (torques, safety); the wrist wrench
+// passes the WrenchGuard first. Construct it, and
 // the buffer, at set-up (they are large: keep them off the real-time stack); step() is noexcept, lock-free
 // and allocation-free.
 
@@ -9,6 +10,7 @@
 #include "sonopath/control/latest_value_buffer.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/control/robot_state.hpp"
+#include "sonopath/control/wrench_guard.hpp"
 #include "sonopath/navigation/navigator.hpp"
 #include "sonopath/navigation/trajectory_update.hpp"
 
@@ -33,13 +35,17 @@ class ControlCycle {
   // message when it is new this cycle, else nullptr.
   const CycleOutput& step(const RobotState& state, const navigation::TrajectoryUpdate* fresh_update) noexcept;
   TrajectoryBuffer& buffer() noexcept { return perception_; }
-  void resetStop() noexcept { controller_.reset(); }
+  void resetStop() noexcept {
+    controller_.reset();
+    guard_.reset();
+  }
   const CycleOutput& output() const noexcept { return out_; }
 
  private:
   RobotModelData data_;
   navigation::Navigator navigator_;
   ImpedanceController controller_;
+  WrenchGuard guard_;
   TrajectoryBuffer& perception_;
   CycleOutput out_;
 };

@@ -49,6 +49,7 @@ constexpr const char* stopReasonName(StopReason r) noexcept {
 inline constexpr std::uint8_t kTorqueLimited = 1 << 0;      // a joint torque was clamped to tau_max
 inline constexpr std::uint8_t kTorqueRateLimited = 1 << 1;  // a torque step was clamped to the rate limit
 inline constexpr std::uint8_t kSingularityDamped = 1 << 2;  // J⁺ was damped (σ_min below the threshold)
+inline constexpr std::uint8_t kWrenchHeld = 1 << 3;  // the F/T sample was implausible: the last one was used
 
 struct ControlOutput {
   core::JointVector tau_full_Nm = core::JointVector::Zero();       // u of eq_controller, gravity included

@@ -15,6 +15,8 @@ struct SafetyLimits {
   double joint_position_margin_rad = 0.02;   // stop this close to a joint limit
   double joint_velocity_fraction = 0.95;     // stop above this fraction of dq_max
   double stop_damping_Nms_per_rad = 5.0;     // joint damping that brings the arm to rest after a stop
+  int wrench_hold_cycles =
+      3;  // a non-finite or over-limit F/T sample is held over this long (wrench_guard.hpp)
 };
 
 struct ControllerParams {

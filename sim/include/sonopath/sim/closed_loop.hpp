@@ -21,6 +21,7 @@
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/sim/scan_scenario.hpp"
 #include "sonopath/sim/scan_world.hpp"
+#include "sonopath/sim/sensor_faults.hpp"
 
 namespace sonopath::sim {
 
@@ -37,6 +38,10 @@ struct ClosedLoopOptions {
   double joint_noise_m = 0.007;          // body tracking, per axis 1σ
   double probe_filter_margin_m = 0.005;  // the self-filter's spheres exceed the probe's geoms by this
   ScanWorldParams world;
+  SensorFaults faults;  // none by default
+  // ≥ 0: the run ends at the first cycle after this time at which the task is complete (the campaign's
+  // episodes: nothing is left to happen once the scan is done and every event is over).
+  double end_when_complete_after_s = -1.0;
   std::vector<double> snapshot_times_s;  // pictures of the scene (scene_snapshot.hpp) at these times
 };
 

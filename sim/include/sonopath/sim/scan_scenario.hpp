@@ -51,8 +51,9 @@ struct ScanScenario {
   std::string description;
   double duration_s = 0;
   double patient_arrives_s = 0;  // absent (not yet seated) before
-  double sway_m = 0.008;         // the restless patient's sideways sway (7 s period); 0: none
-  bool breathes = true;          // the chest's 3 mm / 2 mm breathing (4 s period) moves the neck
+  double sway_m = 0.008;         // the restless patient's sideways sway; 0: none
+  double sway_period_s = 7.0;
+  bool breathes = true;  // the chest's 3 mm / 2 mm breathing (4 s period) moves the neck
   std::vector<HeadTurn> head_turns;
   std::vector<Tilt> tilts;
   std::vector<Sneeze> sneezes;

@@ -38,6 +38,7 @@ class VirtualKinect {
 
   const Eigen::Isometry3d& worldFromCamera() const { return world_from_camera_; }
   const perception::CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  const perception::RayTable& rays() const { return rays_; }
 
   // A camera at `eye` looking at `target`, Kinect axes (+X right, +Y down, +Z forward), world z up.
   static Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);

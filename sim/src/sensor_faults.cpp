@@ -1,0 +1,91 @@
+#include "sonopath/sim/sensor_faults.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sonopath/perception/ray_table.hpp"
+
+namespace sonopath::sim {
+
+namespace {
+
+constexpr double kWalkerHalfWidth_m = 0.20, kWalkerHalfDepth_m = 0.12;
+// Where a walker is across the view (camera x) at time t: from 0.8 m left to 0.8 m right.
+double walkerX(const Walker& w, double t) {
+  const double s = (t - w.when.start_s) / std::max(1e-9, w.when.end_s - w.when.start_s);
+  return -0.8 + 1.6 * s;
+}
+
+}  // namespace
+
+bool SensorFaults::cameraDark(double t) const {
+  return std::any_of(camera_blackouts.begin(), camera_blackouts.end(),
+                     [t](const Interval& i) { return i.contains(t); });
+}
+
+double SensorFaults::deliveredAt(double due_s) const {
+  double at = due_s;
+  for (const auto& s : perception_stalls)
+    if (s.contains(at)) at = s.end_s;
+  return at;
+}
+
+void SensorFaults::corrupt(control::RobotState& s, std::mt19937_64& rng) const {
+  const double t = s.time_s;
+  for (const auto& d : bias_drifts)
+    s.wrench_ext_base.head<3>() +=
+        d.rate_N_per_s * std::clamp(t - d.when.start_s, 0.0, d.when.end_s - d.when.start_s);
+  for (const auto& g : wrench_glitches) {
+    // Cycle k of the glitch covers [at + k ms, at + (k + 1) ms).
+    if (t < g.at_s || t >= g.at_s + 1e-3 * g.cycles - 1e-9) continue;
+    if (g.non_finite)
+      s.wrench_ext_base.setConstant(std::numeric_limits<double>::quiet_NaN());
+    else
+      s.wrench_ext_base.head<3>() += g.force_N;
+  }
+  if (joint_velocity_noise_rad_s > 0) {
+    std::normal_distribution<double> gauss(0.0, joint_velocity_noise_rad_s);
+    for (int i = 0; i < s.dq.size(); ++i) s.dq[i] += gauss(rng);
+  }
+}
+
+void SensorFaults::corrupt(perception::RecordingFrame& f, double t, double previous_s, int patient_body_id,
+                           const perception::RayTable& rays) const {
+  for (auto& body : f.bodies) {
+    if (body.id != patient_body_id) continue;
+    for (const auto& o : joint_outliers)
+      if (o.at_s > previous_s && o.at_s <= t) body.joints_m[static_cast<std::size_t>(o.joint)] += o.offset_m;
+  }
+  for (const auto& w : walkers) {
+    if (!w.when.contains(t)) continue;
+    const double x = walkerX(w, t), z = w.distance_m;
+    // Its skeleton: the patient's shape, centred in the walker's torso.
+    for (const auto& body : f.bodies) {
+      if (body.id != patient_body_id) continue;
+      perception::Body walker = body;
+      walker.id = kWalkerBodyId;
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (const auto& p : body.joints_m) centre += p;
+      centre /= static_cast<double>(body.joints_m.size());
+      const Eigen::Vector3d shift = Eigen::Vector3d(x, centre.y(), z + kWalkerHalfDepth_m) - centre;
+      for (auto& p : walker.joints_m) p += shift;
+      f.bodies.push_back(walker);
+      break;
+    }
+    if (f.depth_mm.empty()) continue;
+    // Its depth: an elliptic torso across the whole height of the view, in front of whatever is behind it.
+    for (int v = 0; v < rays.height(); ++v)
+      for (int u = 0; u < rays.width(); ++u) {
+        if (!rays.valid(u, v)) continue;
+        const double across = (rays.ray(u, v).x() * z - x) / kWalkerHalfWidth_m;
+        if (std::abs(across) >= 1.0) continue;
+        const double depth_m = z - kWalkerHalfDepth_m * std::sqrt(1.0 - across * across);
+        auto& d = f.depth_mm.at<std::uint16_t>(v, u);
+        const auto mm = static_cast<std::uint16_t>(std::lround(depth_m * 1000.0));
+        if (d == 0 || d > mm) d = mm;
+      }
+  }
+}
+
+}  // namespace sonopath::sim

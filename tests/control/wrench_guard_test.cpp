@@ -1,0 +1,61 @@
+#include "sonopath/control/wrench_guard.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+using namespace sonopath;
+using control::WrenchGuard;
+using Vector6d = WrenchGuard::Vector6d;
+
+namespace {
+
+Vector6d force(double x_N) {
+  Vector6d w = Vector6d::Zero();
+  w[0] = x_N;
+  return w;
+}
+
+}  // namespace
+
+TEST(WrenchGuard, PlausibleSamplesPassUnchanged) {
+  WrenchGuard guard{control::SafetyLimits{}};
+  Vector6d out;
+  EXPECT_EQ(guard.filter(force(12.0), out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(out, force(12.0));
+  Vector6d torque = Vector6d::Zero();
+  torque[4] = 3.9;
+  EXPECT_EQ(guard.filter(torque, out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(out, torque);
+}
+
+// A dropped packet and a spike are bridged by the last plausible sample for hold_cycles cycles; a longer run
+// is passed on as it is (the controller then stops), and a plausible sample ends the hold.
+TEST(WrenchGuard, HoldsImplausibleSamplesForHoldCyclesOnly) {
+  control::SafetyLimits limits;
+  limits.wrench_hold_cycles = 3;
+  WrenchGuard guard(limits);
+  Vector6d out;
+  guard.filter(force(10.0), out);
+  const Vector6d nan = Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(guard.filter(k == 1 ? force(80.0) : nan, out), WrenchGuard::Status::Held) << k;
+    EXPECT_EQ(out, force(10.0)) << k;
+  }
+  EXPECT_EQ(guard.filter(force(80.0), out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(out, force(80.0));
+  EXPECT_EQ(guard.filter(nan, out), WrenchGuard::Status::Passed);
+  EXPECT_FALSE(out.allFinite());
+  EXPECT_EQ(guard.filter(force(11.0), out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(guard.filter(nan, out), WrenchGuard::Status::Held);  // a fresh run is bridged again
+  EXPECT_EQ(out, force(11.0));
+}
+
+TEST(WrenchGuard, ZeroHoldCyclesPassesEverything) {
+  control::SafetyLimits limits;
+  limits.wrench_hold_cycles = 0;
+  WrenchGuard guard(limits);
+  Vector6d out;
+  EXPECT_EQ(guard.filter(force(31.0), out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(out, force(31.0));
+}
