@@ -20,6 +20,26 @@ set(SONOPATH_SANITIZE "" CACHE STRING "Build everything with -fsanitize=<this> (
 if(SONOPATH_SANITIZE)
   add_compile_options(-fsanitize=${SONOPATH_SANITIZE} -g -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${SONOPATH_SANITIZE})
+  if(SONOPATH_SANITIZE MATCHES "undefined")
+    # Undefined behaviour fails the test that meets it instead of printing and going on.
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  if(SONOPATH_SANITIZE MATCHES "address")
+    # Eigen assumes malloc is 16-byte aligned except under __SANITIZE_ADDRESS__, where it over-allocates and
+    # stores an offset instead. Debian's PCL was built without ASan, so an Eigen object allocated on one side
+    # and freed on the other (pcl::MLSResult in MovingLeastSquares) is a bad free. glibc's malloc (and ASan's)
+    # is 16-byte aligned: tell Eigen so in the sanitizer build too. Any flag that changes Eigen's alignment
+    # (EIGEN_MAX_ALIGN_BYTES, -march) makes the same mismatch with Debian's PCL.
+    add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
+endif()
+# libFuzzer targets (tests/fuzz): clang only, in a sanitizer build; every library gets the fuzzer's coverage.
+option(SONOPATH_BUILD_FUZZERS "Build the libFuzzer targets (clang, with SONOPATH_SANITIZE)" OFF)
+if(SONOPATH_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SONOPATH_BUILD_FUZZERS needs clang (libFuzzer): CXX=clang++ CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -42,6 +62,9 @@ endif()
 if(SONOPATH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SONOPATH_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(SonopathInstall)

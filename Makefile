@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 SAMPLE := data/samples/restless
 
-.PHONY: deps build demo test tsan consumer sample clean
+.PHONY: deps build demo test tsan memcheck fuzz consumer sample clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -19,12 +19,38 @@ demo: build
 	$(BUILD)/apps/sonopath evaluate out/demo --truth $(SAMPLE)/ground_truth.json
 	$(BUILD)/apps/sonopath simulate --scenario carotid_restless --out out/demo/simulate
 
-# Every test, the threaded code under ThreadSanitizer, then a tiny project built against the installed
-# package (find_package(sonopath)).
+# Every test (the fault campaign on two MPI ranks among them), the real-time modules' tests under valgrind,
+# the threaded code under ThreadSanitizer, the parsers under libFuzzer, then a tiny project built against the
+# installed package (find_package(sonopath)).
 test: build
 	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure
+	$(MAKE) memcheck
 	$(MAKE) tsan
+	$(MAKE) fuzz
 	$(MAKE) consumer
+
+# valgrind memcheck on the 1 kHz modules' tests: no uninitialised value, invalid access or leak on the real-time
+# path. The two lock-free stress tests spin on each other, which valgrind's one-thread-at-a-time scheduling
+# turns into minutes; ThreadSanitizer runs them (make tsan).
+MEMCHECK := valgrind --tool=memcheck --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite -q
+memcheck: build
+	$(MEMCHECK) $(BUILD)/tests/navigation_tests --gtest_brief=1
+	$(MEMCHECK) $(BUILD)/tests/control_tests --gtest_brief=1 \
+	  --gtest_filter=-SpscRing.TwoThreadsLoseNothingAndKeepOrder:LatestValueBuffer.ConcurrentReadsAreNeverTornAndNeverGoBack
+	@echo "memcheck: 0 errors in navigation_tests and control_tests"
+
+# libFuzzer (clang) under ASan + UBSan: a build of the parsers' libraries with the fuzzer's coverage (at -O1,
+# libFuzzer's advice and a third of -O3's compile time for the Eigen-heavy files), then every target replays
+# its regressions and fuzzes FUZZ_SECONDS from its seeds (tests/fuzz/run.sh, docs/testing.md).
+FUZZ := $(BUILD)/fuzz
+FUZZ_SECONDS ?= 20
+FUZZERS := calibration recording_yaml body_tracking depth_png pcd ply mkv trajectory config
+fuzz: deps
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
+	  -DSONOPATH_SANITIZE=address,undefined -DSONOPATH_BUILD_FUZZERS=ON -DSONOPATH_BUILD_TESTS=OFF \
+	  -DSONOPATH_BUILD_APPS=OFF -DSONOPATH_BUILD_BENCHMARKS=OFF
+	cmake --build $(FUZZ) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZERS))
+	bash tests/fuzz/run.sh $(FUZZ) $(FUZZ_SECONDS) $(FUZZERS)
 
 # ThreadSanitizer: the buffer and ring stress tests, then a 20-s `live` run of the whole threaded system
 # (camera, perception, 1 kHz control, logger) built with -fsanitize=thread; any report fails it (exit 66) but

@@ -1,0 +1,26 @@
+# libFuzzer targets (docs/testing.md, "Fuzzing"): one per input file of a recording, plus the config. Built
+# by `make fuzz` with clang, ASan and UBSan; the libraries get libFuzzer's coverage (fuzzer-no-link, top level).
+set(SONOPATH_FUZZ_TEMPLATE ${CMAKE_CURRENT_SOURCE_DIR}/template)
+function(sonopath_fuzzer name file)
+  add_executable(fuzz_${name} recording_fuzzer.cpp)
+  target_compile_definitions(fuzz_${name} PRIVATE SONOPATH_FUZZ_FILE="${file}"
+    SONOPATH_FUZZ_TEMPLATE="${SONOPATH_FUZZ_TEMPLATE}")
+  target_link_libraries(fuzz_${name} PRIVATE sonopath::perception)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  sonopath_warnings(fuzz_${name})
+endfunction()
+sonopath_fuzzer(calibration calibration.json)
+sonopath_fuzzer(recording_yaml recording.yaml)
+sonopath_fuzzer(body_tracking body_tracking.json)
+sonopath_fuzzer(depth_png depth/000000.png)
+sonopath_fuzzer(pcd clouds/000000.pcd)
+sonopath_fuzzer(ply clouds/000000.ply)
+sonopath_fuzzer(mkv recording.mkv)
+sonopath_fuzzer(trajectory trajectory.json)
+
+add_executable(fuzz_config config_fuzzer.cpp)
+target_link_libraries(fuzz_config PRIVATE sonopath::perception sonopath::control sonopath::navigation)
+target_compile_options(fuzz_config PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer)
+sonopath_warnings(fuzz_config)
