@@ -4,7 +4,7 @@
 # crash, leak, sanitizer report or timeout fails the run; its input is left in BUILD/work/NAME/crash-* etc.
 # usage: run.sh BUILD SECONDS NAME...
 set -euo pipefail
-build=$1 seconds=$2
+build=$(cd "$1" && pwd) seconds=$2  # absolute: each target runs in its own work directory
 shift 2
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
