@@ -1,5 +1,6 @@
 #include "campaign_command.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <exception>

@@ -38,9 +38,9 @@ int simulateCommand(int argc, char** argv) {
   const std::string out = args.need("out");
   checkOutputDirectory(out);
   sim::ClosedLoopOptions o = closedLoopOptions(args);
+  if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
   if (auto e = args.get("episode-seed")) {
-    const double duration_s =
-        args.get("duration") ? toDuration(*args.get("duration"), "--duration") : sim::kEpisodeDuration_s;
+    const double duration_s = o.duration_s > 0.0 ? o.duration_s : sim::kEpisodeDuration_s;
     o = sim::episodeOptions(o, sim::drawEpisode(toSeed(*e, "--episode-seed")), duration_s);
   } else {
     try {
@@ -50,7 +50,6 @@ int simulateCommand(int argc, char** argv) {
     }
   }
   if (auto s = args.get("seed")) o.seed = toSeed(*s, "--seed");
-  if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
   for (double t : o.scenario.snapshot_times_s)
     if (t < (o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s)) o.snapshot_times_s.push_back(t);
   const auto control = control::ControllerParams::fromConfig(o.config);
