@@ -113,8 +113,13 @@ Navigator::Samples Navigator::sampleOutput(double time_s) const noexcept {
 void Navigator::rebaseModeOffset(double time_s, const Samples& before) noexcept {
   Samples raw;
   for (int i = 0; i < 3; ++i) raw[i] = rawPose(time_s + (i - 1) * kStep_s);
-  startOffset(mode_offset_, time_s, before, raw, p_.mode_blend_s);
-  update_offset_ = OffsetBlend();  // absorbed into the mode offset
+  // Both running offsets are absorbed into the new one, which therefore fades no faster than either would
+  // have: a path change being faded at the rate bounds (a 30° turn takes ≈ 2 s) must not be flung at the
+  // wrist in mode_blend_s because the task ended or the mode changed meanwhile.
+  const double duration_s =
+      std::max({p_.mode_blend_s, mode_offset_.remaining(time_s), update_offset_.remaining(time_s)});
+  startOffset(mode_offset_, time_s, before, raw, duration_s);
+  update_offset_ = OffsetBlend();
 }
 
 void Navigator::rebaseUpdateOffset(double time_s, const Samples& before) noexcept {

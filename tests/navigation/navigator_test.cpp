@@ -302,6 +302,41 @@ TEST(Navigator, LargePerceptionJumpsAreAbsorbedAtBoundedRates) {
   EXPECT_LT((nav.output().desired.position_m - target).norm(), 1e-3);  // arrived within 3 s
 }
 
+// The same jump 0.5 s before the end of the task: the end of the task (a switch of the raw reference)
+// starts while the jump is being faded, and the fade keeps its bounded rates through it.
+TEST(Navigator, AJumpBeingFadedKeepsItsRatesThroughTheEndOfTheTask) {
+  navigation::NavigationParams p;
+  p.trajectory_source = navigation::TrajectorySource::kPerFrame;
+  p.path_smoothing_s = 0.0;
+  Navigator nav(p);
+  constexpr double kFirm_N = 15.0;  // firm contact keeps it scanning at the path's ends, where a_p falls
+  auto u = neckUpdate(0.0);
+  Eigen::Vector3d x = pathPoint(*u, 0);
+  const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
+  double t = 0.0;
+  for (; t < 3.0; t += kDt) x = nav.step(at(t, x, q0, kFirm_N), republish(*u, t)).desired.position_m;
+  ASSERT_EQ(nav.output().mode, Mode::Scanning);
+  while (nav.output().progress_s < p.task_duration_s - 0.5) {
+    nav.step(at(t, nav.output().desired.position_m, nav.output().desired.orientation, kFirm_N),
+             republish(*u, t));
+    t += kDt;
+  }
+  for (int i = 0; i < 100; ++i)
+    u->path_orientation[i] =
+        Eigen::AngleAxisd(35.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()) * u->path_orientation[i];
+  double w_max = 0.0;
+  for (const double end = t + 5.0; t < end; t += kDt) {
+    const auto& out = nav.step(
+        at(t, nav.output().desired.position_m, nav.output().desired.orientation, kFirm_N), republish(*u, t));
+    ASSERT_EQ(out.mode, Mode::Scanning) << t;
+    w_max = std::max(w_max, out.desired.velocity.tail<3>().norm());
+  }
+  ASSERT_TRUE(nav.output().progress_complete);
+  EXPECT_LT(w_max, 1.1 * p.blend_max_turn_rate_rad_s);
+  const Eigen::Quaterniond last = u->frame_orientation * u->path_orientation[99];
+  EXPECT_LT(nav.output().desired.orientation.angularDistance(last), 1e-3);  // arrived, and held
+}
+
 // The path's poses are smoothed across updates: one outlier frame moves the reference by a fraction of its
 // error, not all of it.
 TEST(Navigator, PathSmoothingAttenuatesAnOutlierFrame) {

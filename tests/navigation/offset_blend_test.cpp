@@ -24,8 +24,9 @@ TEST(OffsetBlend, StartsWithTheGivenDerivativesAndEndsAtRest) {
   EXPECT_LT(d2(10.5 - 3 * h).norm(), 1e-2);
   EXPECT_TRUE(b.at(10.5).isZero());
   EXPECT_TRUE(b.at(11.0).isZero());
-  EXPECT_TRUE(b.active(10.49));
-  EXPECT_FALSE(b.active(10.5));
+  EXPECT_NEAR(b.remaining(10.2), 0.3, 1e-12);
+  EXPECT_EQ(b.remaining(10.5), 0.0);
+  EXPECT_EQ(b.remaining(11.0), 0.0);
 }
 
 TEST(OffsetBlend, APureOffsetDecaysMonotonically) {

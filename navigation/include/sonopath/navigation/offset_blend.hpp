@@ -6,6 +6,7 @@
 // keep their values. noexcept and allocation-free.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 
 namespace sonopath::navigation {
@@ -18,7 +19,8 @@ class OffsetBlend {
   void start(double start_s, const Vector6d& e, const Vector6d& de, const Vector6d& dde,
              double duration_s) noexcept;
   Vector6d at(double time_s) const noexcept;
-  bool active(double time_s) const noexcept { return time_s < start_s_ + duration_s_; }
+  // Time until the offset is gone (0 once it is).
+  double remaining(double time_s) const noexcept { return std::max(0.0, start_s_ + duration_s_ - time_s); }
 
  private:
   static std::array<Vector6d, 6> zero() noexcept {
