@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sonopath/core/random_vector.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
 
 namespace sonopath::sim {
@@ -37,7 +38,7 @@ ClinicCamera::ClinicCamera(const ScanWorld& world, const perception::CameraIntri
 perception::RecordingFrame ClinicCamera::capture(const ScanWorld& world, const PeoplePose& people,
                                                  std::mt19937_64& rng, int index, double time_s) {
   const auto jitter = [&](perception::Body b) {
-    for (auto& p : b.joints_m) p += joint_noise_m_ * Eigen::Vector3d(gauss_(rng), gauss_(rng), gauss_(rng));
+    for (auto& p : b.joints_m) p += joint_noise_m_ * core::randomVector3(gauss_, rng);
     return b;
   };
   perception::RecordingFrame f;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sonopath/control/inverse_kinematics.hpp"
+#include "sonopath/core/random_vector.hpp"
 #include "sonopath/sim/arm_mjcf.hpp"
 
 namespace sonopath::sim {
@@ -187,7 +188,7 @@ control::RobotState ScanWorld::robotState(double time_s) {
 
   std::normal_distribution<double> gauss(0.0, 1.0);
   const auto noise = [&](double sigma) -> Eigen::Vector3d {
-    return sigma * Eigen::Vector3d(gauss(rng_), gauss(rng_), gauss(rng_));
+    return sigma * core::randomVector3(gauss, rng_);
   };
   const Eigen::Vector3d f_flange = r * (vec(d->sensordata + force_adr_) + params_.sensor.force_bias_N +
                                         noise(params_.sensor.force_noise_N));

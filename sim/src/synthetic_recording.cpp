@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
+#include "sonopath/core/random_vector.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/input_error.hpp"
@@ -43,7 +44,7 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   const auto jitter = [&](perception::Body b) {
-    for (auto& p : b.joints_m) p += o.joint_noise_m * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+    for (auto& p : b.joints_m) p += o.joint_noise_m * core::randomVector3(gauss, rng);
     return b;
   };
 

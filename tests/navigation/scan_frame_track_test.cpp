@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "sonopath/core/random_vector.hpp"
 #include "sonopath/core/so3.hpp"
 
 using namespace sonopath;
@@ -46,8 +47,8 @@ TEST(ScanFrameTrack, AttenuatesFrameToFrameJitter) {
   int count = 0;
   for (int k = 0; k < 300; ++k) {
     const double t = k / 30.0;
-    const Eigen::Vector3d rot = (2.0 * M_PI / 180.0) * Eigen::Vector3d(n(rng), n(rng), n(rng));
-    const FramePose noisy{still.origin_m + 0.003 * Eigen::Vector3d(n(rng), n(rng), n(rng)),
+    const Eigen::Vector3d rot = (2.0 * M_PI / 180.0) * core::randomVector3(n, rng);
+    const FramePose noisy{still.origin_m + 0.003 * core::randomVector3(n, rng),
                           core::quaternionFromRotationVector(rot) * still.orientation};
     ASSERT_TRUE(track.accept(t, noisy));
     if (k < 30) continue;  // settled

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "sonopath/core/random_vector.hpp"
 #include "sonopath/perception/neck_cylinder.hpp"
 
 using namespace sonopath;
@@ -118,9 +119,10 @@ TEST(NeckCylinder, OutliersDoNotMoveTheFit) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-0.02, 0.02);
   const Eigen::Vector3d hand = neck.centre + 0.04 * neck.axis - 0.09 * neck.centre.normalized();
-  for (int i = 0; i < 200; ++i)
-    cloud.emplace_back(static_cast<float>(hand.x() + u(rng)), static_cast<float>(hand.y() + u(rng)),
-                       static_cast<float>(hand.z() + u(rng)));
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d p = hand + sonopath::core::randomVector3(u, rng);
+    cloud.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+  }
   CylinderFit fit(config());
   CylinderMiss miss = CylinderMiss::kNone;
   const auto c = fit.fit(cloud, guessFor(neck), &miss);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "sonopath/core/random_vector.hpp"
+
 using namespace sonopath::perception;
 
 namespace {
@@ -36,7 +38,7 @@ Body torso(const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity()) {
 
 void jitter(Body& b, std::mt19937& rng) {
   std::normal_distribution<double> g(0.0, kNoise_m);
-  for (auto& p : b.joints_m) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
+  for (auto& p : b.joints_m) p += sonopath::core::randomVector3(g, rng);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <functional>
 #include <random>
 
+#include "sonopath/core/random_vector.hpp"
+
 using namespace sonopath;
 using perception::ScanFrameAnchor;
 
@@ -40,7 +42,7 @@ std::vector<Eigen::Vector3d> skinOf(const core::ScanFrame& truth, std::mt19937& 
     skin.push_back(hidden && hidden(i)
                        ? Eigen::Vector3d::Constant(NAN)
                        : Eigen::Vector3d(truth.toParent({x, kDepth_m - 0.07 * (x - 0.01), 0.0}) +
-                                         Eigen::Vector3d(g(rng), g(rng), g(rng))));
+                                         core::randomVector3(g, rng)));
   }
   return skin;
 }
@@ -101,7 +103,7 @@ std::vector<Eigen::Vector3d> wanderingOrigin(const Eigen::Vector3d& o, int frame
   const double a = std::exp(-1.0 / (kRate_hz * 0.3)), sigma_m = 0.003;
   std::vector<Eigen::Vector3d> w(1, Eigen::Vector3d::Zero());
   for (int k = 1; k < frames; ++k)
-    w.push_back(a * w.back() + std::sqrt(1 - a * a) * sigma_m * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+    w.push_back(a * w.back() + std::sqrt(1 - a * a) * sigma_m * core::randomVector3(g, rng));
   for (auto& p : w) p += o;
   return w;
 }

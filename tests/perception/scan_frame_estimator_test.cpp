@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "sonopath/core/random_vector.hpp"
+
 using namespace sonopath::perception;
 
 namespace {
@@ -74,7 +76,7 @@ namespace {
 Body jittered(const Body& b, std::mt19937& rng, double sigma) {
   std::normal_distribution<double> g(0.0, sigma);
   Body out = b;
-  for (auto& p : out.joints_m) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
+  for (auto& p : out.joints_m) p += sonopath::core::randomVector3(g, rng);
   return out;
 }
 
