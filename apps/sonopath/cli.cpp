@@ -115,8 +115,11 @@ std::string dataDir() {
 }
 
 core::ConfigTree loadConfig(const Args& args) {
-  auto tree = core::ConfigTree::fromFile(args.get("config").value_or(dataDir() + "/config/default.yaml"));
+  const std::string defaults = dataDir() + "/config/default.yaml";
+  auto tree = core::ConfigTree::fromFile(args.get("config").value_or(defaults));
   for (const auto& s : args.sets) tree.applyOverride(s);
+  // default.yaml names every key there is: a key it lacks is a typo, not a silently ignored setting.
+  tree.checkKeysAgainst(core::ConfigTree::fromFile(defaults));
   return tree;
 }
 

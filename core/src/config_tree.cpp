@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -27,9 +28,9 @@ std::vector<std::string> splitKey(const std::string& dotted) {
   return parts;
 }
 
-// Read-only walk; returns an undefined node when a component is missing. yaml-cpp's operator= assigns
-// through a node handle, so the walk rebinds with reset().
-YAML::Node lookup(const YAML::Node& root, const std::string& dotted) {
+// Read-only walk; returns an undefined node when a component is missing or the value is null. yaml-cpp's
+// operator= assigns through a node handle, so the walk rebinds with reset().
+YAML::Node lookup(const YAML::Node& root, const std::string& dotted, bool null_is_unset = true) {
   YAML::Node node;
   node.reset(root);
   for (const auto& part : splitKey(dotted)) {
@@ -38,7 +39,8 @@ YAML::Node lookup(const YAML::Node& root, const std::string& dotted) {
     if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
     node.reset(child);
   }
-  return node;
+  // `key: ~` names a key and leaves it unset (default.yaml lists optional keys so).
+  return null_is_unset && node.IsNull() ? YAML::Node(YAML::NodeType::Undefined) : node;
 }
 
 }  // namespace
@@ -94,7 +96,7 @@ ConfigTree ConfigTree::fromFile(const std::string& path) {
 void ConfigTree::applyOverride(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ConfigError("override '" + assignment + "' is not of the form key=value");
+    throw ConfigError("--set " + assignment + ": not of the form key=value");
   const auto parts = splitKey(assignment.substr(0, eq));
   YAML::Node value;
   try {
@@ -124,6 +126,52 @@ std::string ConfigTree::sourceOfAny(const std::vector<std::string>& keys) const 
     for (const auto& key : keys)
       if (within(key, o->first)) return "--set " + o->second;
   return source_;
+}
+
+namespace {
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+void dottedKeys(const YAML::Node& map, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& kv : map) {
+    const std::string key = prefix + kv.first.as<std::string>();
+    out.push_back(key);
+    if (kv.second.IsMap()) dottedKeys(kv.second, key + ".", out);
+  }
+}
+
+}  // namespace
+
+void ConfigTree::checkKeysAgainst(const ConfigTree& schema) const {
+  std::vector<std::string> mine, known;
+  dottedKeys(impl_->root, "", mine);
+  dottedKeys(schema.impl_->root, "", known);
+  for (const auto& key : mine) {
+    const YAML::Node expected = lookup(schema.impl_->root, key, false);
+    if (expected.IsDefined()) {
+      if (!expected.IsMap() && lookup(impl_->root, key).IsMap())
+        throw ConfigError(sourceOf(key) + ": '" + key + "' takes a value, not a section");
+      continue;
+    }
+    const auto nearest = std::min_element(known.begin(), known.end(), [&](const auto& a, const auto& b) {
+      return editDistance(key, a) < editDistance(key, b);
+    });
+    throw ConfigError(sourceOf(key) + ": unknown key '" + key + "'" +
+                      (nearest == known.end() ? "" : " (did you mean '" + *nearest + "'?)"));
+  }
 }
 
 bool ConfigTree::has(const std::string& dotted_key) const {

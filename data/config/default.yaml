@@ -64,8 +64,10 @@ control:
                                        #   (a dropped packet or a spike is not a collision; docs/control.md)
 
 perception:
-  # method: reference   # reference (PCL MLS + CGAL slice, the paper's) or fast (scan_line_fit.hpp);
-  #                     # `process` runs reference unless set, `simulate` runs fast unless set
+  method: ~             # reference (PCL MLS + CGAL slice, the paper's) or fast (scan_line_fit.hpp);
+                        #   unset (~): `process` runs reference, `simulate` runs fast
+  scan_region_m: ~      # [x, y, z], camera frame: without recording.yaml's patient_body_id, the patient is
+                        #   the body whose NECK is nearest it; unset (~): nearest the optical axis
   artery_angle_rad: 1.0471975511965976   # α_artery = π/3
   scan_frame:           # the frame's estimate from skeleton and neck cylinder, with its uncertainty
     joint_noise_m: 0.010          # skeleton joint noise per axis (1σ): the skeleton measurements' weight

@@ -97,3 +97,33 @@ TEST(ConfigTree, VectorsOfThreeAndNonNegativeNumbers) {
   EXPECT_DOUBLE_EQ(t.getNonNegative("z", 1.0), 0.0);
   EXPECT_THROW(t.getNonNegative("n", 1.0), ConfigError);
 }
+
+// Keys are checked against a schema (the CLI's is default.yaml): a typo in a file or an override is an error
+// naming where it came from and the nearest known key; a section where a value belongs is one too.
+TEST(ConfigTree, UnknownKeysAreErrorsWithTheNearestKnownKey) {
+  const auto schema = ConfigTree::fromString(
+      "mls:\n  search_radius_m: 0.02\n  polynomial_order: 2\nn: 3\nmethod: ~\n", "schema");
+  const auto message = [&](const ConfigTree& t) -> std::string {
+    try {
+      t.checkKeysAgainst(schema);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  auto ok = ConfigTree::fromString("mls:\n  search_radius_m: 0.03\n", "user.yaml");
+  ok.applyOverride("n=4");
+  ok.applyOverride("method=fast");  // a key the schema lists unset (~) is known
+  EXPECT_EQ(message(ok), "");
+  EXPECT_FALSE(schema.has("method"));
+  EXPECT_EQ(schema.getString("method", "reference"), "reference");
+  EXPECT_EQ(message(ConfigTree::fromString("mls:\n  serach_radius_m: 0.03\n", "user.yaml")),
+            "user.yaml: unknown key 'mls.serach_radius_m' (did you mean 'mls.search_radius_m'?)");
+  auto typo = ok;
+  typo.applyOverride("mls.polynomial_ordr=3");
+  EXPECT_EQ(message(typo),
+            "--set mls.polynomial_ordr=3: unknown key 'mls.polynomial_ordr' (did you mean "
+            "'mls.polynomial_order'?)");
+  EXPECT_EQ(message(ConfigTree::fromString("n:\n  a: 1\n", "user.yaml")),
+            "user.yaml: 'n' takes a value, not a section");
+}

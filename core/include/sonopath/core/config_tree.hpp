@@ -1,6 +1,7 @@
 #pragma once
 // One YAML configuration for the whole system, with command-line overrides ("a.b.c=value").
 // Set-up code only: lookups throw ConfigError naming the source file, the key and the offending value.
+// `key: ~` (null) names a key and leaves it unset: lookups fall back to their default.
 
 #include <Eigen/Core>
 #include <memory>
@@ -30,6 +31,10 @@ class ConfigTree {
 
   // "perception.mls.search_radius_m=0.02"; the value is parsed as YAML (so lists "[1,2,3]" work).
   void applyOverride(const std::string& assignment);
+
+  // Every key of this tree (its file's and its overrides') is one that `schema` has — a section where the
+  // schema has a section — or ConfigError naming the key, where it came from and the schema's nearest key.
+  void checkKeysAgainst(const ConfigTree& schema) const;
 
   bool has(const std::string& dotted_key) const;
   double getDouble(const std::string& dotted_key, double fallback) const;
