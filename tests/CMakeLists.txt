@@ -73,6 +73,21 @@ target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generat
 target_link_libraries(cli_tests PRIVATE sonopath::perception opencv_imgcodecs nlohmann_json::nlohmann_json GTest::gtest)
 sonopath_warnings(cli_tests)
 gtest_discover_tests(cli_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+if(SONOPATH_SANITIZE)  # no sonopath-bench there (apps/CMakeLists.txt): its tests skip
+  target_compile_definitions(cli_tests PRIVATE SONOPATH_SANITIZED)
+endif()
+
+# Every family of bad input, one case each: exit 2, the culprit named, nothing written; docs/bad-inputs.md is
+# generated from it.
+find_package(ZLIB REQUIRED)
+add_executable(bad_input_tests apps/bad_input_test.cpp support/k4a_mkv_writer.cpp support/recording_fixture.cpp
+  support/run_command.cpp)
+target_include_directories(bad_input_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_include_directories(bad_input_tests SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
+target_link_libraries(bad_input_tests PRIVATE sonopath::perception opencv_imgcodecs ZLIB::ZLIB nlohmann_json::nlohmann_json
+  ${SONOPATH_FFMPEG_LINK_LIBRARIES} GTest::gtest)
+sonopath_warnings(bad_input_tests)
+gtest_discover_tests(bad_input_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # `sonopath live`: runs in wall-clock time with three busy threads, so each has the machine to itself
 # (PROCESSORS 2 of `make test`'s -j 2). The fault tests share one run, so they are one CTest test.

@@ -10,16 +10,19 @@
 
 #include "mode_colours.hpp"
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/output_file.hpp"
 
 namespace sonopath::apps {
 
-void drawCampaign(const std::string& path, const std::vector<sim::EpisodeOutcome>& outcomes,
-                  double duration_s, const std::string& title) {
+namespace {
+
+bool plot(const std::string& file, const std::vector<sim::EpisodeOutcome>& outcomes, double duration_s,
+          const std::string& title) {
   if (outcomes.empty()) throw std::invalid_argument("campaign picture: no episodes to draw");
   const auto n = static_cast<double>(outcomes.size());
   auto p = std::make_unique<plstream>();
   p->sdev("pngcairo");
-  p->sfnam(path.c_str());
+  p->sfnam(file.c_str());
   const int height = std::clamp(200 + 6 * static_cast<int>(outcomes.size()), 500, 2400);
   p->spage(0, 0, 1400, height, 0, 0);
   setColours(*p);
@@ -53,8 +56,20 @@ void drawCampaign(const std::string& path, const std::vector<sim::EpisodeOutcome
   p->mtex("t", 2.6, 0.5, 0.5, title.c_str());
   p->mtex("t", 1.0, 0.5, 0.5,
           "green waiting, yellow recovery, red scanning, blue human-guided; red mark: failed, x: stop");
-  p.reset();  // closes and writes the file
-  if (!std::filesystem::exists(path)) throw perception::InputError(path + ": PLplot wrote nothing");
+  p.reset();                             // closes and writes the file
+  return std::filesystem::exists(file);  // PLplot reports no error of its own
+}
+
+}  // namespace
+
+void drawCampaign(const std::string& path, const std::vector<sim::EpisodeOutcome>& outcomes,
+                  double duration_s, const std::string& title) {
+  // PLplot exits the process when it cannot open its file: the folder is checked first.
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw perception::InputError(path + ": the directory does not exist");
+  perception::writeOutputFile(path, "picture",
+                              [&](const std::string& f) { return plot(f, outcomes, duration_s, title); });
 }
 
 }  // namespace sonopath::apps

@@ -11,6 +11,7 @@
 #include "sonopath/perception/colour_registration.hpp"
 #include "sonopath/perception/depth_points.hpp"
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/output_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -20,8 +21,9 @@ namespace {
 
 template <typename Point>
 void save(const std::string& out, bool ply, const pcl::PointCloud<Point>& cloud) {
-  const int rc = ply ? pcl::io::savePLYFileBinary(out, cloud) : pcl::io::savePCDFileBinary(out, cloud);
-  if (rc < 0) throw perception::InputError(out + ": cannot write the point cloud");
+  perception::writeOutputFile(out, "the point cloud", [&](const std::string& p) {
+    return (ply ? pcl::io::savePLYFileBinary(p, cloud) : pcl::io::savePCDFileBinary(p, cloud)) >= 0;
+  });
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "sonopath/perception/depth_points.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/output_file.hpp"
 
 namespace sonopath::apps {
 
@@ -20,7 +20,7 @@ const cv::Scalar kWhite(255, 255, 255), kRed(40, 40, 230), kGreen(60, 200, 60), 
 const cv::Scalar kYellow(0, 220, 255), kMagenta(220, 60, 220), kOrange(0, 140, 255), kGrey(150, 150, 150);
 
 void save(const std::string& path, const cv::Mat& img) {
-  if (!cv::imwrite(path, img)) throw perception::InputError(path + ": cannot write picture");
+  perception::writeOutputFile(path, "picture", [&](const std::string& p) { return cv::imwrite(p, img); });
 }
 
 void label(cv::Mat& img, const std::string& text, cv::Point at, double scale = 0.5,

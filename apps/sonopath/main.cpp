@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <opencv2/core/mat.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -111,9 +112,7 @@ int process(int argc, char** argv) {
   if (args.positional.size() != 1) throw UsageError("process takes one RECORDING");
   const std::string out = args.need("out");
   checkOutputDirectory(out);
-  const std::string config_path = args.get("config").value_or(dataDir() + "/config/default.yaml");
-  auto tree = core::ConfigTree::fromFile(config_path);
-  for (const auto& s : args.sets) tree.applyOverride(s);
+  const auto tree = loadConfig(args);
   const auto config = perception::PerceptionConfig::fromConfig(tree);
 
   const auto recording = perception::openRecording(args.positional[0], args.get("bodies"));
@@ -154,6 +153,14 @@ int process(int argc, char** argv) {
         },
         [&](int done, int all) { bar.update(done, all); });
   }
+  // The colour picture's image is read before anything is written: a broken one leaves no output behind.
+  cv::Mat colour_image;
+  if (shown && recording->colourStream()) {
+    colour_image = recording->colourImage(shown_frame->index);
+    if (colour_image.empty())
+      std::cerr << "sonopath: note: frame " << shown_frame->index
+                << "'s capture has no colour image: no colour_overlay.png\n";
+  }
   createOutputDirectory(out);
   perception::writeTrajectoryJson((fs::path(out) / "trajectory.json").string(), trajectories);
   const int valid = static_cast<int>(
@@ -171,7 +178,7 @@ int process(int argc, char** argv) {
                               {"trajectory", median(traj)}}},
                             {"invalid_reasons", reasons},
                             {"smoothing", causal ? "causal" : "whole_recording"},
-                            {"config", config_path},
+                            {"config", tree.source()},
                             {"overrides", args.sets}};
   writeText(fs::path(out) / "summary.json", summary.dump(2));
 
@@ -181,15 +188,10 @@ int process(int argc, char** argv) {
     apps::drawNeckCloud((fs::path(out) / "neck_cloud.png").string(), *shown);
     apps::drawTrajectoriesOverTime((fs::path(out) / "trajectories_over_time.png").string(), trajectories,
                                    *shown, intrinsics);
-    if (const auto& colour = recording->colourStream()) {
-      const auto image = recording->colourImage(shown_frame->index);
-      if (image.empty())
-        std::cerr << "sonopath: note: frame " << shown_frame->index
-                  << "'s capture has no colour image: no colour_overlay.png\n";
-      else
-        apps::drawColourOverlay((fs::path(out) / "colour_overlay.png").string(), image, *shown_frame, *shown,
-                                *colour, perception::RayTable(intrinsics));
-      colour_drawn = !image.empty();
+    if (!colour_image.empty()) {
+      apps::drawColourOverlay((fs::path(out) / "colour_overlay.png").string(), colour_image, *shown_frame,
+                              *shown, *recording->colourStream(), perception::RayTable(intrinsics));
+      colour_drawn = true;
     }
   }
   std::cout << valid << " of " << n << " frames valid; median " << median(total) << " ms per frame; wrote "

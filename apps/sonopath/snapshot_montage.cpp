@@ -4,7 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/output_file.hpp"
 
 namespace sonopath::apps {
 
@@ -27,7 +27,7 @@ void drawSnapshots(const std::string& path, const std::vector<sim::Snapshot>& sn
     cv::putText(out, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.8, cv::Scalar(20, 20, 20), 2, cv::LINE_AA);
     cv::rectangle(out, where, cv::Scalar(90, 90, 90), 1);
   }
-  if (!cv::imwrite(path, out)) throw perception::InputError(path + ": cannot write");
+  perception::writeOutputFile(path, "picture", [&](const std::string& p) { return cv::imwrite(p, out); });
 }
 
 }  // namespace sonopath::apps

@@ -10,6 +10,7 @@
 
 #include "mode_colours.hpp"
 #include "sonopath/perception/input_error.hpp"
+#include "sonopath/perception/output_file.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
 
 namespace sonopath::apps {
@@ -22,10 +23,8 @@ struct Series {
   int colour;
 };
 
-}  // namespace
-
-void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cycles, double k_g,
-                  const std::string& title) {
+bool plot(const std::string& file, const std::vector<sim::CycleLog>& cycles, double k_g,
+          const std::string& title) {
   if (cycles.empty()) throw std::invalid_argument("timeline: no cycles to draw");
   // Every 10th cycle (100 Hz) is plenty for the eye.
   std::vector<const sim::CycleLog*> rows;
@@ -58,12 +57,9 @@ void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cyc
       {"#u#fiE#fn#df#dz#u [N]", {{"", [](const sim::CycleLog& c) { return c.fz_N; }, kBlack}}, 1.0, 0.0},
   };
 
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty() && !std::filesystem::exists(parent))
-    throw perception::InputError(path + ": the directory does not exist");
   auto p = std::make_unique<plstream>();
   p->sdev("pngcairo");
-  p->sfnam(path.c_str());
+  p->sfnam(file.c_str());
   p->spage(0, 0, 1400, 1900, 0, 0);
   setColours(*p);
   p->init();
@@ -113,8 +109,20 @@ void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cyc
     }
   }
   p->mtex("b", 3.0, 0.5, 0.5, "time [s]");
-  p.reset();  // closes and writes the file
-  if (!std::filesystem::exists(path)) throw perception::InputError(path + ": PLplot wrote nothing");
+  p.reset();                             // closes and writes the file
+  return std::filesystem::exists(file);  // PLplot reports no error of its own
+}
+
+}  // namespace
+
+void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cycles, double k_g,
+                  const std::string& title) {
+  // PLplot exits the process when it cannot open its file: the folder is checked first.
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw perception::InputError(path + ": the directory does not exist");
+  perception::writeOutputFile(path, "picture",
+                              [&](const std::string& f) { return plot(f, cycles, k_g, title); });
 }
 
 }  // namespace sonopath::apps

@@ -1,7 +1,10 @@
 #include "sonopath/perception/output_file.hpp"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "sonopath/perception/input_error.hpp"
 
@@ -20,16 +23,26 @@ bool writeAll(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-void writeOutputFile(const std::string& path, const std::string& text, const std::string& what) {
+void writeOutputFile(const std::string& path, const std::string& what,
+                     const std::function<bool(const std::string&)>& write) {
   std::error_code ec;
   const auto status = fs::status(path, ec);
   if (fs::is_directory(status)) throw InputError(path + ": cannot write " + what + " (it is a directory)");
+  const fs::path target(path);
   if (fs::exists(status) && !fs::is_regular_file(status)) {
-    if (!writeAll(path, text)) throw InputError(path + ": cannot write " + what);
+    // A device: the writer's file goes to the temporary folder and is copied over with checked writes,
+    // since some writers (PCL's) do not check their own.
+    const fs::path staged = fs::temp_directory_path() /
+                            (".part-" + std::to_string(::getpid()) + "-" + target.filename().string());
+    const bool staged_ok = write(staged.string());
+    std::ifstream in(staged, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    fs::remove(staged, ec);
+    if (!staged_ok || !writeAll(path, bytes)) throw InputError(path + ": cannot write " + what);
     return;
   }
-  const std::string part = path + ".part";
-  if (!writeAll(part, text)) {
+  const std::string part = (target.parent_path() / (".part-" + target.filename().string())).string();
+  if (!write(part)) {
     fs::remove(part, ec);
     throw InputError(path + ": cannot write " + what);
   }
@@ -39,6 +52,10 @@ void writeOutputFile(const std::string& path, const std::string& text, const std
     fs::remove(part, ec);
     throw InputError(path + ": cannot write " + what + " (" + why + ")");
   }
+}
+
+void writeOutputFile(const std::string& path, const std::string& text, const std::string& what) {
+  writeOutputFile(path, what, [&](const std::string& p) { return writeAll(p, text); });
 }
 
 }  // namespace sonopath::perception

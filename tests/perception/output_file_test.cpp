@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "recording_fixture.hpp"
 #include "sonopath/perception/input_error.hpp"
@@ -52,4 +53,37 @@ TEST(OutputFile, AMissingFolderOrADirectoryIsAnErrorAndWritesNothing) {
   EXPECT_EQ(failure(dir.path().string(), "x"),
             dir.path().string() + ": cannot write test file (it is a directory)");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 0);
+}
+
+// A file another library writes (a picture, a cloud): the writer sees a temporary name that keeps the
+// extension (such writers pick the format by it), and onto a device the bytes go through the checked writes,
+// so a writer that ignores its own failures (PCL's) still gets a full disk reported.
+TEST(OutputFile, AnotherWritersFileKeepsItsExtensionAndAFullDiskIsStillAnError) {
+  TempDir dir;
+  const auto file = dir.path() / "picture.png";
+  std::string seen;
+  writeOutputFile(file.string(), "picture", [&](const std::string& p) {
+    seen = p;
+    std::ofstream(p) << "png";
+    return true;
+  });
+  EXPECT_EQ(fs::path(seen).extension(), ".png");
+  EXPECT_NE(seen, file.string());
+  EXPECT_EQ(readText(file), "png");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+  const auto careless = [](const std::string& p) {
+    std::ofstream(p) << std::string(1 << 16, 'x');
+    return true;  // never checks
+  };
+  try {
+    writeOutputFile("/dev/full", "picture", careless);
+    ADD_FAILURE() << "no error for a full disk";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/dev/full: cannot write picture");
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  EXPECT_THROW(writeOutputFile(file.string(), "picture", [](const std::string&) { return false; }),
+               InputError);
+  EXPECT_EQ(readText(file), "png");  // a failed write leaves the old file as it was
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
 }

@@ -74,7 +74,7 @@ void writeK4aMkv(const std::string& path, const K4aMkvContent& c) {
     colour->codecpar->height = 720;
     colour->time_base = AVRational{1, 1000000};
     av_dict_set(&colour->metadata, "title", "COLOR", 0);
-    av_dict_set(&colour->metadata, "K4A_COLOR_MODE", "MJPG_720P", 0);
+    av_dict_set(&colour->metadata, "K4A_COLOR_MODE", c.colour_mode.c_str(), 0);
   }
 
   AVStream* att = avformat_new_stream(ctx, nullptr);

@@ -16,8 +16,10 @@ struct K4aMkvContent {
   std::vector<std::int64_t> timestamps_usec;  // device timestamps, increasing; the first is the start offset
   std::string depth_mode = "NFOV_UNBINNED";
   std::string calibration_json;
-  // Optional COLOR track (MJPG_720P): one JPEG per capture, empty where that capture has no colour image.
+  // Optional COLOR track: one JPEG per capture, empty where that capture has no colour image; its
+  // K4A_COLOR_MODE tag says colour_mode (another mode than MJPG_720P makes a file the reader must refuse).
   std::vector<std::vector<std::uint8_t>> colour_jpeg;
+  std::string colour_mode = "MJPG_720P";
 };
 
 // Throws std::runtime_error when FFmpeg refuses.

@@ -1,0 +1,402 @@
+// Every family of bad input a user can hand the CLI, as one table: each case must exit 2 with a message that
+// names the file or option at fault, and leave nothing behind (no new file or folder anywhere in its
+// temporary folder). docs/bad-inputs.md, the table of what the user sees, is generated from these cases: with
+// SONOPATH_WRITE_BAD_INPUT_TABLE=1 the test rewrites it; otherwise it fails when the doc has drifted.
+// The sonopath binary arrives as the first argument (CTest passes it).
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "k4a_mkv_writer.hpp"
+#include "recording_fixture.hpp"
+#include "run_command.hpp"
+#include "test_paths.hpp"
+
+namespace fs = std::filesystem;
+using sonopath::test::readText;
+using sonopath::test::TempDir;
+using sonopath::test::writeText;
+
+namespace {
+
+std::string g_binary;
+
+struct Case {
+  std::string family;                                 // a heading of the table
+  std::string input;                                  // what is wrong, in words
+  std::function<std::string(const fs::path&)> setup;  // writes the inputs under DIR; returns the arguments
+  std::string named;  // the message must contain it; $DIR is the case's folder
+};
+
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+std::set<std::string> listing(const fs::path& dir) {
+  std::set<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) files.insert(e.path().string());
+  return files;
+}
+
+// A directory recording in DIR/rec (calibration, body_tracking.json, depth/*.png).
+std::string rec(const fs::path& dir, int frames = 2) {
+  sonopath::test::writeMinimalRecording(dir / "rec", frames);
+  return (dir / "rec").string();
+}
+
+std::string process(const fs::path& dir, const std::string& recording, const std::string& extra = "") {
+  return "process " + recording + " --out " + (dir / "out").string() + extra;
+}
+
+// A one-frame recording with its depth image replaced by a point cloud, clouds/000000.<ext>.
+std::string cloudRec(const fs::path& dir, const std::string& ext, const std::string& bytes) {
+  const std::string r = rec(dir, 1);
+  fs::remove_all(dir / "rec" / "depth");
+  fs::create_directories(dir / "rec" / "clouds");
+  writeText(dir / "rec" / "clouds" / ("000000." + ext), bytes);
+  return r;
+}
+
+std::string pcdHeader(const std::string& points) {
+  return "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + points +
+         "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + points + "\nDATA binary\n" + std::string(24, '\0');
+}
+
+std::string plyHeader(const std::string& vertices) {
+  return "ply\nformat binary_little_endian 1.0\nelement vertex " + vertices +
+         "\nproperty float x\nproperty float y\nproperty float z\nend_header\n" + std::string(24, '\0');
+}
+
+// A valid 16-bit PNG whose IHDR announces width × height (CRC recomputed): the header of a huge image.
+std::string pngAnnouncing(std::uint32_t width, std::uint32_t height) {
+  std::vector<std::uint8_t> png;
+  cv::imencode(".png", cv::Mat(4, 4, CV_16U, cv::Scalar(1000)), png);
+  const auto put = [&](std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) png[at + i] = static_cast<std::uint8_t>(v >> (24 - 8 * i));  // big-endian
+  };
+  put(16, width), put(20, height);             // IHDR data starts after signature, length and type
+  put(29, crc32(0, png.data() + 12, 4 + 13));  // CRC over type and data
+  return {png.begin(), png.end()};
+}
+
+// calibration.json with one of the depth camera's intrinsics (ModelParameters: cx cy fx fy k1 …) replaced.
+std::string withIntrinsic(const fs::path& file, int index, double value) {
+  auto j = nlohmann::json::parse(readText(file));
+  for (auto& camera : j["CalibrationInformation"]["Cameras"])
+    if (camera["Location"] == "CALIBRATION_CameraLocationD0")
+      camera["Intrinsics"]["ModelParameters"][index] = value;
+  return j.dump(1);
+}
+
+// body_tracking.json with the first frame's timestamp replaced (as text: the value may not fit a double).
+std::string withFirstTimestamp(const fs::path& file, const std::string& value) {
+  std::string text = readText(file);
+  const auto colon = text.find(':', text.find("\"timestamp_usec\""));
+  const auto end = text.find_first_of(",}\n", colon);
+  return text.replace(colon + 1, end - colon - 1, " " + value);
+}
+
+// A k4arecorder-like MKV of two captures with a colour track; `jpeg` is each capture's colour image.
+std::string mkv(const fs::path& dir, const std::vector<std::uint8_t>& jpeg, const std::string& mode) {
+  sonopath::test::K4aMkvContent c;
+  for (int i = 0; i < 2; ++i) {
+    c.depth_mm.emplace_back(576, 640, CV_16UC1, cv::Scalar(1000));
+    c.timestamps_usec.push_back(2000000 + 33333 * i);
+    c.colour_jpeg.push_back(jpeg);
+  }
+  c.colour_mode = mode;
+  c.calibration_json = readText(sonopath::test::kCalibrationFile);
+  const auto path = (dir / "rec.mkv").string();
+  sonopath::test::writeK4aMkv(path, c);
+  return path;
+}
+
+std::vector<std::uint8_t> goodJpeg() {
+  std::vector<std::uint8_t> jpeg;
+  cv::imencode(".jpg", cv::Mat(720, 1280, CV_8UC3, cv::Scalar::all(90)), jpeg);
+  return jpeg;
+}
+
+std::vector<Case> cases() {
+  const auto p = [](const fs::path& d) { return process(d, rec(d)); };
+  std::vector<Case> c;
+  // --- command line
+  c.push_back(
+      {"command line", "an unknown command", [](auto&) { return std::string("frobnicate"); }, "frobnicate"});
+  c.push_back({"command line", "an unknown option", [&](const fs::path& d) { return p(d) + " --bogus 1"; },
+               "--bogus"});
+  c.push_back(
+      {"command line", "a missing --out", [](const fs::path& d) { return "process " + rec(d); }, "--out"});
+  c.push_back(
+      {"command line", "a frame index out of range",
+       [](const fs::path& d) { return "export " + rec(d) + " --frame 7 --out " + (d / "c.ply").string(); },
+       "--frame"});
+  for (const std::string v : {"1e9", "1e300", "0.001", "-1", "nan"})
+    c.push_back({"command line", "simulate --duration " + v,
+                 [v](const fs::path& d) {
+                   return "simulate --scenario approach_only --duration " + v + " --out " +
+                          (d / "out").string();
+                 },
+                 "--duration"});
+  c.push_back({"command line", "campaign --episodes 1e9",
+               [](const fs::path& d) { return "campaign --episodes 1e9 --out " + (d / "out").string(); },
+               "--episodes"});
+  // --- configuration
+  c.push_back({"configuration", "a typo in a --set key",
+               [&](const fs::path& d) { return p(d) + " --set perception.mls.serach_radius_m=0.5"; },
+               "serach_radius_m"});
+  c.push_back({"configuration", "a typo in a --config file",
+               [](const fs::path& d) {
+                 writeText(d / "my.yaml", "perception:\n  mls:\n    serach_radius_m: 0.5\n");
+                 return process(d, rec(d), " --config " + (d / "my.yaml").string());
+               },
+               "$DIR/my.yaml"});
+  c.push_back({"configuration", "a negative radius",
+               [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m=-1"; },
+               "search_radius_m"});
+  c.push_back({"configuration", "NaN for a radius",
+               [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m=nan"; },
+               "search_radius_m"});
+  c.push_back({"configuration", "a size that would run away",
+               [&](const fs::path& d) { return p(d) + " --set perception.trajectory.points=100000000"; },
+               "trajectory.points"});
+  c.push_back({"configuration", "--set without '='",
+               [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m"; }, "--set"});
+  c.push_back({"configuration", "--config is a directory",
+               [](const fs::path& d) { return process(d, rec(d), " --config " + d.string()); }, "$DIR"});
+  c.push_back({"configuration", "--config is not YAML",
+               [](const fs::path& d) {
+                 writeText(d / "my.yaml", "perception: [1, 2\n");
+                 return process(d, rec(d), " --config " + (d / "my.yaml").string());
+               },
+               "$DIR/my.yaml"});
+  // --- recording directory
+  c.push_back({"recording", "the recording does not exist",
+               [](const fs::path& d) { return process(d, (d / "nothing").string()); }, "$DIR/nothing"});
+  c.push_back({"recording", "body_tracking.json is a directory",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 fs::remove(d / "rec" / "body_tracking.json");
+                 fs::create_directory(d / "rec" / "body_tracking.json");
+                 return process(d, r);
+               },
+               "body_tracking.json"});
+  c.push_back({"recording", "recording.yaml is a directory",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 fs::create_directory(d / "rec" / "recording.yaml");
+                 return process(d, r);
+               },
+               "recording.yaml"});
+  c.push_back({"recording", "a typo in recording.yaml's artery_side",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 writeText(d / "rec" / "recording.yaml", "artery_side: rihgt\n");
+                 return process(d, r);
+               },
+               "artery_side"});
+  c.push_back({"recording", "body_tracking.json cut short",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 const auto f = d / "rec" / "body_tracking.json";
+                 const std::string text = readText(f);
+                 writeText(f, text.substr(0, text.size() / 2));
+                 return process(d, r);
+               },
+               "body_tracking.json"});
+  c.push_back({"recording", "a body frame's timestamp_usec of -2^63",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 const auto f = d / "rec" / "body_tracking.json";
+                 writeText(f, withFirstTimestamp(f, "-9223372036854775808"));
+                 return process(d, r);
+               },
+               "body_tracking.json"});
+  for (const auto& parameter : {std::pair<std::string, int>{"cx", 0}, {"k1", 4}})
+    c.push_back({"recording", "calibration.json's " + parameter.first + " of 1e300",
+                 [index = parameter.second](const fs::path& d) {
+                   const std::string r = rec(d);
+                   const auto f = d / "rec" / "calibration.json";
+                   writeText(f, withIntrinsic(f, index, 1e300));
+                   return process(d, r);
+                 },
+                 "calibration.json"});
+  c.push_back({"recording", "the depth folder is a file",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 fs::remove_all(d / "rec" / "depth");
+                 writeText(d / "rec" / "depth", "x");
+                 return process(d, r);
+               },
+               "depth"});
+  c.push_back({"recording", "an 8-bit depth image",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 cv::imwrite((d / "rec" / "depth" / "000000.png").string(),
+                             cv::Mat(576, 640, CV_8U, cv::Scalar(1)));
+                 return process(d, r);
+               },
+               "000000.png"});
+  c.push_back({"recording", "a depth PNG announcing 60000 × 60000",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 writeText(d / "rec" / "depth" / "000000.png", pngAnnouncing(60000, 60000));
+                 return process(d, r);
+               },
+               "000000.png"});
+  c.push_back({"recording", "a PCD of garbage",
+               [](const fs::path& d) { return process(d, cloudRec(d, "pcd", "\x01garbage\xff\n\n")); },
+               "000000.pcd"});
+  c.push_back({"recording", "an empty PCD",
+               [](const fs::path& d) { return process(d, cloudRec(d, "pcd", "")); }, "000000.pcd"});
+  c.push_back({"recording", "a PCD header announcing 4e9 points",
+               [](const fs::path& d) { return process(d, cloudRec(d, "pcd", pcdHeader("4000000000"))); },
+               "000000.pcd"});
+  c.push_back({"recording", "a PCD header announcing -5 points",
+               [](const fs::path& d) { return process(d, cloudRec(d, "pcd", pcdHeader("-5"))); },
+               "000000.pcd"});
+  c.push_back({"recording", "a PLY header announcing 4e9 vertices",
+               [](const fs::path& d) { return process(d, cloudRec(d, "ply", plyHeader("4000000000"))); },
+               "000000.ply"});
+  c.push_back({"recording", "a PLY header announcing -3 vertices",
+               [](const fs::path& d) { return process(d, cloudRec(d, "ply", plyHeader("-3"))); },
+               "000000.ply"});
+  // --- Azure Kinect MKV
+  c.push_back({"Kinect MKV", "cut inside its depth frame",
+               [](const fs::path& d) {
+                 const std::string real = std::string(sonopath::test::kRealK4aDir) + "/recording.mkv";
+                 writeText(d / "cut.mkv", readText(real).substr(0, 900000));
+                 return process(d, (d / "cut.mkv").string());
+               },
+               "truncated"});
+  c.push_back({"Kinect MKV", "a colour image that is not a JPEG",
+               [](const fs::path& d) {
+                 return process(d, mkv(d, std::vector<std::uint8_t>(4000, 0x5a), "MJPG_720P"));
+               },
+               "$DIR/rec.mkv"});
+  c.push_back({"Kinect MKV", "a colour mode no Azure Kinect has",
+               [](const fs::path& d) { return process(d, mkv(d, goodJpeg(), "RGB_720P")); }, "RGB_720P"});
+  c.push_back({"Kinect MKV", "colour frames of another size than their mode's",
+               [](const fs::path& d) { return process(d, mkv(d, goodJpeg(), "NV12_720P")); },
+               "$DIR/rec.mkv"});
+  c.push_back({"Kinect MKV", "--bodies from another recording",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 const std::string real = std::string(sonopath::test::kRealK4aDir) + "/recording.mkv";
+                 return process(d, real, " --bodies " + (d / "rec" / "body_tracking.json").string());
+               },
+               "body_tracking.json"});
+  // --- outputs
+  c.push_back({"output", "--out is empty",
+               [](const fs::path& d) { return "process " + rec(d) + " --out ''"; }, "--out"});
+  c.push_back({"output", "--out is a file",
+               [](const fs::path& d) {
+                 writeText(d / "file", "x");
+                 return "process " + rec(d) + " --out " + (d / "file").string();
+               },
+               "$DIR/file is a file"});
+  c.push_back({"output", "--out lies under a file",
+               [](const fs::path& d) {
+                 writeText(d / "file", "x");
+                 return "process " + rec(d) + " --out " + (d / "file" / "out").string();
+               },
+               "$DIR/file is a file"});
+  c.push_back({"output", "--out cannot be created",
+               [](const fs::path& d) { return "process " + rec(d) + " --out /proc/sonopath-out"; },
+               "/proc/sonopath-out"});
+  c.push_back({"output", "a cloud written to a full disk",
+               [](const fs::path& d) {
+                 fs::create_symlink("/dev/full", d / "full.ply");
+                 return "export " + rec(d) + " --frame 0 --out " + (d / "full.ply").string();
+               },
+               "$DIR/full.ply"});
+  c.push_back(
+      {"output", "a cloud of another format than .ply or .pcd",
+       [](const fs::path& d) { return "export " + rec(d) + " --frame 0 --out " + (d / "c.xyz").string(); },
+       "c.xyz"});
+  c.push_back({"output", "evaluate: a trajectory.json of garbage",
+               [](const fs::path& d) {
+                 fs::create_directories(d / "run");
+                 writeText(d / "run" / "trajectory.json", "{\"frames\": [1, 2");
+                 writeText(d / "truth.json", "{}");
+                 return "evaluate " + (d / "run").string() + " --truth " + (d / "truth.json").string();
+               },
+               "trajectory.json"});
+  return c;
+}
+
+// The error's line: the first of sonopath's lines that is not a note (nor the usage text after it).
+std::string errorLine(const std::string& output) {
+  std::istringstream in(output);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("sonopath: ", 0) == 0 && line.rfind("sonopath: note:", 0) != 0) return line;
+  return output.substr(0, output.find('\n'));
+}
+
+std::string markdownCell(std::string s) {
+  return "`" + replaceAll(replaceAll(std::move(s), "|", "\\|"), "`", "'") + "`";
+}
+
+}  // namespace
+
+TEST(BadInput, EveryCaseExitsWithTwoNamesTheCulpritAndWritesNothing) {
+  std::ostringstream table;
+  table
+      << "# Bad input: what the user sees\n\n"
+      << "Generated by tests/apps/bad_input_test.cpp (`BadInput.*`, run by `make test` in the plain and the\n"
+      << "ASan + UBSan builds), which checks each row: exit code 2, a message naming the culprit, and no "
+         "file\n"
+      << "or folder written. `DIR` is the case's temporary folder, `DATA` the repository's data/. To "
+         "refresh\n"
+      << "after changing a message: `SONOPATH_WRITE_BAD_INPUT_TABLE=1 ctest -R BadInput` in build/.\n";
+  std::string family;
+  for (const Case& k : cases()) {
+    TempDir dir;
+    const fs::path d = fs::canonical(dir.path());
+    const std::string args = k.setup(d);
+    const auto before = listing(d);
+    const auto r = sonopath::test::runBinary(g_binary, args);
+    const std::string named = replaceAll(k.named, "$DIR", d.string());
+    EXPECT_EQ(r.code, 2) << k.input << ": " << args << "\n" << r.output;
+    const std::string message = errorLine(r.output);
+    EXPECT_NE(message.find(named), std::string::npos) << k.input << ": " << args << "\n" << r.output;
+    EXPECT_EQ(listing(d), before) << k.input << ": " << args << " wrote files\n" << r.output;
+    const auto clean = [&](const std::string& s) {
+      return replaceAll(replaceAll(s, d.string(), "DIR"), sonopath::test::kDataDir, "DATA");
+    };
+    if (k.family != family) {
+      family = k.family;
+      table << "\n## " << family << "\n\n| bad input | command | exit | message |\n|---|---|---|---|\n";
+    }
+    table << "| " << k.input << " | " << markdownCell("sonopath " + clean(args)) << " | " << r.code << " | "
+          << markdownCell(clean(message)) << " |\n";
+  }
+  const fs::path doc = fs::path(sonopath::test::kDocsDir) / "bad-inputs.md";
+  if (std::getenv("SONOPATH_WRITE_BAD_INPUT_TABLE")) {
+    writeText(doc, table.str());
+  } else {
+    EXPECT_EQ(readText(doc), table.str())
+        << doc
+        << " is not what the cases give: SONOPATH_WRITE_BAD_INPUT_TABLE=1 ctest -R BadInput rewrites it";
+  }
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  if (argc > 1) g_binary = argv[1];
+  return RUN_ALL_TESTS();
+}
