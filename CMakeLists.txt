@@ -18,7 +18,9 @@ option(SONOPATH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 # reach every target, so no sanitized object links against an unsanitized copy of ours.
 set(SONOPATH_SANITIZE "" CACHE STRING "Build everything with -fsanitize=<this> (e.g. thread)")
 if(SONOPATH_SANITIZE)
-  add_compile_options(-fsanitize=${SONOPATH_SANITIZE} -g -fno-omit-frame-pointer)
+  # Line tables are all a sanitizer's report needs, at a fraction of full debug info's compile time.
+  add_compile_options(-fsanitize=${SONOPATH_SANITIZE} $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>
+    -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${SONOPATH_SANITIZE})
   if(SONOPATH_SANITIZE MATCHES "undefined")
     # Undefined behaviour fails the test that meets it instead of printing and going on.

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 SAMPLE := data/samples/restless
 
-.PHONY: deps build demo test tsan memcheck fuzz consumer sample clean
+.PHONY: deps build demo test asan tsan memcheck fuzz consumer sample clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -20,12 +20,13 @@ demo: build
 	$(BUILD)/apps/sonopath simulate --scenario carotid_restless --out out/demo/simulate
 
 # Every test (the fault campaign on two MPI ranks among them), the real-time modules' tests under valgrind,
-# the threaded code under ThreadSanitizer, the parsers under libFuzzer, then a tiny project built against the
+# the threaded code under ThreadSanitizer, the unit and CLI tests under ASan + UBSan, the parsers under libFuzzer, then a tiny project built against the
 # installed package (find_package(sonopath)).
 test: build
 	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure
 	$(MAKE) memcheck
 	$(MAKE) tsan
+	$(MAKE) asan
 	$(MAKE) fuzz
 	$(MAKE) consumer
 
@@ -39,18 +40,31 @@ memcheck: build
 	  --gtest_filter=-SpscRing.TwoThreadsLoseNothingAndKeepOrder:LatestValueBuffer.ConcurrentReadsAreNeverTornAndNeverGoBack
 	@echo "memcheck: 0 errors in navigation_tests and control_tests"
 
-# libFuzzer (clang) under ASan + UBSan: a build of the parsers' libraries with the fuzzer's coverage (at -O1,
-# libFuzzer's advice and a third of -O3's compile time for the Eigen-heavy files), then every target replays
-# its regressions and fuzzes FUZZ_SECONDS from its seeds (tests/fuzz/run.sh, docs/testing.md).
-FUZZ := $(BUILD)/fuzz
+# ASan + UBSan (clang, -O1: libFuzzer's advice, and a third of -O3's compile time for the Eigen-heavy files):
+# one build of the whole tree, with the fuzzer's coverage in every library, serves both steps below.
+SAN := $(BUILD)/asan
+SAN_CONFIGURE := CC=clang CXX=clang++ cmake -S . -B $(SAN) -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DCMAKE_C_FLAGS_RELEASE=-O1 -DSONOPATH_SANITIZE=address,undefined \
+  -DSONOPATH_BUILD_FUZZERS=ON -DSONOPATH_BUILD_BENCHMARKS=OFF
+
+# Every unit test and every CLI test (the bad inputs) under ASan + UBSan. In the plain build only: the
+# allocation-counting tests (they replace malloc, which the sanitizer owns) and the CLI test that runs two 20-s
+# closed loops (> 15 min instrumented; Cli.SimulateShortScenarioIsSafe runs the closed loop here). Leaks that
+# third-party libraries keep until exit are suppressed by tests/asan/lsan.supp.
+asan: deps
+	$(SAN_CONFIGURE)
+	cmake --build $(SAN) -j $(JOBS) --target all
+	cd $(SAN) && LSAN_OPTIONS=suppressions=$(CURDIR)/tests/asan/lsan.supp ctest -j $(JOBS) -L "unit|cli" \
+	  -E Cli.SteadyScanFrameSteadiesTheScanningForce --output-on-failure
+
+# libFuzzer in the same build: every target replays its regressions and fuzzes FUZZ_SECONDS from its seeds
+# (tests/fuzz/run.sh, docs/testing.md).
 FUZZ_SECONDS ?= 20
 FUZZERS := calibration recording_yaml body_tracking depth_png pcd ply mkv trajectory config
 fuzz: deps
-	CC=clang CXX=clang++ cmake -S . -B $(FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
-	  -DSONOPATH_SANITIZE=address,undefined -DSONOPATH_BUILD_FUZZERS=ON -DSONOPATH_BUILD_TESTS=OFF \
-	  -DSONOPATH_BUILD_APPS=OFF -DSONOPATH_BUILD_BENCHMARKS=OFF
-	cmake --build $(FUZZ) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZERS))
-	bash tests/fuzz/run.sh $(FUZZ) $(FUZZ_SECONDS) $(FUZZERS)
+	$(SAN_CONFIGURE)
+	cmake --build $(SAN) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZERS))
+	bash tests/fuzz/run.sh $(SAN) $(FUZZ_SECONDS) $(FUZZERS)
 
 # ThreadSanitizer: the buffer and ring stress tests, then a 20-s `live` run of the whole threaded system
 # (camera, perception, 1 kHz control, logger) built with -fsanitize=thread; any report fails it (exit 66) but
@@ -60,7 +74,8 @@ tsan: deps
 	cmake -S tests/tsan -B $(BUILD)/tsan -G Ninja
 	cmake --build $(BUILD)/tsan
 	cd $(BUILD)/tsan && ctest --output-on-failure
-	cmake -S . -B $(TSAN_LIVE) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSONOPATH_SANITIZE=thread \
+	cmake -S . -B $(TSAN_LIVE) -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
+	  -DSONOPATH_SANITIZE=thread \
 	  -DSONOPATH_BUILD_TESTS=OFF -DSONOPATH_BUILD_BENCHMARKS=OFF
 	cmake --build $(TSAN_LIVE) -j $(JOBS) --target sonopath
 	rm -rf $(TSAN_LIVE)/run

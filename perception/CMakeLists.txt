@@ -36,4 +36,6 @@ target_link_libraries(sonopath_perception
   PRIVATE opencv_imgcodecs opencv_imgproc CGAL::CGAL ${SONOPATH_FFMPEG_LINK_LIBRARIES})
 target_include_directories(sonopath_perception SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
 # Boost.Graph inside CGAL trips GCC 12's -Wmaybe-uninitialized in its own templates.
-set_source_files_properties(src/surface_slicer.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/surface_slicer.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

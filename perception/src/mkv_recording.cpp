@@ -199,7 +199,8 @@ void MkvRecording::index(std::int64_t start_offset_usec) {
   // frame, so two periods are allowed).
   const std::int64_t last_us = captures_.back().timestamp_usec - start_offset_usec;
   if (ctx->duration != AV_NOPTS_VALUE) {
-    const std::int64_t duration_us = av_rescale_q(ctx->duration, AV_TIME_BASE_Q, AVRational{1, 1000000});
+    const std::int64_t duration_us =
+        av_rescale_q(ctx->duration, AVRational{1, AV_TIME_BASE}, AVRational{1, 1000000});
     if (last_us + 2 * std::max<std::int64_t>(depth_period_us, 1000) < duration_us)
       throw InputError(file_ + ": truncated: the recording lasts " + seconds(duration_us) +
                        " but its last complete depth frame is at " + seconds(last_us));

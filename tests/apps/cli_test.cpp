@@ -298,6 +298,9 @@ TEST(Cli, ModelPrintsTheRobotAtAState) {
 // The bench's JSON has the keys of issue 4 and counts the allocations (0 in the 1 kHz cycle). Times are
 // reported, not asserted: the machines are shared.
 TEST(Cli, BenchControllerWritesItsFigures) {
+#ifdef SONOPATH_SANITIZED
+  GTEST_SKIP() << "sonopath-bench replaces malloc to count allocations: not built with a sanitizer";
+#endif
   TempDir dir;
   const auto file = (dir.path() / "bench.json").string();
   const auto r = run("bench controller --steps 5000 --json " + file);
@@ -315,6 +318,9 @@ TEST(Cli, BenchControllerWritesItsFigures) {
 // Both perception methods on the same frames of the bundled sample: the keys of issue 15, the accuracy
 // against its ground truth, and no allocation per frame on the fast path. Times are reported, not asserted.
 TEST(Cli, BenchPerceptionComparesBothMethods) {
+#ifdef SONOPATH_SANITIZED
+  GTEST_SKIP() << "sonopath-bench replaces malloc to count allocations: not built with a sanitizer";
+#endif
   TempDir dir;
   const std::string sample = std::string(sonopath::test::kDataDir) + "/samples/restless";
   const auto file = (dir.path() / "bench.json").string();

@@ -11,11 +11,9 @@ TEST(MlsSmoother, SmoothsANoisyCylinderOntoItsSurface) {
   std::mt19937_64 rng(5);
   std::normal_distribution<double> n(0, 0.001);
   Cloud cloud;
-  double raw2 = 0;
   for (double a = -1.2; a <= 1.2; a += 0.025)
     for (double y = -0.05; y <= 0.05; y += 0.002) {
       const double e = n(rng);
-      raw2 += e * e;
       cloud.emplace_back(0.05 * std::sin(a), y, 1.0 - 0.05 * std::cos(a) + e);
     }
   const auto out = MlsSmoother(0.015, 2).smooth(cloud);

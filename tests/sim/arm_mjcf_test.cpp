@@ -121,8 +121,9 @@ TEST(ArmMjcf, ProbeVolumeCoversTheProbesGeoms) {
         const Eigen::Vector3d out = (h - along) * axis + ring * (std::cos(a) * e1 + std::sin(a) * e2);
         const Eigen::Vector3d p = c + along * axis + out;
         EXPECT_TRUE(covered(p + 0.99 * kMargin * out.normalized())) << name << " at h = " << h;
-        if (along == h)
+        if (along == h) {
           EXPECT_FALSE(covered(p + 1.5 * kMargin * out.normalized())) << name << " at h = " << h;
+        }
         ++checked;
       }
   }
