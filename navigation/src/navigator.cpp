@@ -275,8 +275,12 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
   } else if (mode_ == Mode::HumanGuided) {
     anchor_ = {in.probe_position_m, in.probe_orientation.normalized()};  // x_d = x, at rest
   }
-  if (mode_ == Mode::Scanning && progress_rate_ > 0.0 && progressAt(t) >= p_.task_duration_s) {
-    progress0_s_ = p_.task_duration_s;  // the task is done: hold the last pose, smoothly
+  // The task is done: hold the last pose, smoothly. Decided two steps early, so that the three samples the
+  // re-fit keeps continuous (t ± 1 ms) all lie before t_p's clamp at T: samples across it read a kink in
+  // ẋ_d as an acceleration (ω_d rose from 0.02 to 0.56 rad/s on a path that turns 0.5 rad along its length).
+  if (mode_ == Mode::Scanning && progress_rate_ > 0.0 &&
+      progressAt(t + 2.0 * kStep_s) >= p_.task_duration_s) {
+    progress0_s_ = p_.task_duration_s;
     progress_time0_s_ = t;
     progress_rate_ = 0.0;
     mode_changed = true;

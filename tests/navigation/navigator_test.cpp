@@ -337,6 +337,35 @@ TEST(Navigator, AJumpBeingFadedKeepsItsRatesThroughTheEndOfTheTask) {
   EXPECT_LT(nav.output().desired.orientation.angularDistance(last), 1e-3);  // arrived, and held
 }
 
+// A path whose probe orientation turns 0.5 rad along its length, no jump: the end of the task holds the
+// last pose without a spike in ω_d (a re-fit sampled across t_p's clamp read the stop of the path's own
+// turning as an angular acceleration: 0.56 rad/s, 33 times the scanning rate).
+TEST(Navigator, TheEndOfTheTaskAddsNoTurnRate) {
+  navigation::NavigationParams p;
+  p.trajectory_source = navigation::TrajectorySource::kPerFrame;
+  p.path_smoothing_s = 0.0;
+  Navigator nav(p);
+  auto u = neckUpdate(0.0);
+  for (int i = 0; i < 100; ++i)
+    u->path_orientation[i] =
+        Eigen::AngleAxisd(0.5 * i / 99.0, Eigen::Vector3d::UnitZ()) * u->path_orientation[i];
+  Eigen::Vector3d x = pathPoint(*u, 0);
+  Eigen::Quaterniond q = u->frame_orientation * u->path_orientation[0];
+  double w_scanning = 0.0, w_after = 0.0;
+  for (double t = 0.0; t < 40.0; t += kDt) {
+    const auto& out = nav.step(at(t, x, q, 15.0), republish(*u, t));  // firm contact: scanning to the end
+    x = out.desired.position_m, q = out.desired.orientation;
+    const double w = out.desired.velocity.tail<3>().norm();
+    if (out.progress_complete)
+      w_after = std::max(w_after, w);
+    else if (t > 5.0)
+      w_scanning = std::max(w_scanning, w);
+  }
+  ASSERT_TRUE(nav.output().progress_complete);
+  EXPECT_GT(w_scanning, 0.01);  // the path does turn
+  EXPECT_LT(w_after, 1.05 * w_scanning) << w_scanning;
+}
+
 // The path's poses are smoothed across updates: one outlier frame moves the reference by a fraction of its
 // error, not all of it.
 TEST(Navigator, PathSmoothingAttenuatesAnOutlierFrame) {
