@@ -4,19 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
 #include "mode_colours.hpp"
-#include "sonopath/perception/input_error.hpp"
-#include "sonopath/perception/output_file.hpp"
+#include "plplot_picture.hpp"
 
 namespace sonopath::apps {
 
 namespace {
 
-bool plot(const std::string& file, const std::vector<sim::EpisodeOutcome>& outcomes, double duration_s,
+void plot(const std::string& file, const std::vector<sim::EpisodeOutcome>& outcomes, double duration_s,
           const std::string& title) {
   if (outcomes.empty()) throw std::invalid_argument("campaign picture: no episodes to draw");
   const auto n = static_cast<double>(outcomes.size());
@@ -56,20 +54,14 @@ bool plot(const std::string& file, const std::vector<sim::EpisodeOutcome>& outco
   p->mtex("t", 2.6, 0.5, 0.5, title.c_str());
   p->mtex("t", 1.0, 0.5, 0.5,
           "green waiting, yellow recovery, red scanning, blue human-guided; red mark: failed, x: stop");
-  p.reset();                             // closes and writes the file
-  return std::filesystem::exists(file);  // PLplot reports no error of its own
+  p.reset();  // closes and writes the file
 }
 
 }  // namespace
 
 void drawCampaign(const std::string& path, const std::vector<sim::EpisodeOutcome>& outcomes,
                   double duration_s, const std::string& title) {
-  // PLplot exits the process when it cannot open its file: the folder is checked first.
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty() && !std::filesystem::is_directory(parent))
-    throw perception::InputError(path + ": the directory does not exist");
-  perception::writeOutputFile(path, "picture",
-                              [&](const std::string& f) { return plot(f, outcomes, duration_s, title); });
+  writePlplotPicture(path, [&](const std::string& f) { plot(f, outcomes, duration_s, title); });
 }
 
 }  // namespace sonopath::apps

@@ -3,14 +3,12 @@
 #include <plstream.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <functional>
 #include <memory>
 #include <stdexcept>
 
 #include "mode_colours.hpp"
-#include "sonopath/perception/input_error.hpp"
-#include "sonopath/perception/output_file.hpp"
+#include "plplot_picture.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
 
 namespace sonopath::apps {
@@ -23,7 +21,7 @@ struct Series {
   int colour;
 };
 
-bool plot(const std::string& file, const std::vector<sim::CycleLog>& cycles, double k_g,
+void plot(const std::string& file, const std::vector<sim::CycleLog>& cycles, double k_g,
           const std::string& title) {
   if (cycles.empty()) throw std::invalid_argument("timeline: no cycles to draw");
   // Every 10th cycle (100 Hz) is plenty for the eye.
@@ -109,20 +107,14 @@ bool plot(const std::string& file, const std::vector<sim::CycleLog>& cycles, dou
     }
   }
   p->mtex("b", 3.0, 0.5, 0.5, "time [s]");
-  p.reset();                             // closes and writes the file
-  return std::filesystem::exists(file);  // PLplot reports no error of its own
+  p.reset();  // closes and writes the file
 }
 
 }  // namespace
 
 void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cycles, double k_g,
                   const std::string& title) {
-  // PLplot exits the process when it cannot open its file: the folder is checked first.
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty() && !std::filesystem::is_directory(parent))
-    throw perception::InputError(path + ": the directory does not exist");
-  perception::writeOutputFile(path, "picture",
-                              [&](const std::string& f) { return plot(f, cycles, k_g, title); });
+  writePlplotPicture(path, [&](const std::string& f) { plot(f, cycles, k_g, title); });
 }
 
 }  // namespace sonopath::apps
