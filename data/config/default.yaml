@@ -139,3 +139,5 @@ simulation:
     stiffness_N_per_m: 400.0
     damping_Ns_per_m: 25.0
     offset_m: 0.08              # from the flange along the probe
+    rot_stiffness_Nm_per_rad: 5.0 # the hand holds the probe's attitude too
+    rot_damping_Nms_per_rad: 0.3

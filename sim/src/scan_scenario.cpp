@@ -111,7 +111,15 @@ std::vector<std::string> scanScenarioNames() {
   return detail::namesOf(all());
 }
 
-ScanScript::ScanScript(ScanScenario scenario) : s_(std::move(scenario)) {}
+ScanScript::ScanScript(ScanScenario scenario) : s_(std::move(scenario)), push_reaches_(s_.pushes.size()) {}
+
+bool ScanScript::probeWithinPatientsReach(const ScanWorld& world) {
+  if (world.truth().contact.touching) return true;
+  const NeckSurface neck = world.scene().neckSurface();
+  const Eigen::Vector3d tip = world.truth().tcp.translation();
+  const double z = (neck.pose.inverse() * tip).z();
+  return z >= neck.z_min_m && z <= neck.z_max_m && neck.distance(tip) <= kPushReach_m;
+}
 
 void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDisturbance& d) {
   p = s_.breathes ? breathing(t) : PeoplePose{};
@@ -133,7 +141,12 @@ void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDistur
 
   d = ProbeDisturbance{};
   const Eigen::Vector3d beam = world.truth().tcp.linear().col(2);
-  for (const auto& pu : s_.pushes) d.push_N -= pu.peak_N * bump(t, pu.when.start_s, pu.when.end_s) * beam;
+  for (std::size_t i = 0; i < s_.pushes.size(); ++i) {
+    const Push& pu = s_.pushes[i];
+    if (t < pu.when.start_s || t >= pu.when.end_s) continue;
+    if (!push_reaches_[i]) push_reaches_[i] = probeWithinPatientsReach(world);
+    if (*push_reaches_[i]) d.push_N -= pu.peak_N * bump(t, pu.when.start_s, pu.when.end_s) * beam;
+  }
 
   p.doctor_hand_m = kHandRest;
   for (int i = 0; i < static_cast<int>(s_.grabs.size()); ++i) {
@@ -144,7 +157,11 @@ void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDistur
       p.doctor_hand_m =
           approach_from_ + ramp(t, g.approach_s, g.grab_s) * (world.gripPoint() - approach_from_);
     } else if (t < g.release_s) {
-      if (!grabbed_) grabbed_ = true, grip_at_grab_ = world.gripPoint();
+      if (!grabbed_) {
+        grabbed_ = true;
+        grip_at_grab_ = world.gripPoint();
+        attitude_at_grab_ = Eigen::Quaterniond(world.truth().tcp.linear());
+      }
       const double carry = ramp(t, g.grab_s, g.grab_s + 2.0);
       // Applying gel: the hand holds the probe away from the neck, moving it a little, and lets go there.
       const Eigen::Vector3d wiggle =
@@ -153,6 +170,7 @@ void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDistur
       p.doctor_hand_m = hand_at_release_;
       d.grabbed = true;
       d.grip_target_m = hand_at_release_;
+      d.grip_attitude = attitude_at_grab_;
     } else {  // let go: the hand withdraws
       grabbed_ = false;
       p.doctor_hand_m = hand_at_release_ + ramp(t, g.release_s, g.gone_s) * (kHandRest - hand_at_release_);

@@ -6,6 +6,7 @@
 
 #include "sonopath/control/inverse_kinematics.hpp"
 #include "sonopath/core/random_vector.hpp"
+#include "sonopath/core/so3.hpp"
 #include "sonopath/sim/arm_mjcf.hpp"
 
 namespace sonopath::sim {
@@ -53,6 +54,10 @@ ScanWorldParams ScanWorldParams::fromConfig(const core::ConfigTree& t) {
   p.grip_stiffness_N_per_m = t.getPositive("simulation.grip.stiffness_N_per_m", p.grip_stiffness_N_per_m);
   p.grip_damping_Ns_per_m = t.getNonNegative("simulation.grip.damping_Ns_per_m", p.grip_damping_Ns_per_m);
   p.grip_offset_m = t.getNonNegative("simulation.grip.offset_m", p.grip_offset_m);
+  p.grip_rot_stiffness_Nm_per_rad =
+      t.getNonNegative("simulation.grip.rot_stiffness_Nm_per_rad", p.grip_rot_stiffness_Nm_per_rad);
+  p.grip_rot_damping_Nms_per_rad =
+      t.getNonNegative("simulation.grip.rot_damping_Nms_per_rad", p.grip_rot_damping_Nms_per_rad);
   return p;
 }
 
@@ -120,6 +125,7 @@ void ScanWorld::applyForces(const ProbeDisturbance& dist, const NeckSurface& nec
   truth_.contact = tissueContact(neck, tip, truth_.tcp_velocity_mps - skin_velocity, params_.tissue);
 
   truth_.grip_force_N.setZero();
+  truth_.grip_torque_Nm.setZero();
   const Eigen::Vector3d grip = gripPoint();
   if (dist.grabbed) {
     mjtNum v[6];  // the probe body's velocity at its origin: angular, linear (world)
@@ -128,10 +134,14 @@ void ScanWorld::applyForces(const ProbeDisturbance& dist, const NeckSurface& nec
     const Eigen::Vector3d v_grip = v_origin + w.cross(grip - vec(d->xpos + 3 * probe_body_));
     truth_.grip_force_N =
         params_.grip_stiffness_N_per_m * (dist.grip_target_m - grip) - params_.grip_damping_Ns_per_m * v_grip;
+    const Eigen::Quaterniond attitude(truth_.tcp.linear());
+    truth_.grip_torque_Nm =
+        -params_.grip_rot_stiffness_Nm_per_rad * core::orientationError(attitude, dist.grip_attitude) -
+        params_.grip_rot_damping_Nms_per_rad * w;
   }
   const Eigen::Vector3d f_tip = truth_.contact.force_on_probe_N + dist.push_N;
   truth_.wrench_at_tcp.head<3>() = f_tip + truth_.grip_force_N;
-  truth_.wrench_at_tcp.tail<3>() = (grip - tip).cross(truth_.grip_force_N);
+  truth_.wrench_at_tcp.tail<3>() = (grip - tip).cross(truth_.grip_force_N) + truth_.grip_torque_Nm;
 
   // xfrc_applied acts at the body's centre of mass.
   const Eigen::Vector3d com = vec(d->xipos + 3 * probe_body_);

@@ -2,45 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "scan_world_fixture.hpp"
 #include "sonopath/control/inverse_kinematics.hpp"
-#include "sonopath/control/robot_model.hpp"
-#include "test_paths.hpp"
 
 using namespace sonopath;
 
 namespace {
-
-struct Fixture {
-  control::RobotModel model =
-      control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
-  sim::ScanWorldParams params = [] {
-    sim::ScanWorldParams p;
-    p.sensor.force_noise_N = p.sensor.torque_noise_Nm = 0.0;  // exact readings: this is a sign test
-    return p;
-  }();
-  sim::ScanWorld world{model.description(), sim::PatientShape{}, params, 1};
-
-  // The probe on the patient's right, its beam (z) pointing at the neck (+y), `gap_m` from the skin.
-  core::JointVector probeAtNeck(double gap_m) const {
-    const sim::NeckSurface neck = world.scene().neckSurface();
-    Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
-    tcp.translation() = neck.pose * Eigen::Vector3d(0.0, -(neck.semi_lateral_m + gap_m), 0.04);
-    tcp.linear().col(0) = Eigen::Vector3d::UnitZ();
-    tcp.linear().col(1) = Eigen::Vector3d::UnitX();
-    tcp.linear().col(2) = Eigen::Vector3d::UnitY();
-    const auto ik = control::solveInverseKinematicsFromSeeds(model, world.armBase().inverse() * tcp);
-    EXPECT_TRUE(ik.converged) << ik.position_error_m;
-    return ik.q;
-  }
-
-  // Joint torques that hold the arm still against gravity and the wrench w (at the TCP, base frame).
-  core::JointVector holding(const core::JointVector& q, const control::Vector6d& w_base) const {
-    control::RobotModelData data(model);
-    control::RobotTerms t;
-    data.compute(q, core::JointVector::Zero(), t);
-    return t.gravity - t.jacobian.transpose() * w_base;
-  }
-};
 
 sim::PeoplePose nobody() {
   sim::PeoplePose p;
@@ -53,7 +20,7 @@ sim::PeoplePose nobody() {
 // A known push on the probe tip, the arm held still: the wrist sensor's f_e is that push, in the base frame,
 // with no torque about the TCP; ᴱf_z is positive when the push is against the beam (as the skin pushes back).
 TEST(ScanWorld, WristSensorReadsAKnownPushWithTheRightSign) {
-  Fixture f;
+  testsupport::ScanWorldFixture f;
   const core::JointVector q = f.probeAtNeck(0.22);
   f.world.reset(q, nobody());
   const Eigen::Vector3d beam = f.world.truth().tcp.linear().col(2);
@@ -70,16 +37,21 @@ TEST(ScanWorld, WristSensorReadsAKnownPushWithTheRightSign) {
   EXPECT_GT(control::probePushForce(s.wrench_ext_base, probe), 7.9);
 }
 
-// The doctor's grip off the TCP: force and the torque it makes about the TCP.
+// The doctor's grip off the TCP: its force, the torque that makes about the TCP, and the hand's own torque
+// toward the attitude it holds (here 0.1 rad off the probe's).
 TEST(ScanWorld, WristSensorReadsTheGripWrenchAboutTheTcp) {
-  Fixture f;
+  testsupport::ScanWorldFixture f;
   const core::JointVector q = f.probeAtNeck(0.22);
   f.world.reset(q, nobody());
   sim::ProbeDisturbance grab;
   grab.grabbed = true;
   grab.grip_target_m = f.world.gripPoint() + Eigen::Vector3d(0.03, -0.02, 0.01);
+  const Eigen::Vector3d turn(0.06, 0.0, -0.08);
+  grab.grip_attitude = Eigen::Quaterniond(Eigen::AngleAxisd(turn.norm(), turn.normalized())) *
+                       Eigen::Quaterniond(f.world.truth().tcp.linear());
   const Eigen::Vector3d force = f.params.grip_stiffness_N_per_m * Eigen::Vector3d(0.03, -0.02, 0.01);
-  const Eigen::Vector3d torque = (f.world.gripPoint() - f.world.truth().tcp.translation()).cross(force);
+  const Eigen::Vector3d torque = (f.world.gripPoint() - f.world.truth().tcp.translation()).cross(force) +
+                                 f.params.grip_rot_stiffness_Nm_per_rad * turn;
   const Eigen::Matrix3d rt = f.world.armBase().linear().transpose();
   control::Vector6d w;
   w << rt * force, rt * torque;
@@ -91,7 +63,7 @@ TEST(ScanWorld, WristSensorReadsTheGripWrenchAboutTheTcp) {
 // The probe 5 mm into the neck (the patient leant onto it): the tissue pushes it out along the skin normal
 // with the model's force, and the sensor says ᴱf_z = f_n(5 mm) > 0.
 TEST(ScanWorld, TissuePushesTheProbeOutOfTheNeck) {
-  Fixture f;
+  testsupport::ScanWorldFixture f;
   const core::JointVector q = f.probeAtNeck(0.22);
   sim::PeoplePose people;
   people.doctor_present = false;
@@ -111,7 +83,7 @@ TEST(ScanWorld, TissuePushesTheProbeOutOfTheNeck) {
 
 // The sensor's noise and bias are what the parameters say.
 TEST(ScanWorld, WristSensorNoiseAndBiasAreConfigurable) {
-  Fixture f;
+  testsupport::ScanWorldFixture f;
   f.params.sensor.force_noise_N = 0.5;
   f.params.sensor.force_bias_N = Eigen::Vector3d(0.0, 0.0, 2.0);
   sim::ScanWorld world(f.model.description(), sim::PatientShape{}, f.params, 7);

@@ -5,6 +5,7 @@
 // hand may approach the probe, grab it (a grip spring that drags it), carry it, let go and withdraw.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,8 @@ struct BodyMove {
 };
 struct Push {
   Interval when;
-  double peak_N = 0;  // the patient's hand pushes the probe back along its beam, a smooth bump
+  double peak_N = 0;  // the patient's hand pushes the probe back along its beam, a smooth bump, if the
+                      // probe is at the neck when it begins (ScanScript)
 };
 struct Grab {
   double approach_s = 0, grab_s = 0, release_s = 0, gone_s = 0;  // hand reaches in, holds, lets go, is gone
@@ -77,12 +79,19 @@ class ScanScript {
   void at(double t_s, const ScanWorld& world, PeoplePose& people, ProbeDisturbance& disturbance);
 
  private:
+  // A patient pushes a probe that touches them: a push whose start finds the probe farther from the skin than
+  // this (held away by the doctor, say) does nothing; one that starts on the skin follows the probe.
+  static constexpr double kPushReach_m = 0.02;
+  static bool probeWithinPatientsReach(const ScanWorld& world);
+
   ScanScenario s_;
   bool grabbed_ = false;
   int grab_index_ = -1;
-  Eigen::Vector3d grip_at_grab_ = Eigen::Vector3d::Zero();     // where the hand took the probe
-  Eigen::Vector3d hand_at_release_ = Eigen::Vector3d::Zero();  // where it let go
+  Eigen::Vector3d grip_at_grab_ = Eigen::Vector3d::Zero();                // where the hand took the probe
+  Eigen::Quaterniond attitude_at_grab_ = Eigen::Quaterniond::Identity();  // and the TCP's attitude then
+  Eigen::Vector3d hand_at_release_ = Eigen::Vector3d::Zero();             // where it let go
   Eigen::Vector3d approach_from_ = Eigen::Vector3d::Zero();
+  std::vector<std::optional<bool>> push_reaches_;  // per push, decided when it begins
 };
 
 }  // namespace sonopath::sim

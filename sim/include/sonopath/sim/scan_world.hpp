@@ -37,6 +37,10 @@ struct ScanWorldParams {
   WristSensorParams sensor;
   double grip_stiffness_N_per_m = 400.0;  // the doctor's hand on the probe housing
   double grip_damping_Ns_per_m = 25.0;
+  // A hand grasps the housing: it holds the probe's attitude too, or a carried probe would trail behind the
+  // grip like a dragged pendulum and twist the wrist through its range.
+  double grip_rot_stiffness_Nm_per_rad = 5.0;
+  double grip_rot_damping_Nms_per_rad = 0.3;
   double grip_offset_m = 0.08;  // where the hand holds the probe: this far from the flange along the probe
 
   static Eigen::Isometry3d defaultArmBase();
@@ -48,7 +52,8 @@ struct ScanWorldParams {
 struct ProbeDisturbance {
   bool grabbed = false;                                     // the doctor's hand holds the probe
   Eigen::Vector3d grip_target_m = Eigen::Vector3d::Zero();  // where the hand takes the grip point (world)
-  Eigen::Vector3d push_N = Eigen::Vector3d::Zero();         // the patient's hand on the probe tip (world)
+  Eigen::Quaterniond grip_attitude = Eigen::Quaterniond::Identity();  // the TCP attitude it holds (world)
+  Eigen::Vector3d push_N = Eigen::Vector3d::Zero();  // the patient's hand on the probe tip (world)
 };
 
 // The truth after a step, world frame.
@@ -57,6 +62,7 @@ struct WorldTruth {
   Eigen::Vector3d tcp_velocity_mps = Eigen::Vector3d::Zero();
   TissueContact contact;
   Eigen::Vector3d grip_force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d grip_torque_Nm = Eigen::Vector3d::Zero();  // the hand's, besides its force's moment
   Vector6d wrench_at_tcp = Vector6d::Zero();  // environment on probe: force, torque about the TCP (world)
 };
 
