@@ -31,6 +31,9 @@ ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
       t.getPositive("control.max_nullspace_stiffness_per_s2", p.max_nullspace_stiffness_per_s2);
   p.nullspace_damping_floor_per_s =
       t.getPositive("control.nullspace_damping_floor_per_s", p.nullspace_damping_floor_per_s);
+  p.joint_limit_buffer_rad = t.getNonNegative("control.joint_limit_buffer_rad", p.joint_limit_buffer_rad);
+  p.joint_limit_stiffness_per_s2 =
+      t.getNonNegative("control.joint_limit_stiffness_per_s2", p.joint_limit_stiffness_per_s2);
   p.singular_value_threshold = t.getPositive("control.singular_value_threshold", p.singular_value_threshold);
   p.max_pseudo_inverse_damping =
       t.getPositive("control.max_pseudo_inverse_damping", p.max_pseudo_inverse_damping);

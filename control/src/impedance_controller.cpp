@@ -98,6 +98,13 @@ void ImpedanceController::finish(const RobotState& s, const RobotTerms* terms,
   started_ = true;
 }
 
+core::JointVector ImpedanceController::jointLimitAcceleration(const core::JointVector& q) const noexcept {
+  const double b = p_.joint_limit_buffer_rad;
+  const core::JointVector below = (limits_.q_min.array() + b - q.array()).cwiseMax(0.0);
+  const core::JointVector above = (q.array() - (limits_.q_max.array() - b)).cwiseMax(0.0);
+  return p_.joint_limit_stiffness_per_s2 * (below - above);
+}
+
 const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotTerms& terms,
                                                const navigation::NavigationOutput& ref) noexcept {
   if (!finite(s) || !finite(ref)) return fail(s, nullptr, StopReason::NonFiniteInput);
@@ -134,7 +141,8 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   const Vector6d task_accel = d.acceleration -
                               (c.cwiseProduct(de) + k.cwiseProduct(e)).cwiseQuotient(p_.desired_inertia) -
                               terms.jacobian_dot_qdot;
-  const core::JointVector qdd_c = j_pinv * task_accel + n * (-c_n * s.dq - k_n * (s.q - ref.q_dn));
+  const core::JointVector qdd_c =
+      j_pinv * task_accel + n * (-c_n * s.dq - k_n * (s.q - ref.q_dn) + jointLimitAcceleration(s.q));
   // eq_controller
   const core::JointVector u = terms.mass * qdd_c + terms.coriolis + terms.gravity - j.transpose() * f_e +
                               terms.mass * (j_pinv * md_inv_fe);

@@ -51,6 +51,8 @@ control:
   max_nullspace_stiffness_per_s2: 25.0 # K_gn
   damping_floor: [20.0, 1.0]           # C_d never below this (N·s/m, N·m·s/rad): the released arm stops
   nullspace_damping_floor_per_s: 2.0   # K_vn never below this
+  joint_limit_buffer_rad: 0.15         # beyond the paper: a joint this close to a limit is pushed back
+  joint_limit_stiffness_per_s2: 100.0  #   through the null space, whatever the mode (docs/control.md)
   singular_value_threshold: 0.05       # σ_min(J) below this: damped J⁺
   max_pseudo_inverse_damping: 0.05     # λ at σ_min = 0
   safety:

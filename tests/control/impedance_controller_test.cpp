@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "arm_simulation.hpp"
 #include "sonopath/core/so3.hpp"
@@ -116,6 +117,41 @@ TEST(ImpedanceController, NullSpaceMotionDoesNotMoveTheProbe) {
   EXPECT_GT((arm.state().q - home()).norm(), 0.2);                           // the joints moved …
   EXPECT_LT((arm.terms().tcp_position_m - t0.tcp_position_m).norm(), 1e-9);  // … the probe did not
   EXPECT_LT(core::orientationError(arm.terms().tcp_orientation, t0.tcp_orientation).norm(), 1e-9);
+}
+
+// A joint 0.05 rad from its limit, 0.10 rad into the buffer, the null-space target following q (as in
+// recovery and guidance, where nothing else resists self-motion): the buffer's spring moves it out through N
+// and the probe stays put. Without the spring it stays where it is.
+TEST(ImpedanceController, SelfMotionIsPushedOutOfTheJointLimitBuffer) {
+  const auto run = [](double stiffness_per_s2) {
+    control::ControllerParams p;
+    p.joint_limit_stiffness_per_s2 = stiffness_per_s2;
+    control::ImpedanceController ctrl(p, model().limits());
+    JointVector q0 = home();
+    q0[0] = model().limits().q_max[0] - 0.05;
+    testsupport::ArmSimulation arm(model(), q0);
+    const control::RobotTerms t0 = arm.terms();
+    for (int k = 0; k < 3000; ++k) {
+      control::RobotState s = arm.state();
+      s.time_s = k * kDt;
+      navigation::NavigationOutput r = holding(t0, s.q);
+      r.stiffness_scale = 0.5;
+      const auto& out = ctrl.step(s, arm.terms(), r);
+      EXPECT_FALSE(out.stopped) << control::stopReasonName(out.reason);
+      if (out.stopped) break;
+      arm.step(out.tau_full_Nm, Vector6d::Zero(), kDt);
+    }
+    const double tip_m = (arm.terms().tcp_position_m - t0.tcp_position_m).norm();
+    const double rot_rad = core::orientationError(arm.terms().tcp_orientation, t0.tcp_orientation).norm();
+    return std::make_tuple(model().limits().q_max[0] - arm.state().q[0], tip_m, rot_rad);
+  };
+  const double buffer = control::ControllerParams{}.joint_limit_buffer_rad;
+  const auto [clear_rad, tip_m, rot_rad] = run(control::ControllerParams{}.joint_limit_stiffness_per_s2);
+  RecordProperty("clearance_after_3s_rad", ::testing::PrintToString(clear_rad));
+  EXPECT_GT(clear_rad, buffer - 0.01);  // out of the buffer (from 0.05 rad) …
+  EXPECT_LT(tip_m, 1e-6);               // … by self-motion alone
+  EXPECT_LT(rot_rad, 1e-6);
+  EXPECT_NEAR(std::get<0>(run(0.0)), 0.05, 1e-3);
 }
 
 TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {

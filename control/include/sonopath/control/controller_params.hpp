@@ -27,6 +27,11 @@ struct ControllerParams {
   double max_nullspace_stiffness_per_s2 = 25.0;  // K_gn (the null-space law is in accelerations)
   Vector6d damping_floor = (Vector6d() << 20.0, 20.0, 20.0, 1.0, 1.0, 1.0).finished();  // C_d ≥ this, N·s/m
   double nullspace_damping_floor_per_s = 2.0;                                           // K_vn ≥ this
+  // Beyond the paper: a joint inside this buffer before a limit is pushed out of it through N, in every
+  // mode and at every s (the null-space target follows q in recovery and guidance, so nothing else stops
+  // self-motion there; docs/control.md).
+  double joint_limit_buffer_rad = 0.15;
+  double joint_limit_stiffness_per_s2 = 100.0;
   double singular_value_threshold = 0.05;    // σ_min(J) below this: damped J⁺
   double max_pseudo_inverse_damping = 0.05;  // λ at σ_min = 0
   SafetyLimits safety;

@@ -33,6 +33,8 @@ class ImpedanceController {
 
  private:
   bool checkSafety(const RobotState& state) noexcept;
+  // The null-space acceleration that pushes joints out of the buffer before their limits.
+  core::JointVector jointLimitAcceleration(const core::JointVector& q) const noexcept;
   void finish(const RobotState& state, const RobotTerms* terms, const core::JointVector& tau_full) noexcept;
 
   ControllerParams p_;
