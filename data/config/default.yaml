@@ -32,6 +32,14 @@ navigation:
     max_turn_rate_rad_s: 0.3
   recovery_qdn_period_cycles: 100  # table_mode
   switch_debounce_s: 0.05       # scanning ↔ recovery once Algorithm 1's test has held this long (no chatter at ε)
+  waiting_withdraw:             # beyond the paper (docs/navigation.md, "Waiting long"): waiting this long
+    after_s: 3.0                #   with the probe pressing harder than min_force_N, it withdraws
+    min_force_N: 1.0            #   distance_m along its beam over duration_s
+    distance_m: 0.05
+    duration_s: 2.0
+  waiting_park:                 # waiting this long, the probe goes back to its start-up pose over duration_s
+    after_s: 10.0               #   (the arm may be what hides the neck from the camera)
+    duration_s: 8.0
 
 # The arm and its tool (data/robots/README.md).
 robot:

@@ -44,6 +44,13 @@ NavigationParams NavigationParams::fromConfig(const core::ConfigTree& t) {
   else if (source != "per_frame")
     throw core::ConfigError(t.sourceOf("navigation.trajectory_source") +
                             ": navigation.trajectory_source must be per_frame or prescan, got " + source);
+  p.withdraw.after_s = t.getPositive("navigation.waiting_withdraw.after_s", p.withdraw.after_s);
+  p.withdraw.min_force_N =
+      t.getNonNegative("navigation.waiting_withdraw.min_force_N", p.withdraw.min_force_N);
+  p.withdraw.distance_m = t.getNonNegative("navigation.waiting_withdraw.distance_m", p.withdraw.distance_m);
+  p.withdraw.duration_s = t.getPositive("navigation.waiting_withdraw.duration_s", p.withdraw.duration_s);
+  p.park.after_s = t.getPositive("navigation.waiting_park.after_s", p.park.after_s);
+  p.park.duration_s = t.getPositive("navigation.waiting_park.duration_s", p.park.duration_s);
   p.recovery_qdn_period_cycles =
       t.getInt("navigation.recovery_qdn_period_cycles", p.recovery_qdn_period_cycles);
   if (p.recovery_qdn_period_cycles < 1)

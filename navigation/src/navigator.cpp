@@ -95,7 +95,16 @@ core::ProbePose Navigator::rawPose(double time_s) const noexcept {
       return {anchor_.position_m + phi * (target.position_m - anchor_.position_m),
               anchor_.orientation.slerp(phi, target.orientation).normalized()};
     }
-    case Mode::Waiting:
+    case Mode::Waiting: {
+      // Held, withdrawn, parked (NavigationParams::withdraw, park): each φ starts at rest, so x_d stays C²
+      // without an offset.
+      const double w = minimumJerkPhase(time_s - withdraw_start_s_, p_.withdraw.duration_s).phi;
+      const Eigen::Vector3d beam = anchor_.orientation * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d held = anchor_.position_m - w * p_.withdraw.distance_m * beam;
+      const double park = minimumJerkPhase(time_s - park_start_s_, p_.park.duration_s).phi;
+      return {held + park * (park_.position_m - held),
+              anchor_.orientation.slerp(park, park_.orientation).normalized()};
+    }
     case Mode::HumanGuided:
       return anchor_;
   }
@@ -227,6 +236,7 @@ void Navigator::enterMode(Mode next, const NavigationInput& in, const core::Prob
                 ? *reference
                 : core::ProbePose{in.probe_position_m, in.probe_orientation.normalized()};
   recovery_start_s_ = t;
+  withdraw_start_s_ = park_start_s_ = kNever;
   mode_ = next;
   cycles_in_mode_ = 0;
 }
@@ -251,6 +261,7 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
   if (!started_) {
     started_ = true;
     enterMode(Mode::Waiting, in, nullptr);
+    park_ = anchor_;
   }
   last_time_s_ = t;
   const Samples before = sampleOutput(t);
@@ -274,6 +285,13 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
     mode_changed = true;
   } else if (mode_ == Mode::HumanGuided) {
     anchor_ = {in.probe_position_m, in.probe_orientation.normalized()};  // x_d = x, at rest
+  }
+  if (mode_ == Mode::Waiting) {
+    const double waited_s = t - recovery_start_s_;
+    if (withdraw_start_s_ == kNever && waited_s >= p_.withdraw.after_s &&
+        fz_filtered_N_ > p_.withdraw.min_force_N)
+      withdraw_start_s_ = t;
+    if (park_start_s_ == kNever && waited_s >= p_.park.after_s) park_start_s_ = t;
   }
   // The task is done: hold the last pose, smoothly. Decided two steps early, so that the three samples the
   // re-fit keeps continuous (t ± 1 ms) all lie before t_p's clamp at T: samples across it read a kink in

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <tuple>
+#include <vector>
 
 #include "sonopath/core/so3.hpp"
 #include "sonopath/navigation/minimum_jerk.hpp"
@@ -133,6 +136,61 @@ TEST(Navigator, WaitingHoldsTheReferenceWhereItWas) {
   EXPECT_LT((held.position_m - entered).norm(), 2e-3);          // the approach's speed faded …
   EXPECT_GT((held.position_m - (entered + lag)).norm(), 0.02);  // … not the lag taken
   EXPECT_TRUE(held.velocity.isZero(1e-9));
+}
+
+// Waiting long, beyond the paper: the pressing probe withdraws 5 cm along its beam after 3 s, and after 10 s
+// goes back to where it started, each a minimum-jerk move from rest (x_d stays smooth); a probe that does not
+// press is not withdrawn.
+TEST(Navigator, WaitingLongWithdrawsThenParksWhereItStarted) {
+  const navigation::NavigationParams p;
+  const auto run = [&](double fz_N) {
+    Navigator nav(p);
+    auto u = neckUpdate(0.0);
+    const Eigen::Vector3d start(0.25, 0.05, 0.4);
+    const Eigen::Quaterniond q_start(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+    nav.step(at(0.0, start, q_start), u.get());
+    double t = kDt;
+    // Recovery to the path with an ideal arm (x = x_d), then the camera stops: waiting, pressing with fz_N.
+    for (; t < 9.0; t += kDt) {
+      const auto& d = nav.output().desired;
+      nav.step(at(t, d.position_m, d.orientation), republish(*u, t));
+    }
+    for (; nav.output().mode != Mode::Waiting; t += kDt) {
+      const auto& d = nav.output().desired;
+      nav.step(at(t, d.position_m, d.orientation, fz_N), nullptr);
+    }
+    const double entered_s = t;
+    const core::ProbePose held{nav.output().desired.position_m, nav.output().desired.orientation};
+    std::vector<std::pair<double, core::ProbePose>> samples;
+    double max_acc = 0.0;
+    for (; t < entered_s + 20.0; t += kDt) {
+      const auto& out = nav.step(at(t, held.position_m, held.orientation, fz_N), nullptr);
+      EXPECT_EQ(out.mode, Mode::Waiting);
+      max_acc = std::max(max_acc, out.desired.acceleration.head<3>().norm());
+      if (std::abs(t - entered_s - 2.9) < 0.5 * kDt || std::abs(t - entered_s - 9.9) < 0.5 * kDt ||
+          std::abs(t - entered_s - 19.9) < 0.5 * kDt)
+        samples.push_back({t - entered_s, {out.desired.position_m, out.desired.orientation}});
+    }
+    return std::make_tuple(held, samples, max_acc, start, q_start);
+  };
+  {
+    const auto [held, samples, max_acc, start, q_start] = run(6.0);
+    ASSERT_EQ(samples.size(), 3u);
+    const Eigen::Vector3d beam = held.orientation * Eigen::Vector3d::UnitZ();
+    EXPECT_LT((samples[0].second.position_m - held.position_m).norm(),
+              2e-3);  // held for 3 s (the blend's end)
+    EXPECT_LT((samples[1].second.position_m - (held.position_m - p.withdraw.distance_m * beam)).norm(), 2e-3);
+    EXPECT_LT((samples[2].second.position_m - start).norm(), 1e-9);  // parked
+    EXPECT_LT(core::orientationError(samples[2].second.orientation, q_start).norm(), 1e-9);
+    // Minimum jerk: peak 5.77 d/T² for each move (0.072 and ≈ 0.03 m/s²), far below a step's 1/h.
+    EXPECT_LT(max_acc, 0.2);
+  }
+  {
+    const auto [held, samples, max_acc, start, q_start] = run(0.0);
+    ASSERT_EQ(samples.size(), 3u);
+    EXPECT_LT((samples[1].second.position_m - held.position_m).norm(), 1e-6);  // not pressing: held
+    EXPECT_LT((samples[2].second.position_m - start).norm(), 1e-9);            // and parked all the same
+  }
 }
 
 // An interrupted recovery starts afresh from where the probe is when it is triggered again.

@@ -31,6 +31,21 @@ struct NavigationParams {
   double force_filter_s = 0.1;           // ᴱf_z low-pass for a_f; 0: none
   int recovery_qdn_period_cycles = 100;  // table_mode: q_dn follows q every 100 cycles in recovery
   double switch_debounce_s = 0.05;       // scanning ↔ recovery only once alg_1's test has held this long
+  // Beyond the paper (docs/navigation.md, "Waiting long"): waiting this long with the probe pressing
+  // (filtered ᴱf_z above the force), the probe withdraws along its beam by the distance, minimum jerk over
+  // the duration — it does not press on a patient nobody sees; …
+  struct Withdraw {
+    double after_s = 3.0;
+    double min_force_N = 1.0;
+    double distance_m = 0.05;
+    double duration_s = 2.0;
+  } withdraw;
+  // … and waiting this long, it goes back to where it started (the probe's pose on the first cycle), from
+  // where the camera saw the patient before the arm came near: the arm may be what hides the neck.
+  struct Park {
+    double after_s = 10.0;
+    double duration_s = 8.0;
+  } park;
 
   static NavigationParams fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
 };

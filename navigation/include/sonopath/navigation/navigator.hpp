@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "sonopath/core/joint_vector.hpp"
 #include "sonopath/core/probe_pose.hpp"
@@ -72,6 +73,7 @@ class Navigator {
 
  private:
   using Samples = std::array<core::ProbePose, 3>;  // at t − h, t, t + h
+  static constexpr double kNever = std::numeric_limits<double>::infinity();
 
   double progressAt(double time_s) const noexcept;
   core::ProbePose pathPose(double time_s, double progress_s) const noexcept;
@@ -105,7 +107,10 @@ class Navigator {
   // The raw reference of the current mode, a function of time.
   Mode mode_ = Mode::Waiting;
   double progress0_s_ = 0.0, progress_time0_s_ = 0.0, progress_rate_ = 0.0;  // t_p(τ), linear in τ
-  double recovery_start_s_ = 0.0;
+  double recovery_start_s_ = 0.0;     // when the current mode was entered
+  double withdraw_start_s_ = kNever;  // waiting: when the probe began to withdraw, and to park
+  double park_start_s_ = kNever;
+  core::ProbePose park_;    // the probe's pose on the first cycle
   core::ProbePose anchor_;  // recovery: x_i; waiting: the pose on entering; human-guided: x of this cycle
   // x_d = raw ⊕ mode offset ⊕ update offset: a mode switch fades out over mode_blend_s while perception
   // updates, arriving every 33 ms, each fade in over update_blend_s without cutting the slower fade short.
