@@ -93,13 +93,32 @@ double toDuration(const std::string& text, const std::string& what) {
   return s;
 }
 
-std::vector<double> toNumbers(const std::string& text, std::size_t count, const std::string& what) {
+namespace {
+
+// The comma-separated numbers of `text`; an empty item (a trailing comma too) leaves the result short.
+std::vector<double> splitNumbers(const std::string& text, const std::string& what) {
   std::vector<double> v;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) v.push_back(toNumber(item, what));
-  if (v.size() != count || (!text.empty() && text.back() == ','))
+  if (!text.empty() && text.back() == ',') v.clear();
+  return v;
+}
+
+}  // namespace
+
+std::vector<double> toNumbers(const std::string& text, std::size_t count, const std::string& what) {
+  const std::vector<double> v = splitNumbers(text, what);
+  if (v.size() != count)
     throw UsageError(what + " needs " + std::to_string(count) + " comma-separated numbers, got '" + text +
                      "'");
+  return v;
+}
+
+std::vector<double> toTimes(const std::string& text, const std::string& what) {
+  constexpr std::size_t kMaxTimes = 12;
+  const std::vector<double> v = splitNumbers(text, what);
+  if (v.empty() || v.size() > kMaxTimes || std::any_of(v.begin(), v.end(), [](double t) { return t < 0.0; }))
+    throw UsageError(what + " needs 1 to 12 comma-separated times ≥ 0 s, got '" + text + "'");
   return v;
 }
 

@@ -41,6 +41,8 @@ double toNumber(const std::string& text, const std::string& what);
 double toDuration(const std::string& text, const std::string& what);
 // "a,b,c" → numbers; UsageError naming `what` unless there are exactly `count`.
 std::vector<double> toNumbers(const std::string& text, std::size_t count, const std::string& what);
+// 1 to 12 comma-separated times ≥ 0 s; throws UsageError naming `what`.
+std::vector<double> toTimes(const std::string& text, const std::string& what);
 
 // Data (config, calibration, robots): $SONOPATH_DATA_DIR, else the installed share/sonopath next to the
 // binary, else the source tree the binary was built from.

@@ -28,8 +28,9 @@ sim::ClosedLoopOptions closedLoopOptions(const Args& args) {
 }
 
 int simulateCommand(int argc, char** argv) {
-  const Args args(argc, argv, 2,
-                  {"scenario", "episode-seed", "out", "seed", "duration", "config", "set", "calibration"});
+  const Args args(
+      argc, argv, 2,
+      {"scenario", "episode-seed", "out", "seed", "duration", "snapshots", "config", "set", "calibration"});
   if (!args.positional.empty()) throw UsageError("simulate takes no positional arguments");
   if (args.has("scenario") == args.has("episode-seed"))
     throw UsageError("simulate takes one of --scenario NAME or --episode-seed S");
@@ -50,7 +51,9 @@ int simulateCommand(int argc, char** argv) {
     }
   }
   if (auto s = args.get("seed")) o.seed = toSeed(*s, "--seed");
-  for (double t : o.scenario.snapshot_times_s)
+  const std::vector<double> snapshots_s =
+      args.has("snapshots") ? toTimes(*args.get("snapshots"), "--snapshots") : o.scenario.snapshot_times_s;
+  for (double t : snapshots_s)
     if (t < (o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s)) o.snapshot_times_s.push_back(t);
   const auto control = control::ControllerParams::fromConfig(o.config);
 
