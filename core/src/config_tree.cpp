@@ -162,8 +162,12 @@ void ConfigTree::checkKeysAgainst(const ConfigTree& schema) const {
   for (const auto& key : mine) {
     const YAML::Node expected = lookup(schema.impl_->root, key, false);
     if (expected.IsDefined()) {
-      if (!expected.IsMap() && lookup(impl_->root, key).IsMap())
+      const YAML::Node given = lookup(impl_->root, key, false);
+      if (!expected.IsMap() && given.IsMap())
         throw ConfigError(sourceOf(key) + ": '" + key + "' takes a value, not a section");
+      // An empty section (`key:` with nothing under it) is null and harmless; a value in its place is not.
+      if (expected.IsMap() && !given.IsMap() && !given.IsNull())
+        throw ConfigError(sourceOf(key) + ": '" + key + "' is a section (" + key + ".*), not a value");
       continue;
     }
     const auto nearest = std::min_element(known.begin(), known.end(), [&](const auto& a, const auto& b) {

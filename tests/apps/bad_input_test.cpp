@@ -173,6 +173,8 @@ std::vector<Case> cases() {
   c.push_back({"configuration", "a size that would run away",
                [&](const fs::path& d) { return p(d) + " --set perception.trajectory.points=100000000"; },
                "trajectory.points"});
+  c.push_back({"configuration", "a value where a section belongs",
+               [&](const fs::path& d) { return p(d) + " --set perception.mls=0.02"; }, "perception.mls"});
   c.push_back({"configuration", "--set without '='",
                [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m"; }, "--set"});
   c.push_back({"configuration", "--config is a directory",

@@ -126,4 +126,10 @@ TEST(ConfigTree, UnknownKeysAreErrorsWithTheNearestKnownKey) {
             "'mls.polynomial_order'?)");
   EXPECT_EQ(message(ConfigTree::fromString("n:\n  a: 1\n", "user.yaml")),
             "user.yaml: 'n' takes a value, not a section");
+  EXPECT_EQ(message(ConfigTree::fromString("mls: 3\n", "user.yaml")),
+            "user.yaml: 'mls' is a section (mls.*), not a value");
+  auto flattened = ok;
+  flattened.applyOverride("mls=0.02");
+  EXPECT_EQ(message(flattened), "--set mls=0.02: 'mls' is a section (mls.*), not a value");
+  EXPECT_EQ(message(ConfigTree::fromString("mls:\nn: 2\n", "user.yaml")), "");  // an empty section
 }
