@@ -89,7 +89,7 @@ core::ProbePose Navigator::rawPose(double time_s) const noexcept {
       const core::ProbePose target = pathPose(time_s, progressAt(time_s));
       // Before its start the profile is continued as the polynomial, not clamped: the switch's offset is
       // fitted to samples on both sides of it, and the clamp's jerk step would leak into ẍ_d there.
-      const double elapsed = time_s - recovery_start_s_;
+      const double elapsed = time_s - mode_start_s_;
       const double phi = elapsed < 0.0 ? minimumJerkPolynomial(elapsed, p_.recovery_duration_s).phi
                                        : minimumJerkPhase(elapsed, p_.recovery_duration_s).phi;
       return {anchor_.position_m + phi * (target.position_m - anchor_.position_m),
@@ -235,7 +235,7 @@ void Navigator::enterMode(Mode next, const NavigationInput& in, const core::Prob
   anchor_ = next == Mode::Waiting && reference
                 ? *reference
                 : core::ProbePose{in.probe_position_m, in.probe_orientation.normalized()};
-  recovery_start_s_ = t;
+  mode_start_s_ = t;
   withdraw_start_s_ = park_start_s_ = kNever;
   mode_ = next;
   cycles_in_mode_ = 0;
@@ -287,7 +287,7 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
     anchor_ = {in.probe_position_m, in.probe_orientation.normalized()};  // x_d = x, at rest
   }
   if (mode_ == Mode::Waiting) {
-    const double waited_s = t - recovery_start_s_;
+    const double waited_s = t - mode_start_s_;
     if (withdraw_start_s_ == kNever && waited_s >= p_.withdraw.after_s &&
         fz_filtered_N_ > p_.withdraw.min_force_N)
       withdraw_start_s_ = t;

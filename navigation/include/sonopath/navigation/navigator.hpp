@@ -107,7 +107,7 @@ class Navigator {
   // The raw reference of the current mode, a function of time.
   Mode mode_ = Mode::Waiting;
   double progress0_s_ = 0.0, progress_time0_s_ = 0.0, progress_rate_ = 0.0;  // t_p(τ), linear in τ
-  double recovery_start_s_ = 0.0;     // when the current mode was entered
+  double mode_start_s_ = 0.0;         // when the current mode was entered
   double withdraw_start_s_ = kNever;  // waiting: when the probe began to withdraw, and to park
   double park_start_s_ = kNever;
   core::ProbePose park_;    // the probe's pose on the first cycle
