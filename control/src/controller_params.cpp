@@ -49,6 +49,8 @@ ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
   s.stop_damping_Nms_per_rad =
       t.getPositive("control.safety.stop_damping_Nms_per_rad", s.stop_damping_Nms_per_rad);
   s.wrench_hold_cycles = t.getInt("control.safety.wrench_hold_cycles", s.wrench_hold_cycles);
+  s.wrench_spike_step_N = t.getPositive("control.safety.wrench_spike_step_N", s.wrench_spike_step_N);
+  s.wrench_spike_step_Nm = t.getPositive("control.safety.wrench_spike_step_Nm", s.wrench_spike_step_Nm);
   if (s.wrench_hold_cycles < 0 || s.wrench_hold_cycles > 50)
     throw core::ConfigError(t.sourceOf("control.safety.wrench_hold_cycles") +
                             ": control.safety.wrench_hold_cycles must be in [0, 50], not " +

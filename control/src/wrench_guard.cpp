@@ -5,10 +5,17 @@ namespace sonopath::control {
 WrenchGuard::WrenchGuard(const SafetyLimits& limits) noexcept
     : max_force_N_(limits.max_force_N),
       max_torque_Nm_(limits.max_torque_Nm),
+      spike_step_N_(limits.wrench_spike_step_N),
+      spike_step_Nm_(limits.wrench_spike_step_Nm),
       hold_cycles_(limits.wrench_hold_cycles) {}
 
 bool WrenchGuard::plausible(const Vector6d& w) const noexcept {
-  return w.allFinite() && w.head<3>().norm() <= max_force_N_ && w.tail<3>().norm() <= max_torque_Nm_;
+  if (!w.allFinite()) return false;
+  const bool force_spike =
+      w.head<3>().norm() > max_force_N_ && (w.head<3>() - last_.head<3>()).norm() > spike_step_N_;
+  const bool torque_spike =
+      w.tail<3>().norm() > max_torque_Nm_ && (w.tail<3>() - last_.tail<3>()).norm() > spike_step_Nm_;
+  return !force_spike && !torque_spike;
 }
 
 WrenchGuard::Status WrenchGuard::filter(const Vector6d& raw, Vector6d& out) noexcept {

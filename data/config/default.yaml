@@ -70,8 +70,10 @@ control:
     joint_position_margin_rad: 0.02
     joint_velocity_fraction: 0.95
     stop_damping_Nms_per_rad: 5.0
-    wrench_hold_cycles: 3              # a NaN or over-limit F/T sample: the last good one for ≤ this many cycles
-                                       #   (a dropped packet or a spike is not a collision; docs/control.md)
+    wrench_hold_cycles: 3              # a NaN F/T sample or an over-limit spike: the last good one for ≤ this
+                                       #   many cycles (a dropped packet or a spike is not a collision; docs/control.md)
+    wrench_spike_step_N: 5.0           # over the limit and this far from the last good sample in one cycle: a
+    wrench_spike_step_Nm: 0.5          #   spike; nearer, a force climbing through the limit: stop at once
 
 perception:
   method: ~             # reference (PCL MLS + CGAL slice, the paper's) or fast (scan_line_fit.hpp);

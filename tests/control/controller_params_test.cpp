@@ -21,6 +21,8 @@ TEST(ControllerParams, DefaultConfigIsTheDocumentedOne) {
   EXPECT_DOUBLE_EQ(p.safety.max_force_N, 30.0);
   EXPECT_DOUBLE_EQ(p.safety.max_torque_rate_Nm_per_s, 1000.0);
   EXPECT_EQ(p.safety.wrench_hold_cycles, 3);
+  EXPECT_DOUBLE_EQ(p.safety.wrench_spike_step_N, built_in.safety.wrench_spike_step_N);
+  EXPECT_DOUBLE_EQ(p.safety.wrench_spike_step_Nm, built_in.safety.wrench_spike_step_Nm);
   const auto tool = control::ToolParams::fromConfig(tree);
   EXPECT_DOUBLE_EQ(tool.mass_kg, control::ToolParams{}.mass_kg);
   EXPECT_EQ(tool.tcp_m, control::ToolParams{}.tcp_m);
@@ -33,7 +35,8 @@ TEST(ControllerParams, BadValuesNameTheKey) {
       [](const core::ConfigTree& t) { control::ControllerParams::fromConfig(t); },
       {"control.max_stiffness=[600]", "control.desired_inertia=[3, -1]", "control.safety.max_force_N=0",
        "control.safety.joint_velocity_fraction=1.5", "control.safety.wrench_hold_cycles=-1",
-       "control.safety.wrench_hold_cycles=1000"});
+       "control.safety.wrench_hold_cycles=1000", "control.safety.wrench_spike_step_N=0",
+       "control.safety.wrench_spike_step_Nm=-1"});
   testsupport::expectEachOverrideRejectedNamingItsKey(
       [](const core::ConfigTree& t) { control::ToolParams::fromConfig(t); },
       {"robot.tool.inertia_kgm2=[1, 0.1, 0.1]", "robot.tool.mass_kg=-1", "robot.tool.tcp_m=[0, 0.15]"});

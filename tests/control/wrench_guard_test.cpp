@@ -51,6 +51,25 @@ TEST(WrenchGuard, HoldsImplausibleSamplesForHoldCyclesOnly) {
   EXPECT_EQ(out, force(11.0));
 }
 
+// A force that climbs through the limit a little each cycle is a real one: no hold, so the safety layer stops
+// on the first sample over the limit. A jump over the limit from there is still a spike.
+TEST(WrenchGuard, AForceClimbingThroughTheLimitIsPassedAtOnce) {
+  const control::SafetyLimits limits;  // 30 N, 5 N spike step
+  WrenchGuard guard(limits);
+  Vector6d out;
+  for (double f = 28.0; f < 31.0; f += 0.4) {
+    EXPECT_EQ(guard.filter(force(f), out), WrenchGuard::Status::Passed) << f;
+    EXPECT_EQ(out, force(f));
+  }
+  EXPECT_EQ(guard.filter(force(40.0), out), WrenchGuard::Status::Held);
+  EXPECT_NEAR(out[0], 30.8, 1e-9);  // the last plausible sample, itself over the limit
+  Vector6d twist = Vector6d::Zero();
+  twist[5] = limits.max_torque_Nm + 0.1;
+  guard.reset();
+  guard.filter(Vector6d::Zero(), out);
+  EXPECT_EQ(guard.filter(twist, out), WrenchGuard::Status::Held);  // 4.1 N·m in one cycle
+}
+
 TEST(WrenchGuard, ZeroHoldCyclesPassesEverything) {
   control::SafetyLimits limits;
   limits.wrench_hold_cycles = 0;

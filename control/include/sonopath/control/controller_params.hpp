@@ -16,7 +16,11 @@ struct SafetyLimits {
   double joint_velocity_fraction = 0.95;     // stop above this fraction of dq_max
   double stop_damping_Nms_per_rad = 5.0;     // joint damping that brings the arm to rest after a stop
   int wrench_hold_cycles =
-      3;  // a non-finite or over-limit F/T sample is held over this long (wrench_guard.hpp)
+      3;  // a non-finite F/T sample, or an over-limit spike, is held over this long (wrench_guard.hpp)
+  // An over-limit sample is a spike only if it jumped further than this from the last plausible one in one
+  // cycle: a force that climbs through the limit is real, and stops the arm at once (wrench_guard.hpp).
+  double wrench_spike_step_N = 5.0;
+  double wrench_spike_step_Nm = 0.5;
 };
 
 struct ControllerParams {
