@@ -257,8 +257,8 @@ void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles)
                  c.w_d_rad_s, c.x_d.x(), c.x_d.y(), c.x_d.z(), c.x.x(), c.x.y(), c.x.z(), c.fz_N);
     for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.4f", c.tau_Nm[i]);
     for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.5f", c.q[i]);
-    std::fprintf(f.get(), ",%.3f,%d,%.3f,%d,%d\n", c.t_p_s, c.touching, c.contact_force_N, c.grabbed,
-                 c.stopped);
+    std::fprintf(f.get(), ",%.3f,%d,%.3f,%d,%d,%u\n", c.t_p_s, c.touching, c.contact_force_N, c.grabbed,
+                 c.stopped, static_cast<unsigned>(c.flags));
   }
   closeChecked(std::move(f), path);
 }

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 using namespace sonopath;
 using navigation::Mode;
@@ -62,4 +67,26 @@ TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
   EXPECT_FALSE(j["estop"]["stopped"].get<bool>());
   EXPECT_NEAR(j["progress_max_s"].get<double>(), 4.999, 1e-6);
   EXPECT_EQ(j["mode_intervals"].size(), 5u);
+}
+
+// log.csv: every row has the header's columns, the controller's flags last.
+TEST(ClosedLoopReport, CycleCsvRowsMatchTheHeader) {
+  std::vector<sim::CycleLog> cycles(2);
+  cycles[1].flags = control::kTorqueRateLimited | control::kWrenchHeld;
+  const std::string path = ::testing::TempDir() + "/cycle_log_test.csv";
+  sim::writeCycleCsv(path, cycles);
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].back(), "flags");
+  for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r].size(), rows[0].size()) << r;
+  EXPECT_EQ(rows[1].back(), "0");
+  EXPECT_EQ(rows[2].back(), std::to_string(control::kTorqueRateLimited | control::kWrenchHeld));
+  std::remove(path.c_str());
 }
