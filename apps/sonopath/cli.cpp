@@ -118,7 +118,8 @@ std::vector<double> toTimes(const std::string& text, const std::string& what) {
   constexpr std::size_t kMaxTimes = 12;
   const std::vector<double> v = splitNumbers(text, what);
   if (v.empty() || v.size() > kMaxTimes || std::any_of(v.begin(), v.end(), [](double t) { return t < 0.0; }))
-    throw UsageError(what + " needs 1 to 12 comma-separated times ≥ 0 s, got '" + text + "'");
+    throw UsageError(what + " needs 1 to " + std::to_string(kMaxTimes) +
+                     " comma-separated times ≥ 0 s, got '" + text + "'");
   return v;
 }
 

@@ -58,7 +58,8 @@ constexpr const char* kUsage = R"(usage:
                     (closed-loop scenarios: carotid_restless approach_only phantom head_turn doctor_grab
                      contact_loss)
   sonopath simulate --episode-seed S --out DIR [--duration S] ...   (replays one campaign episode)
-                    [--snapshots T[,T...]]   (pictures of the scene at these times; default: the scenario's)
+           either form: [--snapshots T[,T...]]   (pictures of the scene at these times; default: the
+                        scenario's, none for an episode)
   sonopath campaign --episodes N --out DIR [--seed S] [--duration S] [--jobs J] [--config FILE]
                     [--set key=value]...   (randomized fault episodes; under mpirun/srun the ranks split them)
   sonopath live --source sim --scenario NAME --out DIR [--duration S] [--seed S] [--no-realtime]

@@ -392,6 +392,11 @@ double NeckSurface::distance(const Eigen::Vector3d& p_world, Eigen::Vector3d* in
   return (e - l.head<2>()).norm();
 }
 
+bool NeckSurface::withinHeight(const Eigen::Vector3d& p_world) const {
+  const double z = (pose.inverse() * p_world).z();
+  return z >= z_min_m && z <= z_max_m;
+}
+
 double NeckSurface::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const {
   const Eigen::Isometry3d inv = pose.inverse();
   const Eigen::Vector3d o = inv * origin, d = inv.linear() * dir;

@@ -117,8 +117,7 @@ bool ScanScript::probeWithinPatientsReach(const ScanWorld& world) {
   if (world.truth().contact.touching) return true;
   const NeckSurface neck = world.scene().neckSurface();
   const Eigen::Vector3d tip = world.truth().tcp.translation();
-  const double z = (neck.pose.inverse() * tip).z();
-  return z >= neck.z_min_m && z <= neck.z_max_m && neck.distance(tip) <= kPushReach_m;
+  return neck.withinHeight(tip) && neck.distance(tip) <= kPushReach_m;
 }
 
 void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDisturbance& d) {

@@ -7,8 +7,8 @@ namespace sonopath::sim {
 TissueContact tissueContact(const NeckSurface& neck, const Eigen::Vector3d& tip, const Eigen::Vector3d& v,
                             const TissueParams& p) {
   TissueContact c;
+  if (!neck.withinHeight(tip)) return c;
   const Eigen::Vector3d l = neck.pose.inverse() * tip;
-  if (l.z() < neck.z_min_m || l.z() > neck.z_max_m) return c;
   const double a = neck.semi_ap_m, b = neck.semi_lateral_m;
   if ((l.x() / a) * (l.x() / a) + (l.y() / b) * (l.y() / b) >= 1.0) return c;  // outside the skin
   Eigen::Vector3d inward;

@@ -27,6 +27,8 @@ struct NeckSurface {
   // Distance from a point to the (infinite) cylinder surface, and the inward unit normal at the closest
   // point.
   double distance(const Eigen::Vector3d& p_world, Eigen::Vector3d* inward_normal = nullptr) const;
+  // Whether a point lies between the neck's ends (z in [z_min, z_max] in `pose`'s frame).
+  bool withinHeight(const Eigen::Vector3d& p_world) const;
   // Distance along dir (in units of |dir|) to where the ray from `origin` (outside) first meets the closed
   // neck — the cylinder between z_min and z_max and its two flat ends — or -1.
   double castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) const;
