@@ -228,6 +228,11 @@ int ConfigTree::getInt(const std::string& key, int fallback) const {
   return node.IsDefined() ? scalarAs<int>(node, sourceOf(key), key, "whole number") : fallback;
 }
 
+bool ConfigTree::getBool(const std::string& key, bool fallback) const {
+  const auto node = lookup(impl_->root, key);
+  return node.IsDefined() ? scalarAs<bool>(node, sourceOf(key), key, "boolean (true or false)") : fallback;
+}
+
 std::string ConfigTree::getString(const std::string& key, const std::string& fallback) const {
   const auto node = lookup(impl_->root, key);
   return node.IsDefined() ? scalarAs<std::string>(node, sourceOf(key), key, "string") : fallback;

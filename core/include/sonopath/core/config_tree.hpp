@@ -39,6 +39,7 @@ class ConfigTree {
   bool has(const std::string& dotted_key) const;
   double getDouble(const std::string& dotted_key, double fallback) const;
   int getInt(const std::string& dotted_key, int fallback) const;
+  bool getBool(const std::string& dotted_key, bool fallback) const;
   std::string getString(const std::string& dotted_key, const std::string& fallback) const;
   std::optional<std::vector<double>> getDoubles(const std::string& dotted_key) const;
 
