@@ -32,12 +32,14 @@ test: build
 
 # valgrind memcheck on the 1 kHz modules' tests: no uninitialised value, invalid access or leak on the real-time
 # path. The two lock-free stress tests spin on each other, which valgrind's one-thread-at-a-time scheduling
-# turns into minutes; ThreadSanitizer runs them (make tsan).
+# turns into minutes; ThreadSanitizer runs them (make tsan). The energy tank's model tests integrate 10⁷ steps
+# of a 3-D model around the tank (minutes under valgrind); its own tests (EnergyTank.*) and every controller
+# test run the tank here.
 MEMCHECK := valgrind --tool=memcheck --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite -q
 memcheck: build
 	$(MEMCHECK) $(BUILD)/tests/navigation_tests --gtest_brief=1
 	$(MEMCHECK) $(BUILD)/tests/control_tests --gtest_brief=1 \
-	  --gtest_filter=-SpscRing.TwoThreadsLoseNothingAndKeepOrder:LatestValueBuffer.ConcurrentReadsAreNeverTornAndNeverGoBack
+	  --gtest_filter=-SpscRing.TwoThreadsLoseNothingAndKeepOrder:LatestValueBuffer.ConcurrentReadsAreNeverTornAndNeverGoBack:EnergyTankModel.*
 	@echo "memcheck: 0 errors in navigation_tests and control_tests"
 
 # ASan + UBSan (clang, -O1: libFuzzer's advice, and a third of -O3's compile time for the Eigen-heavy files):

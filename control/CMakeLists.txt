@@ -1,6 +1,7 @@
 sonopath_module(control
   src/control_cycle.cpp
   src/controller_params.cpp
+  src/energy_tank.cpp
   src/impedance_controller.cpp
   src/inverse_kinematics.cpp
   src/kinematic_backend.cpp

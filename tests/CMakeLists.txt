@@ -146,6 +146,7 @@ sonopath_test(control_tests
     control/arm_simulation.cpp
     control/control_cycle_test.cpp
     control/controller_params_test.cpp
+    control/energy_tank_test.cpp
     control/impedance_controller_test.cpp
     control/inverse_kinematics_test.cpp
     control/kinematic_backend_test.cpp

@@ -51,6 +51,18 @@ ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
   s.wrench_hold_cycles = t.getInt("control.safety.wrench_hold_cycles", s.wrench_hold_cycles);
   s.wrench_spike_step_N = t.getPositive("control.safety.wrench_spike_step_N", s.wrench_spike_step_N);
   s.wrench_spike_step_Nm = t.getPositive("control.safety.wrench_spike_step_Nm", s.wrench_spike_step_Nm);
+  EnergyTankParams& e = p.energy_tank;
+  e.enabled = t.getBool("control.energy_tank.enabled", e.enabled);
+  e.initial_J = t.getPositive("control.energy_tank.initial_J", e.initial_J);
+  e.max_J = t.getPositive("control.energy_tank.max_J", e.max_J);
+  e.min_J = t.getPositive("control.energy_tank.min_J", e.min_J);
+  if (!(e.min_J < e.initial_J && e.initial_J <= e.max_J))
+    throw core::ConfigError(t.sourceOfAny({"control.energy_tank.min_J", "control.energy_tank.initial_J",
+                                           "control.energy_tank.max_J"}) +
+                            ": control.energy_tank.min_J < control.energy_tank.initial_J <= "
+                            "control.energy_tank.max_J is needed, not " +
+                            std::to_string(e.min_J) + ", " + std::to_string(e.initial_J) + ", " +
+                            std::to_string(e.max_J));
   if (s.wrench_hold_cycles < 0 || s.wrench_hold_cycles > 50)
     throw core::ConfigError(t.sourceOf("control.safety.wrench_hold_cycles") +
                             ": control.safety.wrench_hold_cycles must be in [0, 50], not " +

@@ -23,7 +23,9 @@ bool finite(const navigation::NavigationOutput& r) noexcept {
 }  // namespace
 
 ImpedanceController::ImpedanceController(const ControllerParams& params, const JointLimits& limits) noexcept
-    : p_(params), limits_(limits) {}
+    : p_(params), limits_(limits), tank_(params.energy_tank) {
+  out_.tank_J = tank_.energy_J();
+}
 
 void ImpedanceController::reset() noexcept {
   out_.stopped = false;
@@ -56,6 +58,8 @@ const ControlOutput& ImpedanceController::fail(const RobotState& s, const RobotT
     out_.reason = reason;
   }
   out_.flags = 0;
+  tank_.release();
+  out_.tank_injected_W = out_.tank_dissipated_W = 0.0;
   // Stopped: gravity compensation and joint damping bring the arm to rest. Without a usable state, the last
   // known gravity torques hold the arm (libfranka's convention: zero).
   if (terms && s.dq.allFinite())
@@ -122,12 +126,23 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   e.tail<3>() = core::orientationError(terms.tcp_orientation, d.orientation);
   de = j * s.dq - d.velocity;
 
-  // eq_update1, eq_update2; critical damping at the current stiffness, above a floor.
-  const double scale = std::clamp(ref.stiffness_scale, 0.0, 1.0);
+  // eq_update1, eq_update2, through the energy tank; critical damping at that stiffness, above a floor.
+  const double dt = started_ ? s.time_s - last_time_s_ : 0.0;
+  TankDemand demand;
+  demand.cartesian_spring_J = 0.5 * e.dot(p_.max_stiffness.cwiseProduct(e));
+  const core::JointVector q_err = s.q - ref.q_dn, q_err_before = s.q - last_q_dn_;
+  demand.nullspace_spring_J = 0.5 * p_.max_nullspace_stiffness_per_s2 * q_err.dot(terms.mass * q_err);
+  demand.nullspace_spring_before_J =
+      0.5 * p_.max_nullspace_stiffness_per_s2 * q_err_before.dot(terms.mass * q_err_before);
+  demand.reference_power_W = -s.wrench_ext_base.dot(d.velocity);
+  const double scale = tank_.admit(ref.stiffness_scale, demand, dt);
+  last_q_dn_ = ref.q_dn;
+  if (tank_.limited()) out_.flags |= kTankLimited;
   const Vector6d k = scale * p_.max_stiffness;
   const Vector6d c = (2.0 * (p_.desired_inertia.cwiseProduct(k)).cwiseSqrt()).cwiseMax(p_.damping_floor);
   const double k_n = scale * p_.max_nullspace_stiffness_per_s2;
   const double c_n = std::max(2.0 * std::sqrt(k_n), p_.nullspace_damping_floor_per_s);
+  tank_.dissipate(de.dot(c.cwiseProduct(de)), dt);
 
   const PseudoInverse pinv =
       dampedPseudoInverse(j, p_.singular_value_threshold, p_.max_pseudo_inverse_damping);
@@ -149,6 +164,10 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
 
   out_.error = e;
   out_.stiffness = k;
+  out_.tank_J = tank_.energy_J();
+  out_.tank_injected_W = tank_.injected_W();
+  out_.tank_dissipated_W = tank_.dissipated_W();
+  out_.tank_deficit_J = tank_.deficit_J();
   if (!u.allFinite()) return fail(s, &terms, StopReason::NonFiniteOutput);
   finish(s, &terms, u);
   return out_;

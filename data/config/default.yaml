@@ -74,6 +74,11 @@ control:
                                        #   many cycles (a dropped packet or a spike is not a collision; docs/control.md)
     wrench_spike_step_N: 5.0           # over the limit and this far from the last good sample in one cycle: a
     wrench_spike_step_Nm: 0.5          #   spike; nearer, a force climbing through the limit: stop at once
+  energy_tank:                         # passivity for K_d(t), K_dn(t) and the moving reference (docs/control.md)
+    enabled: true                      # false: the ledger is kept and its deficit reported, nothing limited
+    initial_J: 1.0
+    max_J: 2.0                         # refills stop here
+    min_J: 0.05                        # never spent below this
 
 perception:
   method: ~             # reference (PCL MLS + CGAL slice, the paper's) or fast (scan_line_fit.hpp);

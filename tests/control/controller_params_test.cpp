@@ -23,6 +23,10 @@ TEST(ControllerParams, DefaultConfigIsTheDocumentedOne) {
   EXPECT_EQ(p.safety.wrench_hold_cycles, 3);
   EXPECT_DOUBLE_EQ(p.safety.wrench_spike_step_N, built_in.safety.wrench_spike_step_N);
   EXPECT_DOUBLE_EQ(p.safety.wrench_spike_step_Nm, built_in.safety.wrench_spike_step_Nm);
+  EXPECT_EQ(p.energy_tank.enabled, built_in.energy_tank.enabled);
+  EXPECT_DOUBLE_EQ(p.energy_tank.initial_J, built_in.energy_tank.initial_J);
+  EXPECT_DOUBLE_EQ(p.energy_tank.max_J, built_in.energy_tank.max_J);
+  EXPECT_DOUBLE_EQ(p.energy_tank.min_J, built_in.energy_tank.min_J);
   const auto tool = control::ToolParams::fromConfig(tree);
   EXPECT_DOUBLE_EQ(tool.mass_kg, control::ToolParams{}.mass_kg);
   EXPECT_EQ(tool.tcp_m, control::ToolParams{}.tcp_m);
@@ -36,7 +40,8 @@ TEST(ControllerParams, BadValuesNameTheKey) {
       {"control.max_stiffness=[600]", "control.desired_inertia=[3, -1]", "control.safety.max_force_N=0",
        "control.safety.joint_velocity_fraction=1.5", "control.safety.wrench_hold_cycles=-1",
        "control.safety.wrench_hold_cycles=1000", "control.safety.wrench_spike_step_N=0",
-       "control.safety.wrench_spike_step_Nm=-1"});
+       "control.safety.wrench_spike_step_Nm=-1", "control.energy_tank.enabled=maybe",
+       "control.energy_tank.min_J=0", "control.energy_tank.initial_J=3", "control.energy_tank.min_J=1.5"});
   testsupport::expectEachOverrideRejectedNamingItsKey(
       [](const core::ConfigTree& t) { control::ToolParams::fromConfig(t); },
       {"robot.tool.inertia_kgm2=[1, 0.1, 0.1]", "robot.tool.mass_kg=-1", "robot.tool.tcp_m=[0, 0.15]"});

@@ -181,6 +181,46 @@ TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
   EXPECT_LT(arm.state().dq.norm(), 0.02);
 }
 
+// The energy tank between navigation's stiffness scale and the law (energy_tank.hpp): a jump to full
+// stiffness 8 cm from x_d would create ½ K_g x̃² ≈ 2 J; the tank (1 J) pays for part of it and the rest
+// follows as damping refills it. Disabled, the jump is taken whole and the unpaid energy is reported.
+TEST(ImpedanceController, AStiffnessJumpOnAStretchedSpringIsWhatTheTankCanPay) {
+  for (const bool enabled : {true, false}) {
+    control::ControllerParams p;
+    p.energy_tank.enabled = enabled;
+    control::ImpedanceController ctrl(p, model().limits());
+    testsupport::ArmSimulation arm(model(), home());
+    navigation::NavigationOutput r = holding(arm.terms(), home());
+    r.desired.position_m += Eigen::Vector3d(0.0, 0.08, 0.0);
+    double first_k = -1.0;
+    for (int k = 0; k < 2000; ++k) {
+      r.stiffness_scale = k < 10 ? 0.0 : 1.0;
+      control::RobotState s = arm.state();
+      s.time_s = k * kDt;
+      const auto& out = ctrl.step(s, arm.terms(), r);
+      ASSERT_FALSE(out.stopped) << control::stopReasonName(out.reason);
+      if (k == 10) {
+        first_k = out.stiffness[0];
+        EXPECT_EQ((out.flags & control::kTankLimited) != 0, enabled);
+      }
+      EXPECT_GE(out.tank_J, p.energy_tank.min_J - 1e-12);
+      EXPECT_LE(out.tank_J, p.energy_tank.max_J + 1e-12);
+      arm.step(out.tau_full_Nm, Vector6d::Zero(), kDt);
+    }
+    const auto& out = ctrl.output();
+    if (enabled) {
+      // ½ s K_g x̃² = initial − min: s = 0.95 J / 2.02 J.
+      EXPECT_NEAR(first_k, 630.0 * 0.95 / (0.5 * 630.0 * 0.08 * 0.08), 5.0);
+      EXPECT_DOUBLE_EQ(out.tank_deficit_J, 0.0);
+      EXPECT_DOUBLE_EQ(out.stiffness[0], 630.0);  // refilled by damping as the arm moved to x_d
+    } else {
+      EXPECT_DOUBLE_EQ(first_k, 630.0);
+      EXPECT_GT(out.tank_deficit_J, 0.9);  // ≈ 2.0 J created, 0.95 J of it within the ledger's tank
+    }
+    EXPECT_LT(out.error.head<3>().norm(), 0.01);
+  }
+}
+
 TEST(ImpedanceController, WrenchSignConventions) {
   // The skin pushes the probe back with 10 N along −z of the probe: the probe presses with ᴱf_z = +10 N.
   const Eigen::Quaterniond probe(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()));

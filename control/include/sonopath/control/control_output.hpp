@@ -49,7 +49,8 @@ constexpr const char* stopReasonName(StopReason r) noexcept {
 inline constexpr std::uint8_t kTorqueLimited = 1 << 0;      // a joint torque was clamped to tau_max
 inline constexpr std::uint8_t kTorqueRateLimited = 1 << 1;  // a torque step was clamped to the rate limit
 inline constexpr std::uint8_t kSingularityDamped = 1 << 2;  // J⁺ was damped (σ_min below the threshold)
-inline constexpr std::uint8_t kWrenchHeld = 1 << 3;  // the F/T sample was implausible: the last one was used
+inline constexpr std::uint8_t kWrenchHeld = 1 << 3;   // the F/T sample was implausible: the last one was used
+inline constexpr std::uint8_t kTankLimited = 1 << 4;  // the energy tank applied less stiffness than asked
 
 struct ControlOutput {
   core::JointVector tau_full_Nm = core::JointVector::Zero();       // u of eq_controller, gravity included
@@ -61,6 +62,9 @@ struct ControlOutput {
   Eigen::Matrix<double, 6, 1> error = Eigen::Matrix<double, 6, 1>::Zero();  // x̃: position, rotation vector
   Eigen::Matrix<double, 6, 1> stiffness = Eigen::Matrix<double, 6, 1>::Zero();  // K_d(t), diagonal
   double fz_probe_N = 0.0;                                                      // ᴱf_z
+  // The energy tank (energy_tank.hpp): its energy, this cycle's net injection into the robot's storage and
+  // the damping power it kept, and the energy injected so far that the tank did not hold.
+  double tank_J = 0.0, tank_injected_W = 0.0, tank_dissipated_W = 0.0, tank_deficit_J = 0.0;
 };
 
 }  // namespace sonopath::control

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "sonopath/control/energy_tank.hpp"
 #include "sonopath/core/config_tree.hpp"
 
 namespace sonopath::control {
@@ -39,6 +40,7 @@ struct ControllerParams {
   double singular_value_threshold = 0.05;    // σ_min(J) below this: damped J⁺
   double max_pseudo_inverse_damping = 0.05;  // λ at σ_min = 0
   SafetyLimits safety;
+  EnergyTankParams energy_tank;  // passivity for K_d(t), K_dn(t) and the moving reference (energy_tank.hpp)
 
   static ControllerParams fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
 };

@@ -5,11 +5,13 @@
 //   K_d(t) = (1 − a_h)(1 − a_f) K_g,  K_dn(t) = (1 − a_h)(1 − a_f) K_gn                      (eq_update1/2)
 // so that the closed loop is M_d x̃̈ + C_d x̃̇ + K_d(t) x̃ = f_e (unifiedModel). C_d = 2√(M_d K_d(t)) and
 // K_vn = 2√K_dn(t) are recomputed every cycle — critical damping as K_d(t) varies — above a floor, so that
-// the released arm of the human-guided mode (K_d → 0) comes to rest. With a safety layer; see
+// the released arm of the human-guided mode (K_d → 0) comes to rest. The stiffness scale (1 − a_h)(1 − a_f)
+// passes through an energy tank (energy_tank.hpp) that keeps the loop passive. With a safety layer; see
 // docs/control.md. step() is noexcept, lock-free and allocation-free.
 
 #include "sonopath/control/control_output.hpp"
 #include "sonopath/control/controller_params.hpp"
+#include "sonopath/control/energy_tank.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/control/robot_state.hpp"
 #include "sonopath/navigation/navigator.hpp"
@@ -40,7 +42,9 @@ class ImpedanceController {
   ControllerParams p_;
   JointLimits limits_;
   ControlOutput out_;
-  core::JointVector last_tau_d_ = core::JointVector::Zero();    // the last command, libfranka's convention
+  EnergyTank tank_;
+  core::JointVector last_q_dn_ = core::JointVector::Zero();   // the null-space target the tank last paid for
+  core::JointVector last_tau_d_ = core::JointVector::Zero();  // the last command, libfranka's convention
   core::JointVector last_gravity_ = core::JointVector::Zero();  // of the last cycle with a usable model
   double last_time_s_ = 0.0;
   bool started_ = false;
