@@ -56,7 +56,7 @@ constexpr const char* kUsage = R"(usage:
                  [--set key=value]...   (reference and fast side by side: stages, speedup, accuracy)
   sonopath simulate --scenario NAME --out DIR [--seed S] [--duration S] [--config FILE] [--set key=value]...
                     (closed-loop scenarios: carotid_restless approach_only phantom head_turn doctor_grab
-                     contact_loss)
+                     grab_release contact_loss)
   sonopath simulate --episode-seed S --out DIR [--duration S] ...   (replays one campaign episode)
            either form: [--snapshots T[,T...]]   (pictures of the scene at these times; default: the
                         scenario's, none for an episode)

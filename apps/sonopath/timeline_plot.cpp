@@ -53,12 +53,13 @@ void plot(const std::string& file, const std::vector<sim::CycleLog>& cycles, dou
        1.0,
        0.0},
       {"#u#fiE#fn#df#dz#u [N]", {{"", [](const sim::CycleLog& c) { return c.fz_N; }, kBlack}}, 1.0, 0.0},
+      {"tank [J]", {{"", [](const sim::CycleLog& c) { return c.tank_J; }, kBlack}}, 1.0, 0.0},
   };
 
   auto p = std::make_unique<plstream>();
   p->sdev("pngcairo");
   p->sfnam(file.c_str());
-  p->spage(0, 0, 1400, 1900, 0, 0);
+  p->spage(0, 0, 1400, 2100, 0, 0);
   setColours(*p);
   p->init();
   p->adv(0);

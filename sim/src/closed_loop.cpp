@@ -135,6 +135,10 @@ CycleLog cycleLog(const control::RobotState& state, const control::CycleOutput& 
   c.stopped = out.control.stopped;
   c.stop_reason = out.control.reason;
   c.flags = out.control.flags;
+  c.tank_J = out.control.tank_J;
+  c.tank_injected_W = out.control.tank_injected_W;
+  c.tank_dissipated_W = out.control.tank_dissipated_W;
+  c.tank_deficit_J = out.control.tank_deficit_J;
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "sonopath/control/controller_params.hpp"
 #include "sonopath/perception/input_error.hpp"
 
 namespace sonopath::sim {
@@ -35,6 +36,23 @@ bool contactDisturbance(const ScanScenario& s, double t) {
   for (const auto& n : s.sneezes)
     if (in(n.at_s, n.at_s + 0.4)) return true;
   return false;
+}
+
+// The energy tank over a run (energy_tank.hpp): its range, what it paid and was refilled with, the most it
+// lost over any interval (the tank the run needed), and how many cycles it held the stiffness back.
+nlohmann::json tankFigures(const std::vector<CycleLog>& cs, bool enabled, double dt) {
+  double lo = cs.empty() ? 0.0 : cs.front().tank_J, hi = lo, paid = 0.0, refilled = 0.0, drawdown = 0.0;
+  long limited = 0;
+  for (const auto& c : cs) {
+    lo = std::min(lo, c.tank_J), hi = std::max(hi, c.tank_J);
+    drawdown = std::max(drawdown, hi - c.tank_J);
+    paid += std::max(0.0, c.tank_injected_W) * dt;
+    refilled += c.tank_dissipated_W * dt;
+    limited += (c.flags & control::kTankLimited) != 0;
+  }
+  return {{"enabled", enabled},         {"min_J", lo},    {"max_J", hi},
+          {"max_drawdown_J", drawdown}, {"paid_J", paid}, {"refilled_J", refilled},
+          {"limited_cycles", limited}};
 }
 
 }  // namespace
@@ -195,6 +213,9 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
   j["torque_limited_cycles"] = safety.torque_limited_cycles;
   j["nan_torques"] = safety.nan_torques;
 
+  j["tank"] = tankFigures(cs, control::ControllerParams::fromConfig(o.config).energy_tank.enabled, dt);
+  j["passivity_violation_J"] = cs.empty() ? 0.0 : cs.back().tank_deficit_J;
+
   double progress = 0.0;
   bool complete = false;
   for (const auto& c : cs) progress = std::max(progress, c.t_p_s), complete = complete || c.progress_complete;
@@ -250,15 +271,19 @@ void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles)
       f.get());
   for (int i = 1; i <= 7; ++i) std::fprintf(f.get(), ",tau%d_Nm", i);
   for (int i = 1; i <= 7; ++i) std::fprintf(f.get(), ",q%d_rad", i);
-  std::fputs(",t_p_s,touching,contact_force_N,grabbed,stopped,flags\n", f.get());
+  std::fputs(
+      ",t_p_s,touching,contact_force_N,grabbed,stopped,flags,tank_J,tank_injected_W,tank_dissipated_W,"
+      "tank_deficit_J\n",
+      f.get());
   for (const auto& c : cycles) {
     std::fprintf(f.get(), "%.3f,%s,%.4f,%.4f,%.4f,%.2f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f",
                  c.t_s, navigation::modeName(c.mode), c.a_h, c.a_p, c.a_f, c.k_d1, c.err_m, c.rot_err_rad,
                  c.w_d_rad_s, c.x_d.x(), c.x_d.y(), c.x_d.z(), c.x.x(), c.x.y(), c.x.z(), c.fz_N);
     for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.4f", c.tau_Nm[i]);
     for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.5f", c.q[i]);
-    std::fprintf(f.get(), ",%.3f,%d,%.3f,%d,%d,%u\n", c.t_p_s, c.touching, c.contact_force_N, c.grabbed,
-                 c.stopped, static_cast<unsigned>(c.flags));
+    std::fprintf(f.get(), ",%.3f,%d,%.3f,%d,%d,%u,%.5f,%.5f,%.5f,%.5f\n", c.t_p_s, c.touching,
+                 c.contact_force_N, c.grabbed, c.stopped, static_cast<unsigned>(c.flags), c.tank_J,
+                 c.tank_injected_W, c.tank_dissipated_W, c.tank_deficit_J);
   }
   closeChecked(std::move(f), path);
 }

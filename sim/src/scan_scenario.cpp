@@ -88,6 +88,26 @@ std::vector<ScanScenario> all() {
     out.push_back(s);
   }
   {
+    // Where the stiffness changes fastest: every grab drops K_d to 0 and every release brings it back, five
+    // times in 25 s (the energy tank's comparison, docs/control.md).
+    ScanScenario s;
+    s.name = "grab_release";
+    s.description = "the doctor takes the probe and lets go five times, every 5 s from 12 s, 2 s each";
+    s.duration_s = 60.0;  // the scan completes after the last release
+    s.patient_arrives_s = 1.0;
+    const Eigen::Vector3d carries[] = {{0.04, -0.06, 0.03},
+                                       {0.02, -0.08, -0.02},
+                                       {0.05, -0.04, 0.04},
+                                       {0.03, -0.07, 0.0},
+                                       {0.04, -0.05, -0.03}};
+    for (int i = 0; i < 5; ++i) {
+      const double t = 12.0 + 5.0 * i;
+      s.grabs.push_back({t - 0.6, t, t + 2.0, t + 3.0, carries[i]});
+    }
+    s.snapshot_times_s = {11.0, 13.5, 50.0};
+    out.push_back(s);
+  }
+  {
     ScanScenario s;
     s.name = "contact_loss";
     s.description = "the patient dodges 7 cm away at 18 s, then pushes the probe back at 28 s";

@@ -75,6 +75,18 @@ TEST(CarotidRestless, SafetyHolds) {
   EXPECT_EQ(j["nan_torques"].get<int>(), 0);
 }
 
+// The energy tank (docs/control.md) is on by default: it paid for what the stiffness changes and the moving
+// reference put in, stayed within its bounds and left nothing unpaid.
+TEST(CarotidRestless, TheEnergyTankKeepsTheLoopPassive) {
+  const auto j = runScenario();
+  const auto& tank = j["tank"];
+  EXPECT_TRUE(tank["enabled"].get<bool>());
+  EXPECT_GT(tank["paid_J"].get<double>(), 1.0) << tank.dump();  // measured 9.2 J on this seed
+  EXPECT_GE(tank["min_J"].get<double>(), 0.05 - 1e-12) << tank.dump();
+  EXPECT_LE(tank["max_J"].get<double>(), 2.0 + 1e-12) << tank.dump();
+  EXPECT_LT(j["passivity_violation_J"].get<double>(), 1e-9);
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   if (argc > 2) g_binary = argv[1], g_out = argv[2];

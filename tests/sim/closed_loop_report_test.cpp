@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -31,6 +32,12 @@ sim::ClosedLoopRun handMadeRun() {
     c.k_d1 = c.t_s >= 6.04 && c.t_s < 7.0 ? 10.0 : 630.0;
     c.tau_Nm.setConstant(k == 4000 ? 2.0 : 0.0);  // one 2 N·m step: a rate violation in and out
     c.t_p_s = c.mode == Mode::Scanning ? c.t_s - 3.0 : 0.0;
+    // The tank: spends 0.5 W for 1 s at the grab (held back for 100 cycles), refilled at 0.25 W afterwards.
+    c.tank_injected_W = c.t_s >= 6.0 && c.t_s < 7.0 ? 0.5 : 0.0;
+    c.tank_dissipated_W = c.t_s >= 7.0 ? 0.25 : 0.0;
+    c.tank_J = 1.0 - 0.5 * std::clamp(c.t_s - 6.0, 0.0, 1.0) + 0.25 * std::max(0.0, c.t_s - 7.0);
+    if (c.t_s >= 6.9 && c.t_s < 7.0) c.flags |= control::kTankLimited;
+    c.tank_deficit_J = c.t_s >= 7.5 ? 0.125 : 0.0;
     run.cycles.push_back(c);
   }
   run.wall_s = 4.0;
@@ -67,12 +74,23 @@ TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
   EXPECT_FALSE(j["estop"]["stopped"].get<bool>());
   EXPECT_NEAR(j["progress_max_s"].get<double>(), 4.999, 1e-6);
   EXPECT_EQ(j["mode_intervals"].size(), 5u);
+  const auto& tank = j["tank"];
+  EXPECT_TRUE(tank["enabled"].get<bool>());  // the default config's
+  EXPECT_NEAR(tank["min_J"].get<double>(), 0.5, 1e-9);
+  EXPECT_NEAR(tank["max_J"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(tank["max_drawdown_J"].get<double>(), 0.5, 1e-9);
+  EXPECT_NEAR(tank["paid_J"].get<double>(), 0.5, 1e-9);
+  EXPECT_NEAR(tank["refilled_J"].get<double>(), 0.25, 1e-9);
+  EXPECT_EQ(tank["limited_cycles"].get<int>(), 100);
+  EXPECT_NEAR(j["passivity_violation_J"].get<double>(), 0.125, 1e-12);
 }
 
-// log.csv: every row has the header's columns, the controller's flags last.
+// log.csv: every row has the header's columns; the controller's flags and the tank's figures at the end.
 TEST(ClosedLoopReport, CycleCsvRowsMatchTheHeader) {
   std::vector<sim::CycleLog> cycles(2);
   cycles[1].flags = control::kTorqueRateLimited | control::kWrenchHeld;
+  cycles[1].tank_J = 0.75;
+  cycles[1].tank_deficit_J = 0.5;
   const std::string path = ::testing::TempDir() + "/cycle_log_test.csv";
   sim::writeCycleCsv(path, cycles);
   std::ifstream in(path);
@@ -84,9 +102,14 @@ TEST(ClosedLoopReport, CycleCsvRowsMatchTheHeader) {
     rows.push_back(fields);
   }
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0].back(), "flags");
+  const std::vector<std::string> tail(rows[0].end() - 5, rows[0].end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"flags", "tank_J", "tank_injected_W", "tank_dissipated_W",
+                                            "tank_deficit_J"}));
   for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r].size(), rows[0].size()) << r;
-  EXPECT_EQ(rows[1].back(), "0");
-  EXPECT_EQ(rows[2].back(), std::to_string(control::kTorqueRateLimited | control::kWrenchHeld));
+  const std::size_t flags = rows[0].size() - 5;
+  EXPECT_EQ(rows[1][flags], "0");
+  EXPECT_EQ(rows[2][flags], std::to_string(control::kTorqueRateLimited | control::kWrenchHeld));
+  EXPECT_EQ(std::stod(rows[2][flags + 1]), 0.75);
+  EXPECT_EQ(std::stod(rows[2].back()), 0.5);
   std::remove(path.c_str());
 }

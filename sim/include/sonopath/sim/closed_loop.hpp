@@ -62,6 +62,7 @@ struct CycleLog {
   bool stopped = false;
   control::StopReason stop_reason = control::StopReason::None;
   std::uint8_t flags = 0;
+  double tank_J = 0, tank_injected_W = 0, tank_dissipated_W = 0, tank_deficit_J = 0;  // control_output.hpp
   // Truth
   bool touching = false;
   double contact_force_N = 0;  // |tissue force|

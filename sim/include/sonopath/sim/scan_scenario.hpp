@@ -66,7 +66,8 @@ struct ScanScenario {
   std::vector<double> snapshot_times_s;  // when `sonopath simulate` takes its pictures
 };
 
-// carotid_restless (the paper's experiment), approach_only, phantom, head_turn, doctor_grab, contact_loss.
+// carotid_restless (the paper's experiment), approach_only, phantom, head_turn, doctor_grab, grab_release,
+// contact_loss.
 // Throws std::invalid_argument otherwise.
 ScanScenario scanScenarioByName(const std::string& name);
 std::vector<std::string> scanScenarioNames();
