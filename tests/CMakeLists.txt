@@ -72,7 +72,13 @@ add_executable(cli_tests apps/cli_test.cpp support/recording_fixture.cpp support
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(cli_tests PRIVATE sonopath::perception opencv_imgcodecs nlohmann_json::nlohmann_json GTest::gtest)
 sonopath_warnings(cli_tests)
-gtest_discover_tests(cli_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+# The closed loop under ASan (≈ 170 s) is the longest CLI test: registered on its own with a high COST, so that
+# `ctest -j` starts it first rather than last (a clean clone has no timing data to order by).
+set(slowest_cli_test Cli.SimulateShortScenarioIsSafe)
+gtest_discover_tests(cli_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60
+  TEST_FILTER -${slowest_cli_test} PROPERTIES LABELS cli)
+gtest_discover_tests(cli_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60
+  TEST_FILTER ${slowest_cli_test} PROPERTIES LABELS cli COST 10000)
 if(SONOPATH_SANITIZE)  # no sonopath-bench there (apps/CMakeLists.txt): its tests skip
   target_compile_definitions(cli_tests PRIVATE SONOPATH_SANITIZED)
 endif()
