@@ -21,6 +21,12 @@ endfunction()
 
 sonopath_test(core_tests SOURCES core/config_tree_test.cpp core/so3_test.cpp LIBS sonopath::core LABELS unit)
 
+# The docs and comments stand alone: cited paper labels are in docs/paper.md, named files exist.
+add_executable(docs_tests docs/docs_test.cpp)
+target_link_libraries(docs_tests PRIVATE GTest::gtest)
+sonopath_warnings(docs_tests)
+gtest_discover_tests(docs_tests EXTRA_ARGS ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 sonopath_test(perception_tests
   SOURCES
     perception/body_tracking_json_test.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// Perception settings: section "perception" of data/config/default.yaml (docs/configuration.md).
+// Perception settings: section "perception" of data/config/default.yaml (its comments say what each does).
 
 #include <Eigen/Core>
 #include <optional>
