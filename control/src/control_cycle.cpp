@@ -2,6 +2,24 @@
 
 namespace sonopath::control {
 
+namespace {
+
+// Why the cycle stops when navigation could not step. Every status is listed and there is no default, so
+// -Wswitch names a new status here.
+StopReason stopReasonFor(navigation::NavigationStatus status) noexcept {
+  switch (status) {
+    case navigation::NavigationStatus::Ok:
+      return StopReason::None;
+    case navigation::NavigationStatus::NotFinite:
+      return StopReason::NonFiniteInput;
+    case navigation::NavigationStatus::TimeNotIncreasing:
+      return StopReason::TimeNotIncreasing;
+  }
+  return StopReason::NonFiniteInput;  // not a value of the enum
+}
+
+}  // namespace
+
 ControlCycle::ControlCycle(const RobotModel& model, const ControllerParams& control,
                            const navigation::NavigationParams& nav, TrajectoryBuffer& perception)
     : data_(model),
@@ -38,10 +56,7 @@ const CycleOutput& ControlCycle::step(const RobotState& raw,
   if (out_.navigation.status == navigation::NavigationStatus::Ok)
     out_.control = controller_.step(s, out_.terms, out_.navigation);
   else
-    out_.control = controller_.fail(s, &out_.terms,
-                                    out_.navigation.status == navigation::NavigationStatus::NotFinite
-                                        ? StopReason::NonFiniteInput
-                                        : StopReason::TimeNotIncreasing);
+    out_.control = controller_.fail(s, &out_.terms, stopReasonFor(out_.navigation.status));
   if (held) out_.control.flags |= kWrenchHeld;
   return out_;
 }
