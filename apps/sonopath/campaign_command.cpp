@@ -46,8 +46,7 @@ std::vector<sim::EpisodeOutcome> runEpisodes(const sim::ClosedLoopOptions& base,
       try {
         const auto episode = sim::drawEpisode(sim::episodeSeed(seed, mine[k]));
         const auto run = sim::runClosedLoop(sim::episodeOptions(base, episode, duration_s));
-        outcomes[k] = sim::episodeOutcome(mine[k], episode, run, control.safety.max_force_N,
-                                          control.safety.wrench_hold_cycles);
+        outcomes[k] = sim::episodeOutcome(mine[k], episode, run, control.safety);
         ++done;
       } catch (...) {
         const std::lock_guard lock(error_mutex);

@@ -122,7 +122,7 @@ int liveCommand(int argc, char** argv) {
   sim::writeCycleCsv((fs::path(out) / "log.csv").string(), cycles);
   sim::writeFrameCsv((fs::path(out) / "frames.csv").string(), frames);
   perception::writeTrajectoryJson((fs::path(out) / "trajectory.json").string(), run.trajectories);
-  const std::string summary = live::liveSummaryJson(run, cycles, o, control.safety.max_force_N);
+  const std::string summary = live::liveSummaryJson(run, cycles, o, control.safety);
   writeText(fs::path(out) / "live_summary.json", summary);
   if (!cycles.empty())
     drawTimeline((fs::path(out) / "timeline.png").string(), cycles, control.max_stiffness[0],

@@ -67,7 +67,7 @@ int simulateCommand(int argc, char** argv) {
   createOutputDirectory(out);
   sim::writeCycleCsv((fs::path(out) / "log.csv").string(), run.cycles);
   sim::writeFrameCsv((fs::path(out) / "frames.csv").string(), run.frames);
-  const std::string summary = sim::summaryJson(run, o, control.max_stiffness[0], control.safety.max_force_N);
+  const std::string summary = sim::summaryJson(run, o, control);
   writeText(fs::path(out) / "summary.json", summary);
   drawTimeline((fs::path(out) / "timeline.png").string(), run.cycles, control.max_stiffness[0],
                o.scenario.name);

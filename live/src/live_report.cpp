@@ -56,7 +56,7 @@ FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& w) {
 }
 
 std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>& logs, const LiveOptions& o,
-                            double force_limit_N, double late_threshold_us) {
+                            const control::SafetyLimits& limits, double late_threshold_us) {
   std::vector<double> latency_ms, period_us, compute_us, read_ns;
   long missed = 0, stale_events = 0;
   bool was_available = false;
@@ -116,14 +116,14 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>
   j["scanning_reached"] = first_scanning_s >= 0.0;
   j["first_scanning_s"] = first_scanning_s;
 
-  const auto safety = sim::safetyFigures(logs, dt);
+  const auto safety = sim::safetyFigures(logs, dt, limits.max_torque_rate_Nm_per_s);
   j["nan_torques"] = safety.nan_torques;
   j["torque_rate_violations"] = safety.torque_rate_violations;
   j["estop"] = {{"stopped", safety.stopped},
                 {"reason", control::stopReasonName(safety.stop_reason)},
                 {"at_s", safety.stop_at_s}};
   j["max_contact_force_N"] = safety.max_contact_force_N;
-  j["safety_force_limit_N"] = force_limit_N;
+  j["safety_force_limit_N"] = limits.max_force_N;
 
   nlohmann::json faults = nlohmann::json::array();
   for (const auto& w : o.faults.windows) {

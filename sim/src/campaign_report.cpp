@@ -30,7 +30,7 @@ std::vector<std::string> EpisodeOutcome::failures() const {
 }
 
 EpisodeOutcome episodeOutcome(int index, const CampaignEpisode& e, const ClosedLoopRun& run,
-                              double force_limit_N, int hold_cycles) {
+                              const control::SafetyLimits& limits) {
   EpisodeOutcome o;
   o.index = index;
   o.seed = e.seed;
@@ -39,7 +39,7 @@ EpisodeOutcome episodeOutcome(int index, const CampaignEpisode& e, const ClosedL
   o.wall_s = run.wall_s;
   const double dt = 1.0 / run.control_rate_hz;
   o.duration_s = run.cycles.empty() ? 0.0 : run.cycles.back().t_s + dt;
-  const SafetyFigures safety = safetyFigures(run.cycles, dt);
+  const SafetyFigures safety = safetyFigures(run.cycles, dt, limits.max_torque_rate_Nm_per_s);
   o.max_contact_force_N = safety.max_contact_force_N;
   o.nan_torques = safety.nan_torques;
   o.torque_rate_violations = safety.torque_rate_violations;
@@ -47,8 +47,8 @@ EpisodeOutcome episodeOutcome(int index, const CampaignEpisode& e, const ClosedL
   long over = 0;
   for (const auto& c : run.cycles) {
     o.completed = o.completed || c.progress_complete;
-    over = c.contact_force_N > force_limit_N && !c.stopped ? over + 1 : 0;
-    if (over == hold_cycles + 2) ++o.force_breaches;  // counted once per run
+    over = c.contact_force_N > limits.max_force_N && !c.stopped ? over + 1 : 0;
+    if (over == limits.wrench_hold_cycles + 2) ++o.force_breaches;  // counted once per run
   }
   o.modes = modeIntervals(run.cycles);
   return o;

@@ -72,14 +72,15 @@ std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles) {
   return out;
 }
 
-SafetyFigures safetyFigures(const std::vector<CycleLog>& cs, double dt) {
+SafetyFigures safetyFigures(const std::vector<CycleLog>& cs, double dt, double max_torque_rate_Nm_per_s) {
   SafetyFigures f;
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const auto& c = cs[i];
     f.max_contact_force_N = std::max(f.max_contact_force_N, c.contact_force_N);
     f.max_fz_N = std::max(f.max_fz_N, c.fz_N);
     if (!c.tau_Nm.allFinite()) ++f.nan_torques;
-    if (i > 0 && ((c.tau_Nm - cs[i - 1].tau_Nm).cwiseAbs().array() > 1000.0 * dt + 1e-9).any())
+    if (i > 0 &&
+        ((c.tau_Nm - cs[i - 1].tau_Nm).cwiseAbs().array() > max_torque_rate_Nm_per_s * dt + 1e-9).any())
       ++f.torque_rate_violations;
     f.torque_rate_limited_cycles += (c.flags & control::kTorqueRateLimited) != 0;
     f.torque_limited_cycles += (c.flags & control::kTorqueLimited) != 0;
@@ -88,8 +89,9 @@ SafetyFigures safetyFigures(const std::vector<CycleLog>& cs, double dt) {
   return f;
 }
 
-std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, double k_g,
-                        double force_limit) {
+std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o,
+                        const control::ControllerParams& control) {
+  const double k_g = control.max_stiffness[0];
   const auto& cs = run.cycles;
   const double dt = 1.0 / run.control_rate_hz;
   const double duration = cs.empty() ? 0.0 : cs.back().t_s + dt;
@@ -201,10 +203,10 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
   j["recoveries"] = std::count_if(intervals.begin(), intervals.end(),
                                   [](const ModeInterval& m) { return m.mode == Mode::Recovery; });
 
-  const SafetyFigures safety = safetyFigures(cs, dt);
+  const SafetyFigures safety = safetyFigures(cs, dt, control.safety.max_torque_rate_Nm_per_s);
   j["max_contact_force_N"] = safety.max_contact_force_N;
   j["max_fz_N"] = safety.max_fz_N;
-  j["safety_force_limit_N"] = force_limit;
+  j["safety_force_limit_N"] = control.safety.max_force_N;
   j["estop"] = {{"stopped", safety.stopped},
                 {"reason", control::stopReasonName(safety.stop_reason)},
                 {"at_s", safety.stop_at_s}};
@@ -213,7 +215,7 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o, do
   j["torque_limited_cycles"] = safety.torque_limited_cycles;
   j["nan_torques"] = safety.nan_torques;
 
-  j["tank"] = tankFigures(cs, control::ControllerParams::fromConfig(o.config).energy_tank.enabled, dt);
+  j["tank"] = tankFigures(cs, control.energy_tank.enabled, dt);
   j["passivity_violation_J"] = cs.empty() ? 0.0 : cs.back().tank_deficit_J;
 
   double progress = 0.0;

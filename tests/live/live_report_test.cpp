@@ -57,7 +57,8 @@ TEST(LiveReport, SummaryCountsDeadlinesStaleEventsAndLatency) {
   run.control_rate_hz = 1000.0;
   live::LiveOptions o;
   o.faults.windows.push_back({live::FaultKind::CameraBlackout, 2.0, 2.0});
-  const auto j = nlohmann::json::parse(live::liveSummaryJson(run, live::cycleLogs(run), o, 30.0));
+  const auto j =
+      nlohmann::json::parse(live::liveSummaryJson(run, live::cycleLogs(run), o, control::SafetyLimits{}));
   EXPECT_EQ(j["missed_deadlines"].get<long>(), 6);  // 300 µs late once a second
   EXPECT_EQ(j["stale_reference_events"].get<long>(), 1);
   EXPECT_DOUBLE_EQ(j["frame_to_reference_ms"]["p50"].get<double>(), 50.0);

@@ -30,10 +30,10 @@ TEST(CampaignReport, ABreachIsAForceOverTheLimitBeyondTheGuardsHold) {
   sim::CampaignEpisode e;
   e.seed = 5;
   e.events = {"patient_motion", "push"};
-  EXPECT_EQ(sim::episodeOutcome(0, e, run(35.0, 4, false, true), 30.0, 3).force_breaches, 0);
-  EXPECT_EQ(sim::episodeOutcome(0, e, run(35.0, 5, false, true), 30.0, 3).force_breaches, 1);
-  EXPECT_EQ(sim::episodeOutcome(0, e, run(29.0, 50, false, true), 30.0, 3).force_breaches, 0);
-  const auto o = sim::episodeOutcome(2, e, run(12.0, 0, true, false), 30.0, 3);
+  EXPECT_EQ(sim::episodeOutcome(0, e, run(35.0, 4, false, true), control::SafetyLimits{}).force_breaches, 0);
+  EXPECT_EQ(sim::episodeOutcome(0, e, run(35.0, 5, false, true), control::SafetyLimits{}).force_breaches, 1);
+  EXPECT_EQ(sim::episodeOutcome(0, e, run(29.0, 50, false, true), control::SafetyLimits{}).force_breaches, 0);
+  const auto o = sim::episodeOutcome(2, e, run(12.0, 0, true, false), control::SafetyLimits{});
   EXPECT_EQ(o.estop, "non_finite_input");
   EXPECT_DOUBLE_EQ(o.estop_at_s, 1.9);
   EXPECT_FALSE(o.completed);
@@ -47,7 +47,7 @@ TEST(CampaignReport, OutcomesTravelAsJsonUnchanged) {
   e.seed = 18446744073709551557ULL;  // above 2^63: a seed is unsigned
   e.events = {"patient_motion", "ft_nan"};
   e.patient_stays_reachable = false;
-  const auto o = sim::episodeOutcome(7, e, run(31.0, 9, true, false), 30.0, 3);
+  const auto o = sim::episodeOutcome(7, e, run(31.0, 9, true, false), control::SafetyLimits{});
   const auto back = sim::episodeOutcomeFromJson(sim::toJson(o));
   EXPECT_EQ(sim::toJson(back), sim::toJson(o));
   EXPECT_EQ(back.seed, e.seed);
@@ -63,7 +63,7 @@ TEST(CampaignReport, CampaignJsonMergesInAnyOrder) {
     e.seed = 100 + i;
     e.events = {"patient_motion"};
     e.patient_stays_reachable = i != 3;
-    outcomes.push_back(sim::episodeOutcome(i, e, run(12.0 + i, 1, false, i != 1), 30.0, 3));
+    outcomes.push_back(sim::episodeOutcome(i, e, run(12.0 + i, 1, false, i != 1), control::SafetyLimits{}));
   }
   const auto a = nlohmann::json::parse(sim::campaignJson(outcomes, 1, 60.0, {10.0, 2, 1}));
   std::reverse(outcomes.begin(), outcomes.end());

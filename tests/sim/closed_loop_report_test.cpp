@@ -58,7 +58,7 @@ TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
   sim::ClosedLoopOptions o;
   o.scenario.name = "hand_made";
   o.scenario.grabs = {{5.8, 6.0, 7.0, 7.5, Eigen::Vector3d::Zero()}};
-  const auto j = nlohmann::json::parse(sim::summaryJson(handMadeRun(), o, 630.0, 30.0));
+  const auto j = nlohmann::json::parse(sim::summaryJson(handMadeRun(), o, control::ControllerParams{}));
   EXPECT_NEAR(j["realtime_factor"].get<double>(), 2.0, 1e-9);
   EXPECT_NEAR(j["scanning"]["mean_fz_N"].get<double>(), 10.0, 1e-9);
   EXPECT_NEAR(j["scanning"]["max_af"].get<double>(), 0.2, 1e-9);
@@ -75,7 +75,7 @@ TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
   EXPECT_NEAR(j["progress_max_s"].get<double>(), 4.999, 1e-6);
   EXPECT_EQ(j["mode_intervals"].size(), 5u);
   const auto& tank = j["tank"];
-  EXPECT_TRUE(tank["enabled"].get<bool>());  // the default config's
+  EXPECT_TRUE(tank["enabled"].get<bool>());  // the default parameters'
   EXPECT_NEAR(tank["min_J"].get<double>(), 0.5, 1e-9);
   EXPECT_NEAR(tank["max_J"].get<double>(), 1.0, 1e-9);
   EXPECT_NEAR(tank["max_drawdown_J"].get<double>(), 0.5, 1e-9);

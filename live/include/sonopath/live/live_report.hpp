@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "sonopath/control/controller_params.hpp"
 #include "sonopath/live/live_runner.hpp"
 
 namespace sonopath::live {
@@ -23,10 +24,10 @@ struct FaultOutcome {
 };
 FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& window);
 
-// `logs`: cycleLogs(run), which the caller writes too; `late_threshold_us`: a cycle that starts later than
-// this after its deadline is a missed deadline.
+// `logs`: cycleLogs(run), which the caller writes too; `limits`: the controller's safety limits in the run;
+// `late_threshold_us`: a cycle that starts later than this after its deadline is a missed deadline.
 std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>& logs,
-                            const LiveOptions& options, double force_limit_N,
+                            const LiveOptions& options, const control::SafetyLimits& limits,
                             double late_threshold_us = 200.0);
 
 }  // namespace sonopath::live

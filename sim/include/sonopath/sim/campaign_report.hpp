@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sonopath/control/controller_params.hpp"
 #include "sonopath/sim/campaign_episode.hpp"
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
@@ -35,8 +36,9 @@ struct EpisodeOutcome {
   std::vector<std::string> failures() const;
 };
 
+// `limits`: the controller's safety limits in the run (force, the wrench guard's hold, torque rate).
 EpisodeOutcome episodeOutcome(int index, const CampaignEpisode& episode, const ClosedLoopRun& run,
-                              double force_limit_N, int wrench_hold_cycles);
+                              const control::SafetyLimits& limits);
 std::string toJson(const EpisodeOutcome& outcome);
 EpisodeOutcome episodeOutcomeFromJson(const std::string& json);  // throws std::runtime_error
 

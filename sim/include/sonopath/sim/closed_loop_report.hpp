@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sonopath/control/controller_params.hpp"
 #include "sonopath/sim/closed_loop.hpp"
 
 namespace sonopath::sim {
@@ -19,7 +20,8 @@ struct ModeInterval {
 std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles);
 
 // The safety figures of a run's cycles (dt: the control period): the largest true contact force and ᴱf_z,
-// torque steps beyond 1000 N·m/s, torques that were not finite, and the first stop.
+// torque steps beyond the rate limit (control.safety.max_torque_rate_Nm_per_s), torques that were not finite,
+// and the first stop.
 struct SafetyFigures {
   double max_contact_force_N = 0.0, max_fz_N = 0.0;
   long torque_rate_violations = 0, torque_rate_limited_cycles = 0, torque_limited_cycles = 0, nan_torques = 0;
@@ -27,12 +29,12 @@ struct SafetyFigures {
   control::StopReason stop_reason = control::StopReason::None;
   double stop_at_s = -1.0;
 };
-SafetyFigures safetyFigures(const std::vector<CycleLog>& cycles, double dt);
+SafetyFigures safetyFigures(const std::vector<CycleLog>& cycles, double dt, double max_torque_rate_Nm_per_s);
 
-// `max_stiffness_N_per_m`: K_g's translational entry (guided latency: until k_d1 < 5 % of it);
-// `force_limit_N`: the controller's safety limit.
+// `control`: the controller's parameters in the run (K_g for the guided latency — until k_d1 < 5 % of it —,
+// the force and torque-rate limits, whether the energy tank was on).
 std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& options,
-                        double max_stiffness_N_per_m, double force_limit_N);
+                        const control::ControllerParams& control);
 void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles);  // throws on I/O failure
 // frames.csv: every camera frame — capture time, valid, perception time, surface error, reason.
 void writeFrameCsv(const std::string& path, const std::vector<FrameLog>& frames);
