@@ -17,7 +17,7 @@ using detail::ramp;
 const Eigen::Vector3d kHandRest = PeoplePose{}.doctor_hand_m;
 // A head turn takes 3 s each way (peak 0.4 rad/s for 35°): the scan frame turns with the head, and the probe,
 // orbiting the neck with it, needs elbow and wrist speeds near the Panda's at twice that pace (a 1.5 s turn
-// tripped the joint-velocity guard, docs/simulation.md).
+// tripped the joint-velocity guard, docs/experiments/2026-12-19-closing-the-loop.md).
 constexpr double kTurn_s = 3.0;
 
 std::vector<ScanScenario> all() {
