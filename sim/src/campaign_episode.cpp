@@ -148,7 +148,7 @@ CampaignEpisode drawEpisode(std::uint64_t seed) {
   const auto after = [&end](double t) { end = std::max(end, t); };
   for (const auto& h : s.head_turns) after(h.when.end_s);
   for (const auto& p : s.pushes) after(p.when.end_s);
-  for (const auto& n : s.sneezes) after(n.at_s + 0.4);
+  for (const auto& n : s.sneezes) after(n.end_s());
   for (const auto& g : s.dodges) after(g.when.end_s);
   for (const auto& g : s.grabs) after(g.gone_s);
   for (const auto& m : s.moves) after(m.when.end_s);

@@ -34,7 +34,7 @@ bool contactDisturbance(const ScanScenario& s, double t) {
   for (const auto& d : s.dodges)
     if (in(d.when.start_s, d.when.end_s)) return true;
   for (const auto& n : s.sneezes)
-    if (in(n.at_s, n.at_s + 0.4)) return true;
+    if (in(n.at_s, n.end_s())) return true;
   return false;
 }
 

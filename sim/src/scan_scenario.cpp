@@ -150,8 +150,8 @@ void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDistur
                                    ramp(t, h.when.end_s - kTurn_s, h.when.end_s));
   for (const auto& tl : s_.tilts) p.neck_tilt_rad += tl.forward_rad * bump(t, tl.when.start_s, tl.when.end_s);
   for (const auto& sn : s_.sneezes) {
-    p.neck_tilt_rad += 6.0 * kDeg * bump(t, sn.at_s, sn.at_s + 0.4);
-    p.lean_forward_rad += 1.5 * kDeg * bump(t, sn.at_s, sn.at_s + 0.4);
+    p.neck_tilt_rad += 6.0 * kDeg * bump(t, sn.at_s, sn.end_s());
+    p.lean_forward_rad += 1.5 * kDeg * bump(t, sn.at_s, sn.end_s());
   }
   for (const auto& dg : s_.dodges)  // away in a flash, back at a patient's pace
     p.patient_offset_m += dg.shift_m * (ramp(t, dg.when.start_s, dg.when.start_s + 0.25) -

@@ -28,7 +28,9 @@ struct Tilt {
   double forward_rad = 0;
 };
 struct Sneeze {
-  double at_s = 0;  // a 0.4 s forward jerk: neck 6°, trunk 1.5° (the neck's side moves ≈ 2 cm and back)
+  static constexpr double kDuration_s = 0.4;
+  double at_s = 0;  // a forward jerk of kDuration_s: neck 6°, trunk 1.5° (the neck's side moves ≈ 2 cm and back)
+  double end_s() const { return at_s + kDuration_s; }
 };
 struct Dodge {
   Interval when;
