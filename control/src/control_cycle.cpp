@@ -18,6 +18,17 @@ StopReason stopReasonFor(navigation::NavigationStatus status) noexcept {
   return StopReason::NonFiniteInput;  // not a value of the enum
 }
 
+ImpedanceReference impedanceReference(const navigation::NavigationOutput& n) noexcept {
+  ImpedanceReference r;
+  r.position_m = n.desired.position_m;
+  r.orientation = n.desired.orientation;
+  r.velocity = n.desired.velocity;
+  r.acceleration = n.desired.acceleration;
+  r.q_dn = n.q_dn;
+  r.stiffness_scale = n.stiffness_scale;
+  return r;
+}
+
 }  // namespace
 
 ControlCycle::ControlCycle(const RobotModel& model, const ControllerParams& control,
@@ -54,7 +65,7 @@ const CycleOutput& ControlCycle::step(const RobotState& raw,
   in.fz_probe_N = probePushForce(s.wrench_ext_base, out_.terms.tcp_orientation);
   out_.navigation = navigator_.step(in, update);
   if (out_.navigation.status == navigation::NavigationStatus::Ok)
-    out_.control = controller_.step(s, out_.terms, out_.navigation);
+    out_.control = controller_.step(s, out_.terms, impedanceReference(out_.navigation));
   else
     out_.control = controller_.fail(s, &out_.terms, stopReasonFor(out_.navigation.status));
   if (held) out_.control.flags |= kWrenchHeld;

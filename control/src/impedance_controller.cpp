@@ -14,10 +14,9 @@ bool finite(const RobotState& s) noexcept {
   return std::isfinite(s.time_s) && s.q.allFinite() && s.dq.allFinite() && s.wrench_ext_base.allFinite();
 }
 
-bool finite(const navigation::NavigationOutput& r) noexcept {
-  const auto& d = r.desired;
-  return d.position_m.allFinite() && d.orientation.coeffs().allFinite() && d.velocity.allFinite() &&
-         d.acceleration.allFinite() && r.q_dn.allFinite() && std::isfinite(r.stiffness_scale);
+bool finite(const ImpedanceReference& r) noexcept {
+  return r.position_m.allFinite() && r.orientation.coeffs().allFinite() && r.velocity.allFinite() &&
+         r.acceleration.allFinite() && r.q_dn.allFinite() && std::isfinite(r.stiffness_scale);
 }
 
 }  // namespace
@@ -110,7 +109,7 @@ core::JointVector ImpedanceController::jointLimitAcceleration(const core::JointV
 }
 
 const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotTerms& terms,
-                                               const navigation::NavigationOutput& ref) noexcept {
+                                               const ImpedanceReference& ref) noexcept {
   if (!finite(s) || !finite(ref)) return fail(s, nullptr, StopReason::NonFiniteInput);
   if (started_ && !(s.time_s > last_time_s_)) return fail(s, &terms, StopReason::TimeNotIncreasing);
   out_.fz_probe_N = probePushForce(s.wrench_ext_base, terms.tcp_orientation);
@@ -119,7 +118,7 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
 
   using Vector6d = Eigen::Matrix<double, 6, 1>;
   const Jacobian& j = terms.jacobian;
-  const auto& d = ref.desired;
+  const ImpedanceReference& d = ref;
   // x̃ = x − x_d; its orientation part is the rotation vector of R R_dᵀ, the SO(3) error used throughout.
   Vector6d e, de;
   e.head<3>() = terms.tcp_position_m - d.position_m;

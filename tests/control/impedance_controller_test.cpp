@@ -32,10 +32,10 @@ const control::RobotModel& model() {
 }
 
 // A reference that holds the given pose, at full stiffness.
-navigation::NavigationOutput holding(const control::RobotTerms& t, const JointVector& q_dn) {
-  navigation::NavigationOutput r;
-  r.desired.position_m = t.tcp_position_m;
-  r.desired.orientation = t.tcp_orientation;
+control::ImpedanceReference holding(const control::RobotTerms& t, const JointVector& q_dn) {
+  control::ImpedanceReference r;
+  r.position_m = t.tcp_position_m;
+  r.orientation = t.tcp_orientation;
   r.stiffness_scale = 1.0;
   r.q_dn = q_dn;
   return r;
@@ -63,11 +63,11 @@ TEST(ImpedanceController, ClosedLoopIsTheUnifiedImpedanceModel) {
     // Everything starts at rest and smoothly (within the torque-rate limit): the wrench fades in over 1 s,
     // x_d swings 2 cm back and forth along `dir`, the stiffness scale sinks from 1 to 0.3 and back.
     const Vector6d f_e = 0.5 * (1.0 - std::cos(M_PI * std::min(t, 1.0))) * wrench;
-    navigation::NavigationOutput r = holding(t0, home());
+    control::ImpedanceReference r = holding(t0, home());
     const double w = M_PI;
-    r.desired.position_m += 0.01 * (1.0 - std::cos(w * t)) * dir;
-    r.desired.velocity.head<3>() = 0.01 * w * std::sin(w * t) * dir;
-    r.desired.acceleration.head<3>() = 0.01 * w * w * std::cos(w * t) * dir;
+    r.position_m += 0.01 * (1.0 - std::cos(w * t)) * dir;
+    r.velocity.head<3>() = 0.01 * w * std::sin(w * t) * dir;
+    r.acceleration.head<3>() = 0.01 * w * w * std::cos(w * t) * dir;
     r.stiffness_scale = 0.65 + 0.35 * std::cos(0.5 * w * t);
     control::RobotState s = arm.state();
     s.wrench_ext_base = f_e;
@@ -80,8 +80,8 @@ TEST(ImpedanceController, ClosedLoopIsTheUnifiedImpedanceModel) {
     const Vector6d xdd = arm.terms().jacobian * qdd + arm.terms().jacobian_dot_qdot;
     const Vector6d xd = arm.terms().jacobian * s.dq;
     const Vector6d k_d = r.stiffness_scale * p.max_stiffness;
-    const Vector6d residual = p.desired_inertia.cwiseProduct(xdd - r.desired.acceleration) +
-                              criticalDamping(p, k_d).cwiseProduct(xd - r.desired.velocity) +
+    const Vector6d residual = p.desired_inertia.cwiseProduct(xdd - r.acceleration) +
+                              criticalDamping(p, k_d).cwiseProduct(xd - r.velocity) +
                               k_d.cwiseProduct(out.error) - f_e;
     worst = std::max(worst, residual.head<3>().norm());
     worst_rot = std::max(worst_rot, residual.tail<3>().norm());
@@ -134,7 +134,7 @@ TEST(ImpedanceController, SelfMotionIsPushedOutOfTheJointLimitBuffer) {
     for (int k = 0; k < 3000; ++k) {
       control::RobotState s = arm.state();
       s.time_s = k * kDt;
-      navigation::NavigationOutput r = holding(t0, s.q);
+      control::ImpedanceReference r = holding(t0, s.q);
       r.stiffness_scale = 0.5;
       const auto& out = ctrl.step(s, arm.terms(), r);
       EXPECT_FALSE(out.stopped) << control::stopReasonName(out.reason);
@@ -161,7 +161,7 @@ TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
   testsupport::ArmSimulation arm(model(), home());
   double peak_speed = 0.0;
   for (int k = 0; k < 4000; ++k) {
-    navigation::NavigationOutput r = holding(arm.terms(), arm.state().q);
+    control::ImpedanceReference r = holding(arm.terms(), arm.state().q);
     r.stiffness_scale = 0.0;
     const Vector6d f_e =
         k < 300 ? (Vector6d() << 4.0, 0, 0, 0, 0, 0).finished() : Vector6d::Zero();  // a shove
@@ -190,8 +190,8 @@ TEST(ImpedanceController, AStiffnessJumpOnAStretchedSpringIsWhatTheTankCanPay) {
     p.energy_tank.enabled = enabled;
     control::ImpedanceController ctrl(p, model().limits());
     testsupport::ArmSimulation arm(model(), home());
-    navigation::NavigationOutput r = holding(arm.terms(), home());
-    r.desired.position_m += Eigen::Vector3d(0.0, 0.08, 0.0);
+    control::ImpedanceReference r = holding(arm.terms(), home());
+    r.position_m += Eigen::Vector3d(0.0, 0.08, 0.0);
     double first_k = -1.0;
     for (int k = 0; k < 2000; ++k) {
       r.stiffness_scale = k < 10 ? 0.0 : 1.0;
@@ -239,7 +239,7 @@ TEST(ImpedanceController, WrenchSignConventions) {
   EXPECT_NEAR(ctrl.step(s, arm.terms(), holding(arm.terms(), home())).fz_probe_N, 10.0, 1e-9);
   // A known wrench yields the matching torques: Jᵀ f_e enters the law with the sign of eq_controller.
   const control::RobotTerms t = arm.terms();
-  navigation::NavigationOutput r = holding(t, home());
+  control::ImpedanceReference r = holding(t, home());
   control::ImpedanceController a({}, model().limits()), b({}, model().limits());
   control::RobotState s0 = arm.state(), s1 = arm.state();
   s1.wrench_ext_base << 0, 0, -5.0, 0, 0, 0;
@@ -256,7 +256,7 @@ namespace {
 struct SafetyCase {
   const char* name;
   StopReason expected;
-  void (*craft)(control::RobotState&, navigation::NavigationOutput&);
+  void (*craft)(control::RobotState&, control::ImpedanceReference&);
 };
 
 void PrintTo(const SafetyCase& c, std::ostream* os) {
@@ -272,7 +272,7 @@ TEST_P(Safety, EachStopReasonFromACraftedInput) {
   control::ImpedanceController ctrl({}, model().limits());
   testsupport::ArmSimulation arm(model(), home());
   control::RobotState s = arm.state();
-  navigation::NavigationOutput r = holding(arm.terms(), home());
+  control::ImpedanceReference r = holding(arm.terms(), home());
   ASSERT_FALSE(ctrl.step(s, arm.terms(), r).stopped);
   s.time_s += kDt;
   c.craft(s, r);
@@ -294,38 +294,36 @@ TEST_P(Safety, EachStopReasonFromACraftedInput) {
 INSTANTIATE_TEST_SUITE_P(
     Control, Safety,
     ::testing::Values(
-        SafetyCase{
-            "force", StopReason::ExternalForce,
-            [](control::RobotState& s, navigation::NavigationOutput&) { s.wrench_ext_base[1] = 31.0; }},
+        SafetyCase{"force", StopReason::ExternalForce,
+                   [](control::RobotState& s, control::ImpedanceReference&) { s.wrench_ext_base[1] = 31.0; }},
         SafetyCase{"torque", StopReason::ExternalTorque,
-                   [](control::RobotState& s, navigation::NavigationOutput&) { s.wrench_ext_base[5] = 4.5; }},
+                   [](control::RobotState& s, control::ImpedanceReference&) { s.wrench_ext_base[5] = 4.5; }},
         SafetyCase{"joint_position", StopReason::JointPosition,
-                   [](control::RobotState& s, navigation::NavigationOutput&) { s.q[5] = 3.74; }},
+                   [](control::RobotState& s, control::ImpedanceReference&) { s.q[5] = 3.74; }},
         SafetyCase{"joint_velocity", StopReason::JointVelocity,
-                   [](control::RobotState& s, navigation::NavigationOutput&) { s.dq[4] = -2.5; }},
+                   [](control::RobotState& s, control::ImpedanceReference&) { s.dq[4] = -2.5; }},
         SafetyCase{"nan_state", StopReason::NonFiniteInput,
-                   [](control::RobotState& s, navigation::NavigationOutput&) {
+                   [](control::RobotState& s, control::ImpedanceReference&) {
                      s.dq[2] = std::numeric_limits<double>::quiet_NaN();
                    }},
         SafetyCase{"inf_reference", StopReason::NonFiniteInput,
-                   [](control::RobotState&, navigation::NavigationOutput& r) {
-                     r.desired.acceleration[0] = std::numeric_limits<double>::infinity();
+                   [](control::RobotState&, control::ImpedanceReference& r) {
+                     r.acceleration[0] = std::numeric_limits<double>::infinity();
                    }},
-        SafetyCase{
-            "overflowing_law", StopReason::NonFiniteOutput,
-            [](control::RobotState&, navigation::NavigationOutput& r) { r.desired.acceleration[0] = 1e308; }},
+        SafetyCase{"overflowing_law", StopReason::NonFiniteOutput,
+                   [](control::RobotState&, control::ImpedanceReference& r) { r.acceleration[0] = 1e308; }},
         SafetyCase{"time_stands_still", StopReason::TimeNotIncreasing,
-                   [](control::RobotState& s, navigation::NavigationOutput&) { s.time_s -= kDt; }}),
+                   [](control::RobotState& s, control::ImpedanceReference&) { s.time_s -= kDt; }}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ImpedanceController, LimitsAreFlaggedNeverSilent) {
   control::ImpedanceController ctrl({}, model().limits());
   testsupport::ArmSimulation arm(model(), home());
   control::RobotState s = arm.state();
-  navigation::NavigationOutput r = holding(arm.terms(), home());
+  control::ImpedanceReference r = holding(arm.terms(), home());
   ASSERT_EQ(ctrl.step(s, arm.terms(), r).flags, 0);
   // x_d 50 cm away: the spring asks for more than the rate limit allows in 1 ms, then more than tau_max.
-  r.desired.position_m.z() -= 0.5;
+  r.position_m.z() -= 0.5;
   JointVector last = ctrl.output().tau_full_Nm;
   bool saw_torque_limit = false;
   for (int k = 1; k < 200; ++k) {

@@ -12,9 +12,9 @@
 #include "sonopath/control/control_output.hpp"
 #include "sonopath/control/controller_params.hpp"
 #include "sonopath/control/energy_tank.hpp"
+#include "sonopath/control/impedance_reference.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/control/robot_state.hpp"
-#include "sonopath/navigation/navigator.hpp"
 
 namespace sonopath::control {
 
@@ -22,9 +22,9 @@ class ImpedanceController {
  public:
   ImpedanceController(const ControllerParams& params, const JointLimits& limits) noexcept;
 
-  // One cycle: the robot's state, its model terms at that state, and navigation's reference for this cycle.
+  // One cycle: the robot's state, its model terms at that state, and the reference for this cycle.
   const ControlOutput& step(const RobotState& state, const RobotTerms& terms,
-                            const navigation::NavigationOutput& reference) noexcept;
+                            const ImpedanceReference& reference) noexcept;
   // A cycle that cannot compute the law (bad input, model failure): stop with `reason`. `terms` may be null.
   const ControlOutput& fail(const RobotState& state, const RobotTerms* terms, StopReason reason) noexcept;
   // Leave a latched stop (an operator's decision, never automatic).

@@ -1,0 +1,23 @@
+#pragma once
+// What the impedance controller tracks in one cycle (eq_unified): the desired pose x_d with its twist ẋ_d and
+// acceleration ẍ_d ([linear; angular], base frame, ω as navigation's), the null-space target q_dn, and the
+// stiffness scale (1 − a_h)(1 − a_f) of eq_update1 and eq_update2. ControlCycle fills it from navigation's
+// output; the controller itself knows nothing of navigation.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "sonopath/core/joint_vector.hpp"
+
+namespace sonopath::control {
+
+struct ImpedanceReference {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Eigen::Matrix<double, 6, 1> velocity = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> acceleration = Eigen::Matrix<double, 6, 1>::Zero();
+  core::JointVector q_dn = core::JointVector::Zero();
+  double stiffness_scale = 1.0;  // clamped to [0, 1] by the controller
+};
+
+}  // namespace sonopath::control
