@@ -118,12 +118,11 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
 
   using Vector6d = Eigen::Matrix<double, 6, 1>;
   const Jacobian& j = terms.jacobian;
-  const ImpedanceReference& d = ref;
   // x̃ = x − x_d; its orientation part is the rotation vector of R R_dᵀ, the SO(3) error used throughout.
   Vector6d e, de;
-  e.head<3>() = terms.tcp_position_m - d.position_m;
-  e.tail<3>() = core::orientationError(terms.tcp_orientation, d.orientation);
-  de = j * s.dq - d.velocity;
+  e.head<3>() = terms.tcp_position_m - ref.position_m;
+  e.tail<3>() = core::orientationError(terms.tcp_orientation, ref.orientation);
+  de = j * s.dq - ref.velocity;
 
   // eq_update1, eq_update2, through the energy tank; critical damping at that stiffness, above a floor.
   const double dt = started_ ? s.time_s - last_time_s_ : 0.0;
@@ -133,7 +132,7 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   demand.nullspace_spring_J = 0.5 * p_.max_nullspace_stiffness_per_s2 * q_err.dot(terms.mass * q_err);
   demand.nullspace_spring_before_J =
       0.5 * p_.max_nullspace_stiffness_per_s2 * q_err_before.dot(terms.mass * q_err_before);
-  demand.reference_power_W = -s.wrench_ext_base.dot(d.velocity);
+  demand.reference_power_W = -s.wrench_ext_base.dot(ref.velocity);
   const double scale = tank_.admit(ref.stiffness_scale, demand, dt);
   last_q_dn_ = ref.q_dn;
   if (tank_.limited()) out_.flags |= kTankLimited;
@@ -152,7 +151,7 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   const Vector6d md_inv_fe = f_e.cwiseQuotient(p_.desired_inertia);
 
   // eq_unified
-  const Vector6d task_accel = d.acceleration -
+  const Vector6d task_accel = ref.acceleration -
                               (c.cwiseProduct(de) + k.cwiseProduct(e)).cwiseQuotient(p_.desired_inertia) -
                               terms.jacobian_dot_qdot;
   const core::JointVector qdd_c =
