@@ -7,8 +7,6 @@
 // Cartesian damping x̃̇ᵀ C_d x̃̇ refills. When the tank cannot pay, the stiffness rises only as far as it can;
 // docs/control.md gives the balance and every clamp. Fixed-size and allocation-free: the 1 kHz path.
 
-#include <Eigen/Core>
-
 namespace sonopath::control {
 
 struct EnergyTankParams {
@@ -46,8 +44,6 @@ class EnergyTank {
   double injected_W() const noexcept { return injected_W_; }  // the last admit's, net (< 0: returned)
   double dissipated_W() const noexcept { return dissipated_W_; }  // the last dissipate's, what it kept
   bool limited() const noexcept { return limited_; }  // the last admit applied less than requested
-  double scale() const noexcept { return scale_; }    // the scale the last admit applied
-  const EnergyTankParams& params() const noexcept { return p_; }
 
  private:
   double cost(double s, const TankDemand& d, double dt_s) const noexcept;
