@@ -60,7 +60,7 @@ struct NavigationOutput {
   double path_error_m = 0.0;  // ‖x − x_d(t_p)‖ against the path point (Algorithm alg_1); 0 without one
   double tracking_error_m = 0.0;  // ‖x − x_d‖ against the reference handed to the controller
   bool update_rejected = false;   // this cycle's update was ignored: not finite, an impossible count, or a
-                                 // frame not newer than the last
+                                  // frame not newer than the last
 };
 
 class Navigator {

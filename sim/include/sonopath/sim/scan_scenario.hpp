@@ -27,9 +27,10 @@ struct Tilt {
   Interval when;
   double forward_rad = 0;
 };
+// A forward jerk of kDuration_s: neck 6°, trunk 1.5° (the neck's side moves ≈ 2 cm and back).
 struct Sneeze {
   static constexpr double kDuration_s = 0.4;
-  double at_s = 0;  // a forward jerk of kDuration_s: neck 6°, trunk 1.5° (the neck's side moves ≈ 2 cm and back)
+  double at_s = 0;
   double end_s() const { return at_s + kDuration_s; }
 };
 struct Dodge {
