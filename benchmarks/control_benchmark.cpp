@@ -23,7 +23,8 @@ void BM_RobotModelCompute(benchmark::State& state) {
   control::RobotTerms terms;
   core::JointVector dq = core::JointVector::Constant(0.1);
   for (auto _ : state) {
-    data.compute(home(), dq, terms);
+    const bool ok = data.compute(home(), dq, terms);
+    benchmark::DoNotOptimize(ok);
     benchmark::DoNotOptimize(terms);
   }
 }

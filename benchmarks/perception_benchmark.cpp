@@ -106,7 +106,7 @@ void BM_FastSolve(benchmark::State& state) {
   perception::BuiltTrajectory out;
   for (auto _ : state) {
     state.PauseTiming();
-    fit.bin(*f.neck, f.crop.frame, out);
+    if (!fit.bin(*f.neck, f.crop.frame, out)) state.SkipWithError("the frame's neck does not bin");
     state.ResumeTiming();
     fit.solve(f.crop.frame, out);
     benchmark::DoNotOptimize(out.poses.data());

@@ -1,15 +1,16 @@
 sonopath_module(sim
   src/arm_mjcf.cpp
+  src/camera_placement.cpp
   src/campaign_episode.cpp
   src/campaign_report.cpp
   src/clinic_camera.cpp
   src/clinic_scene.cpp
   src/closed_loop.cpp
   src/closed_loop_report.cpp
+  src/closed_loop_scenario.cpp
   src/ground_truth.cpp
-  src/scan_scenario.cpp
+  src/recording_scenario.cpp
   src/scan_world.cpp
-  src/scenario.cpp
   src/scene_snapshot.cpp
   src/sensor_faults.cpp
   src/sim_robot_backend.cpp
@@ -19,7 +20,7 @@ sonopath_module(sim
   src/virtual_kinect.cpp
 )
 target_link_libraries(sonopath_sim
-  PUBLIC sonopath::perception sonopath::control
-  PRIVATE mujoco::mujoco opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC sonopath::perception sonopath::control nlohmann_json::nlohmann_json
+  PRIVATE mujoco::mujoco opencv_imgproc opencv_imgcodecs Threads::Threads
     ${SONOPATH_OSMESA_LIBRARY})
 target_include_directories(sonopath_sim SYSTEM PRIVATE ${SONOPATH_OSMESA_INCLUDE})

@@ -61,7 +61,7 @@ sonopath_test(perception_realtime_tests
 
 sonopath_test(sim_tests
   SOURCES sim/arm_mjcf_test.cpp sim/campaign_episode_test.cpp sim/campaign_report_test.cpp sim/clinic_scene_test.cpp
-    sim/closed_loop_report_test.cpp sim/scan_scenario_test.cpp sim/scan_world_test.cpp sim/sensor_faults_test.cpp
+    sim/closed_loop_report_test.cpp sim/closed_loop_scenario_test.cpp sim/scan_world_test.cpp sim/sensor_faults_test.cpp
     sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp sim/virtual_kinect_test.cpp
   LIBS sonopath::sim sonopath::control mujoco::mujoco
   LABELS unit)

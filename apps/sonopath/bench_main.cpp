@@ -17,10 +17,10 @@
 #include "cli.hpp"
 #include "sonopath/control/controller_params.hpp"
 #include "sonopath/control/robot_model.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/instrumentation/allocation_counter.hpp"
 #include "sonopath/instrumentation/scanning_cycle.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
-#include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
 #include "sonopath/sim/trajectory_evaluation.hpp"
@@ -198,8 +198,8 @@ int benchPerception(const Args& args) {
   if (const auto file = fs::path(path) / "ground_truth.json"; fs::is_regular_file(file)) {
     truth = sim::GroundTruth::fromFile(file.string());
     if (static_cast<int>(truth->frames.size()) < frames)
-      throw perception::InputError(file.string() + ": " + std::to_string(truth->frames.size()) +
-                                   " frames, the recording has " + std::to_string(recording->frameCount()));
+      throw InputError(file.string() + ": " + std::to_string(truth->frames.size()) +
+                       " frames, the recording has " + std::to_string(recording->frameCount()));
     truth->frames.resize(static_cast<std::size_t>(frames));
   }
 

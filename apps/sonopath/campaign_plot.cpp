@@ -41,8 +41,8 @@ void plot(const std::string& file, const std::vector<sim::EpisodeOutcome>& outco
     PLFLT x[4] = {-0.02 * duration_s, 0.0, 0.0, -0.02 * duration_s}, y[4] = {y0, y0, y1, y1};
     p->col0(kX);
     p->fill(4, x, y);
-    if (o.estop_at_s >= 0) {
-      PLFLT sx[1] = {o.estop_at_s}, sy[1] = {o.index + 0.5};
+    if (o.estop_at_s) {
+      PLFLT sx[1] = {*o.estop_at_s}, sy[1] = {o.index + 0.5};
       p->col0(kBlack);
       p->poin(1, sx, sy, 5);  // ×
     }

@@ -12,9 +12,8 @@
 #include <cstring>
 #include <iostream>
 
-#include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/output_file.hpp"
 
 namespace fs = std::filesystem;
@@ -154,8 +153,7 @@ void checkOutputDirectory(const fs::path& dir) {
     const auto status = fs::status(p, ec);
     if (fs::exists(status)) {
       if (!fs::is_directory(status))
-        throw perception::InputError(dir.string() + ": cannot be the output directory: " + p.string() +
-                                     " is a file");
+        throw InputError(dir.string() + ": cannot be the output directory: " + p.string() + " is a file");
       return;
     }
     if (p == p.parent_path()) return;
@@ -166,9 +164,7 @@ void createOutputDirectory(const fs::path& dir) {
   checkOutputDirectory(dir);
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec)
-    throw perception::InputError(dir.string() + ": cannot create the output directory (" + ec.message() +
-                                 ")");
+  if (ec) throw InputError(dir.string() + ": cannot create the output directory (" + ec.message() + ")");
 }
 
 int guarded(const std::function<int()>& command, const std::function<void(std::ostream&)>& usage) {
@@ -178,14 +174,8 @@ int guarded(const std::function<int()>& command, const std::function<void(std::o
     std::cerr << "sonopath: " << e.what() << "\n";
     usage(std::cerr);
     return 2;
-  } catch (const perception::InputError& e) {
-    std::cerr << "sonopath: error: " << e.what() << '\n';
-    return 2;
-  } catch (const core::ConfigError& e) {
-    std::cerr << "sonopath: config error: " << e.what() << '\n';
-    return 2;
-  } catch (const control::ModelError& e) {
-    std::cerr << "sonopath: robot model error: " << e.what() << '\n';
+  } catch (const Error& e) {
+    std::cerr << "sonopath: " << e.kind() << ": " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sonopath: internal error: " << e.what() << '\n';

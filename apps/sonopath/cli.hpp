@@ -1,5 +1,5 @@
 #pragma once
-// What every `sonopath` command shares: argument parsing, usage errors (exit 2), the data directory.
+// What every `sonopath` command shares: argument parsing, the errors' exit codes, the data directory.
 
 #include <cstdint>
 #include <filesystem>
@@ -12,13 +12,9 @@
 #include <vector>
 
 #include "sonopath/core/config_tree.hpp"
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::apps {
-
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Positional arguments and --key value options; --set may repeat; `flags` are options without a value.
 struct Args {

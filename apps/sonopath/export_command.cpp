@@ -8,9 +8,9 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/colour_registration.hpp"
 #include "sonopath/perception/depth_points.hpp"
-#include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/output_file.hpp"
 
 namespace fs = std::filesystem;
@@ -45,7 +45,7 @@ int exportCommand(int argc, char** argv) {
     throw UsageError("--frame must be in 0.." + std::to_string(recording->frameCount() - 1));
   const auto frame = recording->frame(static_cast<int>(index));
   if (frame.depth_mm.empty())
-    throw perception::InputError(recording->path() + ": a point-cloud recording; its clouds are the export");
+    throw InputError(recording->path() + ": a point-cloud recording; its clouds are the export");
   const perception::RayTable rays(recording->depthIntrinsics());
   const auto cloud = perception::unprojectDepth(frame.depth_mm, rays);
   if (!folder.empty()) createOutputDirectory(folder);
@@ -57,12 +57,11 @@ int exportCommand(int argc, char** argv) {
     return 0;
   }
   const auto& colour = recording->colourStream();
-  if (!colour)
-    throw perception::InputError(recording->path() + ": no colour track to colour the points with");
+  if (!colour) throw InputError(recording->path() + ": no colour track to colour the points with");
   const auto image = recording->colourImage(static_cast<int>(index));
   if (image.empty())
-    throw perception::InputError(recording->path() + ": frame " + std::to_string(index) +
-                                 "'s capture has no colour image");
+    throw InputError(recording->path() + ": frame " + std::to_string(index) +
+                     "'s capture has no colour image");
   const auto registered = perception::registerColourToDepth(frame.depth_mm, rays, *colour, image);
   pcl::PointCloud<pcl::PointXYZRGB> coloured;
   coloured.reserve(cloud->size());

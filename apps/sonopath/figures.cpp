@@ -210,7 +210,7 @@ void drawColourOverlay(const std::string& path, const cv::Mat& colour_bgr,
   // so the registration can be judged at the edges of objects.
   const double scale = std::min(1.0, 1280.0 / colour_bgr.cols);
   const Projector project = [&](const Eigen::Vector3d& p) -> std::optional<cv::Point2d> {
-    const auto px = colour.intrinsics.project(colour.depth_to_colour * p);
+    const auto px = colour.intrinsics.project(colour.colour_from_depth * p);
     if (!px) return std::nullopt;
     return cv::Point2d((px->x() + 0.5) * scale - 0.5, (px->y() + 0.5) * scale - 0.5);
   };

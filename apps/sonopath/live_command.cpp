@@ -11,9 +11,9 @@
 
 #include "cli.hpp"
 #include "sonopath/control/controller_params.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/live/live_report.hpp"
 #include "sonopath/live/live_runner.hpp"
-#include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
 #include "timeline_plot.hpp"
@@ -58,11 +58,7 @@ void addFaults(const Args& args, const std::string& option, live::FaultKind kind
   if (!text) return;
   std::stringstream in(*text);
   for (std::string item; std::getline(in, item, ',');) {
-    try {
-      out.windows.push_back(live::parseFaultWindow(kind, item, "--" + option));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+    out.windows.push_back(live::parseFaultWindow(kind, item, "--" + option));
   }
 }
 
@@ -80,16 +76,12 @@ int liveCommand(int argc, char** argv) {
   checkOutputDirectory(out);
   live::LiveOptions o;
   if (source == "sim") {
-    try {
-      o.scenario = sim::scanScenarioByName(args.need("scenario"));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+    o.scenario = sim::closedLoopScenarioByName(args.need("scenario"));
     if (args.has("bodies")) throw UsageError("--bodies is for a recording source, not --source sim");
   } else {
     if (args.has("scenario")) throw UsageError("--scenario needs --source sim");
     if (!fs::exists(source))
-      throw perception::InputError(source + ": no such recording (--source takes sim or a recording)");
+      throw InputError(source + ": no such recording (--source takes sim or a recording)");
     o.recording = source;
     o.bodies = args.get("bodies");
     if (!fs::is_directory(source) && !o.bodies)

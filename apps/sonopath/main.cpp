@@ -22,11 +22,12 @@
 #include "simulate_command.hpp"
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/recording_processor.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
-#include "sonopath/sim/scenario.hpp"
+#include "sonopath/sim/closed_loop_scenario.hpp"
+#include "sonopath/sim/recording_scenario.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
 #include "sonopath/sim/trajectory_evaluation.hpp"
 
@@ -37,7 +38,6 @@ using apps::checkOutputDirectory;
 using apps::createOutputDirectory;
 using apps::dataDir;
 using apps::toInteger;
-using apps::UsageError;
 using apps::writeText;
 
 namespace {
@@ -55,8 +55,6 @@ constexpr const char* kUsage = R"(usage:
   sonopath bench perception RECORDING [--bodies FILE] [--frames N] [--json FILE] [--config FILE]
                  [--set key=value]...   (reference and fast side by side: stages, speedup, accuracy)
   sonopath simulate --scenario NAME --out DIR [--seed S] [--duration S] [--config FILE] [--set key=value]...
-                    (closed-loop scenarios: carotid_restless approach_only phantom head_turn doctor_grab
-                     grab_release contact_loss)
   sonopath simulate --episode-seed S --out DIR [--duration S] ...   (replays one campaign episode)
            either form: [--snapshots T[,T...]]   (pictures of the scene at these times; default: the
                         scenario's, none for an episode)
@@ -68,7 +66,7 @@ constexpr const char* kUsage = R"(usage:
                 [--config FILE] [--set key=value]...   (camera, perception, 1 kHz control in wall time)
 RECORDING: a k4arecorder .mkv (--bodies: its body-tracking JSON, matched by timestamp) or a recording
 directory (docs/formats.md).
-scenarios: )";
+)";
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -97,11 +95,7 @@ int synth(int argc, char** argv) {
     o.side = *side == "left" ? perception::ArterySide::kLeft : perception::ArterySide::kRight;
   }
   if (auto mode = args.get("depth-mode")) o.depth_mode = perception::depthModeFromString(*mode);
-  try {
-    sim::scenarioByName(o.scenario);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  sim::recordingScenarioByName(o.scenario);  // an unknown name is a usage error before any file is written
   apps::ProgressBar bar("synth " + o.scenario);
   const auto summary = sim::writeSyntheticRecording(o, [&](int done, int total) { bar.update(done, total); });
   std::cout << "wrote " << summary.frames << " frames to " << o.out_dir << " (" << summary.occluded_frames
@@ -215,10 +209,26 @@ int evaluate(int argc, char** argv) {
   return 0;
 }
 
+// The two kinds of scenario, listed from their own tables: names only, or with what each does.
+void printScenarios(std::ostream& out, bool described) {
+  const auto list = [&](const char* title, const std::vector<std::string>& names, const auto& describe) {
+    out << title << (described ? "\n" : " ");
+    for (const auto& name : names)
+      if (described)
+        out << "  " << name << ": " << describe(name) << '\n';
+      else
+        out << name << ' ';
+    if (!described) out << '\n';
+  };
+  list("recording scenarios (synth):", sim::recordingScenarioNames(),
+       [](const std::string& n) { return sim::recordingScenarioByName(n).description; });
+  list("closed-loop scenarios (simulate, live --source sim):", sim::closedLoopScenarioNames(),
+       [](const std::string& n) { return sim::closedLoopScenarioByName(n).description; });
+}
+
 void printUsage(std::ostream& out) {
   out << kUsage;
-  for (const auto& s : sim::scenarioNames()) out << s << ' ';
-  out << '\n';
+  printScenarios(out, false);
 }
 
 int run(int argc, char** argv) {
@@ -234,9 +244,8 @@ int run(int argc, char** argv) {
   if (cmd == "campaign") return apps::campaignCommand(argc, argv);
   if (cmd == "live") return apps::liveCommand(argc, argv);
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::cout << kUsage << '\n';
-    for (const auto& name : sim::scenarioNames())
-      std::cout << "  " << name << ": " << sim::scenarioByName(name).description << '\n';
+    std::cout << kUsage;
+    printScenarios(std::cout, true);
     return 0;
   }
   throw UsageError(cmd.empty() ? "no command" : "unknown command '" + cmd + "'");

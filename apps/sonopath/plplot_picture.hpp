@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/output_file.hpp"
 
 namespace sonopath::apps {
@@ -16,7 +16,7 @@ namespace sonopath::apps {
 inline void writePlplotPicture(const std::string& path, const std::function<void(const std::string&)>& draw) {
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
-    throw perception::InputError(path + ": the directory does not exist");
+    throw InputError(path + ": the directory does not exist");
   perception::writeOutputFile(path, "picture", [&](const std::string& file) {
     draw(file);
     return std::filesystem::exists(file);

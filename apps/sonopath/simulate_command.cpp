@@ -44,11 +44,7 @@ int simulateCommand(int argc, char** argv) {
     const double duration_s = o.duration_s > 0.0 ? o.duration_s : sim::kEpisodeDuration_s;
     o = sim::episodeOptions(o, sim::drawEpisode(toSeed(*e, "--episode-seed")), duration_s);
   } else {
-    try {
-      o.scenario = sim::scanScenarioByName(args.need("scenario"));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+    o.scenario = sim::closedLoopScenarioByName(args.need("scenario"));
   }
   if (auto s = args.get("seed")) o.seed = toSeed(*s, "--seed");
   const std::vector<double> snapshots_s =

@@ -13,8 +13,7 @@ Vector6d pair(const core::ConfigTree& t, const std::string& key, const Vector6d&
   const auto v = t.getDoubles(key);
   if (!v) return fallback;
   if (v->size() != 2 || !((*v)[0] > 0.0) || !((*v)[1] > 0.0))
-    throw core::ConfigError(t.sourceOf(key) + ": " + key +
-                            " must be [translational, rotational], both positive");
+    throw ConfigError(t.sourceOf(key) + ": " + key + " must be [translational, rotational], both positive");
   Vector6d out;
   out << (*v)[0], (*v)[0], (*v)[0], (*v)[1], (*v)[1], (*v)[1];
   return out;
@@ -57,19 +56,19 @@ ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
   e.max_J = t.getPositive("control.energy_tank.max_J", e.max_J);
   e.min_J = t.getPositive("control.energy_tank.min_J", e.min_J);
   if (!(e.min_J < e.initial_J && e.initial_J <= e.max_J))
-    throw core::ConfigError(t.sourceOfAny({"control.energy_tank.min_J", "control.energy_tank.initial_J",
-                                           "control.energy_tank.max_J"}) +
-                            ": control.energy_tank.min_J < control.energy_tank.initial_J <= "
-                            "control.energy_tank.max_J is needed, not " +
-                            std::to_string(e.min_J) + ", " + std::to_string(e.initial_J) + ", " +
-                            std::to_string(e.max_J));
+    throw ConfigError(t.sourceOfAny({"control.energy_tank.min_J", "control.energy_tank.initial_J",
+                                     "control.energy_tank.max_J"}) +
+                      ": control.energy_tank.min_J < control.energy_tank.initial_J <= "
+                      "control.energy_tank.max_J is needed, not " +
+                      std::to_string(e.min_J) + ", " + std::to_string(e.initial_J) + ", " +
+                      std::to_string(e.max_J));
   if (s.wrench_hold_cycles < 0 || s.wrench_hold_cycles > 50)
-    throw core::ConfigError(t.sourceOf("control.safety.wrench_hold_cycles") +
-                            ": control.safety.wrench_hold_cycles must be in [0, 50], not " +
-                            std::to_string(s.wrench_hold_cycles));
+    throw ConfigError(t.sourceOf("control.safety.wrench_hold_cycles") +
+                      ": control.safety.wrench_hold_cycles must be in [0, 50], not " +
+                      std::to_string(s.wrench_hold_cycles));
   if (s.joint_velocity_fraction > 1.0)
-    throw core::ConfigError(t.sourceOf("control.safety.joint_velocity_fraction") +
-                            ": control.safety.joint_velocity_fraction must not exceed 1");
+    throw ConfigError(t.sourceOf("control.safety.joint_velocity_fraction") +
+                      ": control.safety.joint_velocity_fraction must not exceed 1");
   return p;
 }
 

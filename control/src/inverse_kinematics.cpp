@@ -19,7 +19,7 @@ IkResult solveInverseKinematics(const RobotModel& model, const Eigen::Isometry3d
   r.q = seed.cwiseMax(lo).cwiseMin(hi);
   const Eigen::Quaterniond goal(target.linear());
   for (int it = 0; it < max_iterations; ++it) {
-    data.compute(r.q, core::JointVector::Zero(), t);
+    if (!data.compute(r.q, core::JointVector::Zero(), t)) return r;  // KDL failed: not converged
     Vector6d e;
     e.head<3>() = target.translation() - t.tcp_position_m;
     e.tail<3>() = core::orientationError(goal, t.tcp_orientation);
@@ -55,7 +55,7 @@ IkResult solveInverseKinematicsFromSeeds(const RobotModel& model, const Eigen::I
             if (best_score < 0.0) best = r;
             continue;
           }
-          data.compute(r.q, core::JointVector::Zero(), t);
+          if (!data.compute(r.q, core::JointVector::Zero(), t)) continue;
           const double manipulability = std::sqrt((t.jacobian * t.jacobian.transpose()).determinant());
           const double margin = std::min((r.q - l.q_min).minCoeff(), (l.q_max - r.q).minCoeff());
           const double score = manipulability * std::min(1.0, margin / 0.5);

@@ -14,7 +14,7 @@ task:
   a_ht: 0.8
   a_ft: 0.5
   a_pt: 0.9
-  N: 100
+  # The table's N, the trajectory's point count, is perception.trajectory.points.
 
 # Navigation choices the paper leaves open (docs/navigation.md).
 navigation:
@@ -126,7 +126,7 @@ perception:
   trajectory:           # extent well inside the a_p > a_pt band (docs/conventions.md), not x_bottom..x_top
     x_start_m: 0.01
     x_end_m: 0.07
-    points: 100         # = task.N
+    points: 100         # the paper's table task2_params, N
     depth_under_skin_m: 0.03
     normal_neighbours: 30
   fast:                 # the fast path's fit window (half-sizes) and limits

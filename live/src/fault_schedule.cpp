@@ -1,7 +1,8 @@
 #include "sonopath/live/fault_schedule.hpp"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::live {
 
@@ -19,8 +20,8 @@ const char* faultName(FaultKind kind) noexcept {
 
 FaultWindow parseFaultWindow(FaultKind kind, const std::string& text, const std::string& option) {
   const auto fail = [&] {
-    throw std::invalid_argument(option + " '" + text +
-                                "': expected START:DURATION in seconds (START >= 0, DURATION > 0)");
+    throw UsageError(option + " '" + text +
+                     "': expected START:DURATION in seconds (START >= 0, DURATION > 0)");
   };
   const auto colon = text.find(':');
   if (colon == std::string::npos) fail();

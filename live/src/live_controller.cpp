@@ -19,7 +19,7 @@ LiveController::LiveController(control::ControlCycle& cycle, control::SpscRing<L
 control::TorqueCommand LiveController::operator()(const control::RobotState& state,
                                                   const control::CycleTiming& timing) noexcept {
   const std::int64_t entry_ns = control::monotonicNowNs();
-  if (stop_at_s_ < 0.0) {
+  if (!stop_at_s_) {
     const bool interrupt = interrupts_.load(std::memory_order_relaxed) > 0;
     if (interrupt || abort_.load(std::memory_order_relaxed) || state.time_s >= duration_s_) {
       stop_at_s_ = state.time_s;
@@ -30,7 +30,7 @@ control::TorqueCommand LiveController::operator()(const control::RobotState& sta
   const navigation::TrajectoryUpdate* newest = cycle_.buffer().readLatest(&fresh);
   const std::int64_t read_end_ns = control::monotonicNowNs();
   // Winding down: the messages are left unread by navigation, so the reference goes stale.
-  const bool take = fresh && stop_at_s_ < 0.0;
+  const bool take = fresh && !stop_at_s_;
   const control::CycleOutput& out = cycle_.step(state, take ? newest : nullptr);
 
   control::RobotState& published = states_.writeSlot();
@@ -42,22 +42,22 @@ control::TorqueCommand LiveController::operator()(const control::RobotState& sta
   record_.period_ns = static_cast<std::int64_t>(timing.period_s * 1e9);
   record_.lateness_ns = timing.lateness_ns;
   record_.read_ns = read_end_ns - entry_ns;
-  record_.frame_to_reference_ms = take && newest->capture_monotonic_ns > 0
-                                      ? static_cast<double>(read_end_ns - newest->capture_monotonic_ns) * 1e-6
-                                      : -1.0;
+  record_.frame_to_reference_ms.reset();
+  if (take && newest->capture_monotonic_ns > 0)
+    record_.frame_to_reference_ms = static_cast<double>(read_end_ns - newest->capture_monotonic_ns) * 1e-6;
   record_.reference_available = out.navigation.trajectory_available;
 
   control::TorqueCommand cmd;
   cmd.tau_Nm = out.control.tau_libfranka_Nm;
-  if (stop_at_s_ >= 0.0) {
+  if (stop_at_s_) {
     const bool at_rest = out.navigation.mode == navigation::Mode::Waiting &&
                          state.dq.cwiseAbs().maxCoeff() < wind_down_.rest_speed_rad_s;
     if (!at_rest)
-      rest_since_s_ = -1.0;
-    else if (rest_since_s_ < 0.0)
+      rest_since_s_.reset();
+    else if (!rest_since_s_)
       rest_since_s_ = state.time_s;
-    cmd.finished = (rest_since_s_ >= 0.0 && state.time_s - rest_since_s_ >= wind_down_.rest_hold_s) ||
-                   state.time_s - stop_at_s_ >= wind_down_.wind_down_limit_s || out.control.stopped;
+    cmd.finished = (rest_since_s_ && state.time_s - *rest_since_s_ >= wind_down_.rest_hold_s) ||
+                   state.time_s - *stop_at_s_ >= wind_down_.wind_down_limit_s || out.control.stopped;
   }
   record_.compute_ns = control::monotonicNowNs() - entry_ns;
   if (!log_.push(record_)) ++dropped_;

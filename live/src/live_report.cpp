@@ -37,15 +37,14 @@ FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& w) {
       f.scanning_at_start = c.mode == Mode::Scanning;
     }
     if (c.t_s < w.end_s()) {
-      if (f.waiting_after_s < 0.0 && c.mode == Mode::Waiting)
-        f.waiting_after_s = c.t_s - w.start_s, hold = &c;
+      if (!f.waiting_after_s && c.mode == Mode::Waiting) f.waiting_after_s = c.t_s - w.start_s, hold = &c;
       f.probe_motion_m = std::max(f.probe_motion_m, (c.x - start->x).norm());
       if (hold && c.mode == Mode::Waiting) {
         f.hold_motion_m = std::max(f.hold_motion_m, (c.x - hold->x).norm());
         f.reference_motion_m = std::max(f.reference_motion_m, (c.x_d - hold->x_d).norm());
       }
     } else {
-      if (f.reference_after_s < 0.0 && r.reference_available) f.reference_after_s = c.t_s - w.end_s();
+      if (!f.reference_after_s && r.reference_available) f.reference_after_s = c.t_s - w.end_s();
       if (c.mode == Mode::Scanning) {
         f.scanning_after_s = c.t_s - w.end_s();
         break;
@@ -60,17 +59,17 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>
   std::vector<double> latency_ms, period_us, compute_us, read_ns;
   long missed = 0, stale_events = 0;
   bool was_available = false;
-  double first_scanning_s = -1.0;
+  std::optional<double> first_scanning_s;
   for (std::size_t i = 0; i < run.cycles.size(); ++i) {
     const auto& r = run.cycles[i];
-    if (r.frame_to_reference_ms >= 0.0) latency_ms.push_back(r.frame_to_reference_ms);
+    if (r.frame_to_reference_ms) latency_ms.push_back(*r.frame_to_reference_ms);
     if (i > 0) period_us.push_back(static_cast<double>(r.period_ns) * 1e-3);
     compute_us.push_back(static_cast<double>(r.compute_ns) * 1e-3);
     read_ns.push_back(static_cast<double>(r.read_ns));
     missed += static_cast<double>(r.lateness_ns) * 1e-3 > late_threshold_us;
     stale_events += was_available && !r.reference_available;
     was_available = r.reference_available;
-    if (first_scanning_s < 0.0 && r.log.mode == Mode::Scanning) first_scanning_s = r.log.t_s;
+    if (!first_scanning_s && r.log.mode == Mode::Scanning) first_scanning_s = r.log.t_s;
   }
   std::vector<double> perception_ms, camera_ms, waited_ms;
   int valid = 0;
@@ -91,7 +90,7 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>
   j["duration_s"] = run.cycles.empty() ? 0.0 : run.cycles.back().log.t_s + dt;
   j["wall_s"] = run.wall_s;
   j["interrupted"] = run.interrupted;
-  j["stop_requested_at_s"] = run.stop_requested_at_s;
+  j["stop_requested_at_s"] = sim::jsonOrNull(run.stop_requested_at_s);
   j["realtime"] = run.realtime.fifo;
   j["realtime_detail"] = {{"sched_fifo", run.realtime.fifo},
                           {"memory_locked", run.realtime.memory_locked},
@@ -113,17 +112,11 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>
   j["cycle_compute_us"] = quantiles(compute_us, {{"p50", 0.5}, {"p99.9", 0.999}});
   j["buffer_read_ns"] = quantiles(read_ns, {{"p50", 0.5}, {"p99.9", 0.999}});
   j["stale_reference_events"] = stale_events;
-  j["scanning_reached"] = first_scanning_s >= 0.0;
-  j["first_scanning_s"] = first_scanning_s;
+  j["scanning_reached"] = first_scanning_s.has_value();
+  j["first_scanning_s"] = sim::jsonOrNull(first_scanning_s);
 
   const auto safety = sim::safetyFigures(logs, dt, limits.max_torque_rate_Nm_per_s);
-  j["nan_torques"] = safety.nan_torques;
-  j["torque_rate_violations"] = safety.torque_rate_violations;
-  j["estop"] = {{"stopped", safety.stopped},
-                {"reason", control::stopReasonName(safety.stop_reason)},
-                {"at_s", safety.stop_at_s}};
-  j["max_contact_force_N"] = safety.max_contact_force_N;
-  j["safety_force_limit_N"] = limits.max_force_N;
+  j.update(sim::safetyJson(safety, limits));
 
   nlohmann::json faults = nlohmann::json::array();
   for (const auto& w : o.faults.windows) {
@@ -132,12 +125,12 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>
                       {"start_s", w.start_s},
                       {"end_s", w.end_s()},
                       {"scanning_at_start", f.scanning_at_start},
-                      {"waiting_after_s", f.waiting_after_s},
+                      {"waiting_after_s", sim::jsonOrNull(f.waiting_after_s)},
                       {"probe_motion_mm", 1e3 * f.probe_motion_m},
                       {"hold_motion_mm", 1e3 * f.hold_motion_m},
                       {"reference_motion_mm", 1e3 * f.reference_motion_m},
-                      {"reference_after_s", f.reference_after_s},
-                      {"scanning_after_s", f.scanning_after_s}});
+                      {"reference_after_s", sim::jsonOrNull(f.reference_after_s)},
+                      {"scanning_after_s", sim::jsonOrNull(f.scanning_after_s)}});
   }
   j["faults"] = faults;
   return j.dump(2);

@@ -12,9 +12,9 @@
 #include "sonopath/control/controller_params.hpp"
 #include "sonopath/control/kinematic_backend.hpp"
 #include "sonopath/control/periodic_clock.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/perception/device_calibration.hpp"
-#include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/sim/arm_mjcf.hpp"
@@ -201,10 +201,9 @@ LiveRun runLive(const LiveOptions& o, const std::atomic<int>& interrupts) {
   const auto nav_params = navigation::NavigationParams::fromConfig(o.config);
   const auto perception_config = sim::cameraRatePerception(o.config);
   if (perception_config.traj_points > navigation::TrajectoryUpdate::kMaxPoints)
-    throw core::ConfigError(
-        "perception.trajectory.points = " + std::to_string(perception_config.traj_points) +
-        ": live mode hands at most " + std::to_string(navigation::TrajectoryUpdate::kMaxPoints) +
-        " poses to the controller");
+    throw ConfigError("perception.trajectory.points = " + std::to_string(perception_config.traj_points) +
+                      ": live mode hands at most " +
+                      std::to_string(navigation::TrajectoryUpdate::kMaxPoints) + " poses to the controller");
 
   LiveRun run;
   auto buffer = std::make_unique<control::TrajectoryBuffer>();
@@ -243,11 +242,10 @@ LiveRun runLive(const LiveOptions& o, const std::atomic<int>& interrupts) {
     run.backend = "kinematic";
     run.source = o.recording;
     recording = perception::openRecording(o.recording, o.bodies);
-    if (recording->frameCount() < 1)
-      throw perception::InputError(o.recording + ": the recording has no frames");
+    if (recording->frameCount() < 1) throw InputError(o.recording + ": the recording has no frames");
     // Without extrinsics in the recording, the camera stands where the simulator's does relative to the arm.
-    if (recording->config().camera_to_base) {
-      base_from_camera = *recording->config().camera_to_base;
+    if (recording->config().base_from_camera) {
+      base_from_camera = *recording->config().base_from_camera;
     } else {
       const sim::ScanWorld placement(model.description(), sim::PatientShape{}, sim::ScanWorldParams{},
                                      o.seed);

@@ -7,8 +7,8 @@ namespace {
 double fraction(const core::ConfigTree& t, const std::string& key, double fallback) {
   const double v = t.getDouble(key, fallback);
   if (!(v > 0.0 && v < 1.0))
-    throw core::ConfigError(t.sourceOf(key) + ": " + key + " must lie strictly between 0 and 1, got " +
-                            std::to_string(v));
+    throw ConfigError(t.sourceOf(key) + ": " + key + " must lie strictly between 0 and 1, got " +
+                      std::to_string(v));
   return v;
 }
 
@@ -31,9 +31,9 @@ NavigationParams NavigationParams::fromConfig(const core::ConfigTree& t) {
   p.update_blend_s = t.getPositive("navigation.blend.update_s", p.update_blend_s);
   p.switch_debounce_s = t.getDouble("navigation.switch_debounce_s", p.switch_debounce_s);
   if (!(p.switch_debounce_s >= 0.0))
-    throw core::ConfigError(t.sourceOf("navigation.switch_debounce_s") +
-                            ": navigation.switch_debounce_s must not be negative, got " +
-                            std::to_string(p.switch_debounce_s));
+    throw ConfigError(t.sourceOf("navigation.switch_debounce_s") +
+                      ": navigation.switch_debounce_s must not be negative, got " +
+                      std::to_string(p.switch_debounce_s));
   p.blend_max_speed_mps = t.getPositive("navigation.blend.max_speed_mps", p.blend_max_speed_mps);
   p.blend_max_turn_rate_rad_s =
       t.getPositive("navigation.blend.max_turn_rate_rad_s", p.blend_max_turn_rate_rad_s);
@@ -42,8 +42,8 @@ NavigationParams NavigationParams::fromConfig(const core::ConfigTree& t) {
   if (const auto source = t.getString("navigation.trajectory_source", "per_frame"); source == "prescan")
     p.trajectory_source = TrajectorySource::kPrescan;
   else if (source != "per_frame")
-    throw core::ConfigError(t.sourceOf("navigation.trajectory_source") +
-                            ": navigation.trajectory_source must be per_frame or prescan, got " + source);
+    throw ConfigError(t.sourceOf("navigation.trajectory_source") +
+                      ": navigation.trajectory_source must be per_frame or prescan, got " + source);
   p.withdraw.after_s = t.getPositive("navigation.waiting_withdraw.after_s", p.withdraw.after_s);
   p.withdraw.min_force_N =
       t.getNonNegative("navigation.waiting_withdraw.min_force_N", p.withdraw.min_force_N);
@@ -54,9 +54,9 @@ NavigationParams NavigationParams::fromConfig(const core::ConfigTree& t) {
   p.recovery_qdn_period_cycles =
       t.getInt("navigation.recovery_qdn_period_cycles", p.recovery_qdn_period_cycles);
   if (p.recovery_qdn_period_cycles < 1)
-    throw core::ConfigError(t.sourceOf("navigation.recovery_qdn_period_cycles") +
-                            ": navigation.recovery_qdn_period_cycles must be at least 1, got " +
-                            std::to_string(p.recovery_qdn_period_cycles));
+    throw ConfigError(t.sourceOf("navigation.recovery_qdn_period_cycles") +
+                      ": navigation.recovery_qdn_period_cycles must be at least 1, got " +
+                      std::to_string(p.recovery_qdn_period_cycles));
   return p;
 }
 

@@ -214,12 +214,12 @@ Mode Navigator::debounce(Mode wanted, double time_s) noexcept {
   const bool swap = (wanted == Mode::Scanning && mode_ == Mode::Recovery) ||
                     (wanted == Mode::Recovery && mode_ == Mode::Scanning);
   if (!swap) {
-    disagree_since_s_ = -1.0;
+    disagree_since_s_.reset();
     return wanted;
   }
-  if (disagree_since_s_ < 0.0) disagree_since_s_ = time_s;
-  if (time_s - disagree_since_s_ + 1e-9 < p_.switch_debounce_s) return mode_;
-  disagree_since_s_ = -1.0;
+  if (!disagree_since_s_) disagree_since_s_ = time_s;
+  if (time_s - *disagree_since_s_ + 1e-9 < p_.switch_debounce_s) return mode_;
+  disagree_since_s_.reset();
   return wanted;
 }
 

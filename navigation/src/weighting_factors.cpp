@@ -10,8 +10,8 @@ WeightingParams WeightingParams::fromConfig(const core::ConfigTree& t) {
   p.x_bottom_m = t.getDouble("task.x_bottom_m", p.x_bottom_m);
   p.f0_N = t.getPositive("task.f0_N", p.f0_N);
   if (!(p.x_bottom_m < p.x_top_m))
-    throw core::ConfigError(t.sourceOfAny({"task.x_bottom_m", "task.x_top_m"}) +
-                            ": task.x_bottom_m must be below task.x_top_m");
+    throw ConfigError(t.sourceOfAny({"task.x_bottom_m", "task.x_top_m"}) +
+                      ": task.x_bottom_m must be below task.x_top_m");
   return p;
 }
 

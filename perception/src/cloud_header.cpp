@@ -9,7 +9,7 @@
 #include <sstream>
 #include <vector>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::perception::detail {
 

@@ -3,7 +3,7 @@
 #include <array>
 #include <utility>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::perception {
 

@@ -4,8 +4,8 @@
 #include <limits>
 #include <vector>
 
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/depth_points.hpp"
-#include "sonopath/perception/input_error.hpp"
 
 namespace sonopath::perception {
 
@@ -28,7 +28,7 @@ RegisteredColour registerColourToDepth(const cv::Mat& depth_mm, const RayTable& 
                      std::to_string(ci.width()) + "x" + std::to_string(ci.height()));
   if (depth_mm.type() != CV_16UC1 || depth_mm.cols != rays.width() || depth_mm.rows != rays.height())
     throw InputError("depth image does not match the depth camera");
-  const Eigen::Isometry3f to_colour = colour.depth_to_colour.cast<float>();
+  const Eigen::Isometry3f to_colour = colour.colour_from_depth.cast<float>();
   struct Hit {
     int u, v;
     cv::Point2f px;

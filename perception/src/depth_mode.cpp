@@ -1,6 +1,6 @@
 #include "sonopath/perception/depth_mode.hpp"
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::perception {
 

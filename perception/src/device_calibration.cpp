@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/input_file.hpp"
 
 namespace sonopath::perception {

@@ -14,8 +14,8 @@
 #include <utility>
 
 #include "cloud_header.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"
-#include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/input_file.hpp"
 
 namespace fs = std::filesystem;

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::perception {
 

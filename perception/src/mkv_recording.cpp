@@ -14,8 +14,8 @@ extern "C" {
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"
-#include "sonopath/perception/input_error.hpp"
 
 namespace sonopath::perception {
 
@@ -143,8 +143,8 @@ MkvRecording::MkvRecording(const std::string& file, const std::optional<std::str
       throw InputError(file + ": K4A_COLOR_MODE: " + e.what());
     }
     c.intrinsics = calibration_.colourIntrinsics(c.mode.resolution);
-    c.depth_to_colour.linear() = calibration_.colour->rotation;
-    c.depth_to_colour.translation() = calibration_.colour->translation_m;
+    c.colour_from_depth.linear() = calibration_.colour->rotation;
+    c.colour_from_depth.translation() = calibration_.colour->translation_m;
     colour_ = c;
     colour->discard = AVDISCARD_DEFAULT;
   } else {

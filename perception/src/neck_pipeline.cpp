@@ -111,7 +111,7 @@ void NeckPipeline::run(const RecordingFrame& frame, Pass pass, const std::option
   t.frame_valid = false;
   t.frame = {};
   t.origin_sigma_m = t.azimuth_sigma_rad = std::numeric_limits<double>::quiet_NaN();
-  t.frame_from_surface = false;
+  t.surface_fitted = false;
   t.skin_points_m.clear();
   t.normals.clear();
   t.poses.clear();
@@ -170,7 +170,7 @@ void NeckPipeline::run(const RecordingFrame& frame, Pass pass, const std::option
   t.frame = estimate->frame;
   t.origin_sigma_m = estimate->origin_sigma_m;
   t.azimuth_sigma_rad = estimate->azimuth_sigma_rad;
-  t.frame_from_surface = estimate->surface;
+  t.surface_fitted = estimate->surface;
   if (pass == Pass::kEstimate) return finish(core::InvalidReason::kOther);
   if (!(estimate->origin_sigma_m <= config_.max_origin_sigma_m))
     return finish(core::InvalidReason::kOriginUncertain,

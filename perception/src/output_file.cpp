@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
 namespace fs = std::filesystem;
 

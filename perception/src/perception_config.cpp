@@ -9,16 +9,16 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   const std::string p = "perception.";
   if (const auto region = t.getDoubles(p + "scan_region_m")) {
     if (region->size() != 3)
-      throw core::ConfigError(t.sourceOf("perception.scan_region_m") +
-                              ": perception.scan_region_m must hold 3 numbers");
+      throw ConfigError(t.sourceOf("perception.scan_region_m") +
+                        ": perception.scan_region_m must hold 3 numbers");
     c.scan_region_m = Eigen::Vector3d((*region)[0], (*region)[1], (*region)[2]);
   }
   const std::string method = t.getString(p + "method", "reference");
   if (method == "fast")
     c.method = PerceptionMethod::Fast;
   else if (method != "reference")
-    throw core::ConfigError(t.sourceOf("perception.method") + ": perception.method is '" + method +
-                            "'; it must be 'reference' or 'fast'");
+    throw ConfigError(t.sourceOf("perception.method") + ": perception.method is '" + method +
+                      "'; it must be 'reference' or 'fast'");
   c.artery_angle_rad = t.getDouble(p + "artery_angle_rad", c.artery_angle_rad);
   const std::string f = p + "scan_frame.";
   c.joint_noise_m = t.getPositive(f + "joint_noise_m", c.joint_noise_m);
@@ -73,7 +73,7 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   // file.
   const auto bad = [&](std::vector<std::string> keys, const std::string& what) {
     for (auto& k : keys) k = p + k;
-    throw core::ConfigError(t.sourceOfAny(keys) + ": perception: " + what);
+    throw ConfigError(t.sourceOfAny(keys) + ": perception: " + what);
   };
   if (!(c.crop_x_min_m < c.crop_x_max_m))
     bad({"crop.x_min_m", "crop.x_max_m"}, "crop.x_min_m must be below crop.x_max_m");

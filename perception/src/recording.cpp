@@ -4,7 +4,7 @@
 
 #include "directory_recording.hpp"
 #include "mkv_recording.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::perception {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "sonopath/core/config_tree.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/output_file.hpp"
 
 namespace sonopath::perception {
@@ -39,10 +39,10 @@ RecordingConfig RecordingConfig::fromFile(const std::string& path) {
       Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
       t.linear() = r;
       t.translation() = Eigen::Vector3d((*tr)[0], (*tr)[1], (*tr)[2]);
-      c.camera_to_base = t;
+      c.base_from_camera = t;
     }
     return c;
-  } catch (const core::ConfigError& e) {
+  } catch (const ConfigError& e) {
     throw InputError(e.what());
   }
 }
@@ -53,9 +53,9 @@ void RecordingConfig::writeFile(const std::string& path) const {
   out << "depth_mode: " << toString(depth_mode) << "\n";
   out << "artery_side: " << toString(artery_side) << "\n";
   if (patient_body_id) out << "patient_body_id: " << *patient_body_id << "\n";
-  if (camera_to_base) {
-    const auto& r = camera_to_base->linear();
-    const auto& t = camera_to_base->translation();
+  if (base_from_camera) {
+    const auto& r = base_from_camera->linear();
+    const auto& t = base_from_camera->translation();
     out << "camera_to_base:\n  rotation: [";
     for (int i = 0; i < 9; ++i) out << r(i / 3, i % 3) << (i < 8 ? ", " : "]\n");
     out << "  translation: [" << t.x() << ", " << t.y() << ", " << t.z() << "]\n";

@@ -4,7 +4,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/input_file.hpp"
 #include "sonopath/perception/output_file.hpp"
 
@@ -52,7 +52,7 @@ json trajectoryFrameToJson(const core::ScanTrajectory& f) {
                       {"head_angle_rad", f.frame.head_angle_rad},
                       {"origin_sigma_m", number(f.origin_sigma_m)},
                       {"azimuth_sigma_rad", number(f.azimuth_sigma_rad)},
-                      {"from_surface", f.frame_from_surface}};
+                      {"from_surface", f.surface_fitted}};
   jf["skin_points"] = json::array();
   jf["normals"] = json::array();
   jf["poses"] = json::array();
@@ -92,7 +92,7 @@ core::ScanTrajectory trajectoryFrameFromJson(const json& jf, const std::string& 
     f.frame.head_angle_rad = sf.value("head_angle_rad", 0.0);
     f.origin_sigma_m = optionalNumber(sf, "origin_sigma_m");
     f.azimuth_sigma_rad = optionalNumber(sf, "azimuth_sigma_rad");
-    f.frame_from_surface = sf.value("from_surface", false);
+    f.surface_fitted = sf.value("from_surface", false);
     for (const auto& p : jf.at("skin_points")) f.skin_points_m.push_back(toVec(p, path, "skin_points[]"));
     for (const auto& n : jf.at("normals")) f.normals.push_back(toVec(n, path, "normals[]"));
     if (const auto hands = jf.find("hands"); hands != jf.end())

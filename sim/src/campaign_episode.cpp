@@ -58,7 +58,7 @@ CampaignEpisode drawEpisode(std::uint64_t seed) {
   Draw d(seed);
   CampaignEpisode e;
   e.seed = seed;
-  ScanScenario& s = e.scenario;
+  ClosedLoopScenario& s = e.scenario;
   s.name = "episode";
   s.description = "a randomized fault-campaign episode";
   s.duration_s = kEpisodeDuration_s;

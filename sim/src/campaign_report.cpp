@@ -43,7 +43,8 @@ EpisodeOutcome episodeOutcome(int index, const CampaignEpisode& e, const ClosedL
   o.max_contact_force_N = safety.max_contact_force_N;
   o.nan_torques = safety.nan_torques;
   o.torque_rate_violations = safety.torque_rate_violations;
-  if (safety.stopped) o.estop = control::stopReasonName(safety.stop_reason), o.estop_at_s = safety.stop_at_s;
+  if (safety.stopped())
+    o.estop = control::stopReasonName(safety.stop_reason), o.estop_at_s = safety.stop_at_s;
   long over = 0;
   for (const auto& c : run.cycles) {
     o.completed = o.completed || c.progress_complete;
@@ -57,20 +58,21 @@ EpisodeOutcome episodeOutcome(int index, const CampaignEpisode& e, const ClosedL
 std::string toJson(const EpisodeOutcome& o) {
   nlohmann::json modes = nlohmann::json::array();
   for (const auto& m : o.modes) modes.push_back({m.start_s, m.end_s, navigation::modeName(m.mode)});
-  const nlohmann::json j = {{"index", o.index},
-                            {"seed", o.seed},
-                            {"duration_s", o.duration_s},
-                            {"events", o.events},
-                            {"reachable", o.reachable},
-                            {"completed", o.completed},
-                            {"max_contact_force_N", o.max_contact_force_N},
-                            {"force_breaches", o.force_breaches},
-                            {"estop", o.estop},
-                            {"estop_at_s", o.estop_at_s},
-                            {"nan_torques", o.nan_torques},
-                            {"torque_rate_violations", o.torque_rate_violations},
-                            {"modes", modes},
-                            {"wall_s", o.wall_s}};
+  const nlohmann::json j = {
+      {"index", o.index},
+      {"seed", o.seed},
+      {"duration_s", o.duration_s},
+      {"events", o.events},
+      {"reachable", o.reachable},
+      {"completed", o.completed},
+      {"max_contact_force_N", o.max_contact_force_N},
+      {"force_breaches", o.force_breaches},
+      {"estop", o.estop},
+      {"estop_at_s", o.estop_at_s ? nlohmann::json(*o.estop_at_s) : nlohmann::json(nullptr)},
+      {"nan_torques", o.nan_torques},
+      {"torque_rate_violations", o.torque_rate_violations},
+      {"modes", modes},
+      {"wall_s", o.wall_s}};
   return j.dump();
 }
 
@@ -87,7 +89,7 @@ EpisodeOutcome episodeOutcomeFromJson(const std::string& text) {
     o.max_contact_force_N = j.at("max_contact_force_N").get<double>();
     o.force_breaches = j.at("force_breaches").get<long>();
     o.estop = j.at("estop").get<std::string>();
-    o.estop_at_s = j.at("estop_at_s").get<double>();
+    if (const auto& at = j.at("estop_at_s"); !at.is_null()) o.estop_at_s = at.get<double>();
     o.nan_torques = j.at("nan_torques").get<long>();
     o.torque_rate_violations = j.at("torque_rate_violations").get<long>();
     for (const auto& m : j.at("modes"))

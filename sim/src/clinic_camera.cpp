@@ -3,22 +3,19 @@
 #include <cmath>
 
 #include "sonopath/core/random_vector.hpp"
-#include "sonopath/sim/synthetic_recording.hpp"
+#include "sonopath/sim/camera_placement.hpp"
 
 namespace sonopath::sim {
 
 namespace {
 
+// Where the synthetic recordings put it, toward the scanned (right) side, with their depth noise.
 VirtualKinect placeCamera(const ScanWorld& world, const perception::CameraIntrinsics& intrinsics,
                           perception::DepthMode mode) {
-  const SynthOptions placement;  // where the synthetic recordings put it, toward the right side
-  const double az = -placement.camera_azimuth_rad;
-  const Eigen::Vector3d neck = world.scene().restNeck();
-  const Eigen::Vector3d eye =
-      neck + Eigen::Vector3d(placement.camera_distance_m * std::cos(az),
-                             placement.camera_distance_m * std::sin(az), placement.camera_height_m);
-  return VirtualKinect(intrinsics, mode, VirtualKinect::lookAt(eye, neck + Eigen::Vector3d(0, 0, 0.04)),
-                       placement.depth_noise);
+  return VirtualKinect(
+      intrinsics, mode,
+      CameraPlacement{}.worldFromCamera(world.scene().restNeck(), perception::ArterySide::kRight),
+      DepthNoise{});
 }
 
 }  // namespace
@@ -32,7 +29,7 @@ ClinicCamera::ClinicCamera(const ScanWorld& world, const perception::CameraIntri
   recording_.depth_mode = mode;
   recording_.artery_side = perception::ArterySide::kRight;
   recording_.patient_body_id = ClinicScene::kPatientBodyId;
-  recording_.camera_to_base = base_from_camera_;
+  recording_.base_from_camera = base_from_camera_;
 }
 
 perception::RecordingFrame ClinicCamera::capture(const ScanWorld& world, const PeoplePose& people,

@@ -133,10 +133,95 @@ std::string neckMesh(const PatientShape& s) {
 
 constexpr const char* kInertial = "<inertial pos='0 0 0' mass='1' diaginertia='0.01 0.01 0.01'/>\n";
 
-std::string buildMjcf(const PatientShape& shape, const ArmMjcf* arm) {
+// The room and the people's solids (m). Positions are in their body's frame (above); ellipsoids and boxes
+// by their semi-axes, x forward, y left, z up.
+struct Solid {
+  V3 pos, size;
+};
+constexpr double kPelvisHeight_m = 0.55;    // the seated patient's pelvis above the floor
+constexpr double kNeckBaseHeight_m = 0.75;  // NECK above the pelvis
+constexpr Solid kSeat = {{0.05, 0, 0.47}, {0.22, 0.24, 0.03}};
+constexpr Solid kPatientTrunk = {{0, 0, 0.40}, {0.11, 0.17, 0.31}};
+constexpr Solid kPatientHead = {{0.015, 0, 0.085}, {0.095, 0.075, 0.11}};  // above the neck's top
+constexpr Solid kPatientJaw = {{0.06, 0, 0.0}, {0.05, 0.045, 0.035}};
+constexpr V3 kDoctorPelvis = {0.30, 0.80, 0.95};  // standing at the patient's left, facing them
+constexpr Solid kDoctorTrunk = {{0, 0, 0.30}, {0.12, 0.18, 0.32}};
+constexpr Solid kDoctorHead = {{0.01, 0, 0.84}, {0.095, 0.075, 0.11}};
+constexpr Solid kDoctorPalm = {{0, 0, 0}, {0.045, 0.015, 0.055}};
+constexpr V3 kDoctorFingersFrom = {0, 0, 0.06}, kDoctorFingersTo = {0, 0, 0.11};
+constexpr double kDoctorFingersRadius_m = 0.03;
+constexpr double kWallSize_m = 4.0;
+constexpr V3 kBackWall = {-1.3, 0, 1.5}, kSideWall = {0, 2.2, 1.5};
+
+void ellipsoid(std::ostringstream& x, const Solid& s) {
+  x << "<geom type='ellipsoid' pos='" << v(s.pos) << "' size='" << v(s.size) << "'/>\n";
+}
+
+void plane(std::ostringstream& x, const char* name, const V3& pos, const char* zaxis, const char* rgba) {
+  x << "<geom name='" << name << "' type='plane' pos='" << v(pos) << "' zaxis='" << zaxis << "' size='"
+    << kWallSize_m << ' ' << kWallSize_m << " 0.1' rgba='" << rgba << "'/>\n";
+}
+
+// The world around the people: light, floor, walls and the patient's seat.
+void room(std::ostringstream& x) {
+  x << "<light pos='1.5 -1.0 3.0' dir='-0.5 0.3 -1' diffuse='0.8 0.8 0.8'/>\n";
+  plane(x, "floor", {0, 0, 0}, "0 0 1", "0.75 0.75 0.78 1");
+  plane(x, "back_wall", kBackWall, "1 0 0", "0.92 0.92 0.88 1");
+  plane(x, "side_wall", kSideWall, "0 -1 0", "0.9 0.9 0.86 1");
+  x << "<geom name='seat' type='box' pos='" << v(kSeat.pos) << "' size='" << v(kSeat.size)
+    << "' rgba='0.35 0.3 0.3 1'/>\n";
+}
+
+// The seated patient: trunk and limbs on the pelvis (sway, lean), the neck on its own tilting and twisting
+// body, the head turning and nodding on the neck.
+void patient(std::ostringstream& x, const PatientShape& shape) {
   const SiteMap torso = mirrored(kPatientTorso), head = mirrored(kHead);
-  SiteMap doctor = mirrored(kDoctorBody);
-  for (const auto& [name, p] : kDoctorHand) doctor.erase(name);  // the right hand is its own body
+  x << "<body name='patient' pos='0 0 " << kPelvisHeight_m << "' childclass='skin'>\n" << kInertial;
+  x << "<joint name='px' type='slide' axis='1 0 0'/><joint name='py' type='slide' axis='0 1 0'/>"
+       "<joint name='pz' type='slide' axis='0 0 1'/>"
+       "<joint name='lean_fwd' type='hinge' axis='0 1 0'/><joint name='lean_side' type='hinge' axis='-1 0 "
+       "0'/>\n";
+  ellipsoid(x, kPatientTrunk);
+  limbs(x, torso, true);
+  sites(x, "patient_", torso);
+  x << "<body name='neck' pos='0 0 " << kNeckBaseHeight_m << "'>\n" << kInertial;
+  x << "<joint name='neck_tilt' type='hinge' axis='0 1 0'/><joint name='neck_twist' type='hinge' axis='0 0 "
+       "1'/>\n";
+  x << "<geom name='neck' type='mesh' mesh='neck'/>\n<site name='patient_NECK' pos='0 0 0' size='0.005'/>\n";
+  x << "<body name='head' pos='0 0 " << shape.neck_top_m << "'>\n" << kInertial;
+  x << "<joint name='head_yaw' type='hinge' axis='0 0 1'/><joint name='head_nod' type='hinge' axis='0 1 "
+       "0'/>\n";
+  ellipsoid(x, kPatientHead);
+  ellipsoid(x, kPatientJaw);
+  sites(x, "patient_", head);
+  x << "</body>\n</body>\n</body>\n";
+}
+
+// The standing doctor (moved up and down only: present or away) and the right hand, which moves freely.
+void doctor(std::ostringstream& x) {
+  SiteMap body = mirrored(kDoctorBody);
+  for (const auto& [name, p] : kDoctorHand) body.erase(name);  // the right hand is its own body
+  // Local x → world −y: facing the patient.
+  x << "<body name='doctor' pos='" << v(kDoctorPelvis) << "' quat='0.70710678 0 0 -0.70710678' "
+    << "childclass='scrubs'>\n"
+    << kInertial;
+  x << "<joint name='doctor_z' type='slide' axis='0 0 1'/>\n";
+  ellipsoid(x, kDoctorTrunk);
+  ellipsoid(x, kDoctorHead);
+  limbs(x, body, false);
+  sites(x, "doctor_", body);
+  x << "</body>\n";
+  x << "<body name='doctor_hand' childclass='skin'>\n" << kInertial;
+  x << "<joint name='hx' type='slide' axis='1 0 0'/><joint name='hy' type='slide' axis='0 1 0'/>"
+       "<joint name='hz' type='slide' axis='0 0 1'/>\n";
+  x << "<geom type='box' pos='" << v(kDoctorPalm.pos) << "' size='" << v(kDoctorPalm.size) << "'/>\n";
+  x << "<geom type='capsule' fromto='" << v(kDoctorFingersFrom) << ' ' << v(kDoctorFingersTo) << "' size='"
+    << kDoctorFingersRadius_m << "'/>\n";
+  sites(x, "doctor_", kDoctorHand);
+  x << "</body>\n";
+}
+
+std::string buildMjcf(const PatientShape& shape, const ArmMjcf* arm) {
   std::ostringstream x;
   x << "<mujoco model='sonopath_clinic'>\n<compiler angle='radian' inertiafromgeom='false'/>\n";
   // Nothing here is resolved by MuJoCo's contact solver: the people are posed, the probe meets the neck
@@ -147,53 +232,26 @@ std::string buildMjcf(const PatientShape& shape, const ArmMjcf* arm) {
        "<default class='scrubs'><geom rgba='0.35 0.62 0.58 1'/></default></default>\n";
   x << "<visual><global offwidth='1280' offheight='960'/></visual>\n";
   x << "<asset>" << neckMesh(shape) << "</asset>\n<worldbody>\n";
-  x << "<light pos='1.5 -1.0 3.0' dir='-0.5 0.3 -1' diffuse='0.8 0.8 0.8'/>\n";
-  x << "<geom name='floor' type='plane' size='4 4 0.1' rgba='0.75 0.75 0.78 1'/>\n";
-  x << "<geom name='back_wall' type='plane' pos='-1.3 0 1.5' zaxis='1 0 0' size='4 4 0.1' rgba='0.92 0.92 "
-       "0.88 1'/>\n";
-  x << "<geom name='side_wall' type='plane' pos='0 2.2 1.5' zaxis='0 -1 0' size='4 4 0.1' rgba='0.9 0.9 0.86 "
-       "1'/>\n";
-  x << "<geom name='seat' type='box' pos='0.05 0 0.47' size='0.22 0.24 0.03' rgba='0.35 0.3 0.3 1'/>\n";
-  // Patient: seated, pelvis 0.55 m above the floor.
-  x << "<body name='patient' pos='0 0 0.55' childclass='skin'>\n" << kInertial;
-  x << "<joint name='px' type='slide' axis='1 0 0'/><joint name='py' type='slide' axis='0 1 0'/>"
-       "<joint name='pz' type='slide' axis='0 0 1'/>"
-       "<joint name='lean_fwd' type='hinge' axis='0 1 0'/><joint name='lean_side' type='hinge' axis='-1 0 "
-       "0'/>\n";
-  x << "<geom type='ellipsoid' pos='0 0 0.40' size='0.11 0.17 0.31'/>\n";
-  limbs(x, torso, true);
-  sites(x, "patient_", torso);
-  x << "<body name='neck' pos='0 0 0.75'>\n" << kInertial;
-  x << "<joint name='neck_tilt' type='hinge' axis='0 1 0'/><joint name='neck_twist' type='hinge' axis='0 0 "
-       "1'/>\n";
-  x << "<geom name='neck' type='mesh' mesh='neck'/>\n<site name='patient_NECK' pos='0 0 0' size='0.005'/>\n";
-  x << "<body name='head' pos='0 0 " << shape.neck_top_m << "'>\n" << kInertial;
-  x << "<joint name='head_yaw' type='hinge' axis='0 0 1'/><joint name='head_nod' type='hinge' axis='0 1 "
-       "0'/>\n";
-  x << "<geom type='ellipsoid' pos='0.015 0 0.085' size='0.095 0.075 0.11'/>\n";
-  x << "<geom type='ellipsoid' pos='0.06 0 0.0' size='0.05 0.045 0.035'/>\n";  // jaw
-  sites(x, "patient_", head);
-  x << "</body>\n</body>\n</body>\n";
-  // Doctor: standing at the patient's left, facing the patient (local x → world −y).
-  x << "<body name='doctor' pos='0.30 0.80 0.95' quat='0.70710678 0 0 -0.70710678' childclass='scrubs'>\n"
-    << kInertial;
-  x << "<joint name='doctor_z' type='slide' axis='0 0 1'/>\n";
-  x << "<geom type='ellipsoid' pos='0 0 0.30' size='0.12 0.18 0.32'/>\n";
-  x << "<geom type='ellipsoid' pos='0.01 0 0.84' size='0.095 0.075 0.11'/>\n";
-  limbs(x, doctor, false);
-  sites(x, "doctor_", doctor);
-  x << "</body>\n";
-  x << "<body name='doctor_hand' childclass='skin'>\n" << kInertial;
-  x << "<joint name='hx' type='slide' axis='1 0 0'/><joint name='hy' type='slide' axis='0 1 0'/>"
-       "<joint name='hz' type='slide' axis='0 0 1'/>\n";
-  x << "<geom type='box' size='0.045 0.015 0.055'/>\n";
-  x << "<geom type='capsule' fromto='0 0 0.06 0 0 0.11' size='0.03'/>\n";
-  sites(x, "doctor_", kDoctorHand);
-  x << "</body>\n" << (arm ? arm->bodies : "") << "</worldbody>\n";
+  room(x);
+  patient(x, shape);
+  doctor(x);
+  x << (arm ? arm->bodies : "") << "</worldbody>\n";
   if (arm)
     x << "<actuator>\n" << arm->actuators << "</actuator>\n<sensor>\n" << arm->sensors << "</sensor>\n";
   x << "</mujoco>\n";
   return x.str();
+}
+
+// The two parameters t (ascending) at which o + t·d crosses the ellipse (x/a)² + (y/b)² = 1, z ignored;
+// nullopt when the line misses it or runs along the axis.
+std::optional<std::pair<double, double>> ellipseCrossings(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                                          double a, double b) {
+  const double qa = d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b);
+  const double qb = 2 * (o.x() * d.x() / (a * a) + o.y() * d.y() / (b * b));
+  const double qc = o.x() * o.x() / (a * a) + o.y() * o.y() / (b * b) - 1;
+  const double disc = qb * qb - 4 * qa * qc;
+  if (!(qa > 0) || disc < 0) return std::nullopt;
+  return std::pair((-qb - std::sqrt(disc)) / (2 * qa), (-qb + std::sqrt(disc)) / (2 * qa));
 }
 
 Eigen::Vector3d vec(const mjtNum* p) {
@@ -230,8 +288,15 @@ ClinicScene::ClinicScene(const PatientShape& shape, const ArmMjcf* arm) : shape_
     while (b > 0 && b != arm_root) b = model_->body_parentid[b];
     people_joint_[static_cast<std::size_t>(j)] = b != arm_root || arm_root < 0;
   }
+  const auto a = [this](const char* joint) { return qposAddress(joint); };
+  qpos_ = {a("px"),        a("py"),         a("pz"),       a("lean_fwd"), a("lean_side"),
+           a("neck_tilt"), a("neck_twist"), a("head_yaw"), a("head_nod"), a("doctor_z"),
+           a("hx"),        a("hy"),         a("hz")};
+  patient_sites_ = siteIds("patient_");
+  doctor_sites_ = siteIds("doctor_");
   setPose(PeoplePose{});
-  rest_neck_ = vec(data_->site_xpos + 3 * mj_name2id(model_, mjOBJ_SITE, "patient_NECK"));
+  rest_neck_ =
+      vec(data_->site_xpos + 3 * patient_sites_[static_cast<std::size_t>(perception::JointId::kNeck)]);
 }
 
 ClinicScene::~ClinicScene() {
@@ -247,44 +312,49 @@ int ClinicScene::qposAddress(const char* joint) const {
 
 void ClinicScene::setPose(const PeoplePose& p) {
   pose_ = p;
-  auto q = [&](const char* j) -> mjtNum& { return data_->qpos[qposAddress(j)]; };
+  mjtNum* q = data_->qpos;
   // An absent person is moved far below the floor: out of every ray's way.
   constexpr double kAway = -50.0;
-  q("px") = p.patient_offset_m.x();
-  q("py") = p.patient_offset_m.y();
-  q("pz") = p.patient_offset_m.z() + (p.patient_present ? 0.0 : kAway);
-  q("lean_fwd") = p.lean_forward_rad;
-  q("lean_side") = p.lean_side_rad;
-  q("neck_tilt") = p.neck_tilt_rad;
-  q("neck_twist") = shape_.neck_twist_share * p.head_yaw_rad;
-  q("head_yaw") = (1.0 - shape_.neck_twist_share) * p.head_yaw_rad;
-  q("head_nod") = p.head_nod_rad;
-  q("doctor_z") = p.doctor_present ? 0.0 : kAway;
-  q("hx") = p.doctor_hand_m.x();
-  q("hy") = p.doctor_hand_m.y();
-  q("hz") = p.doctor_hand_m.z() + (p.doctor_present ? 0.0 : kAway);
+  q[qpos_.px] = p.patient_offset_m.x();
+  q[qpos_.py] = p.patient_offset_m.y();
+  q[qpos_.pz] = p.patient_offset_m.z() + (p.patient_present ? 0.0 : kAway);
+  q[qpos_.lean_fwd] = p.lean_forward_rad;
+  q[qpos_.lean_side] = p.lean_side_rad;
+  q[qpos_.neck_tilt] = p.neck_tilt_rad;
+  q[qpos_.neck_twist] = shape_.neck_twist_share * p.head_yaw_rad;
+  q[qpos_.head_yaw] = (1.0 - shape_.neck_twist_share) * p.head_yaw_rad;
+  q[qpos_.head_nod] = p.head_nod_rad;
+  q[qpos_.doctor_z] = p.doctor_present ? 0.0 : kAway;
+  q[qpos_.hx] = p.doctor_hand_m.x();
+  q[qpos_.hy] = p.doctor_hand_m.y();
+  q[qpos_.hz] = p.doctor_hand_m.z() + (p.doctor_present ? 0.0 : kAway);
   for (int j = 0; j < model_->njnt; ++j)  // people are posed, never moving on their own
     if (people_joint_[static_cast<std::size_t>(j)]) data_->qvel[model_->jnt_dofadr[j]] = 0.0;
   mj_kinematics(model_, data_);
 }
 
-perception::Body ClinicScene::joints(const std::string& prefix, int id, const Eigen::Isometry3d& f) const {
+ClinicScene::SiteIds ClinicScene::siteIds(const std::string& prefix) const {
+  SiteIds ids{};
+  for (std::size_t j = 0; j < ids.size(); ++j) {
+    const std::string name = prefix + std::string(kJointNames[j]);
+    ids[j] = mj_name2id(model_, mjOBJ_SITE, name.c_str());
+    if (ids[j] < 0) throw std::logic_error("clinic scene has no site " + name);
+  }
+  return ids;
+}
+
+perception::Body ClinicScene::joints(const SiteIds& sites, int id, const Eigen::Isometry3d& f) const {
   perception::Body b;
   b.id = id;
-  for (int j = 0; j < kJointCount; ++j) {
-    const std::string name = prefix + std::string(kJointNames[static_cast<std::size_t>(j)]);
-    const int s = mj_name2id(model_, mjOBJ_SITE, name.c_str());
-    if (s < 0) throw std::logic_error("clinic scene has no site " + name);
-    b.joints_m[static_cast<std::size_t>(j)] = f * vec(data_->site_xpos + 3 * s);
-  }
+  for (std::size_t j = 0; j < sites.size(); ++j) b.joints_m[j] = f * vec(data_->site_xpos + 3 * sites[j]);
   return b;
 }
 
 perception::Body ClinicScene::patientJoints(const Eigen::Isometry3d& f) const {
-  return joints("patient_", kPatientBodyId, f);
+  return joints(patient_sites_, kPatientBodyId, f);
 }
 perception::Body ClinicScene::doctorJoints(const Eigen::Isometry3d& f) const {
-  return joints("doctor_", kDoctorBodyId, f);
+  return joints(doctor_sites_, kDoctorBodyId, f);
 }
 
 namespace {
@@ -408,12 +478,8 @@ double NeckSurface::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d
   const auto take = [&](double t) {
     if (t >= 0 && (best < 0 || t < best)) best = t;
   };
-  const double qa = d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b);
-  const double qb = 2 * (o.x() * d.x() / (a * a) + o.y() * d.y() / (b * b));
-  const double qc = o.x() * o.x() / (a * a) + o.y() * o.y() / (b * b) - 1;
-  const double disc = qb * qb - 4 * qa * qc;
-  if (qa > 0 && disc >= 0)
-    for (double t : {(-qb - std::sqrt(disc)) / (2 * qa), (-qb + std::sqrt(disc)) / (2 * qa)})
+  if (const auto crossings = ellipseCrossings(o, d, a, b))
+    for (double t : {crossings->first, crossings->second})
       if (const double z = o.z() + t * d.z(); z >= z_min_m && z <= z_max_m) take(t);
   if (d.z() != 0)
     for (double z : {z_min_m, z_max_m})
@@ -424,16 +490,9 @@ double NeckSurface::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d
 std::optional<Eigen::Vector3d> NeckSurface::exitPoint(const Eigen::Vector3d& origin,
                                                       const Eigen::Vector3d& dir) const {
   const Eigen::Isometry3d inv = pose.inverse();
-  const Eigen::Vector3d o = inv * origin, d = inv.linear() * dir;
-  const double a = semi_ap_m, b = semi_lateral_m;
-  const double qa = d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b);
-  const double qb = 2 * (o.x() * d.x() / (a * a) + o.y() * d.y() / (b * b));
-  const double qc = o.x() * o.x() / (a * a) + o.y() * o.y() / (b * b) - 1;
-  const double disc = qb * qb - 4 * qa * qc;
-  if (qa <= 0 || disc < 0) return std::nullopt;
-  const double t = (-qb + std::sqrt(disc)) / (2 * qa);
-  if (t <= 0) return std::nullopt;
-  return origin + t * dir;
+  const auto crossings = ellipseCrossings(inv * origin, inv.linear() * dir, semi_ap_m, semi_lateral_m);
+  if (!crossings || crossings->second <= 0) return std::nullopt;
+  return origin + crossings->second * dir;
 }
 
 }  // namespace sonopath::sim

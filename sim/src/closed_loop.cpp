@@ -4,6 +4,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -89,9 +90,9 @@ class PerceptionWorker {
   std::thread thread_;  // last: starts once the rest is built
 };
 
-// Distance from p to the polyline through `pts`.
+// Distance from p to the polyline through `pts` (two points or more).
 double polylineDistance(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& pts) {
-  double best = 1e9;
+  double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     const Eigen::Vector3d ab = pts[i + 1] - pts[i];
     const double s = std::clamp((p - pts[i]).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
@@ -150,123 +151,179 @@ void addTruth(CycleLog& c, const ScanWorld& world, const ProbeDisturbance& distu
   c.grip_gap_m = disturbance.grabbed ? (disturbance.grip_target_m - world.gripPoint()).norm() : 0.0;
 }
 
+namespace {
+
+// The probe's point on the skin against the true scan line (world), while it scans in contact.
+std::optional<double> scanLineError(const ScanWorld& world, const TruthFrame& truth,
+                                    const Eigen::Isometry3d& world_from_camera) {
+  const auto& contact = world.truth().contact;
+  if (!contact.touching || !truth.trajectory.valid || truth.trajectory.skin_points_m.size() < 2)
+    return std::nullopt;
+  std::vector<Eigen::Vector3d> line;
+  for (const auto& p : truth.trajectory.skin_points_m) line.push_back(world_from_camera * p);
+  const Eigen::Vector3d skin = world.truth().tcp.translation() + contact.indentation_m * contact.skin_normal;
+  return polylineDistance(skin, line);
+}
+
+// A perception result into its frame's log, against the scene's frame at capture (none: patient absent).
+void logResult(FrameLog& fl, const perception::FrameResult& result,
+               const std::optional<core::ScanFrame>& true_frame) {
+  const auto& tr = result.trajectory;
+  fl.valid = tr.valid;
+  fl.reason = tr.reason;
+  fl.perception_ms = result.times.total_ms;
+  if (!std::isnan(tr.origin_sigma_m)) fl.origin_sigma_m = tr.origin_sigma_m;
+  if (!std::isnan(tr.azimuth_sigma_rad)) fl.azimuth_sigma_rad = tr.azimuth_sigma_rad;
+  fl.from_surface = tr.surface_fitted;
+  if (true_frame && !std::isnan(tr.origin_sigma_m)) {
+    fl.origin_err_m = (tr.frame.origin_m - true_frame->origin_m).norm();
+    if (tr.valid) fl.azimuth_err_rad = azimuthErrorRad(tr, *true_frame);
+  }
+}
+
+// Pictures of the scene at the requested times, in order.
+class SnapshotSchedule {
+ public:
+  SnapshotSchedule(const ClinicScene& scene, std::vector<double> times_s) : times_s_(std::move(times_s)) {
+    std::sort(times_s_.begin(), times_s_.end());
+    if (!times_s_.empty()) renderer_ = std::make_unique<SceneSnapshot>(scene);
+  }
+  void take(double t_s, navigation::Mode mode, std::vector<Snapshot>& out) {
+    for (; next_ < times_s_.size() && times_s_[next_] <= t_s; ++next_)
+      out.push_back({t_s, mode, renderer_->render()});
+  }
+
+ private:
+  std::vector<double> times_s_;
+  std::size_t next_ = 0;
+  std::unique_ptr<SceneSnapshot> renderer_;
+};
+
+// One run's world, camera, perception and controller, wired as the robot would be: the camera captures at
+// its rate, perception's results reach the buffer after their latency, the controller runs every cycle.
+class LoopRun {
+ public:
+  explicit LoopRun(const ClosedLoopOptions& o)
+      : o_(o),
+        model_(control::RobotModel::fromConfig(o.config, o.data_dir)),
+        intrinsics_(
+            perception::DeviceCalibration::fromFile(o.calibration_path).depthIntrinsics(o.depth_mode)),
+        world_(model_.description(), PatientShape{}, o.world, o.seed),
+        script_(o.scenario),
+        camera_(world_, intrinsics_, o.depth_mode, o.joint_noise_m),
+        pipeline_(virtualCameraPerception(o.config, o.joint_noise_m), intrinsics_, camera_.recordingConfig()),
+        buffer_(std::make_unique<control::TrajectoryBuffer>()),
+        cycle_(std::make_unique<control::ControlCycle>(
+            model_, control::ControllerParams::fromConfig(o.config),
+            navigation::NavigationParams::fromConfig(o.config), *buffer_)),
+        worker_(pipeline_),
+        probe_volume_(probeVolume(model_.description().tool, o.probe_filter_margin_m)),
+        rng_(o.seed ^ 0x9e3779b97f4a7c15ULL),
+        fault_rng_(o.seed ^ 0x5851f42d4c957f2dULL),  // its own stream: no fault, no change
+        snapshots_(world_.scene(), o.snapshot_times_s) {
+    const core::JointVector q0 = scanStartPose(model_, world_);
+    script_.at(0.0, world_, people_, disturbance_);
+    world_.reset(q0, people_);
+    truth_settings_.side = camera_.recordingConfig().artery_side;
+    dt_ = world_.timestep();
+    frame_every_ = std::max(1L, static_cast<long>(std::llround(1.0 / (o.camera_rate_hz * dt_))));
+    latency_cycles_ = static_cast<long>(std::llround(o.perception_latency_s / dt_));
+  }
+
+  double timestep() const { return dt_; }
+
+  // Control cycle k at time t; false once the run may end (the task complete, see end_when_complete_after_s).
+  bool step(long k, double t, ClosedLoopRun& run) {
+    script_.at(t, world_, people_, disturbance_);
+    if (k % frame_every_ == 0 && !o_.faults.cameraDark(t)) capture(k, t, run);
+    while (!in_flight_.empty() && in_flight_.front().first <= k) deliver(run);
+
+    control::RobotState state = world_.robotState(t);
+    o_.faults.corrupt(state, fault_rng_);
+    const auto& out = cycle_->step(state);
+    mode_ = out.navigation.mode;
+    CycleLog c = cycleLog(state, out);
+    world_.step(out.control.tau_full_Nm, people_, disturbance_);
+    addTruth(c, world_, disturbance_);
+    run.cycles.push_back(c);
+    snapshots_.take(t, mode_, run.snapshots);
+    return !(o_.end_when_complete_after_s && t > *o_.end_when_complete_after_s && c.progress_complete);
+  }
+
+ private:
+  // The camera: depth and skeletons of this instant, to perception; the scene's truth for the frame's log.
+  void capture(long k, double t, ClosedLoopRun& run) {
+    perception::RecordingFrame f =
+        camera_.capture(world_, people_, rng_, static_cast<int>(run.frames.size()), t);
+    o_.faults.corrupt(f, t, previous_capture_s_, ClinicScene::kPatientBodyId, camera_.kinect().rays());
+    previous_capture_s_ = t;
+    f.robot = ClinicCamera::inCamera(probe_volume_, camera_.cameraFromWorld() * world_.truth().tcp);
+    worker_.submit(std::move(f));
+    const double due_s = o_.faults.deliveredAt(static_cast<double>(k + latency_cycles_) * dt_);
+    in_flight_.emplace_back(std::max(k + latency_cycles_, static_cast<long>(std::llround(due_s / dt_))), t);
+
+    FrameLog fl;
+    fl.capture_s = t;
+    std::optional<TruthFrame> truth;
+    if (people_.patient_present)
+      truth = truthFromScene(world_.scene(), camera_.cameraFromWorld(), truth_settings_);
+    truth_frames_.push_back(truth ? std::optional(truth->trajectory.frame) : std::nullopt);
+    if (mode_ == navigation::Mode::Scanning && truth)
+      fl.surface_err_m = scanLineError(world_, *truth, camera_.kinect().worldFromCamera());
+    run.frames.push_back(fl);
+  }
+
+  // The oldest result in flight, now due: logged, and published to the controller's buffer.
+  void deliver(ClosedLoopRun& run) {
+    const auto result = worker_.next();
+    const auto index = static_cast<std::size_t>(result.trajectory.index);
+    logResult(run.frames[index], result, truth_frames_[index]);
+    navigation::fillTrajectoryUpdate(result.trajectory, camera_.baseFromCamera(), in_flight_.front().second,
+                                     buffer_->writeSlot());
+    buffer_->publish();
+    in_flight_.pop_front();
+  }
+
+  const ClosedLoopOptions& o_;
+  const control::RobotModel model_;
+  const perception::CameraIntrinsics intrinsics_;
+  ScanWorld world_;
+  ClosedLoopScript script_;
+  PeoplePose people_;
+  ProbeDisturbance disturbance_;
+  ClinicCamera camera_;
+  perception::NeckPipeline pipeline_;
+  TruthSettings truth_settings_;
+  std::unique_ptr<control::TrajectoryBuffer> buffer_;
+  std::unique_ptr<control::ControlCycle> cycle_;
+  PerceptionWorker worker_;  // after the pipeline it runs, before what it reads
+  std::vector<perception::ExclusionCapsule> probe_volume_;
+  std::mt19937_64 rng_, fault_rng_;
+  SnapshotSchedule snapshots_;
+  double dt_ = 0.001;
+  long frame_every_ = 1, latency_cycles_ = 0;
+  double previous_capture_s_ = -std::numeric_limits<double>::infinity();  // before the first capture
+  std::deque<std::pair<long, double>> in_flight_;                         // delivery cycle, capture time
+  navigation::Mode mode_ = navigation::Mode::Waiting;
+  std::vector<std::optional<core::ScanFrame>> truth_frames_;  // per captured frame, camera coordinates
+};
+
+}  // namespace
+
 ClosedLoopRun runClosedLoop(const ClosedLoopOptions& o, const std::function<void(double, double)>& progress) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const auto model = control::RobotModel::fromConfig(o.config, o.data_dir);
-  const auto control_params = control::ControllerParams::fromConfig(o.config);
-  const auto nav_params = navigation::NavigationParams::fromConfig(o.config);
-  const auto perception_config = virtualCameraPerception(o.config, o.joint_noise_m);
-  const auto calibration = perception::DeviceCalibration::fromFile(o.calibration_path);
-  const auto intrinsics = calibration.depthIntrinsics(o.depth_mode);
-
-  ScanWorld world(model.description(), PatientShape{}, o.world, o.seed);
-  const core::JointVector q0 = scanStartPose(model, world);
-  ScanScript script(o.scenario);
-  PeoplePose people;
-  ProbeDisturbance disturbance;
-  script.at(0.0, world, people, disturbance);
-  world.reset(q0, people);
-
-  ClinicCamera camera(world, intrinsics, o.depth_mode, o.joint_noise_m);
-  const Eigen::Isometry3d& cam_from_world = camera.cameraFromWorld();
-  const Eigen::Isometry3d& base_from_camera = camera.baseFromCamera();
-  const perception::RecordingConfig& rec = camera.recordingConfig();
-  perception::NeckPipeline pipeline(perception_config, intrinsics, rec);
-  TruthSettings truth_settings;
-  truth_settings.side = rec.artery_side;
-
-  auto buffer = std::make_unique<control::TrajectoryBuffer>();
-  auto cycle = std::make_unique<control::ControlCycle>(model, control_params, nav_params, *buffer);
-  PerceptionWorker worker(pipeline);
-  const auto probe_volume = probeVolume(model.description().tool, o.probe_filter_margin_m);
-
-  std::mt19937_64 rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
-  std::mt19937_64 fault_rng(o.seed ^ 0x5851f42d4c957f2dULL);  // its own stream: no fault, no change
-  double previous_capture_s = -1.0;
-
-  const double dt = world.timestep();
+  LoopRun loop(o);
+  const double dt = loop.timestep();
   const double duration = o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s;
   const long cycles = static_cast<long>(std::llround(duration / dt));
-  const long frame_every = std::max(1L, static_cast<long>(std::llround(1.0 / (o.camera_rate_hz * dt))));
-  const long latency_cycles = static_cast<long>(std::llround(o.perception_latency_s / dt));
   ClosedLoopRun run;
   run.control_rate_hz = 1.0 / dt;
   run.cycles.reserve(static_cast<std::size_t>(cycles));
-  std::deque<std::pair<long, double>> in_flight;  // delivery cycle, capture time
-  std::unique_ptr<SceneSnapshot> snapshots;
-  if (!o.snapshot_times_s.empty()) snapshots = std::make_unique<SceneSnapshot>(world.scene());
-  std::vector<double> snapshot_times = o.snapshot_times_s;
-  std::sort(snapshot_times.begin(), snapshot_times.end());
-  std::size_t next_snapshot = 0;
-  navigation::Mode mode = navigation::Mode::Waiting;
-  std::vector<std::optional<core::ScanFrame>> truth_frames;  // per captured frame, camera coordinates
-
   for (long k = 0; k < cycles; ++k) {
     const double t = static_cast<double>(k) * dt;
-    script.at(t, world, people, disturbance);
-
-    if (k % frame_every == 0 && !o.faults.cameraDark(t)) {  // the camera: depth and skeletons of this instant
-      perception::RecordingFrame f =
-          camera.capture(world, people, rng, static_cast<int>(run.frames.size()), t);
-      o.faults.corrupt(f, t, previous_capture_s, ClinicScene::kPatientBodyId, camera.kinect().rays());
-      previous_capture_s = t;
-      f.robot = ClinicCamera::inCamera(probe_volume, cam_from_world * world.truth().tcp);
-      worker.submit(std::move(f));
-      const double due_s = o.faults.deliveredAt(static_cast<double>(k + latency_cycles) * dt);
-      in_flight.emplace_back(std::max(k + latency_cycles, static_cast<long>(std::llround(due_s / dt))), t);
-      FrameLog fl;
-      fl.capture_s = t;
-      const auto& contact = world.truth().contact;
-      std::optional<TruthFrame> truth;
-      if (people.patient_present) truth = truthFromScene(world.scene(), cam_from_world, truth_settings);
-      truth_frames.push_back(truth ? std::optional(truth->trajectory.frame) : std::nullopt);
-      if (mode == navigation::Mode::Scanning && contact.touching && truth) {
-        if (truth->trajectory.valid) {
-          std::vector<Eigen::Vector3d> line;
-          for (const auto& p : truth->trajectory.skin_points_m)
-            line.push_back(camera.kinect().worldFromCamera() * p);
-          const Eigen::Vector3d skin =
-              world.truth().tcp.translation() + contact.indentation_m * contact.skin_normal;
-          fl.surface_err_m = polylineDistance(skin, line);
-        }
-      }
-      run.frames.push_back(fl);
-    }
-    while (!in_flight.empty() && in_flight.front().first <= k) {  // perception results due now
-      const auto result = worker.next();
-      auto& fl = run.frames[static_cast<std::size_t>(result.trajectory.index)];
-      fl.valid = result.trajectory.valid;
-      fl.reason = result.trajectory.reason;
-      fl.perception_ms = result.times.total_ms;
-      const auto& tr = result.trajectory;
-      fl.origin_sigma_m = std::isnan(tr.origin_sigma_m) ? -1.0 : tr.origin_sigma_m;
-      fl.azimuth_sigma_rad = std::isnan(tr.azimuth_sigma_rad) ? -1.0 : tr.azimuth_sigma_rad;
-      fl.from_surface = tr.frame_from_surface;
-      if (const auto& true_frame = truth_frames[static_cast<std::size_t>(tr.index)];
-          true_frame && !std::isnan(tr.origin_sigma_m)) {
-        fl.origin_err_m = (tr.frame.origin_m - true_frame->origin_m).norm();
-        if (tr.valid) fl.azimuth_err_rad = azimuthErrorRad(tr, *true_frame);
-      }
-      navigation::fillTrajectoryUpdate(result.trajectory, base_from_camera, in_flight.front().second,
-                                       buffer->writeSlot());
-      buffer->publish();
-      in_flight.pop_front();
-    }
-
-    control::RobotState state = world.robotState(t);
-    o.faults.corrupt(state, fault_rng);
-    const auto& out = cycle->step(state);
-    mode = out.navigation.mode;
-    CycleLog c = cycleLog(state, out);
-    world.step(out.control.tau_full_Nm, people, disturbance);
-    addTruth(c, world, disturbance);
-    run.cycles.push_back(c);
-    while (snapshots && next_snapshot < snapshot_times.size() && snapshot_times[next_snapshot] <= t) {
-      run.snapshots.push_back({t, mode, snapshots->render()});
-      ++next_snapshot;
-    }
+    const bool go_on = loop.step(k, t, run);
     if (progress && k % 1000 == 0) progress(t, duration);
-    if (o.end_when_complete_after_s >= 0.0 && t > o.end_when_complete_after_s && c.progress_complete) break;
+    if (!go_on) break;
   }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return run;

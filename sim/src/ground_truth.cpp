@@ -3,7 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/input_file.hpp"
 #include "sonopath/perception/output_file.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
@@ -13,20 +13,20 @@ namespace sonopath::sim {
 using nlohmann::json;
 using perception::JointId;
 
-TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& cam_from_world,
+TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& camera_from_world,
                           const TruthSettings& s) {
   TruthFrame t;
   t.patient_present = scene.pose().patient_present;
-  t.patient = scene.patientJoints(cam_from_world);
+  t.patient = scene.patientJoints(camera_from_world);
   t.neck = scene.neckSurface();
-  t.neck.pose = cam_from_world * t.neck.pose;
+  t.neck.pose = camera_from_world * t.neck.pose;
 
   // The frame's definition applied to the exact scene: x along the true NECK→HEAD, facing from the head
   // body's own forward axis (not from face joints), y turned by α_artery toward the scanned side.
   auto& f = t.trajectory.frame;
   const Eigen::Vector3d neck = t.patient.joint(JointId::kNeck);
   const Eigen::Vector3d x = (t.patient.joint(JointId::kHead) - neck).normalized();
-  const Eigen::Vector3d head_fwd = (cam_from_world.linear() * scene.headPose().linear()).col(0);
+  const Eigen::Vector3d head_fwd = (camera_from_world.linear() * scene.headPose().linear()).col(0);
   const Eigen::Vector3d face = (head_fwd - head_fwd.dot(x) * x).normalized();
   const double sign = s.side == perception::ArterySide::kRight ? 1.0 : -1.0;
   const Eigen::Vector3d y =
@@ -35,7 +35,7 @@ TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& cam
   f.rotation.col(0) = x;
   f.rotation.col(1) = y.normalized();
   f.rotation.col(2) = x.cross(f.rotation.col(1));
-  const Eigen::Vector3d torso_fwd = (cam_from_world.linear() * scene.torsoPose().linear()).col(0);
+  const Eigen::Vector3d torso_fwd = (camera_from_world.linear() * scene.torsoPose().linear()).col(0);
   const Eigen::Vector3d body = (torso_fwd - torso_fwd.dot(x) * x).normalized();
   f.head_angle_rad = std::atan2(body.cross(face).dot(x), body.dot(face));
 
@@ -143,7 +143,7 @@ GroundTruth GroundTruth::fromFile(const std::string& path) {
       gt.frames.push_back(std::move(f));
     }
   } catch (const json::exception& e) {
-    throw perception::InputError(path + ": malformed ground truth (" + e.what() + ")");
+    throw InputError(path + ": malformed ground truth (" + e.what() + ")");
   }
   return gt;
 }

@@ -3,9 +3,10 @@
 // use.
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::sim::detail {
 
@@ -33,14 +34,14 @@ std::vector<std::string> namesOf(const std::vector<T>& all) {
   return names;
 }
 
-// The entry called `name`; std::invalid_argument listing the known names otherwise.
+// The entry called `name`; UsageError listing the known names otherwise.
 template <typename T>
 T byName(const std::vector<T>& all, const std::string& name) {
   for (const auto& s : all)
     if (s.name == name) return s;
   std::string known;
   for (const auto& n : namesOf(all)) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown scenario '" + name + "' (known: " + known + ")");
+  throw UsageError("unknown scenario '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace sonopath::sim::detail

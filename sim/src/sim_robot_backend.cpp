@@ -6,8 +6,8 @@
 
 namespace sonopath::sim {
 
-SimRobotBackend::SimRobotBackend(ScanWorld& world, ScanScenario scenario, const control::RobotModel& model,
-                                 const core::JointVector& q0)
+SimRobotBackend::SimRobotBackend(ScanWorld& world, ClosedLoopScenario scenario,
+                                 const control::RobotModel& model, const core::JointVector& q0)
     : world_(world), script_(std::move(scenario)), model_data_(model) {
   script_.at(0.0, world_, people_, disturbance_);
   world_.reset(q0, people_);

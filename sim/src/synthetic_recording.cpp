@@ -5,19 +5,19 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
+#include "sonopath/core/error.hpp"
 #include "sonopath/core/random_vector.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"
 #include "sonopath/perception/device_calibration.hpp"
-#include "sonopath/perception/input_error.hpp"
 #include "sonopath/sim/ground_truth.hpp"
-#include "sonopath/sim/scenario.hpp"
+#include "sonopath/sim/recording_scenario.hpp"
 
 namespace fs = std::filesystem;
 
 namespace sonopath::sim {
 
 SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<void(int, int)>& progress) {
-  const Scenario scenario = scenarioByName(o.scenario);
+  const RecordingScenario scenario = recordingScenarioByName(o.scenario);
   const auto calibration = perception::DeviceCalibration::fromFile(o.calibration_path);
   perception::RecordingConfig rec;
   rec.artery_side = o.side;
@@ -26,13 +26,9 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
   const auto intrinsics = calibration.depthIntrinsics(rec.depth_mode);
 
   ClinicScene scene;
-  const double az = o.side == perception::ArterySide::kRight ? -o.camera_azimuth_rad : o.camera_azimuth_rad;
-  const Eigen::Vector3d neck = scene.restNeck();
-  const Eigen::Vector3d eye = neck + Eigen::Vector3d(o.camera_distance_m * std::cos(az),
-                                                     o.camera_distance_m * std::sin(az), o.camera_height_m);
-  const VirtualKinect camera(intrinsics, rec.depth_mode,
-                             VirtualKinect::lookAt(eye, neck + Eigen::Vector3d(0, 0, 0.04)), o.depth_noise);
-  const Eigen::Isometry3d cam_from_world = camera.worldFromCamera().inverse();
+  const VirtualKinect camera(intrinsics, rec.depth_mode, o.camera.worldFromCamera(scene.restNeck(), o.side),
+                             o.depth_noise);
+  const Eigen::Isometry3d camera_from_world = camera.worldFromCamera().inverse();
 
   fs::create_directories(fs::path(o.out_dir) / "depth");
   fs::copy_file(o.calibration_path, fs::path(o.out_dir) / "calibration.json",
@@ -63,23 +59,23 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
     std::snprintf(name, sizeof name, "%06d.png", i);
     const auto png = (fs::path(o.out_dir) / "depth" / name).string();
     if (!cv::imwrite(png, depth, {cv::IMWRITE_PNG_COMPRESSION, 9}))
-      throw perception::InputError(png + ": cannot write depth image");
+      throw InputError(png + ": cannot write depth image");
 
     perception::BodyFrame bf;
     bf.frame_id = i;
     bf.timestamp_usec = kStartUsec + static_cast<std::int64_t>(std::llround(t * 1e6));
-    if (scene.pose().patient_present) bf.bodies.push_back(jitter(scene.patientJoints(cam_from_world)));
-    if (scene.pose().doctor_present) bf.bodies.push_back(jitter(scene.doctorJoints(cam_from_world)));
+    if (scene.pose().patient_present) bf.bodies.push_back(jitter(scene.patientJoints(camera_from_world)));
+    if (scene.pose().doctor_present) bf.bodies.push_back(jitter(scene.doctorJoints(camera_from_world)));
     bodies.push_back(bf);
 
-    TruthFrame tf = truthFromScene(scene, cam_from_world, truth.settings);
+    TruthFrame tf = truthFromScene(scene, camera_from_world, truth.settings);
     tf.trajectory.index = i;
     tf.trajectory.timestamp_usec = bf.timestamp_usec;
     tf.trajectory_visible = tf.patient_present && tf.trajectory.valid;
-    const auto& world_from_cam = camera.worldFromCamera();
+    const auto& world_from_camera = camera.worldFromCamera();
     for (std::size_t k = 0; k < tf.trajectory.skin_points_m.size() && tf.trajectory_visible; ++k)
-      tf.trajectory_visible = camera.measures(scene, world_from_cam * tf.trajectory.skin_points_m[k],
-                                              world_from_cam.linear() * tf.trajectory.normals[k]);
+      tf.trajectory_visible = camera.measures(scene, world_from_camera * tf.trajectory.skin_points_m[k],
+                                              world_from_camera.linear() * tf.trajectory.normals[k]);
     summary.absent_frames += tf.patient_present ? 0 : 1;
     summary.occluded_frames += tf.patient_present && !tf.trajectory_visible ? 1 : 0;
     truth.frames.push_back(std::move(tf));

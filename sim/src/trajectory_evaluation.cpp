@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::sim {
 
@@ -73,8 +73,8 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& est,
                                       const GroundTruth& truth) {
   if (est.size() != truth.frames.size())
-    throw perception::InputError("trajectory has " + std::to_string(est.size()) +
-                                 " frames but the ground truth has " + std::to_string(truth.frames.size()));
+    throw InputError("trajectory has " + std::to_string(est.size()) + " frames but the ground truth has " +
+                     std::to_string(truth.frames.size()));
   EvaluationReport r;
   r.frames = static_cast<int>(est.size());
   std::vector<double> normal, origin, xaxis, yaxis, azimuths, pose, times, est_head, true_head;
@@ -83,8 +83,7 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
   for (std::size_t i = 0; i < est.size(); ++i) {
     const auto& e = est[i];
     const auto& t = truth.frames[i];
-    if (e.index != t.trajectory.index)
-      throw perception::InputError("frame " + std::to_string(i) + ": indices differ");
+    if (e.index != t.trajectory.index) throw InputError("frame " + std::to_string(i) + ": indices differ");
     const bool visible = t.patient_present && t.trajectory_visible;
     r.truth_visible_frames += visible;
     r.valid_frames += e.valid;

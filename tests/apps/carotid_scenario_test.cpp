@@ -49,6 +49,7 @@ TEST(CarotidRestless, TheDoctorTakesTheProbeWithinOneHundredMilliseconds) {
   const auto j = runScenario();
   ASSERT_EQ(j["guided"]["events"].size(), 2u);
   for (const auto& e : j["guided"]["events"]) {
+    ASSERT_TRUE(e["latency_ms"].is_number()) << e.dump();  // null: the arm never softened
     EXPECT_GE(e["latency_ms"].get<double>(), 0.0) << e.dump();
     EXPECT_LE(e["latency_ms"].get<double>(), 100.0) << e.dump();
     EXPECT_LE(e["max_hand_to_probe_m"].get<double>(), 0.03) << e.dump();  // the probe follows the hand
@@ -61,7 +62,7 @@ TEST(CarotidRestless, EveryContactLossIsRecovered) {
   int via_recovery = 0;
   for (const auto& l : j["contact_losses"]) {
     EXPECT_TRUE(l["recovered"].get<bool>()) << l.dump();
-    via_recovery += l["recovery_at_s"].get<double>() >= 0.0;
+    via_recovery += l["recovery_at_s"].is_number();  // null: scanning found the skin again by itself
   }
   EXPECT_GE(via_recovery, 5);  // each scripted loss was answered by recovery mode
   EXPECT_GE(j["recoveries"].get<int>(), via_recovery);

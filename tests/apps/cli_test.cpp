@@ -71,6 +71,28 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("--help").code, 0);
 }
 
+// The two kinds of scenario are listed apart, each from its own table (a name may be in both: head_turn).
+TEST(Cli, HelpListsRecordingAndClosedLoopScenariosApart) {
+  const auto r = run("--help");
+  ASSERT_EQ(r.code, 0);
+  const auto recording = r.output.find("recording scenarios (synth):");
+  const auto loop = r.output.find("closed-loop scenarios (simulate, live --source sim):");
+  ASSERT_NE(recording, std::string::npos) << r.output;
+  ASSERT_NE(loop, std::string::npos) << r.output;
+  ASSERT_LT(recording, loop);
+  for (const char* name : {"  static: ", "  look_away: ", "  head_turn: "}) {
+    const auto at = r.output.find(name, recording);
+    EXPECT_LT(at, loop) << name;
+  }
+  for (const char* name : {"  carotid_restless: ", "  grab_release: ", "  head_turn: "})
+    EXPECT_NE(r.output.find(name, loop), std::string::npos) << name;
+  // A usage error lists the names alone.
+  const auto bad = run("synth --scenario nope --out /tmp/x");
+  EXPECT_NE(bad.output.find("closed-loop scenarios (simulate, live --source sim): carotid_restless"),
+            std::string::npos)
+      << bad.output;
+}
+
 // The campaign's and the replay's options are range-checked before any episode runs; nothing is written.
 TEST(Cli, CampaignOptionsAreCheckedFirst) {
   TempDir dir;

@@ -1,12 +1,14 @@
 #include "arm_simulation.hpp"
 
 #include <Eigen/Cholesky>
+#include <stdexcept>
 
 namespace sonopath::testsupport {
 
 ArmSimulation::ArmSimulation(const control::RobotModel& model, const core::JointVector& q0) : data_(model) {
   state_.q = q0;
-  data_.compute(state_.q, state_.dq, terms_);
+  if (!data_.compute(state_.q, state_.dq, terms_))
+    throw std::runtime_error("ArmSimulation: KDL failed at q0");
 }
 
 core::JointVector ArmSimulation::acceleration(const core::JointVector& u,
@@ -19,7 +21,7 @@ void ArmSimulation::step(const core::JointVector& u, const control::Vector6d& f_
   state_.q += state_.dq * dt;
   state_.time_s += dt;
   state_.wrench_ext_base = f_e;
-  data_.compute(state_.q, state_.dq, terms_);
+  if (!data_.compute(state_.q, state_.dq, terms_)) throw std::runtime_error("ArmSimulation: KDL failed");
 }
 
 }  // namespace sonopath::testsupport

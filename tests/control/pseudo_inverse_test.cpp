@@ -13,7 +13,7 @@ control::Jacobian jacobianAt(const core::JointVector& q) {
       control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
   control::RobotModelData data(model);
   control::RobotTerms t;
-  data.compute(q, core::JointVector::Zero(), t);
+  EXPECT_TRUE(data.compute(q, core::JointVector::Zero(), t));
   return t.jacobian;
 }
 

@@ -36,7 +36,7 @@ TEST(WrenchGuard, HoldsImplausibleSamplesForHoldCyclesOnly) {
   limits.wrench_hold_cycles = 3;
   WrenchGuard guard(limits);
   Vector6d out;
-  guard.filter(force(10.0), out);
+  EXPECT_EQ(guard.filter(force(10.0), out), WrenchGuard::Status::Passed);
   const Vector6d nan = Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(guard.filter(k == 1 ? force(80.0) : nan, out), WrenchGuard::Status::Held) << k;
@@ -66,7 +66,7 @@ TEST(WrenchGuard, AForceClimbingThroughTheLimitIsPassedAtOnce) {
   Vector6d twist = Vector6d::Zero();
   twist[5] = limits.max_torque_Nm + 0.1;
   guard.reset();
-  guard.filter(Vector6d::Zero(), out);
+  EXPECT_EQ(guard.filter(Vector6d::Zero(), out), WrenchGuard::Status::Passed);
   EXPECT_EQ(guard.filter(twist, out), WrenchGuard::Status::Held);  // 4.1 N·m in one cycle
 }
 

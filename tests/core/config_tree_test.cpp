@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-using sonopath::core::ConfigError;
+using sonopath::ConfigError;
 using sonopath::core::ConfigTree;
 
 TEST(ConfigTree, ReadsNestedKeysAndFallsBack) {

@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     control::ControllerParams::fromConfig(tree);
     control::ToolParams::fromConfig(tree);
     navigation::NavigationParams::fromConfig(tree);
-  } catch (const core::ConfigError&) {
+  } catch (const ConfigError&) {
   }
   return 0;
 }

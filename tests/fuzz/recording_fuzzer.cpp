@@ -13,7 +13,7 @@
 #include <string>
 
 #include "sonopath/core/config_tree.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
 
@@ -68,8 +68,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto r = perception::openRecording(alone ? path.string() : (workDir() / "rec").string());
       for (int i = 0; i < r->frameCount() && i < 3; ++i) r->frame(i);
     }
-  } catch (const perception::InputError&) {
-  } catch (const core::ConfigError&) {
+  } catch (const InputError&) {
+  } catch (const ConfigError&) {
   }
   return 0;
 }

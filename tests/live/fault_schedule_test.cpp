@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
+#include "sonopath/core/error.hpp"
 
+using sonopath::UsageError;
 using namespace sonopath::live;
 
 TEST(FaultSchedule, ParsesStartAndDuration) {
@@ -26,7 +27,7 @@ TEST(FaultSchedule, RejectsWhatIsNotAWindowNamingTheOption) {
     try {
       parseFaultWindow(FaultKind::SkeletonLoss, bad, "--skeleton-loss");
       ADD_FAILURE() << "accepted '" << bad << "'";
-    } catch (const std::invalid_argument& e) {
+    } catch (const UsageError& e) {
       EXPECT_NE(std::string(e.what()).find("--skeleton-loss"), std::string::npos) << e.what();
     }
   }

@@ -23,12 +23,13 @@ TEST(LiveController, RecordsEachCycleAndTheAgeOfANewReference) {
   f.step(2 * kDt);
   live::LiveCycleRecord r;
   ASSERT_TRUE(f.ring.pop(r));
-  EXPECT_GE(r.frame_to_reference_ms, 40.0);
-  EXPECT_LT(r.frame_to_reference_ms, 40.0 + 60'000.0);  // the same clock, not another epoch
+  ASSERT_TRUE(r.frame_to_reference_ms.has_value());
+  EXPECT_GE(*r.frame_to_reference_ms, 40.0);
+  EXPECT_LT(*r.frame_to_reference_ms, 40.0 + 60'000.0);  // the same clock, not another epoch
   EXPECT_GE(r.compute_ns, r.read_ns);
   EXPECT_DOUBLE_EQ(r.log.t_s, kDt);
   ASSERT_TRUE(f.ring.pop(r));
-  EXPECT_LT(r.frame_to_reference_ms, 0.0);  // nothing new on the second cycle
+  EXPECT_FALSE(r.frame_to_reference_ms.has_value());  // nothing new on the second cycle
   EXPECT_FALSE(f.ring.pop(r));
 }
 
@@ -53,7 +54,7 @@ TEST(LiveController, InterruptBringsTheArmToRestBeforeFinishing) {
   EXPECT_GE(finished_at, 1.0 + 0.5);        // not before the reference went stale …
   EXPECT_LE(finished_at, 1.0 + 0.5 + 0.2);  // … and rested
   EXPECT_TRUE(f.controller->interrupted());
-  EXPECT_DOUBLE_EQ(f.controller->stopRequestedAtS(), 1.0);
+  EXPECT_DOUBLE_EQ(f.controller->stopRequestedAtS().value(), 1.0);
 }
 
 // The end of the run's duration, or a failed worker (abort), winds down the same way.

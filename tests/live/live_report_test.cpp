@@ -22,7 +22,7 @@ live::LiveRun scripted(double waiting_s, double scanning_s, double speed) {
     r.log.x_d = r.log.x + Eigen::Vector3d(0, 0.01, 0);
     r.period_ns = 1'000'000;
     r.lateness_ns = k % 1000 == 0 ? 300'000 : 10'000;
-    r.frame_to_reference_ms = k % 33 == 0 ? 50.0 : -1.0;
+    if (k % 33 == 0) r.frame_to_reference_ms = 50.0;
     r.reference_available = !(t >= waiting_s && t < scanning_s);
     run.cycles.push_back(r);
   }
@@ -36,9 +36,9 @@ TEST(LiveReport, FaultOutcomeMeasuresWaitHoldAndResume) {
   const live::FaultWindow w{live::FaultKind::CameraBlackout, 2.0, 2.0};
   const auto f = live::faultOutcome(run, w);
   EXPECT_TRUE(f.scanning_at_start);
-  EXPECT_NEAR(f.waiting_after_s, 0.4, 1e-9);
-  EXPECT_NEAR(f.scanning_after_s, 0.3, 1e-9);
-  EXPECT_NEAR(f.reference_after_s, 0.3, 1e-9);
+  EXPECT_NEAR(f.waiting_after_s.value(), 0.4, 1e-9);
+  EXPECT_NEAR(f.scanning_after_s.value(), 0.3, 1e-9);
+  EXPECT_NEAR(f.reference_after_s.value(), 0.3, 1e-9);
   EXPECT_NEAR(f.hold_motion_m, 0.002 * (4.0 - 1e-3 - 2.4), 1e-9);  // within the window only
   EXPECT_NEAR(f.probe_motion_m, f.hold_motion_m, 1e-9);
   EXPECT_NEAR(f.reference_motion_m, f.hold_motion_m, 1e-9);
@@ -47,9 +47,9 @@ TEST(LiveReport, FaultOutcomeMeasuresWaitHoldAndResume) {
 TEST(LiveReport, FaultThatNeverResumesSaysSo) {
   const auto run = scripted(2.4, 99.0, 0.0);
   const auto f = live::faultOutcome(run, {live::FaultKind::PerceptionStall, 2.0, 1.0});
-  EXPECT_LT(f.scanning_after_s, 0.0);
-  EXPECT_LT(f.reference_after_s, 0.0);
-  EXPECT_NEAR(f.waiting_after_s, 0.4, 1e-9);
+  EXPECT_FALSE(f.scanning_after_s.has_value());
+  EXPECT_FALSE(f.reference_after_s.has_value());
+  EXPECT_NEAR(f.waiting_after_s.value(), 0.4, 1e-9);
 }
 
 TEST(LiveReport, SummaryCountsDeadlinesStaleEventsAndLatency) {

@@ -5,8 +5,9 @@
 #include <limits>
 
 #include "recording_fixture.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
+using sonopath::InputError;
 using namespace sonopath::perception;
 using sonopath::test::TempDir;
 using sonopath::test::writeText;

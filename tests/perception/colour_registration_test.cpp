@@ -4,10 +4,11 @@
 
 #include <opencv2/core.hpp>
 
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/device_calibration.hpp"
-#include "sonopath/perception/input_error.hpp"
 #include "test_paths.hpp"
 
+using sonopath::InputError;
 using namespace sonopath::perception;
 
 namespace {
@@ -18,11 +19,11 @@ const CameraIntrinsics& depthCamera() {
   return intr;
 }
 
-// A colour camera that is the depth camera itself, displaced by `depth_to_colour`.
+// A colour camera that is the depth camera itself, displaced by `colour_from_depth`.
 ColourStream sameLens(const Eigen::Vector3d& depth_to_colour_m) {
   ColourStream c;
   c.intrinsics = depthCamera();
-  c.depth_to_colour.translation() = depth_to_colour_m;
+  c.colour_from_depth.translation() = depth_to_colour_m;
   return c;
 }
 

@@ -9,9 +9,9 @@
 #include <tuple>
 
 #include "recording_fixture.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"
 #include "sonopath/perception/device_calibration.hpp"
-#include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "test_paths.hpp"
 
@@ -48,7 +48,7 @@ void expectCleanFailures(const std::string& what, const std::vector<std::string>
   for (std::size_t i = 0; i < variants.size(); ++i) {
     try {
       read(variants[i]);
-    } catch (const perception::InputError&) {
+    } catch (const InputError&) {
       ++errors;
     } catch (const std::exception& e) {
       ADD_FAILURE() << what << " variant " << i << " threw a non-InputError: " << e.what();

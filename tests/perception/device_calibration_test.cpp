@@ -3,9 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "recording_fixture.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "test_paths.hpp"
 
+using sonopath::InputError;
 using namespace sonopath::perception;
 using sonopath::test::readText;
 

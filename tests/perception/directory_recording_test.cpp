@@ -4,9 +4,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "recording_fixture.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/recording.hpp"
 
+using sonopath::InputError;
 using namespace sonopath::perception;
 using sonopath::test::TempDir;
 using sonopath::test::writeMinimalRecording;
@@ -129,9 +130,9 @@ TEST(DirectoryRecording, ReadsRecordingYaml) {
   const auto rec = openRecording(dir.path().string());
   EXPECT_EQ(rec->config().artery_side, ArterySide::kLeft);
   EXPECT_EQ(rec->config().patient_body_id, 4);
-  ASSERT_TRUE(rec->config().camera_to_base.has_value());
-  EXPECT_NEAR(rec->config().camera_to_base->translation().z(), 0.3, 1e-12);
-  EXPECT_NEAR(rec->config().camera_to_base->linear()(0, 1), -1.0, 1e-12);
+  ASSERT_TRUE(rec->config().base_from_camera.has_value());
+  EXPECT_NEAR(rec->config().base_from_camera->translation().z(), 0.3, 1e-12);
+  EXPECT_NEAR(rec->config().base_from_camera->linear()(0, 1), -1.0, 1e-12);
 }
 
 TEST(DirectoryRecording, PointCloudRecording) {

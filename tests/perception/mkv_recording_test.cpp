@@ -11,14 +11,15 @@
 
 #include "k4a_mkv_writer.hpp"
 #include "recording_fixture.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/perception/body_tracking_json.hpp"
 #include "sonopath/perception/depth_points.hpp"
-#include "sonopath/perception/input_error.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/perception/recording_processor.hpp"
 #include "test_paths.hpp"
 
+using sonopath::InputError;
 using namespace sonopath::perception;
 using sonopath::test::TempDir;
 namespace fs = std::filesystem;
@@ -143,7 +144,7 @@ TEST(MkvRecording, ColourTrack) {
   EXPECT_EQ(colour->intrinsics.width(), 1280);
   EXPECT_EQ(colour->intrinsics.height(), 720);
   // Extrinsics from the calibration: depth → colour, 3.2 cm apart (docs/sources.md, Azure Kinect).
-  EXPECT_NEAR(colour->depth_to_colour.translation().x(), -0.03208, 1e-5);
+  EXPECT_NEAR(colour->colour_from_depth.translation().x(), -0.03208, 1e-5);
   const cv::Mat img = rec->colourImage(0);
   EXPECT_EQ(img.type(), CV_8UC3);
   EXPECT_EQ(img.cols, 1280);

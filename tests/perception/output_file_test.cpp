@@ -6,9 +6,9 @@
 #include <fstream>
 
 #include "recording_fixture.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
-using sonopath::perception::InputError;
+using sonopath::InputError;
 using sonopath::perception::writeOutputFile;
 using sonopath::test::readText;
 using sonopath::test::TempDir;

@@ -11,8 +11,8 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
   const auto c = perception::PerceptionConfig::fromConfig(tree);
   const perception::PerceptionConfig builtin;
   EXPECT_DOUBLE_EQ(c.artery_angle_rad, M_PI / 3);  // α_artery
-  EXPECT_EQ(c.traj_points, tree.getInt("task.N", 0));
-  EXPECT_DOUBLE_EQ(c.depth_under_skin_m, 0.03);  // x_d 3 cm under the skin
+  EXPECT_EQ(c.traj_points, 100);                   // the table task2_params' N
+  EXPECT_DOUBLE_EQ(c.depth_under_skin_m, 0.03);    // x_d 3 cm under the skin
   // The trajectory lies inside the a_p > a_pt band (docs/sources.md), inside [x_bottom, x_top].
   EXPECT_GE(c.traj_x_start_m, tree.getDouble("task.x_bottom_m", 1));
   EXPECT_LE(c.traj_x_end_m, tree.getDouble("task.x_top_m", -1));
@@ -44,29 +44,29 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
 
 TEST(PerceptionConfig, RejectsInconsistentSettings) {
   auto t = core::ConfigTree::fromString("perception:\n  trajectory:\n    x_start_m: 0.09\n", "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);
   t = core::ConfigTree::fromString("perception:\n  mls:\n    search_radius_m: 0\n", "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);
   t = core::ConfigTree::fromString("perception:\n  trajectory:\n    x_end_m: 0.5\n", "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);  // beyond the crop
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);  // beyond the crop
   t = core::ConfigTree::fromString("perception:\n  scan_region_m: [1, 2]\n", "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);
   t = core::ConfigTree::fromString("perception:\n  cylinder:\n    radius_min_m: 0.2\n", "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);
   t = core::ConfigTree::fromString("perception:\n  scan_frame:\n    max_origin_sigma_m: 0\n", "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);
   t = core::ConfigTree::fromString("perception:\n  fast:\n    min_points: 5\n", "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);
   t = core::ConfigTree::fromString("perception:\n  frame_anchor:\n    time_constant_s: -1\n", "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);
   t = core::ConfigTree::fromString("perception:\n  frame_anchor:\n    time_constant_s: 0\n", "ok.yaml");
   EXPECT_EQ(perception::PerceptionConfig::fromConfig(t).anchor_time_constant_s, 0.0);  // the skeleton's frame
   t = core::ConfigTree::fromString("perception:\n  rigid_segments:\n    shape_time_constant_s: -1\n",
                                    "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);
   t = core::ConfigTree::fromString(
       "perception:\n  rigid_segments:\n    torso_rotation_time_constant_s: -0.5\n", "bad.yaml");
-  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), core::ConfigError);
+  EXPECT_THROW(perception::PerceptionConfig::fromConfig(t), ConfigError);
   t = core::ConfigTree::fromString("perception:\n  rigid_segments:\n    shape_time_constant_s: 0\n",
                                    "ok.yaml");
   EXPECT_EQ(perception::PerceptionConfig::fromConfig(t).segment_shape_time_constant_s, 0.0);  // no fit
@@ -74,7 +74,7 @@ TEST(PerceptionConfig, RejectsInconsistentSettings) {
   try {
     perception::PerceptionConfig::fromConfig(t);
     ADD_FAILURE() << "an unknown method must be refused";
-  } catch (const core::ConfigError& e) {
+  } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("perception.method is 'quick'"), std::string::npos) << e.what();
   }
   t = core::ConfigTree::fromString("perception:\n  method: fast\n", "ok.yaml");

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "recording_fixture.hpp"
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
 using namespace sonopath;
 
@@ -59,8 +59,7 @@ TEST(TrajectoryJson, SchemaAndRoundTrip) {
   EXPECT_TRUE(std::isnan(back[0].reason_detail.x_m));
   ASSERT_EQ(back[1].hands_m.size(), 1u);
   EXPECT_DOUBLE_EQ(back[1].hands_m[0].z(), 1.1);
-  EXPECT_THROW(perception::readTrajectoryJson((dir.path() / "missing.json").string()),
-               perception::InputError);
+  EXPECT_THROW(perception::readTrajectoryJson((dir.path() / "missing.json").string()), InputError);
   // Reasons another tool (or an older sonopath) wrote are read as "other"; a valid frame with a reason is
   // contradictory input.
   auto edited = doc;
@@ -72,5 +71,5 @@ TEST(TrajectoryJson, SchemaAndRoundTrip) {
   EXPECT_EQ(legacy[1].reason, core::InvalidReason::kOther);
   edited["frames"][0]["reason"] = "no_patient";
   test::writeText(file, edited.dump());
-  EXPECT_THROW(perception::readTrajectoryJson(file), perception::InputError);
+  EXPECT_THROW(perception::readTrajectoryJson(file), InputError);
 }

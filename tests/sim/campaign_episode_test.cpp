@@ -83,7 +83,8 @@ TEST(CampaignEpisode, OptionsEndTwoSecondsAfterTheLastEvent) {
     EXPECT_EQ(o.data_dir, "data");
     EXPECT_EQ(o.seed, e.seed);
     EXPECT_DOUBLE_EQ(o.duration_s, 75.0);
-    EXPECT_DOUBLE_EQ(o.end_when_complete_after_s, e.events_end_s + 2.0);
+    ASSERT_TRUE(o.end_when_complete_after_s.has_value());
+    EXPECT_DOUBLE_EQ(*o.end_when_complete_after_s, e.events_end_s + 2.0);
     EXPECT_EQ(o.faults.wrench_glitches.size(), e.faults.wrench_glitches.size());
     EXPECT_EQ(o.scenario.grabs.size(), e.scenario.grabs.size());
   }

@@ -35,7 +35,7 @@ TEST(CampaignReport, ABreachIsAForceOverTheLimitBeyondTheGuardsHold) {
   EXPECT_EQ(sim::episodeOutcome(0, e, run(29.0, 50, false, true), control::SafetyLimits{}).force_breaches, 0);
   const auto o = sim::episodeOutcome(2, e, run(12.0, 0, true, false), control::SafetyLimits{});
   EXPECT_EQ(o.estop, "non_finite_input");
-  EXPECT_DOUBLE_EQ(o.estop_at_s, 1.9);
+  EXPECT_DOUBLE_EQ(o.estop_at_s.value(), 1.9);
   EXPECT_FALSE(o.completed);
   EXPECT_EQ(o.failures(), (std::vector<std::string>{"estop", "incomplete"}));
   ASSERT_EQ(o.modes.size(), 2u);

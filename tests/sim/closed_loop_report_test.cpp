@@ -54,6 +54,25 @@ TEST(ClosedLoopReport, ModeIntervalsAreTheRunsOfOneMode) {
   EXPECT_NEAR(intervals[3].start_s, 5.0, 1e-9);
 }
 
+TEST(ClosedLoopReport, WhatNeverHappenedIsNullNotANumber) {
+  auto run = handMadeRun();
+  for (auto& c : run.cycles) c.k_d1 = 630.0;  // the grab never softens the arm
+  run.cycles.resize(5500);                    // and the run ends before the lost contact comes back
+  for (auto& c : run.cycles)
+    if (c.t_s >= 5.0) c.mode = Mode::Scanning;  // nor did recovery answer it
+  sim::ClosedLoopOptions o;
+  o.scenario.grabs = {{5.0, 5.2, 5.4, 5.45, Eigen::Vector3d::Zero()}};
+  const auto j = nlohmann::json::parse(sim::summaryJson(run, o, control::ControllerParams{}));
+  EXPECT_TRUE(j["guided"]["events"][0]["latency_ms"].is_null()) << j["guided"].dump();
+  EXPECT_TRUE(j["guided"]["latency_ms"].is_null()) << j["guided"].dump();
+  ASSERT_EQ(j["contact_losses"].size(), 1u);
+  const auto& loss = j["contact_losses"][0];
+  EXPECT_TRUE(loss["recovery_at_s"].is_null()) << loss.dump();
+  EXPECT_TRUE(loss["recontact_at_s"].is_null()) << loss.dump();
+  EXPECT_TRUE(loss["recontact_s"].is_null()) << loss.dump();
+  EXPECT_FALSE(loss["recovered"].get<bool>());
+}
+
 TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
   sim::ClosedLoopOptions o;
   o.scenario.name = "hand_made";

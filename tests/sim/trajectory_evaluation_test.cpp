@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sonopath/perception/input_error.hpp"
+#include "sonopath/core/error.hpp"
 
 using namespace sonopath;
 
@@ -56,7 +56,7 @@ TEST(TrajectoryEvaluation, CountsValidFramesWhereTheTruthIsHidden) {
   EXPECT_EQ(r.false_valid_frames, 1);
   EXPECT_EQ(r.hidden_valid_frames, 1);
   gt.frames.pop_back();
-  EXPECT_THROW(sim::evaluateTrajectories(estimatesOf(truthOf(2)), gt), perception::InputError);
+  EXPECT_THROW(sim::evaluateTrajectories(estimatesOf(truthOf(2)), gt), InputError);
 }
 
 // Valid but off the truth is false-valid too: the skin line turned 6° about the true axis, or the origin

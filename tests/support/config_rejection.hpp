@@ -1,5 +1,5 @@
 #pragma once
-// Checks that a config reader rejects each override with a core::ConfigError that names the override as the
+// Checks that a config reader rejects each override with a ConfigError that names the override as the
 // value's source and, after it, the overridden key.
 
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@ void expectEachOverrideRejectedNamingItsKey(Reader read, std::initializer_list<c
     try {
       read(tree);
       ADD_FAILURE() << bad << " was accepted";
-    } catch (const core::ConfigError& e) {
+    } catch (const ConfigError& e) {
       const std::string message = e.what(), source = "--set " + std::string(bad);
       ASSERT_EQ(message.rfind(source, 0), 0u) << message;
       EXPECT_NE(message.find(key, source.size()), std::string::npos) << message;

@@ -1,6 +1,7 @@
 #pragma once
 // A ScanWorld with exact sensor readings and the arm posed around the neck, for the sim tests.
 
+#include <stdexcept>
 #include <string>
 
 #include "sonopath/control/inverse_kinematics.hpp"
@@ -37,7 +38,7 @@ struct ScanWorldFixture {
   core::JointVector holding(const core::JointVector& q, const control::Vector6d& w_base) const {
     control::RobotModelData data(model);
     control::RobotTerms t;
-    data.compute(q, core::JointVector::Zero(), t);
+    if (!data.compute(q, core::JointVector::Zero(), t)) throw std::runtime_error("holding: KDL failed");
     return t.gravity - t.jacobian.transpose() * w_base;
   }
 };

@@ -42,7 +42,7 @@ struct ControllerParams {
   SafetyLimits safety;
   EnergyTankParams energy_tank;  // passivity for K_d(t), K_dn(t) and the moving reference (energy_tank.hpp)
 
-  static ControllerParams fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
+  static ControllerParams fromConfig(const core::ConfigTree& tree);  // throws ConfigError
 };
 
 }  // namespace sonopath::control

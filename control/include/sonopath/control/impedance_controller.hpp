@@ -34,7 +34,7 @@ class ImpedanceController {
   const ControllerParams& params() const noexcept { return p_; }
 
  private:
-  bool checkSafety(const RobotState& state) noexcept;
+  [[nodiscard]] bool checkSafety(const RobotState& state) noexcept;
   // The null-space acceleration that pushes joints out of the buffer before their limits.
   core::JointVector jointLimitAcceleration(const core::JointVector& q) const noexcept;
   void finish(const RobotState& state, const RobotTerms* terms, const core::JointVector& tau_full) noexcept;

@@ -16,11 +16,12 @@ struct IkResult {
   bool converged = false;  // within 0.1 mm and 1 mrad, inside the limits
 };
 
-IkResult solveInverseKinematics(const RobotModel& model, const Eigen::Isometry3d& tcp_in_base,
-                                const core::JointVector& seed, int max_iterations = 500);
+[[nodiscard]] IkResult solveInverseKinematics(const RobotModel& model, const Eigen::Isometry3d& base_from_tcp,
+                                              const core::JointVector& seed, int max_iterations = 500);
 
 // Without a seed: tries a grid of 48 seeds and returns, of the solutions that converge, the one farthest from
 // a singularity (√det JJᵀ) and at least 0.5 rad from every joint limit where it can be; else the last try.
-IkResult solveInverseKinematicsFromSeeds(const RobotModel& model, const Eigen::Isometry3d& tcp_in_base);
+[[nodiscard]] IkResult solveInverseKinematicsFromSeeds(const RobotModel& model,
+                                                       const Eigen::Isometry3d& base_from_tcp);
 
 }  // namespace sonopath::control

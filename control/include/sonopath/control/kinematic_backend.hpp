@@ -19,7 +19,7 @@ class KinematicBackend : public RobotBackend {
   KinematicBackend(const RobotModel& model, const core::JointVector& q0, const ControlCycle& cycle,
                    double period_s = 1e-3);
 
-  BackendResult control(TorqueCallback& callback) override;
+  [[nodiscard]] BackendResult control(TorqueCallback& callback) override;
   double timeS() const noexcept override { return time_s_.load(std::memory_order_relaxed); }
   bool visibleToCamera() const noexcept override { return false; }
 

@@ -22,7 +22,7 @@ class LatestValueBuffer {
 
   // Consumer: the newest published value, or nullptr before the first publish. `fresh` tells whether it
   // changed since the previous call.
-  const T* readLatest(bool* fresh = nullptr) noexcept {
+  [[nodiscard]] const T* readLatest(bool* fresh = nullptr) noexcept {
     const bool is_new = (shared_.load(std::memory_order_relaxed) & kFresh) != 0;
     if (is_new) {
       read_ = shared_.exchange(read_, std::memory_order_acq_rel) & kIndex;

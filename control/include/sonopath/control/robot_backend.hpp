@@ -47,7 +47,7 @@ class RobotBackend {
  public:
   virtual ~RobotBackend() = default;
   // Blocks: calls `callback` once per period until it returns finished or the connection fails.
-  virtual BackendResult control(TorqueCallback& callback) = 0;
+  [[nodiscard]] virtual BackendResult control(TorqueCallback& callback) = 0;
   // The robot's clock (RobotState::time_s) as last stepped; any thread may read it.
   virtual double timeS() const noexcept = 0;
   // Whether the arm stands in the camera's view (perception then filters the probe's volume out).

@@ -13,9 +13,11 @@
 
 namespace sonopath::control {
 
-class ModelError : public std::runtime_error {
+// A robot description (URDF, tool, mount) the model cannot be built from.
+class ModelError : public ConfigError {
  public:
-  using std::runtime_error::runtime_error;
+  using ConfigError::ConfigError;
+  const char* kind() const noexcept override { return "robot model error"; }
 };
 
 // The probe and its holder on the flange (data/robots/README.md). Flange frame, SI.
@@ -25,7 +27,7 @@ struct ToolParams {
   Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d(5.925e-4, 5.925e-4, 6.0e-5);  // principal, about the CoM
   Eigen::Vector3d tcp_m = Eigen::Vector3d(0.0, 0.0, 0.15);                     // the probe tip
 
-  static ToolParams fromConfig(const core::ConfigTree& tree);  // section robot.tool; throws core::ConfigError
+  static ToolParams fromConfig(const core::ConfigTree& tree);  // section robot.tool; throws ConfigError
 };
 
 struct LinkDescription {

@@ -78,7 +78,8 @@ class RobotModelData {
   RobotModelData& operator=(const RobotModelData&) = delete;
 
   // false when a KDL solver reports an error. noexcept and allocation-free.
-  bool compute(const core::JointVector& q, const core::JointVector& dq, RobotTerms& out) noexcept;
+  [[nodiscard]] bool compute(const core::JointVector& q, const core::JointVector& dq,
+                             RobotTerms& out) noexcept;
 
  private:
   struct Workspace;

@@ -18,7 +18,7 @@ class SpscRing {
   SpscRing& operator=(const SpscRing&) = delete;
 
   // Producer. false when the ring is full (the value is not stored).
-  bool push(const T& value) noexcept {
+  [[nodiscard]] bool push(const T& value) noexcept {
     const std::size_t head = head_.load(std::memory_order_relaxed);
     if (head - tail_.load(std::memory_order_acquire) > mask_) return false;
     slots_[head & mask_] = value;
@@ -26,7 +26,7 @@ class SpscRing {
     return true;
   }
   // Consumer. false when the ring is empty.
-  bool pop(T& out) noexcept {
+  [[nodiscard]] bool pop(T& out) noexcept {
     const std::size_t tail = tail_.load(std::memory_order_relaxed);
     if (tail == head_.load(std::memory_order_acquire)) return false;
     out = slots_[tail & mask_];

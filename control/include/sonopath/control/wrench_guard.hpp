@@ -22,7 +22,7 @@ class WrenchGuard {
 
   explicit WrenchGuard(const SafetyLimits& limits) noexcept;
   // The wrench to use this cycle for the raw sample `raw`.
-  Status filter(const Vector6d& raw, Vector6d& out) noexcept;
+  [[nodiscard]] Status filter(const Vector6d& raw, Vector6d& out) noexcept;
   void reset() noexcept;
 
  private:

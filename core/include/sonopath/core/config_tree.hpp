@@ -10,12 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace sonopath::core {
+#include "sonopath/core/error.hpp"
 
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace sonopath::core {
 
 class ConfigTree {
  public:

@@ -21,11 +21,11 @@ struct ScanTrajectory {
   bool frame_valid = false;  // the scan frame is trusted, even when the neck itself is not seen
   ScanFrame frame;
   // The frame's estimated standard deviations: of its origin (√trace of the covariance) and of the
-  // trajectory's azimuth about the axis; NaN where no estimate was made. frame_from_surface: the neck's
+  // trajectory's azimuth about the axis; NaN where no estimate was made. surface_fitted: the neck's
   // cylinder was fitted in this frame (else the frame is the skeleton's and the filter's alone).
   double origin_sigma_m = std::numeric_limits<double>::quiet_NaN();
   double azimuth_sigma_rad = std::numeric_limits<double>::quiet_NaN();
-  bool frame_from_surface = false;
+  bool surface_fitted = false;
   std::vector<Eigen::Vector3d> skin_points_m;  // on the skin, ordered from the neck base upward
   std::vector<Eigen::Vector3d> normals;        // unit, pointing into the neck
   std::vector<ProbePose> poses;                // desired probe poses, under the skin

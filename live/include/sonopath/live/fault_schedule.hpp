@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sonopath/core/error.hpp"
+
 namespace sonopath::live {
 
 enum class FaultKind { CameraBlackout, PerceptionStall, SkeletonLoss };
@@ -17,7 +19,7 @@ struct FaultWindow {
   bool contains(double t_s) const noexcept { return t_s >= start_s && t_s < end_s(); }
 };
 
-// "START:DURATION" in seconds, both finite, START ≥ 0, DURATION > 0. Throws std::invalid_argument naming
+// "START:DURATION" in seconds, both finite, START ≥ 0, DURATION > 0. Throws UsageError naming
 // `option` and the text.
 FaultWindow parseFaultWindow(FaultKind kind, const std::string& text, const std::string& option);
 

@@ -13,6 +13,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 
 #include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/latest_value_buffer.hpp"
@@ -30,8 +31,8 @@ struct LiveCycleRecord {
   std::int64_t lateness_ns = 0;  // after its deadline
   std::int64_t compute_ns = 0;   // the callback's own time: buffer read, ControlCycle, publishing, ring
   std::int64_t read_ns = 0;      // the buffer read alone
-  double frame_to_reference_ms = -1.0;  // ≥ 0 on the cycle a new message became visible: capture → here
-  bool reference_available = false;     // navigation had a trajectory (not stale)
+  std::optional<double> frame_to_reference_ms;  // on the cycle a new message became visible: capture → here
+  bool reference_available = false;             // navigation had a trajectory (not stale)
 };
 
 struct WindDown {
@@ -55,7 +56,7 @@ class LiveController : public control::TorqueCallback {
   // After control() has returned.
   long droppedRecords() const noexcept { return dropped_; }
   bool interrupted() const noexcept { return interrupted_; }
-  double stopRequestedAtS() const noexcept { return stop_at_s_; }
+  std::optional<double> stopRequestedAtS() const noexcept { return stop_at_s_; }
 
  private:
   control::ControlCycle& cycle_;
@@ -69,8 +70,8 @@ class LiveController : public control::TorqueCallback {
   LiveCycleRecord record_;
   long dropped_ = 0;
   bool interrupted_ = false;
-  double stop_at_s_ = -1.0;  // < 0: running
-  double rest_since_s_ = -1.0;
+  std::optional<double> stop_at_s_;  // none: running
+  std::optional<double> rest_since_s_;
 };
 
 }  // namespace sonopath::live

@@ -4,6 +4,7 @@
 // `simulate` reports, and for each injected fault when waiting mode came, how far the probe moved and when
 // scanning resumed (docs/live.md defines each key).
 
+#include <optional>
 #include <string>
 
 #include "sonopath/control/controller_params.hpp"
@@ -14,13 +15,13 @@ namespace sonopath::live {
 // What happened around one fault window (times on the controller's clock, s).
 struct FaultOutcome {
   FaultWindow window;
-  double waiting_after_s = -1.0;    // from the window's start to the first cycle in waiting; < 0: never
-  double probe_motion_m = 0.0;      // the largest distance of the TCP from where it was at the start
-  double hold_motion_m = 0.0;       // … from where it was on entering waiting, while waiting
-  double reference_motion_m = 0.0;  // x_d's largest distance from where waiting began, while waiting
-  double reference_after_s = -1.0;  // from the window's end to the first cycle with a trajectory; < 0: never
-  double scanning_after_s = -1.0;   // from the window's end to the first scanning cycle; < 0: never
-  bool scanning_at_start = false;   // the arm was scanning when the fault began
+  std::optional<double> waiting_after_s;    // from the window's start to the first cycle in waiting
+  double probe_motion_m = 0.0;              // the largest distance of the TCP from where it was at the start
+  double hold_motion_m = 0.0;               // … from where it was on entering waiting, while waiting
+  double reference_motion_m = 0.0;          // x_d's largest distance from where waiting began, while waiting
+  std::optional<double> reference_after_s;  // from the window's end to the first cycle with a trajectory
+  std::optional<double> scanning_after_s;   // from the window's end to the first scanning cycle
+  bool scanning_at_start = false;           // the arm was scanning when the fault began
 };
 FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& window);
 

@@ -24,13 +24,13 @@
 #include "sonopath/live/live_controller.hpp"
 #include "sonopath/perception/depth_mode.hpp"
 #include "sonopath/sim/closed_loop.hpp"
-#include "sonopath/sim/scan_scenario.hpp"
+#include "sonopath/sim/closed_loop_scenario.hpp"
 
 namespace sonopath::live {
 
 struct LiveOptions {
   // Source: the simulator with `scenario`, or a recording (k4arecorder MKV or directory) at `recording`.
-  std::optional<sim::ScanScenario> scenario;
+  std::optional<sim::ClosedLoopScenario> scenario;
   std::string recording;
   std::optional<std::string> bodies;
   double duration_s = 0.0;  // 0: the scenario's, or the recording's length plus a second
@@ -63,7 +63,7 @@ struct LiveRun {
   long frames_captured = 0, frames_dropped = 0, frames_blacked_out = 0, log_dropped = 0;
   control::RealtimeGrant realtime;
   bool interrupted = false;
-  double stop_requested_at_s = -1.0;
+  std::optional<double> stop_requested_at_s;  // none: ran to its duration without one
   double wall_s = 0.0;
   double control_rate_hz = 1000.0;
   std::string backend;  // "sim" or "kinematic"

@@ -47,7 +47,7 @@ struct NavigationParams {
     double duration_s = 8.0;
   } park;
 
-  static NavigationParams fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
+  static NavigationParams fromConfig(const core::ConfigTree& tree);  // throws ConfigError
 };
 
 }  // namespace sonopath::navigation

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include "sonopath/core/joint_vector.hpp"
 #include "sonopath/core/probe_pose.hpp"
@@ -117,7 +118,7 @@ class Navigator {
   // updates, arriving every 33 ms, each fade in over update_blend_s without cutting the slower fade short.
   OffsetBlend mode_offset_, update_offset_;
 
-  double disagree_since_s_ = -1.0;  // when alg_1 first asked to swap scanning and recovery; < 0: it does not
+  std::optional<double> disagree_since_s_;  // when alg_1 first asked to swap scanning and recovery
 
   bool started_ = false;
   double last_time_s_ = 0.0;

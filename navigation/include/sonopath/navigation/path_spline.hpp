@@ -26,7 +26,8 @@ class PathSpline {
   using Vector6d = Eigen::Matrix<double, 6, 1>;
 
   // false (and unchanged) when n is outside [1, kMaxPoints].
-  bool set(const Eigen::Vector3d* positions, const Eigen::Quaterniond* orientations, int n) noexcept;
+  [[nodiscard]] bool set(const Eigen::Vector3d* positions, const Eigen::Quaterniond* orientations,
+                         int n) noexcept;
   int points() const noexcept { return n_; }
   // u is clamped to [0, N−1]. Requires points() ≥ 1.
   core::ProbePose at(double u) const noexcept;

@@ -39,7 +39,7 @@ struct TrajectoryUpdate {
 // Converts one perception result (depth-camera frame) through the camera → base extrinsics. The trajectory's
 // poses are stored relative to its own scan frame, so navigation can move them with the patient between
 // updates. Throws std::invalid_argument when the trajectory has more than kMaxPoints poses.
-void fillTrajectoryUpdate(const core::ScanTrajectory& perception, const Eigen::Isometry3d& camera_to_base,
+void fillTrajectoryUpdate(const core::ScanTrajectory& perception, const Eigen::Isometry3d& base_from_camera,
                           double capture_time_s, TrajectoryUpdate& out);
 
 }  // namespace sonopath::navigation

@@ -24,7 +24,7 @@ struct WeightingParams {
   double x_bottom_m = -0.02;
   double f0_N = 12.5;
 
-  static WeightingParams fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
+  static WeightingParams fromConfig(const core::ConfigTree& tree);  // throws ConfigError
 };
 
 // a_h = b(‖d_h‖ / r_h): 1 when a hand holds the probe.

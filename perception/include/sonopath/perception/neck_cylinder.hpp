@@ -61,7 +61,7 @@ class CylinderFit {
  private:
   using Vec7 = Eigen::Matrix<double, 7, 1>;
   // Levenberg–Marquardt on local_ from params_; false if it does not converge.
-  bool solve();
+  [[nodiscard]] bool solve();
   // The robust (Cauchy, width width_m) cost of parameters p on local_, with the ellipticity prior.
   double cost(const Vec7& p, double width_m) const;
 

@@ -100,7 +100,7 @@ struct PerceptionConfig {
     return traj_x_start_m + (traj_x_end_m - traj_x_start_m) * i / (traj_points - 1);
   }
 
-  static PerceptionConfig fromConfig(const core::ConfigTree& tree);  // throws core::ConfigError
+  static PerceptionConfig fromConfig(const core::ConfigTree& tree);  // throws ConfigError
 };
 
 }  // namespace sonopath::perception

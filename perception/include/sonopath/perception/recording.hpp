@@ -34,7 +34,7 @@ struct RecordingFrame {
 struct ColourStream {
   ColourMode mode;
   CameraIntrinsics intrinsics;
-  Eigen::Isometry3d depth_to_colour = Eigen::Isometry3d::Identity();  // metres
+  Eigen::Isometry3d colour_from_depth = Eigen::Isometry3d::Identity();  // metres
 };
 
 class Recording {

@@ -3,7 +3,7 @@
 //   depth_mode: NFOV_UNBINNED | NFOV_2X2BINNED | WFOV_2X2BINNED | WFOV_UNBINNED   (default NFOV_UNBINNED)
 //   artery_side: left | right                 (the patient's side to scan; default right)
 //   patient_body_id: N                        (default: chosen by the scene, see PatientSelector)
-//   camera_to_base: {rotation: [9, row-major], translation: [3, m]}
+//   camera_to_base: {rotation: [9, row-major], translation: [3, m]}   (read into base_from_camera)
 
 #include <Eigen/Geometry>
 #include <optional>
@@ -19,7 +19,7 @@ struct RecordingConfig {
   DepthMode depth_mode = DepthMode::kNfovUnbinned;
   ArterySide artery_side = ArterySide::kRight;
   std::optional<int> patient_body_id;
-  std::optional<Eigen::Isometry3d> camera_to_base;
+  std::optional<Eigen::Isometry3d> base_from_camera;
 
   static RecordingConfig fromFile(const std::string& path);  // throws InputError
   void writeFile(const std::string& path) const;

@@ -49,7 +49,7 @@ class ScanLineFit {
 
   // fit()'s two stages, apart for the benchmarks. bin: the +y half into the columns; false, with `out`'s
   // reason set, when too little lies near the scan line. solve: the fits, the reweighting and the trajectory.
-  bool bin(const Cloud& neck, const core::ScanFrame& frame, BuiltTrajectory& out);
+  [[nodiscard]] bool bin(const Cloud& neck, const core::ScanFrame& frame, BuiltTrajectory& out);
   void solve(const core::ScanFrame& frame, BuiltTrajectory& out);
 
  private:

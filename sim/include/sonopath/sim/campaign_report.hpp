@@ -4,6 +4,7 @@
 // campaign is the same whichever process ran which episode.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,8 @@ struct EpisodeOutcome {
   // Runs of cycles in which the true contact force stayed above the safety limit, the arm not stopped, for
   // longer than the WrenchGuard may hold a sample (hold + 1 cycles): a limit the safety layer missed.
   long force_breaches = 0;
-  std::string estop = "none";  // the stop's reason (control_output.hpp), "none" without one
-  double estop_at_s = -1;
+  std::string estop = "none";        // the stop's reason (control_output.hpp), "none" without one
+  std::optional<double> estop_at_s;  // when it stopped, if it did
   long nan_torques = 0, torque_rate_violations = 0;
   std::vector<ModeInterval> modes;
   double wall_s = 0;  // timing only: never compared

@@ -4,6 +4,7 @@
 // (mj_kinematics); body-tracking joints are MuJoCo sites named after the k4abt joints.
 
 #include <Eigen/Geometry>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,10 +19,11 @@ struct mjData_;
 
 namespace sonopath::sim {
 
-// The neck surface truth: elliptic cylinder (x/b)² + (y/a)² = 1 in `pose`'s frame, z in [z_min, z_max].
+// The neck surface truth: the elliptic cylinder (x/semi_ap)² + (y/semi_lateral)² = 1 in `pose`'s frame (x
+// forward, y to the patient's left, z up the neck), z in [z_min, z_max].
 struct NeckSurface {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // world ← neck (origin at NECK, z up the neck)
-  double semi_lateral_m = 0, semi_ap_m = 0;                // a along local y, b along local x
+  double semi_lateral_m = 0, semi_ap_m = 0;                // along local y (left–right), x (front–back)
   double z_min_m = 0, z_max_m = 0;
 
   // Distance from a point to the (infinite) cylinder surface, and the inward unit normal at the closest
@@ -77,8 +79,15 @@ class ClinicScene {
   mjData_* mujocoData() const { return data_; }
 
  private:
-  perception::Body joints(const std::string& prefix, int id, const Eigen::Isometry3d& frame_from_world) const;
+  using SiteIds = std::array<int, perception::kJointCount>;  // by JointId
+  perception::Body joints(const SiteIds& sites, int id, const Eigen::Isometry3d& frame_from_world) const;
   int qposAddress(const char* joint) const;
+  SiteIds siteIds(const std::string& prefix) const;
+
+  // The qpos addresses of the people's joints, looked up once.
+  struct PeopleQpos {
+    int px, py, pz, lean_fwd, lean_side, neck_tilt, neck_twist, head_yaw, head_nod, doctor_z, hx, hy, hz;
+  };
 
   PatientShape shape_;
   PeoplePose pose_;
@@ -86,6 +95,8 @@ class ClinicScene {
   mjData_* data_ = nullptr;
   int neck_geom_ = -1;
   std::vector<bool> people_joint_;  // by joint id: a scripted person's joint (not the arm's)
+  PeopleQpos qpos_{};
+  SiteIds patient_sites_{}, doctor_sites_{};
   Eigen::Vector3d rest_neck_;
 };
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,14 +20,14 @@
 #include "sonopath/navigation/mode.hpp"
 #include "sonopath/perception/depth_mode.hpp"
 #include "sonopath/perception/perception_config.hpp"
-#include "sonopath/sim/scan_scenario.hpp"
+#include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/scan_world.hpp"
 #include "sonopath/sim/sensor_faults.hpp"
 
 namespace sonopath::sim {
 
 struct ClosedLoopOptions {
-  ScanScenario scenario;
+  ClosedLoopScenario scenario;
   double duration_s = 0.0;  // 0: the scenario's
   std::uint64_t seed = 1;
   core::ConfigTree config;       // the system's one config: robot, control, navigation, perception
@@ -39,9 +40,9 @@ struct ClosedLoopOptions {
   double probe_filter_margin_m = 0.005;  // the self-filter's spheres exceed the probe's geoms by this
   ScanWorldParams world;
   SensorFaults faults;  // none by default
-  // ≥ 0: the run ends at the first cycle after this time at which the task is complete (the campaign's
-  // episodes: nothing is left to happen once the scan is done and every event is over).
-  double end_when_complete_after_s = -1.0;
+  // The run ends at the first cycle after this time at which the task is complete (the campaign's
+  // episodes: nothing is left to happen once the scan is done and every event is over). None: at duration_s.
+  std::optional<double> end_when_complete_after_s;
   std::vector<double> snapshot_times_s;  // pictures of the scene (scene_snapshot.hpp) at these times
 };
 
@@ -76,12 +77,12 @@ struct FrameLog {
   bool valid = false;
   core::InvalidReason reason = core::InvalidReason::kNone;
   double perception_ms = 0;
-  double surface_err_m = -1;  // while scanning: probe contact point to the true scan line; < 0 otherwise
-  double origin_sigma_m = -1, azimuth_sigma_rad = -1;  // the frame estimate's; < 0 without one
-  bool from_surface = false;                           // the neck's cylinder was fitted
+  std::optional<double> surface_err_m;  // while scanning: probe contact point to the true scan line
+  std::optional<double> origin_sigma_m, azimuth_sigma_rad;  // the frame estimate's, when one was made
+  bool from_surface = false;                                // the neck's cylinder was fitted
   // The estimate against the scene at capture: the origin's distance from the true NECK, and (valid
-  // trajectories) the azimuth error (trajectory_evaluation.hpp); < 0 when there is none.
-  double origin_err_m = -1, azimuth_err_rad = -1;
+  // trajectories) the azimuth error (trajectory_evaluation.hpp).
+  std::optional<double> origin_err_m, azimuth_err_rad;
 };
 
 struct Snapshot {

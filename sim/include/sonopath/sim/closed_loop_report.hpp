@@ -1,7 +1,9 @@
 #pragma once
-// What `sonopath simulate` writes from a run: log.csv (every control cycle) and summary.json (the figures of
-// issue 5, defined in docs/simulation.md).
+// What `sonopath simulate` writes from a run: log.csv (every control cycle), frames.csv and summary.json
+// (defined in docs/simulation.md).
 
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,11 +27,15 @@ std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles);
 struct SafetyFigures {
   double max_contact_force_N = 0.0, max_fz_N = 0.0;
   long torque_rate_violations = 0, torque_rate_limited_cycles = 0, torque_limited_cycles = 0, nan_torques = 0;
-  bool stopped = false;
   control::StopReason stop_reason = control::StopReason::None;
-  double stop_at_s = -1.0;
+  std::optional<double> stop_at_s;  // when the safety layer stopped the arm, if it did
+  bool stopped() const { return stop_at_s.has_value(); }
 };
 SafetyFigures safetyFigures(const std::vector<CycleLog>& cycles, double dt, double max_torque_rate_Nm_per_s);
+// The figures as summary.json and live_summary.json hold them, with the force limit they were held to.
+nlohmann::json safetyJson(const SafetyFigures& safety, const control::SafetyLimits& limits);
+// A time that may never have come, as JSON: null then.
+nlohmann::json jsonOrNull(const std::optional<double>& value);
 
 // `control`: the controller's parameters in the run (K_g for the guided latency — until k_d1 < 5 % of it —,
 // the force and torque-rate limits, whether the energy tank was on).

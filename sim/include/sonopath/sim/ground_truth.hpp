@@ -42,7 +42,7 @@ struct GroundTruth {
   std::vector<TruthFrame> frames;
 
   void writeFile(const std::string& path) const;
-  static GroundTruth fromFile(const std::string& path);  // throws perception::InputError
+  static GroundTruth fromFile(const std::string& path);  // throws InputError
 };
 
 }  // namespace sonopath::sim

@@ -44,7 +44,7 @@ struct ScanWorldParams {
   double grip_offset_m = 0.08;  // where the hand holds the probe: this far from the flange along the probe
 
   static Eigen::Isometry3d defaultArmBase();
-  // Section simulation: sensor.*, tissue.*, grip.* (data/config/default.yaml); throws core::ConfigError.
+  // Section simulation: sensor.*, tissue.*, grip.* (data/config/default.yaml); throws ConfigError.
   static ScanWorldParams fromConfig(const core::ConfigTree& tree);
 };
 

@@ -2,7 +2,7 @@
 // Faults of the closed loop's sensors and of perception (the fault campaign, `sonopath campaign`): the camera
 // goes dark, perception stalls, a skeleton joint jumps, a second person walks through the view between the
 // camera and the patient, the wrist F/T sensor spikes, drops samples (NaN) or drifts, and the joint
-// velocities are noisy. The people's own behaviour is the ScanScenario's.
+// velocities are noisy. The people's own behaviour is the ClosedLoopScenario's.
 
 #include <Eigen/Core>
 #include <random>
@@ -10,7 +10,7 @@
 
 #include "sonopath/control/robot_state.hpp"
 #include "sonopath/perception/recording.hpp"
-#include "sonopath/sim/scan_scenario.hpp"
+#include "sonopath/sim/closed_loop_scenario.hpp"
 
 namespace sonopath::perception {
 class RayTable;

@@ -12,7 +12,7 @@
 #include "sonopath/control/robot_backend.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/sim/closed_loop.hpp"
-#include "sonopath/sim/scan_scenario.hpp"
+#include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/scan_world.hpp"
 
 namespace sonopath::sim {
@@ -26,10 +26,10 @@ struct WorldSnapshot {
 class SimRobotBackend : public control::RobotBackend {
  public:
   // `world` is reset at q0 with the scenario's people at t = 0.
-  SimRobotBackend(ScanWorld& world, ScanScenario scenario, const control::RobotModel& model,
+  SimRobotBackend(ScanWorld& world, ClosedLoopScenario scenario, const control::RobotModel& model,
                   const core::JointVector& q0);
 
-  control::BackendResult control(control::TorqueCallback& callback) override;
+  [[nodiscard]] control::BackendResult control(control::TorqueCallback& callback) override;
   double timeS() const noexcept override { return time_s_.load(std::memory_order_relaxed); }
   bool visibleToCamera() const noexcept override { return true; }
 
@@ -40,7 +40,7 @@ class SimRobotBackend : public control::RobotBackend {
 
  private:
   ScanWorld& world_;
-  ScanScript script_;
+  ClosedLoopScript script_;
   control::RobotModelData model_data_;
   control::RobotTerms terms_;
   PeoplePose people_;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sonopath/perception/recording_config.hpp"
+#include "sonopath/sim/camera_placement.hpp"
 #include "sonopath/sim/virtual_kinect.hpp"
 
 namespace sonopath::sim {
@@ -20,10 +21,8 @@ struct SynthOptions {
   DepthNoise depth_noise;
   perception::ArterySide side = perception::ArterySide::kRight;
   perception::DepthMode depth_mode = perception::DepthMode::kNfovUnbinned;
-  double camera_distance_m = 0.85;   // from the neck
-  double camera_azimuth_rad = 0.61;  // toward the scanned side, from straight ahead
-  double camera_height_m = 0.12;     // above the neck
-  int max_frames = 0;                // 0: the whole scenario
+  CameraPlacement camera;
+  int max_frames = 0;  // 0: the whole scenario
 };
 
 struct SynthSummary {

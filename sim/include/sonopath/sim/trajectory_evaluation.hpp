@@ -51,7 +51,7 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 // true y (the artery direction); 0 without skin points.
 double azimuthErrorRad(const core::ScanTrajectory& estimated, const core::ScanFrame& truth);
 
-// Frames are matched by index. Throws perception::InputError when the two do not belong together.
+// Frames are matched by index. Throws InputError when the two do not belong together.
 EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& estimated,
                                       const GroundTruth& truth);
 

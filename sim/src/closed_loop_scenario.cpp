@@ -1,10 +1,10 @@
-#include "sonopath/sim/scan_scenario.hpp"
+#include "sonopath/sim/closed_loop_scenario.hpp"
 
 #include <cmath>
 
 #include "motion_profiles.hpp"
 
-#include "sonopath/sim/scenario.hpp"
+#include "sonopath/sim/recording_scenario.hpp"
 
 namespace sonopath::sim {
 
@@ -20,11 +20,11 @@ const Eigen::Vector3d kHandRest = PeoplePose{}.doctor_hand_m;
 // tripped the joint-velocity guard, docs/experiments/2026-12-19-closing-the-loop.md).
 constexpr double kTurn_s = 3.0;
 
-std::vector<ScanScenario> all() {
-  std::vector<ScanScenario> out;
+std::vector<ClosedLoopScenario> all() {
+  std::vector<ClosedLoopScenario> out;
   {
     // The paper's section "Experiment", figure fig_task2_result.
-    ScanScenario s;
+    ClosedLoopScenario s;
     s.name = "carotid_restless";
     s.description =
         "the paper's experiment: patient seated at 9 s, approach, scanning, a sneeze, two pushes 35-45 s, a "
@@ -45,7 +45,7 @@ std::vector<ScanScenario> all() {
     out.push_back(s);
   }
   {
-    ScanScenario s;
+    ClosedLoopScenario s;
     s.name = "approach_only";
     s.description = "patient seated at 1 s; the probe approaches, makes contact and scans";
     s.duration_s = 25.0;
@@ -56,7 +56,7 @@ std::vector<ScanScenario> all() {
   {
     // What the controller does by itself (a fault's hold, its drift) shows only against a neck that does not
     // move: a phantom on the chair.
-    ScanScenario s;
+    ClosedLoopScenario s;
     s.name = "phantom";
     s.description =
         "a neck phantom placed at 1 s that never moves (no breathing, no sway); approach and scan";
@@ -68,7 +68,7 @@ std::vector<ScanScenario> all() {
     out.push_back(s);
   }
   {
-    ScanScenario s;
+    ClosedLoopScenario s;
     s.name = "head_turn";
     s.description = "scanning while the head turns 35 deg left at 18 s and 25 deg right at 27 s";
     s.duration_s = 36.0;
@@ -78,7 +78,7 @@ std::vector<ScanScenario> all() {
     out.push_back(s);
   }
   {
-    ScanScenario s;
+    ClosedLoopScenario s;
     s.name = "doctor_grab";
     s.description = "the doctor takes the probe away at 18 s, holds it, lets go at 24 s";
     s.duration_s = 34.0;
@@ -90,7 +90,7 @@ std::vector<ScanScenario> all() {
   {
     // Where the stiffness changes fastest: every grab drops K_d to 0 and every release brings it back, five
     // times in 25 s (the energy tank's comparison, docs/control.md).
-    ScanScenario s;
+    ClosedLoopScenario s;
     s.name = "grab_release";
     s.description = "the doctor takes the probe and lets go five times, every 5 s from 12 s, 2 s each";
     s.duration_s = 60.0;  // the scan completes after the last release
@@ -108,7 +108,7 @@ std::vector<ScanScenario> all() {
     out.push_back(s);
   }
   {
-    ScanScenario s;
+    ClosedLoopScenario s;
     s.name = "contact_loss";
     s.description = "the patient dodges 7 cm away at 18 s, then pushes the probe back at 28 s";
     s.duration_s = 38.0;
@@ -123,24 +123,25 @@ std::vector<ScanScenario> all() {
 
 }  // namespace
 
-ScanScenario scanScenarioByName(const std::string& name) {
+ClosedLoopScenario closedLoopScenarioByName(const std::string& name) {
   return detail::byName(all(), name);
 }
 
-std::vector<std::string> scanScenarioNames() {
+std::vector<std::string> closedLoopScenarioNames() {
   return detail::namesOf(all());
 }
 
-ScanScript::ScanScript(ScanScenario scenario) : s_(std::move(scenario)), push_reaches_(s_.pushes.size()) {}
+ClosedLoopScript::ClosedLoopScript(ClosedLoopScenario scenario)
+    : s_(std::move(scenario)), push_reaches_(s_.pushes.size()) {}
 
-bool ScanScript::probeWithinPatientsReach(const ScanWorld& world) {
+bool ClosedLoopScript::probeWithinPatientsReach(const ScanWorld& world) {
   if (world.truth().contact.touching) return true;
   const NeckSurface neck = world.scene().neckSurface();
   const Eigen::Vector3d tip = world.truth().tcp.translation();
   return neck.withinHeight(tip) && neck.distance(tip) <= kPushReach_m;
 }
 
-void ScanScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDisturbance& d) {
+void ClosedLoopScript::at(double t, const ScanWorld& world, PeoplePose& p, ProbeDisturbance& d) {
   p = s_.breathes ? breathing(t) : PeoplePose{};
   p.patient_present = t >= s_.patient_arrives_s;
   p.patient_offset_m.y() +=

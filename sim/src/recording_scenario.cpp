@@ -1,4 +1,4 @@
-#include "sonopath/sim/scenario.hpp"
+#include "sonopath/sim/recording_scenario.hpp"
 
 #include <cmath>
 
@@ -18,8 +18,8 @@ Eigen::Vector3d handPass(double t, double t0, double t1) {
   return rest + bump(t, t0, t1) * (over_neck - rest);
 }
 
-std::vector<Scenario> all() {
-  std::vector<Scenario> s;
+std::vector<RecordingScenario> all() {
+  std::vector<RecordingScenario> s;
   s.push_back({"static", "patient sits still (breathing only), doctor at rest", 1.0, 30, breathing});
   s.push_back({"head_turn", "head turns to +40° and -40° and back (4 s period)", 4.0, 30, [](double t) {
                  auto p = breathing(t);
@@ -78,11 +78,11 @@ PeoplePose breathing(double t) {
   return p;
 }
 
-Scenario scenarioByName(const std::string& name) {
+RecordingScenario recordingScenarioByName(const std::string& name) {
   return detail::byName(all(), name);
 }
 
-std::vector<std::string> scenarioNames() {
+std::vector<std::string> recordingScenarioNames() {
   return detail::namesOf(all());
 }
 

@@ -44,14 +44,14 @@ struct BodyMove {
 struct Push {
   Interval when;
   double peak_N = 0;  // the patient's hand pushes the probe back along its beam, a smooth bump, if the
-                      // probe is at the neck when it begins (ScanScript)
+                      // probe is at the neck when it begins (ClosedLoopScript)
 };
 struct Grab {
   double approach_s = 0, grab_s = 0, release_s = 0, gone_s = 0;  // hand reaches in, holds, lets go, is gone
   Eigen::Vector3d carry_m = Eigen::Vector3d::Zero();             // how far the hand carries the probe (world)
 };
 
-struct ScanScenario {
+struct ClosedLoopScenario {
   std::string name;
   std::string description;
   double duration_s = 0;
@@ -71,15 +71,15 @@ struct ScanScenario {
 
 // carotid_restless (the paper's experiment), approach_only, phantom, head_turn, doctor_grab, grab_release,
 // contact_loss.
-// Throws std::invalid_argument otherwise.
-ScanScenario scanScenarioByName(const std::string& name);
-std::vector<std::string> scanScenarioNames();
+// Throws UsageError otherwise.
+ClosedLoopScenario closedLoopScenarioByName(const std::string& name);
+std::vector<std::string> closedLoopScenarioNames();
 
 // Plays a scenario against the world: the people's pose and the disturbance on the probe at time t. Stateful
 // (the doctor takes the probe where it is), so call it once per step in order.
-class ScanScript {
+class ClosedLoopScript {
  public:
-  explicit ScanScript(ScanScenario scenario);
+  explicit ClosedLoopScript(ClosedLoopScenario scenario);
   void at(double t_s, const ScanWorld& world, PeoplePose& people, ProbeDisturbance& disturbance);
 
  private:
@@ -88,7 +88,7 @@ class ScanScript {
   static constexpr double kPushReach_m = 0.02;
   static bool probeWithinPatientsReach(const ScanWorld& world);
 
-  ScanScenario s_;
+  ClosedLoopScenario s_;
   bool grabbed_ = false;
   int grab_index_ = -1;
   Eigen::Vector3d grip_at_grab_ = Eigen::Vector3d::Zero();                // where the hand took the probe

@@ -1,4 +1,4 @@
-#include "sonopath/sim/scan_scenario.hpp"
+#include "sonopath/sim/closed_loop_scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,15 +20,15 @@ sim::PeoplePose patientAt(double offset_y_m) {
 // A patient pushes a probe that touches them: a push that begins with the probe 5 mm from the skin acts, and
 // keeps acting when the probe is then 22 cm away (the hand follows it); one that begins with the probe 22 cm
 // away does nothing, as when the doctor holds the probe away from the neck.
-TEST(ScanScript, APushActsOnlyIfItBeginsWithTheProbeAtTheNeck) {
+TEST(ClosedLoopScript, APushActsOnlyIfItBeginsWithTheProbeAtTheNeck) {
   testsupport::ScanWorldFixture f;
   const core::JointVector q = f.probeAtNeck(0.22);
   const sim::PeoplePose near = patientAt(-0.215), far = patientAt(0.0);
-  sim::ScanScenario s;
+  sim::ClosedLoopScenario s;
   s.breathes = false;
   s.sway_m = 0.0;
   s.pushes = {{{1.0, 2.0}, 10.0}, {{3.0, 4.0}, 10.0}};
-  sim::ScanScript script(s);
+  sim::ClosedLoopScript script(s);
   sim::PeoplePose people;
   sim::ProbeDisturbance d;
 
