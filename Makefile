@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 SAMPLE := data/samples/restless
 
-.PHONY: deps build demo test asan tsan memcheck fuzz consumer sample clean
+.PHONY: deps build demo test asan tsan memcheck fuzz consumer examples sample clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -20,8 +20,8 @@ demo: build
 	$(BUILD)/apps/sonopath simulate --scenario carotid_restless --out out/demo/simulate
 
 # Every test (the fault campaign on two MPI ranks among them), the real-time modules' tests under valgrind,
-# the threaded code under ThreadSanitizer, the unit and CLI tests under ASan + UBSan, the parsers under libFuzzer, then a tiny project built against the
-# installed package (find_package(sonopath)).
+# the threaded code under ThreadSanitizer, the unit and CLI tests under ASan + UBSan, the parsers under libFuzzer, then a tiny project and the
+# examples built against the installed package (find_package(sonopath)), the examples run.
 test: build
 	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure
 	$(MAKE) memcheck
@@ -29,6 +29,7 @@ test: build
 	$(MAKE) asan
 	$(MAKE) fuzz
 	$(MAKE) consumer
+	$(MAKE) examples
 
 # valgrind memcheck on the 1 kHz modules' tests: no uninitialised value, invalid access or leak on the real-time
 # path. The two lock-free stress tests spin on each other, which valgrind's one-thread-at-a-time scheduling
@@ -92,6 +93,17 @@ consumer:
 	  -DCMAKE_PREFIX_PATH=$(CURDIR)/$(BUILD)/install-test
 	cmake --build $(BUILD)/consumer
 	$(BUILD)/consumer/sonopath_consumer $(CURDIR)/$(BUILD)/install-test/share/sonopath
+
+# examples/ built against the installed package, as a user's own project would be, and run: the bundled
+# sample processed from C++, then 15 s of the perception → buffer → ControlCycle loop on the MuJoCo Panda.
+EXAMPLES_SHARE := $(CURDIR)/$(BUILD)/install-test/share/sonopath
+examples:
+	cmake --install $(BUILD) --prefix $(CURDIR)/$(BUILD)/install-test
+	cmake -S examples -B $(BUILD)/examples -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_PREFIX_PATH=$(CURDIR)/$(BUILD)/install-test
+	cmake --build $(BUILD)/examples
+	$(BUILD)/examples/01_process_recording $(SAMPLE) $(EXAMPLES_SHARE) $(BUILD)/examples/trajectory.json
+	$(BUILD)/examples/02_control_loop $(EXAMPLES_SHARE) 15
 
 # Regenerates the bundled sample (deterministic for the seed).
 sample: build
