@@ -13,6 +13,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(SONOPATH_BUILD_TESTS "Build the unit and acceptance tests" ON)
 option(SONOPATH_BUILD_APPS "Build the sonopath command-line tool" ON)
 option(SONOPATH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# Not in a sanitizer build: python3 would have to preload the sanitizer's runtime to import the module.
+if(SONOPATH_SANITIZE)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(SONOPATH_BUILD_PYTHON "Build the Python bindings (pybind11)" ${python_default})
 
 # A sanitizer build of the whole tree (`make tsan` builds `sonopath` with "thread" out of tree): the flags
 # reach every target, so no sanitized object links against an unsanitized copy of ours.
@@ -60,6 +67,16 @@ if(SONOPATH_BUILD_APPS)
 endif()
 if(SONOPATH_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(SONOPATH_BUILD_PYTHON)
+  # Debian's python3 (its numpy and pytest), not whichever python3 comes first on PATH; -DPython3_EXECUTABLE=…
+  # chooses another. Found here: the tests run it too.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  add_subdirectory(python)
 endif()
 if(SONOPATH_BUILD_TESTS)
   enable_testing()

@@ -95,7 +95,8 @@ consumer:
 	$(BUILD)/consumer/sonopath_consumer $(CURDIR)/$(BUILD)/install-test/share/sonopath
 
 # examples/ built against the installed package, as a user's own project would be, and run: the bundled
-# sample processed from C++, then 15 s of the perception → buffer → ControlCycle loop on the MuJoCo Panda.
+# sample processed from C++, 15 s of the perception → buffer → ControlCycle loop on the MuJoCo Panda, and the
+# sample processed from Python with the installed package `sonopath` (Debian's python3).
 EXAMPLES_SHARE := $(CURDIR)/$(BUILD)/install-test/share/sonopath
 examples:
 	cmake --install $(BUILD) --prefix $(CURDIR)/$(BUILD)/install-test
@@ -104,6 +105,8 @@ examples:
 	cmake --build $(BUILD)/examples
 	$(BUILD)/examples/01_process_recording $(SAMPLE) $(EXAMPLES_SHARE) $(BUILD)/examples/trajectory.json
 	$(BUILD)/examples/02_control_loop $(EXAMPLES_SHARE) 15
+	PYTHONPATH=$$(find $(BUILD)/install-test -type d -name dist-packages | head -n 1) \
+	  /usr/bin/python3 examples/03_process_recording.py $(SAMPLE) $(BUILD)/examples/trajectories.png
 
 # Regenerates the bundled sample (deterministic for the seed).
 sample: build

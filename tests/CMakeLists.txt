@@ -197,3 +197,11 @@ sonopath_test(live_realtime_tests
   SOURCES live/live_controller_realtime_test.cpp live/live_cycle_fixture.cpp
   LIBS sonopath::live sonopath_instrumentation sonopath_allocation_counter
   LABELS unit realtime)
+
+# The Python bindings (python/), with Debian's pytest: against the CLI's own output and against bad input.
+if(SONOPATH_BUILD_PYTHON)
+  add_test(NAME Python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+    ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python PROPERTIES LABELS python ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SONOPATH_CLI=$<TARGET_FILE:sonopath>;SONOPATH_SAMPLE=${PROJECT_SOURCE_DIR}/data/samples/restless")
+endif()
