@@ -4,7 +4,7 @@ pkg_check_modules(plplot REQUIRED IMPORTED_TARGET plplot-c++)
 # The campaign's ranks (mpi_session.hpp): Open MPI, C API.
 find_package(MPI REQUIRED COMPONENTS C)
 add_executable(sonopath sonopath/main.cpp sonopath/campaign_command.cpp sonopath/campaign_plot.cpp
-  sonopath/cli.cpp sonopath/export_command.cpp sonopath/figures.cpp sonopath/live_command.cpp
+  sonopath/cli.cpp sonopath/config_command.cpp sonopath/export_command.cpp sonopath/figures.cpp sonopath/live_command.cpp
   sonopath/model_command.cpp sonopath/mpi_session.cpp sonopath/progress_bar.cpp sonopath/simulate_command.cpp
   sonopath/snapshot_montage.cpp sonopath/timeline_plot.cpp)
 target_link_libraries(sonopath PRIVATE sonopath::perception sonopath::sim sonopath::control sonopath::live

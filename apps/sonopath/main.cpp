@@ -14,6 +14,7 @@
 
 #include "campaign_command.hpp"
 #include "cli.hpp"
+#include "config_command.hpp"
 #include "export_command.hpp"
 #include "figures.hpp"
 #include "live_command.hpp"
@@ -51,6 +52,8 @@ constexpr const char* kUsage = R"(usage:
   sonopath export RECORDING --frame I --out CLOUD.ply|CLOUD.pcd [--colour]
   sonopath evaluate DIR --truth RECORDING/ground_truth.json
   sonopath model --q q1,...,q7 [--dq dq1,...,dq7] [--config FILE] [--set key=value]... [--json]
+  sonopath config --dump [--config FILE] [--set key=value]...   (the effective config: every value, checked,
+                  with the file or --set it came from)
   sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...
   sonopath bench perception RECORDING [--bodies FILE] [--frames N] [--json FILE] [--config FILE]
                  [--set key=value]...   (reference and fast side by side: stages, speedup, accuracy)
@@ -238,6 +241,7 @@ int run(int argc, char** argv) {
   if (cmd == "export") return apps::exportCommand(argc, argv);
   if (cmd == "evaluate") return evaluate(argc, argv);
   if (cmd == "model") return apps::modelCommand(argc, argv);
+  if (cmd == "config") return apps::configCommand(argc, argv);
   // Its own executable: it interposes malloc to count allocations, which no other command should run on.
   if (cmd == "bench") apps::execSibling("sonopath-bench", argc, argv, 2);
   if (cmd == "simulate") return apps::simulateCommand(argc, argv);

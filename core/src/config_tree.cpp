@@ -178,6 +178,30 @@ void ConfigTree::checkKeysAgainst(const ConfigTree& schema) const {
   }
 }
 
+namespace {
+
+void collectLeaves(const YAML::Node& map, const std::string& prefix,
+                   std::vector<std::pair<std::string, std::string>>& out) {
+  for (const auto& kv : map) {
+    const std::string key = prefix + kv.first.as<std::string>();
+    if (kv.second.IsMap()) {
+      collectLeaves(kv.second, key + ".", out);
+      continue;
+    }
+    YAML::Emitter text;
+    text << YAML::Flow << kv.second;
+    out.emplace_back(key, text.c_str());
+  }
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> ConfigTree::leaves() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  collectLeaves(impl_->root, "", out);
+  return out;
+}
+
 bool ConfigTree::has(const std::string& dotted_key) const {
   return lookup(impl_->root, dotted_key).IsDefined();
 }

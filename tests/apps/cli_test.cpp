@@ -93,6 +93,30 @@ TEST(Cli, HelpListsRecordingAndClosedLoopScenariosApart) {
       << bad.output;
 }
 
+// `config --dump`: every value with where it came from; a typo or an out-of-range value is exit 2 naming it.
+TEST(Cli, ConfigDumpShowsEachValueAndItsSource) {
+  const auto r = run("config --dump --set perception.mls.search_radius_m=0.02");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("perception.mls.search_radius_m: 0.02"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("# --set perception.mls.search_radius_m=0.02"), std::string::npos);
+  EXPECT_NE(r.output.find("task.f0_N: 12.5"), std::string::npos);
+  EXPECT_NE(r.output.find("config/default.yaml"), std::string::npos);
+
+  const auto typo = run("config --dump --set perception.mls.serach_radius_m=0.5");
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_NE(typo.output.find("unknown key 'perception.mls.serach_radius_m'"), std::string::npos)
+      << typo.output;
+  EXPECT_NE(typo.output.find("did you mean 'perception.mls.search_radius_m'"), std::string::npos);
+  const auto negative = run("config --dump --set perception.mls.search_radius_m=-0.5");
+  EXPECT_EQ(negative.code, 2);
+  EXPECT_NE(negative.output.find("'perception.mls.search_radius_m' must be positive"), std::string::npos)
+      << negative.output;
+  const auto tool = run("config --dump --set robot.tool.mass_kg=nan");
+  EXPECT_EQ(tool.code, 2) << tool.output;
+  EXPECT_NE(tool.output.find("robot.tool.mass_kg"), std::string::npos) << tool.output;
+  EXPECT_EQ(run("config").code, 2);
+}
+
 // The campaign's and the replay's options are range-checked before any episode runs; nothing is written.
 TEST(Cli, CampaignOptionsAreCheckedFirst) {
   TempDir dir;

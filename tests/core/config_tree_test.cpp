@@ -16,6 +16,19 @@ TEST(ConfigTree, ReadsNestedKeysAndFallsBack) {
   EXPECT_TRUE(t.has("a.b"));
 }
 
+TEST(ConfigTree, LeavesAreEveryValueInTheFilesOrderWithOverrides) {
+  auto t =
+      ConfigTree::fromString("z: 1\na:\n  b: 2.5\n  l: [1, 2]\n  none: ~\n  c:\n    d: hi\n", "test.yaml");
+  t.applyOverride("a.c.e=false");
+  using Leaves = std::vector<std::pair<std::string, std::string>>;
+  EXPECT_EQ(t.leaves(), (Leaves{{"z", "1"},
+                                {"a.b", "2.5"},
+                                {"a.l", "[1, 2]"},
+                                {"a.none", "~"},
+                                {"a.c.d", "hi"},
+                                {"a.c.e", "false"}}));
+}
+
 TEST(ConfigTree, LookupsDoNotChangeTheTree) {
   // yaml-cpp's operator= writes through node handles: a careless walk would overwrite "a" with "a.b".
   const auto t = ConfigTree::fromString("a:\n  b: 1\n  c: 2\n", "test.yaml");

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sonopath/core/error.hpp"
@@ -32,6 +33,10 @@ class ConfigTree {
   // Every key of this tree (its file's and its overrides') is one that `schema` has — a section where the
   // schema has a section — or ConfigError naming the key, where it came from and the schema's nearest key.
   void checkKeysAgainst(const ConfigTree& schema) const;
+
+  // Every value of the tree (scalars, lists and `~`), as its dotted key and its YAML text, in the file's
+  // order.
+  std::vector<std::pair<std::string, std::string>> leaves() const;
 
   bool has(const std::string& dotted_key) const;
   double getDouble(const std::string& dotted_key, double fallback) const;
