@@ -296,7 +296,7 @@ class LoopRun {
   TruthSettings truth_settings_;
   std::unique_ptr<control::TrajectoryBuffer> buffer_;
   std::unique_ptr<control::ControlCycle> cycle_;
-  PerceptionWorker worker_;  // after the pipeline it runs, before what it reads
+  PerceptionWorker worker_;  // after the pipeline it runs: its thread ends before the pipeline goes
   std::vector<perception::ExclusionCapsule> probe_volume_;
   std::mt19937_64 rng_, fault_rng_;
   SnapshotSchedule snapshots_;
