@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -91,6 +92,32 @@ TEST(Cli, HelpListsRecordingAndClosedLoopScenariosApart) {
   EXPECT_NE(bad.output.find("closed-loop scenarios (simulate, live --source sim): carotid_restless"),
             std::string::npos)
       << bad.output;
+}
+
+// The README's command list and the tool's usage name the same commands: neither can gain one alone.
+TEST(Cli, ReadmeListsTheCommandsTheUsageHas) {
+  const auto commands = [](const std::string& text, const std::string& prefix) {
+    std::set<std::string> out;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      const auto at = line.find(prefix);
+      if (at == std::string::npos || line.find_first_not_of(' ') != at) continue;
+      std::istringstream words(line.substr(at + prefix.size()));
+      std::string word;
+      if (words >> word && word.front() != '-') out.insert(word);
+    }
+    return out;
+  };
+  std::ifstream readme(std::string(sonopath::test::kDataDir) + "/../README.md");
+  ASSERT_TRUE(readme) << "README.md";
+  std::ostringstream text;
+  text << readme.rdbuf();
+  const auto usage = run("--help");
+  ASSERT_EQ(usage.code, 0);
+  const auto listed = commands(text.str(), "sonopath ");
+  const auto used = commands(usage.output, "sonopath ");
+  EXPECT_EQ(listed, used);
+  EXPECT_TRUE(used.count("config") && used.count("simulate") && used.count("live")) << usage.output;
 }
 
 // `config --dump`: every value with where it came from; a typo or an out-of-range value is exit 2 naming it.
