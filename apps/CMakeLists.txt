@@ -11,7 +11,8 @@ target_link_libraries(sonopath PRIVATE sonopath::perception sonopath::sim sonopa
   opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json MPI::MPI_C)
 target_link_libraries(sonopath PRIVATE PkgConfig::plplot)
 # The C API only: mpi.h would otherwise pull in the deprecated C++ bindings, which MPI::MPI_C does not link.
-target_compile_definitions(sonopath PRIVATE SONOPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/data" OMPI_SKIP_MPICXX
+target_compile_definitions(sonopath PRIVATE SONOPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  SONOPATH_VERSION="${PROJECT_VERSION}" OMPI_SKIP_MPICXX
   MPICH_SKIP_MPICXX)
 sonopath_warnings(sonopath)
 

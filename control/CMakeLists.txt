@@ -8,6 +8,7 @@ sonopath_module(control
   src/periodic_clock.cpp
   src/pseudo_inverse.cpp
   src/realtime_thread.cpp
+  src/robot_config.cpp
   src/robot_description.cpp
   src/robot_model.cpp
   src/wrench_guard.cpp)

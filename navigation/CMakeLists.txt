@@ -4,6 +4,5 @@ sonopath_module(navigation
   src/offset_blend.cpp
   src/path_spline.cpp
   src/scan_frame_track.cpp
-  src/trajectory_update.cpp
-  src/weighting_factors.cpp)
+  src/trajectory_update.cpp)
 target_link_libraries(sonopath_navigation PUBLIC sonopath::core Eigen3::Eigen)

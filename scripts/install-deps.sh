@@ -14,6 +14,7 @@ packages=(
   libopenmpi-dev openmpi-bin       # the campaign's ranks (mpirun -n K sonopath campaign)
   clang libclang-rt-14-dev valgrind  # fuzzing (libFuzzer), the memcheck step
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python bindings and their tests
+  libcli11-dev                     # the command line (apps/sonopath)
 )
 
 missing=()

@@ -15,6 +15,7 @@ sonopath_module(sim
   src/sensor_faults.cpp
   src/sim_robot_backend.cpp
   src/synthetic_recording.cpp
+  src/system_config.cpp
   src/tissue_model.cpp
   src/trajectory_evaluation.cpp
   src/virtual_kinect.cpp

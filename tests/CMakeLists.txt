@@ -62,7 +62,7 @@ sonopath_test(perception_realtime_tests
 sonopath_test(sim_tests
   SOURCES sim/arm_mjcf_test.cpp sim/campaign_episode_test.cpp sim/campaign_report_test.cpp sim/clinic_scene_test.cpp
     sim/closed_loop_report_test.cpp sim/closed_loop_scenario_test.cpp sim/scan_world_test.cpp sim/sensor_faults_test.cpp
-    sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp sim/virtual_kinect_test.cpp
+    sim/system_config_test.cpp sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp sim/virtual_kinect_test.cpp
   LIBS sonopath::sim sonopath::control mujoco::mujoco
   LABELS unit)
 
@@ -77,6 +77,7 @@ gtest_discover_tests(acceptance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acc
 add_executable(cli_tests apps/cli_test.cpp support/recording_fixture.cpp support/run_command.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(cli_tests PRIVATE sonopath::perception opencv_imgcodecs nlohmann_json::nlohmann_json GTest::gtest)
+target_compile_definitions(cli_tests PRIVATE SONOPATH_VERSION="${PROJECT_VERSION}")
 sonopath_warnings(cli_tests)
 # The closed loop under ASan (≈ 170 s) is the longest CLI test: registered on its own with a high COST, so that
 # `ctest -j` starts it first rather than last (a clean clone has no timing data to order by).

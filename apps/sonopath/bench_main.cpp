@@ -1,9 +1,6 @@
 // sonopath-bench: the timing commands, an executable of its own because it interposes malloc to count the
 // heap allocations of the 1 kHz cycle and of a perception frame (instrumentation/); `sonopath bench …`
-// runs it.
-//   sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...
-//   sonopath bench perception RECORDING [--bodies FILE] [--frames N] [--json FILE] [--config FILE]
-//                             [--set key=value]...
+// runs it. `sonopath bench controller --help` and `sonopath bench perception --help` list the options.
 
 #include <algorithm>
 #include <chrono>
@@ -12,7 +9,9 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli.hpp"
 #include "sonopath/control/controller_params.hpp"
@@ -29,21 +28,19 @@ namespace sonopath::apps {
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...\n"
-    "       sonopath bench perception RECORDING [--bodies FILE] [--frames N] [--json FILE] [--config FILE]\n"
-    "                                 [--set key=value]...\n";
+struct BenchOptions {
+  long steps = 200000;
+  int frames = 0;  // 0: every frame
+  std::string recording, bodies, json;
+  ConfigOptions config;
+};
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-int benchController(const Args& args) {
-  if (args.positional.size() != 1) throw UsageError("bench controller takes no RECORDING");
-  for (const char* key : {"frames", "bodies"})
-    if (args.has(key)) throw UsageError(std::string("--") + key + " is for bench perception");
-  const long steps = args.has("steps") ? toInteger(args.need("steps"), "--steps") : 200000;
-  if (steps < 1000) throw UsageError("--steps must be at least 1000");
-  const auto tree = loadConfig(args);
+int benchController(const BenchOptions& o) {
+  const long steps = o.steps;
+  const auto tree = o.config.load();
   const auto model = control::RobotModel::fromConfig(tree, dataDir());
   instrumentation::ScanningCycle cycle(model, control::ControllerParams::fromConfig(tree),
                                        navigation::NavigationParams::fromConfig(tree));
@@ -81,7 +78,7 @@ int benchController(const Args& args) {
             << at(0.99) << " µs, p99.9 " << at(0.999) << " µs, max " << us.back() << " µs; " << allocations
             << " heap allocations; " << 100.0 * j["scanning_fraction"].get<double>()
             << " % of cycles scanning\n";
-  if (auto file = args.get("json")) writeText(*file, j.dump(2));
+  if (!o.json.empty()) writeText(o.json, j.dump(2));
   return stopped == 0 ? 0 : 1;
 }
 
@@ -172,11 +169,9 @@ json agreement(const MethodRun& reference, const MethodRun& fast) {
   return {{"frames", frames}, {"skin_mm", spread(skin_mm)}, {"normal_deg", spread(normal_deg)}};
 }
 
-int benchPerception(const Args& args) {
-  if (args.positional.size() != 2) throw UsageError("bench perception takes one RECORDING");
-  if (args.has("steps")) throw UsageError("--steps is for bench controller");
-  const std::string path = args.positional[1];
-  const auto tree = loadConfig(args);
+int benchPerception(const BenchOptions& o) {
+  const std::string& path = o.recording;
+  const auto tree = o.config.load();
   auto reference_config = perception::PerceptionConfig::fromConfig(tree);
   reference_config.method = perception::PerceptionMethod::Reference;
   // Every stage on every frame: a frame estimate not yet trusted would skip the surface's stages, so the
@@ -187,13 +182,10 @@ int benchPerception(const Args& args) {
   auto fast_config = reference_config;
   fast_config.method = perception::PerceptionMethod::Fast;
 
-  const auto recording = perception::openRecording(path, args.get("bodies"));
+  const auto recording =
+      perception::openRecording(path, o.bodies.empty() ? std::nullopt : std::optional(o.bodies));
   int frames = recording->frameCount();
-  if (auto n = args.get("frames")) {
-    const long wanted = toInteger(*n, "--frames");
-    if (wanted < 1) throw UsageError("--frames must be at least 1");
-    frames = static_cast<int>(std::min<long>(wanted, frames));
-  }
+  if (o.frames > 0) frames = std::min(o.frames, frames);
   std::optional<sim::GroundTruth> truth;
   if (const auto file = fs::path(path) / "ground_truth.json"; fs::is_regular_file(file)) {
     truth = sim::GroundTruth::fromFile(file.string());
@@ -258,16 +250,8 @@ int benchPerception(const Args& args) {
               << j["reference"]["normal_median_deg"].get<double>() << " / "
               << j["fast"]["normal_median_deg"].get<double>() << " deg";
   std::cout << "; decoding " << sim::quantile(decode_ms, 0.5) << " ms a frame (apart)\n";
-  if (auto file = args.get("json")) writeText(*file, j.dump(2));
+  if (!o.json.empty()) writeText(o.json, j.dump(2));
   return 0;
-}
-
-int benchCommand(int argc, char** argv) {
-  const Args args(argc, argv, 1, {"steps", "json", "config", "set", "frames", "bodies"});
-  const std::string subject = args.positional.empty() ? "" : args.positional[0];
-  if (subject == "controller") return benchController(args);
-  if (subject == "perception") return benchPerception(args);
-  throw UsageError("bench takes a subject: controller or perception");
 }
 
 }  // namespace
@@ -276,5 +260,39 @@ int benchCommand(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace sonopath::apps;
-  return guarded([&] { return benchCommand(argc, argv); }, [](std::ostream& out) { out << kUsage; });
+  CLI::App app("Time the 1 kHz controller or perception; counts the heap allocations of both",
+               "sonopath bench");
+  app.require_subcommand(1);
+  auto o = std::make_shared<BenchOptions>();
+  const auto json = [&](CLI::App& sub) {
+    sub.add_option("--json", o->json, "also write the figures to this file")->type_name("FILE");
+  };
+
+  auto* controller =
+      app.add_subcommand("controller", "The scanning cycle's time per step and its allocations");
+  controller->footer("Prints the figures; writes --json FILE if given.");
+  controller->add_option("--steps", o->steps, "steps to time")
+      ->check(CLI::Range(1000L, 100000000L))
+      ->capture_default_str();
+  json(*controller);
+  o->config.addTo(*controller);
+
+  auto* perception = app.add_subcommand(
+      "perception", "Reference and fast perception side by side: stages, speedup, accuracy");
+  perception->footer("Prints the figures; writes --json FILE if given.");
+  perception->add_option("RECORDING", o->recording, "a recording directory or a k4arecorder .mkv")
+      ->required()
+      ->check(CLI::ExistingPath);
+  perception->add_option("--bodies", o->bodies, "the .mkv's body-tracking JSON")
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE");
+  perception->add_option("--frames", o->frames, "frames to process (default: all)")
+      ->check(CLI::Range(1, 1000000));
+  json(*perception);
+  o->config.addTo(*perception);
+
+  return runCommandLine(
+      app,
+      {{controller, [o] { return benchController(*o); }}, {perception, [o] { return benchPerception(*o); }}},
+      argc, argv);
 }

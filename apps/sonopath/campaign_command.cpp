@@ -6,8 +6,10 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -71,31 +73,27 @@ std::vector<sim::EpisodeOutcome> runEpisodes(const sim::ClosedLoopOptions& base,
   return outcomes;
 }
 
-}  // namespace
+struct CampaignOptions {
+  int episodes = 0, jobs = 1;
+  std::uint64_t seed = 1;
+  std::optional<double> duration_s;
+  std::string out;
+  LoopOptions loop;
+};
 
-int campaignCommand(int argc, char** argv) {
+int campaign(const CampaignOptions& c) {
   const MpiSession mpi;
-  const Args args(argc, argv, 2,
-                  {"episodes", "seed", "out", "duration", "jobs", "config", "set", "calibration"});
-  if (!args.positional.empty()) throw UsageError("campaign takes no positional arguments");
-  const long episodes = toInteger(args.need("episodes"), "--episodes");
-  if (episodes < 1 || episodes > kMaxEpisodes)
-    throw UsageError("--episodes must be in [1, " + std::to_string(kMaxEpisodes) + "], got " +
-                     std::to_string(episodes));
-  const std::uint64_t seed = args.get("seed") ? toSeed(*args.get("seed"), "--seed") : 1;
-  const double duration_s =
-      args.get("duration") ? toDuration(*args.get("duration"), "--duration") : sim::kEpisodeDuration_s;
-  const long jobs = args.get("jobs") ? toInteger(*args.get("jobs"), "--jobs") : 1;
-  if (jobs < 1 || jobs > kMaxJobs)
-    throw UsageError("--jobs must be in [1, " + std::to_string(kMaxJobs) + "], got " + std::to_string(jobs));
-  const std::string out = args.need("out");
+  const int episodes = c.episodes, jobs = c.jobs;
+  const std::uint64_t seed = c.seed;
+  const double duration_s = c.duration_s.value_or(sim::kEpisodeDuration_s);
+  const std::string& out = c.out;
   checkOutputDirectory(out);  // on every rank: a rank that left alone would wait for it in gather()
-  const sim::ClosedLoopOptions base = closedLoopOptions(args);
+  const sim::ClosedLoopOptions base = c.loop.closedLoop();
 
   const auto start = std::chrono::steady_clock::now();
   std::vector<sim::EpisodeOutcome> outcomes;
   try {
-    outcomes = runEpisodes(base, seed, static_cast<int>(episodes), duration_s, static_cast<int>(jobs), mpi);
+    outcomes = runEpisodes(base, seed, episodes, duration_s, jobs, mpi);
   } catch (const std::exception& e) {
     if (mpi.size() == 1) throw;
     std::cerr << "sonopath: rank " << mpi.rank() << ": internal error: " << e.what() << '\n';
@@ -114,7 +112,7 @@ int campaignCommand(int argc, char** argv) {
   sim::CampaignTiming timing;
   timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   timing.ranks = mpi.size();
-  timing.threads = static_cast<int>(jobs);
+  timing.threads = jobs;
   const std::string json = sim::campaignJson(all, seed, duration_s, timing);
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
 
@@ -134,6 +132,29 @@ int campaignCommand(int argc, char** argv) {
             << j["reachable_episodes"].get<int>() << " reachable), e-stops " << j["estops"].dump()
             << "; wrote " << out << "/{campaign.json,campaign.png}\n";
   return 0;
+}
+
+}  // namespace
+
+Command campaignCommand(CLI::App& root) {
+  auto* app =
+      root.add_subcommand("campaign", "Randomized fault episodes in the closed loop (docs/campaign.md)");
+  app->footer(
+      "Writes DIR/{campaign.json,campaign.png}. Under mpirun or srun the ranks split the episodes; the "
+      "figures "
+      "depend on the seed alone.");
+  auto c = std::make_shared<CampaignOptions>();
+  app->add_option("--episodes", c->episodes, "how many")->required()->check(CLI::Range(1L, kMaxEpisodes));
+  app->add_option("--out", c->out, "the output directory")->required()->type_name("DIR");
+  addSeedOption(*app, "--seed", c->seed, "the campaign's seed: every episode's follows from it");
+  addDurationOption(*app, c->duration_s,
+                    "each episode's length in seconds (default: " +
+                        std::to_string(static_cast<int>(sim::kEpisodeDuration_s)) + ")");
+  app->add_option("--jobs", c->jobs, "threads per process")
+      ->check(CLI::Range(1L, kMaxJobs))
+      ->capture_default_str();
+  c->loop.addTo(*app);
+  return {app, [c] { return campaign(*c); }};
 }
 
 }  // namespace sonopath::apps

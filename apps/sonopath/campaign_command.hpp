@@ -4,8 +4,10 @@
 // ranks split them and rank 0 merges campaign.json and campaign.png; in every process --jobs threads run
 // them. The figures depend on the seed alone, never on K or J.
 
+#include "cli.hpp"
+
 namespace sonopath::apps {
 
-int campaignCommand(int argc, char** argv);
+Command campaignCommand(CLI::App& root);
 
 }  // namespace sonopath::apps

@@ -1,78 +1,59 @@
 #include "cli.hpp"
 
-#include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <cstdlib>
-#include <sstream>
-
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <sstream>
 
-#include "sonopath/core/config_tree.hpp"
-#include "sonopath/core/error.hpp"
 #include "sonopath/perception/output_file.hpp"
+#include "sonopath/sim/system_config.hpp"
 
 namespace fs = std::filesystem;
 
 namespace sonopath::apps {
 
-Args::Args(int argc, char** argv, int first, const std::vector<std::string>& known,
-           const std::vector<std::string>& flags) {
-  for (int i = first; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a.rfind("--", 0) != 0) {
-      positional.push_back(a);
-      continue;
-    }
-    const std::string key = a.substr(2);
-    if (std::find(flags.begin(), flags.end(), key) != flags.end()) {
-      options[key] = "";
-      continue;
-    }
-    if (std::find(known.begin(), known.end(), key) == known.end()) throw UsageError("unknown option " + a);
-    if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
-    if (key == "set")
-      sets.push_back(argv[++i]);
-    else
-      options[key] = argv[++i];
-  }
+void ConfigOptions::addTo(CLI::App& app) {
+  app.add_option("--config", file, "the config file (default: the data directory's config/default.yaml)")
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE");
+  app.add_option("--set", sets,
+                 "override one config key, as key=value (repeatable; `sonopath config --schema`)")
+      ->allow_extra_args(false)
+      ->type_name("KEY=VALUE");
 }
 
-std::optional<std::string> Args::get(const std::string& key) const {
-  const auto it = options.find(key);
-  return it == options.end() ? std::nullopt : std::optional<std::string>(it->second);
+core::ConfigTree ConfigOptions::load() const {
+  return sim::loadSystemConfig(dataDir(), file.empty() ? std::nullopt : std::optional(file), sets);
 }
 
-std::string Args::need(const std::string& key) const {
-  if (auto v = get(key)) return *v;
-  throw UsageError("missing --" + key);
+CLI::Validator finiteIn(double lo, double hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  return CLI::Validator(
+      [lo, hi, range = range.str()](std::string& text) -> std::string {
+        double v = 0;
+        if (CLI::detail::lexical_cast(text, v) && std::isfinite(v) && v >= lo && v <= hi) return "";
+        return "'" + text + "' is not a number in " + range;
+      },
+      "NUMBER in " + range.str());
 }
 
-long toInteger(const std::string& text, const std::string& what) {
-  try {
-    std::size_t used = 0;
-    const long v = std::stol(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  throw UsageError(what + " must be a whole number, got '" + text + "'");
+CLI::Option* addSeedOption(CLI::App& app, const std::string& name, std::uint64_t& seed,
+                           const std::string& description) {
+  return app.add_option(name, seed, description)->check(CLI::NonNegativeNumber)->capture_default_str();
 }
 
-std::uint64_t toSeed(const std::string& text, const std::string& what) {
-  try {
-    std::size_t used = 0;
-    if (!text.empty() && std::isdigit(static_cast<unsigned char>(text[0]))) {
-      const unsigned long long v = std::stoull(text, &used);
-      if (used == text.size()) return v;
-    }
-  } catch (const std::exception&) {
-  }
-  throw UsageError(what + " must be a whole number in [0, 2^64), got '" + text + "'");
+CLI::Option* addDurationOption(CLI::App& app, std::optional<double>& duration_s,
+                               const std::string& description) {
+  return app.add_option("--duration", duration_s, description)->check(finiteIn(0.1, 3600.0));
 }
+
+namespace {
 
 double toNumber(const std::string& text, const std::string& what) {
   try {
@@ -83,16 +64,6 @@ double toNumber(const std::string& text, const std::string& what) {
   }
   throw UsageError(what + " must be a finite number, got '" + text + "'");
 }
-
-double toDuration(const std::string& text, const std::string& what) {
-  constexpr double kMinS = 0.1, kMaxS = 3600.0;
-  const double s = toNumber(text, what);
-  if (!(s >= kMinS && s <= kMaxS))
-    throw UsageError(what + " must be between 0.1 and 3600 s, got '" + text + "'");
-  return s;
-}
-
-namespace {
 
 // The comma-separated numbers of `text`; an empty item (a trailing comma too) leaves the result short.
 std::vector<double> splitNumbers(const std::string& text, const std::string& what) {
@@ -133,13 +104,8 @@ std::string dataDir() {
   return SONOPATH_DATA_DIR;
 }
 
-core::ConfigTree loadConfig(const Args& args) {
-  const std::string defaults = dataDir() + "/config/default.yaml";
-  auto tree = core::ConfigTree::fromFile(args.get("config").value_or(defaults));
-  for (const auto& s : args.sets) tree.applyOverride(s);
-  // default.yaml names every key there is: a key it lacks is a typo, not a silently ignored setting.
-  tree.checkKeysAgainst(core::ConfigTree::fromFile(defaults));
-  return tree;
+std::string defaultCalibration() {
+  return dataDir() + "/calibration/azure-kinect-calibration-001514394512.json";
 }
 
 void writeText(const fs::path& file, const std::string& text) {
@@ -167,31 +133,54 @@ void createOutputDirectory(const fs::path& dir) {
   if (ec) throw InputError(dir.string() + ": cannot create the output directory (" + ec.message() + ")");
 }
 
-int guarded(const std::function<int()>& command, const std::function<void(std::ostream&)>& usage) {
+int runCommandLine(CLI::App& app, const std::vector<Command>& commands, int argc, char** argv) {
+  const auto chosen = [&]() -> const Command* {
+    for (const auto& c : commands)
+      if (c.app->parsed()) return &c;
+    return nullptr;
+  };
+  const auto helpHint = [&] {
+    const Command* c = chosen();
+    return "see `" + (c ? c->app->get_parent()->get_name() + " " + c->app->get_name() : app.get_name()) +
+           " --help`";
+  };
   try {
-    return command();
+    // CLI11 would only say that a subcommand is required.
+    if (argc > 1 && argv[1][0] != '-' &&
+        std::none_of(commands.begin(), commands.end(),
+                     [&](const Command& c) { return c.app->get_name() == argv[1]; })) {
+      std::string names;
+      for (const auto& c : commands) names += (names.empty() ? "" : ", ") + c.app->get_name();
+      throw UsageError("unknown command '" + std::string(argv[1]) + "' (the commands: " + names + ")");
+    }
+    app.parse(argc, argv);
+    return chosen()->run();
+  } catch (const CLI::ParseError& e) {
+    // --help and --version arrive as "errors" with exit code 0; every other one is a usage error.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    std::cerr << app.get_name() << ": " << e.what() << " (" << helpHint() << ")\n";
+    return 2;
   } catch (const UsageError& e) {
-    std::cerr << "sonopath: " << e.what() << "\n";
-    usage(std::cerr);
+    std::cerr << app.get_name() << ": " << e.what() << " (" << helpHint() << ")\n";
     return 2;
   } catch (const Error& e) {
-    std::cerr << "sonopath: " << e.kind() << ": " << e.what() << '\n';
+    std::cerr << app.get_name() << ": " << e.kind() << ": " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "sonopath: internal error: " << e.what() << '\n';
+    std::cerr << app.get_name() << ": internal error: " << e.what() << '\n';
     return 1;
   }
 }
 
-void execSibling(const std::string& name, int argc, char** argv, int first) {
+void execSibling(const std::string& name, const std::vector<std::string>& args) {
   std::error_code ec;
   const auto exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw std::runtime_error("cannot find this executable's directory: " + ec.message());
   const std::string path = (exe.parent_path() / name).string();
-  std::vector<char*> args{const_cast<char*>(path.c_str())};
-  for (int i = first; i < argc; ++i) args.push_back(argv[i]);
-  args.push_back(nullptr);
-  execv(path.c_str(), args.data());
+  std::vector<char*> argv{const_cast<char*>(path.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv(path.c_str(), argv.data());
   throw std::runtime_error("cannot start " + path + ": " + std::strerror(errno));
 }
 

@@ -1,13 +1,12 @@
 #pragma once
-// What every `sonopath` command shares: argument parsing, the errors' exit codes, the data directory.
+// What every `sonopath` command shares: the command line (CLI11), the options that load the config, the exit
+// codes, the data directory and the output directory's checks.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <iosfwd>
-#include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,26 +15,33 @@
 
 namespace sonopath::apps {
 
-// Positional arguments and --key value options; --set may repeat; `flags` are options without a value.
-struct Args {
-  std::vector<std::string> positional;
-  std::map<std::string, std::string> options;
-  std::vector<std::string> sets;
-
-  Args(int argc, char** argv, int first, const std::vector<std::string>& known,
-       const std::vector<std::string>& flags = {});
-  bool has(const std::string& key) const { return options.count(key) > 0; }
-  std::optional<std::string> get(const std::string& key) const;
-  std::string need(const std::string& key) const;
+// One command: its CLI11 subcommand, with its options bound to the state that `run` reads once the command
+// line is parsed.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
 };
 
-long toInteger(const std::string& text, const std::string& what);
-std::uint64_t toSeed(const std::string& text, const std::string& what);  // a random generator's seed
-double toNumber(const std::string& text, const std::string& what);
+// --config FILE and --set key=value (repeatable): the system config a command runs on.
+struct ConfigOptions {
+  std::string file;  // empty: the data directory's default.yaml
+  std::vector<std::string> sets;
+
+  void addTo(CLI::App& app);
+  core::ConfigTree load() const;  // every key checked against the schema; throws ConfigError
+};
+
+// A number in [lo, hi]; unlike CLI::Range, NaN is refused.
+CLI::Validator finiteIn(double lo, double hi);
+// A seed: a whole number in [0, 2^64) (CLI11 would wrap "-1" round to 2^64 − 1).
+CLI::Option* addSeedOption(CLI::App& app, const std::string& name, std::uint64_t& seed,
+                           const std::string& description);
 // A run's length in seconds: at least a tenth of a second (a timeline needs cycles to draw), at most an hour
 // (the 1 kHz log of an hour is 3.6 million rows; beyond, memory runs out before the run ends).
-double toDuration(const std::string& text, const std::string& what);
-// "a,b,c" → numbers; UsageError naming `what` unless there are exactly `count`.
+CLI::Option* addDurationOption(CLI::App& app, std::optional<double>& duration_s,
+                               const std::string& description);
+
+// "a,b,c" → numbers; UsageError naming `what` unless there are exactly `count` finite ones.
 std::vector<double> toNumbers(const std::string& text, std::size_t count, const std::string& what);
 // 1 to 12 comma-separated times ≥ 0 s; throws UsageError naming `what`.
 std::vector<double> toTimes(const std::string& text, const std::string& what);
@@ -43,20 +49,22 @@ std::vector<double> toTimes(const std::string& text, const std::string& what);
 // Data (config, calibration, robots): $SONOPATH_DATA_DIR, else the installed share/sonopath next to the
 // binary, else the source tree the binary was built from.
 std::string dataDir();
-// The system config: --config FILE (default: the data directory's default.yaml), then every --set.
-core::ConfigTree loadConfig(const Args& args);
+// The Azure Kinect factory calibration in the data directory (docs/sources.md): the virtual Kinect's lens.
+std::string defaultCalibration();
 void writeText(const std::filesystem::path& file, const std::string& text);
-// --out: checked before any work (InputError naming it when empty, or when it or a folder above it is a
+// --out: checked before any work (UsageError when empty, InputError when it or a folder above it is a
 // file), created only once what it will hold is computed, so that a rejected run leaves nothing behind.
 void checkOutputDirectory(const std::filesystem::path& dir);
 void createOutputDirectory(const std::filesystem::path& dir);
 
-// Runs a command and maps what it throws to the exit codes, in one place: a usage error prints the message
-// and `usage`, exit 2; bad input, a bad config or robot description, exit 2; anything else, exit 1.
-int guarded(const std::function<int()>& command, const std::function<void(std::ostream&)>& usage);
+// Parses the command line with `app` and runs the command it names, mapping every outcome to the exit code
+// in one place: --help and --version 0; a usage error (CLI11's, or a UsageError from a command's own checks:
+// the message, naming the option, and where the command's help is) 2; bad input, a bad config or robot
+// description 2; anything else 1.
+int runCommandLine(CLI::App& app, const std::vector<Command>& commands, int argc, char** argv);
 
-// Replaces this process with the executable `name` beside this one, passing argv[first..]; throws
+// Replaces this process with the executable `name` beside this one, passing `args`; throws
 // std::runtime_error when it cannot be started.
-[[noreturn]] void execSibling(const std::string& name, int argc, char** argv, int first);
+[[noreturn]] void execSibling(const std::string& name, const std::vector<std::string>& args);
 
 }  // namespace sonopath::apps

@@ -1,8 +1,10 @@
 #pragma once
 // `sonopath config --dump`: the effective system config, each value with where it came from.
 
+#include "cli.hpp"
+
 namespace sonopath::apps {
 
-int configCommand(int argc, char** argv);
+Command configCommand(CLI::App& root);
 
 }  // namespace sonopath::apps

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "cli.hpp"
 #include "sonopath/core/error.hpp"
@@ -26,12 +27,14 @@ void save(const std::string& out, bool ply, const pcl::PointCloud<Point>& cloud)
   });
 }
 
-}  // namespace
+struct ExportOptions {
+  std::string recording, out;
+  int frame = 0;
+  bool colour = false;
+};
 
-int exportCommand(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"frame", "out"}, {"colour"});
-  if (args.positional.size() != 1) throw UsageError("export takes one RECORDING");
-  const std::string out = args.need("out");
+int exportFrame(const ExportOptions& o) {
+  const std::string& out = o.out;
   auto ext = fs::path(out).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext != ".ply" && ext != ".pcd") throw UsageError("--out must end in .ply or .pcd, got '" + out + "'");
@@ -39,18 +42,18 @@ int exportCommand(int argc, char** argv) {
   const fs::path folder = fs::path(out).parent_path();
   if (!folder.empty()) checkOutputDirectory(folder);
 
-  const auto recording = perception::openRecording(args.positional[0]);
-  const long index = toInteger(args.need("frame"), "--frame");
-  if (index < 0 || index >= recording->frameCount())
+  const auto recording = perception::openRecording(o.recording);
+  const int index = o.frame;
+  if (index >= recording->frameCount())
     throw UsageError("--frame must be in 0.." + std::to_string(recording->frameCount() - 1));
-  const auto frame = recording->frame(static_cast<int>(index));
+  const auto frame = recording->frame(index);
   if (frame.depth_mm.empty())
     throw InputError(recording->path() + ": a point-cloud recording; its clouds are the export");
   const perception::RayTable rays(recording->depthIntrinsics());
   const auto cloud = perception::unprojectDepth(frame.depth_mm, rays);
   if (!folder.empty()) createOutputDirectory(folder);
 
-  if (!args.has("colour")) {
+  if (!o.colour) {
     save(out, ply, *cloud);
     std::cout << "wrote " << cloud->size() << " points (frame " << index << ", " << frame.depth_mm.cols << "x"
               << frame.depth_mm.rows << " depth, metres, depth-camera frame) to " << out << '\n';
@@ -58,7 +61,7 @@ int exportCommand(int argc, char** argv) {
   }
   const auto& colour = recording->colourStream();
   if (!colour) throw InputError(recording->path() + ": no colour track to colour the points with");
-  const auto image = recording->colourImage(static_cast<int>(index));
+  const auto image = recording->colourImage(index);
   if (image.empty())
     throw InputError(recording->path() + ": frame " + std::to_string(index) +
                      "'s capture has no colour image");
@@ -78,6 +81,22 @@ int exportCommand(int argc, char** argv) {
             << toString(colour->mode) << "; " << unseen << " not seen by the colour camera, black) to " << out
             << '\n';
   return 0;
+}
+
+}  // namespace
+
+Command exportCommand(CLI::App& root) {
+  auto* app =
+      root.add_subcommand("export", "One frame's depth as a point cloud (metres, depth-camera frame)");
+  app->footer("Writes CLOUD (binary PLY or PCD, by its extension); --colour: coloured by the colour camera.");
+  auto o = std::make_shared<ExportOptions>();
+  app->add_option("RECORDING", o->recording, "a recording directory or a k4arecorder .mkv")
+      ->required()
+      ->check(CLI::ExistingPath);
+  app->add_option("--frame", o->frame, "the frame's index")->required()->check(CLI::NonNegativeNumber);
+  app->add_option("--out", o->out, "CLOUD.ply or CLOUD.pcd")->required()->type_name("CLOUD");
+  app->add_flag("--colour", o->colour, "colour each point from the colour image (an .mkv with colour)");
+  return {app, [o] { return exportFrame(*o); }};
 }
 
 }  // namespace sonopath::apps

@@ -6,7 +6,9 @@
 #include <atomic>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "cli.hpp"
@@ -53,52 +55,49 @@ class InterruptHandler {
 };
 
 // "S:D[,S:D…]" for one fault option.
-void addFaults(const Args& args, const std::string& option, live::FaultKind kind, live::FaultSchedule& out) {
-  const auto text = args.get(option);
-  if (!text) return;
-  std::stringstream in(*text);
-  for (std::string item; std::getline(in, item, ',');) {
-    out.windows.push_back(live::parseFaultWindow(kind, item, "--" + option));
-  }
+void addFaults(const std::string& text, const std::string& option, live::FaultKind kind,
+               live::FaultSchedule& out) {
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    out.windows.push_back(live::parseFaultWindow(kind, item, option));
 }
 
-}  // namespace
+struct LiveCommandOptions {
+  std::string source, scenario, bodies, out, calibration;
+  std::string camera_blackout, perception_stall, skeleton_loss;
+  std::optional<double> duration_s;
+  std::optional<std::uint64_t> seed;
+  bool no_realtime = false;
+  ConfigOptions config;
+};
 
-int liveCommand(int argc, char** argv) {
-  const Args args(argc, argv, 2,
-                  {"source", "scenario", "bodies", "duration", "seed", "out", "config", "set", "calibration",
-                   "camera-blackout", "perception-stall", "skeleton-loss"},
-                  {"no-realtime"});
-  if (!args.positional.empty())
-    throw UsageError("live takes no positional arguments (the source is --source)");
-  const std::string source = args.need("source");
-  const std::string out = args.need("out");
-  checkOutputDirectory(out);
+int runLiveCommand(const LiveCommandOptions& c) {
+  checkOutputDirectory(c.out);
   live::LiveOptions o;
-  if (source == "sim") {
-    o.scenario = sim::closedLoopScenarioByName(args.need("scenario"));
-    if (args.has("bodies")) throw UsageError("--bodies is for a recording source, not --source sim");
+  if (c.source == "sim") {
+    if (c.scenario.empty()) throw UsageError("--source sim needs --scenario NAME");
+    o.scenario = sim::closedLoopScenarioByName(c.scenario);
+    if (!c.bodies.empty()) throw UsageError("--bodies is for a recording source, not --source sim");
   } else {
-    if (args.has("scenario")) throw UsageError("--scenario needs --source sim");
-    if (!fs::exists(source))
-      throw InputError(source + ": no such recording (--source takes sim or a recording)");
-    o.recording = source;
-    o.bodies = args.get("bodies");
-    if (!fs::is_directory(source) && !o.bodies)
-      std::cerr << "sonopath: note: no --bodies given: " << source
+    if (!c.scenario.empty()) throw UsageError("--scenario needs --source sim");
+    if (!fs::exists(c.source))
+      throw InputError(c.source + ": no such recording (--source takes sim or a recording)");
+    o.recording = c.source;
+    if (!c.bodies.empty()) o.bodies = c.bodies;
+    if (!fs::is_directory(c.source) && !o.bodies)
+      std::cerr << "sonopath: note: no --bodies given: " << c.source
                 << " is replayed without skeletons (every frame: no patient)\n";
   }
-  if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
-  if (auto s = args.get("seed")) o.seed = toSeed(*s, "--seed");
-  addFaults(args, "camera-blackout", live::FaultKind::CameraBlackout, o.faults);
-  addFaults(args, "perception-stall", live::FaultKind::PerceptionStall, o.faults);
-  addFaults(args, "skeleton-loss", live::FaultKind::SkeletonLoss, o.faults);
-  o.realtime = !args.has("no-realtime");
+  if (c.duration_s) o.duration_s = *c.duration_s;
+  if (c.seed) o.seed = *c.seed;
+  addFaults(c.camera_blackout, "--camera-blackout", live::FaultKind::CameraBlackout, o.faults);
+  addFaults(c.perception_stall, "--perception-stall", live::FaultKind::PerceptionStall, o.faults);
+  addFaults(c.skeleton_loss, "--skeleton-loss", live::FaultKind::SkeletonLoss, o.faults);
+  o.realtime = !c.no_realtime;
   o.on_realtime_warning = [](const std::string& w) { std::cerr << "sonopath: warning: " << w << '\n'; };
   o.data_dir = dataDir();
-  o.config = loadConfig(args);
-  o.calibration_path = args.get("calibration")
-                           .value_or(o.data_dir + "/calibration/azure-kinect-calibration-001514394512.json");
+  o.config = c.config.load();
+  o.calibration_path = c.calibration.empty() ? defaultCalibration() : c.calibration;
   const auto control = control::ControllerParams::fromConfig(o.config);
 
   live::LiveRun run;
@@ -107,17 +106,17 @@ int liveCommand(int argc, char** argv) {
     run = live::runLive(o, g_interrupts);
   }
 
-  createOutputDirectory(out);
+  createOutputDirectory(c.out);
   const auto cycles = live::cycleLogs(run);
   std::vector<sim::FrameLog> frames;
   for (const auto& f : run.frames) frames.push_back(f.log);
-  sim::writeCycleCsv((fs::path(out) / "log.csv").string(), cycles);
-  sim::writeFrameCsv((fs::path(out) / "frames.csv").string(), frames);
-  perception::writeTrajectoryJson((fs::path(out) / "trajectory.json").string(), run.trajectories);
+  sim::writeCycleCsv((fs::path(c.out) / "log.csv").string(), cycles);
+  sim::writeFrameCsv((fs::path(c.out) / "frames.csv").string(), frames);
+  perception::writeTrajectoryJson((fs::path(c.out) / "trajectory.json").string(), run.trajectories);
   const std::string summary = live::liveSummaryJson(run, cycles, o, control.safety);
-  writeText(fs::path(out) / "live_summary.json", summary);
+  writeText(fs::path(c.out) / "live_summary.json", summary);
   if (!cycles.empty())
-    drawTimeline((fs::path(out) / "timeline.png").string(), cycles, control.max_stiffness[0],
+    drawTimeline((fs::path(c.out) / "timeline.png").string(), cycles, control.max_stiffness[0],
                  "live " + run.source);
   const auto j = nlohmann::json::parse(summary);
   std::cout << "live " << run.source << ": " << j["duration_s"].get<double>() << " s"
@@ -125,9 +124,37 @@ int liveCommand(int argc, char** argv) {
             << j["frames"]["captured"] << " processed (" << j["frames"]["valid"]
             << " valid); frame → reference p50 " << j["frame_to_reference_ms"]["p50"].get<double>()
             << " ms; control period p99 " << j["control_period_us"]["p99"].get<double>()
-            << " µs, missed deadlines " << j["missed_deadlines"] << "; wrote " << out
+            << " µs, missed deadlines " << j["missed_deadlines"] << "; wrote " << c.out
             << "/{live_summary.json,log.csv,frames.csv,trajectory.json,timeline.png}\n";
   return 0;
+}
+
+}  // namespace
+
+Command liveCommand(CLI::App& root) {
+  auto* app = root.add_subcommand(
+      "live", "Camera, perception and the 1 kHz controller concurrently, in wall time (docs/live.md)");
+  app->footer(
+      "Writes DIR/{live_summary.json,log.csv,frames.csv,trajectory.json,timeline.png}. A fault window is "
+      "S:D, from S seconds for D seconds; several, comma-separated.");
+  auto c = std::make_shared<LiveCommandOptions>();
+  app->add_option("--source", c->source, "sim (the MuJoCo world) or a recording (directory or .mkv)")
+      ->required();
+  app->add_option("--scenario", c->scenario, "with --source sim: the scenario")
+      ->check(CLI::IsMember(sim::closedLoopScenarioNames()));
+  app->add_option("--bodies", c->bodies, "with an .mkv source: its body-tracking JSON")
+      ->check(CLI::ExistingFile);
+  app->add_option("--out", c->out, "the output directory")->required()->type_name("DIR");
+  addDurationOption(*app, c->duration_s, "seconds to run (default: the scenario's, or the recording's)");
+  app->add_option("--seed", c->seed, "the simulated world's seed")->check(CLI::NonNegativeNumber);
+  app->add_flag("--no-realtime", c->no_realtime, "ask for no SCHED_FIFO, mlockall or core of its own");
+  app->add_option("--camera-blackout", c->camera_blackout, "no frames in these windows");
+  app->add_option("--perception-stall", c->perception_stall, "perception blocked in these windows");
+  app->add_option("--skeleton-loss", c->skeleton_loss, "frames without skeletons in these windows");
+  app->add_option("--calibration", c->calibration, "with --source sim: the virtual Kinect's calibration")
+      ->check(CLI::ExistingFile);
+  c->config.addTo(*app);
+  return {app, [c] { return runLiveCommand(*c); }};
 }
 
 }  // namespace sonopath::apps

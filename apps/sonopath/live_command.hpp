@@ -3,8 +3,10 @@
 // perception and the 1 kHz controller concurrently in wall-clock time (live/live_runner.hpp); writes
 // live_summary.json, log.csv, frames.csv, trajectory.json and timeline.png.
 
+#include "cli.hpp"
+
 namespace sonopath::apps {
 
-int liveCommand(int argc, char** argv);
+Command liveCommand(CLI::App& root);
 
 }  // namespace sonopath::apps

@@ -6,9 +6,11 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/core/mat.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/core/error.hpp"
+#include "sonopath/perception/depth_mode.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/recording_processor.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
@@ -34,42 +37,12 @@
 
 namespace fs = std::filesystem;
 using namespace sonopath;
-using apps::Args;
 using apps::checkOutputDirectory;
+using apps::Command;
 using apps::createOutputDirectory;
-using apps::dataDir;
-using apps::toInteger;
 using apps::writeText;
 
 namespace {
-
-constexpr const char* kUsage = R"(usage:
-  sonopath synth --scenario NAME --out DIR [--seed S] [--frames N] [--side left|right] [--calibration FILE]
-                 [--joint-noise-mm SIGMA]   (per axis, 1σ; default 7)
-                 [--depth-mode NFOV_UNBINNED|NFOV_2X2BINNED|WFOV_2X2BINNED|WFOV_UNBINNED]
-  sonopath process RECORDING --out DIR [--bodies FILE] [--config FILE] [--set key=value]... [--show-frame I]
-                   [--causal]   (default: scan frames smoothed over the whole recording)
-  sonopath export RECORDING --frame I --out CLOUD.ply|CLOUD.pcd [--colour]
-  sonopath evaluate DIR --truth RECORDING/ground_truth.json
-  sonopath model --q q1,...,q7 [--dq dq1,...,dq7] [--config FILE] [--set key=value]... [--json]
-  sonopath config --dump [--config FILE] [--set key=value]...   (the effective config: every value, checked,
-                  with the file or --set it came from)
-  sonopath bench controller [--steps N] [--json FILE] [--config FILE] [--set key=value]...
-  sonopath bench perception RECORDING [--bodies FILE] [--frames N] [--json FILE] [--config FILE]
-                 [--set key=value]...   (reference and fast side by side: stages, speedup, accuracy)
-  sonopath simulate --scenario NAME --out DIR [--seed S] [--duration S] [--config FILE] [--set key=value]...
-  sonopath simulate --episode-seed S --out DIR [--duration S] ...   (replays one campaign episode)
-           either form: [--snapshots T[,T...]]   (pictures of the scene at these times; default: the
-                        scenario's, none for an episode)
-  sonopath campaign --episodes N --out DIR [--seed S] [--duration S] [--jobs J] [--config FILE]
-                    [--set key=value]...   (randomized fault episodes; under mpirun/srun the ranks split them)
-  sonopath live --source sim --scenario NAME --out DIR [--duration S] [--seed S] [--no-realtime]
-  sonopath live --source RECORDING [--bodies FILE] --out DIR [--duration S] [--no-realtime]
-                [--camera-blackout S:D[,S:D]] [--perception-stall S:D] [--skeleton-loss S:D]
-                [--config FILE] [--set key=value]...   (camera, perception, 1 kHz control in wall time)
-RECORDING: a k4arecorder .mkv (--bodies: its body-tracking JSON, matched by timestamp) or a recording
-directory (docs/formats.md).
-)";
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -77,46 +50,67 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-int synth(int argc, char** argv) {
-  const Args args(
-      argc, argv, 2,
-      {"scenario", "out", "seed", "frames", "side", "calibration", "depth-mode", "joint-noise-mm"});
-  sim::SynthOptions o;
-  o.scenario = args.need("scenario");
-  o.out_dir = args.need("out");
-  checkOutputDirectory(o.out_dir);
-  o.calibration_path =
-      args.get("calibration").value_or(dataDir() + "/calibration/azure-kinect-calibration-001514394512.json");
-  if (auto s = args.get("seed")) o.seed = apps::toSeed(*s, "--seed");
-  if (auto f = args.get("frames")) o.max_frames = static_cast<int>(toInteger(*f, "--frames"));
-  if (auto j = args.get("joint-noise-mm")) {
-    o.joint_noise_m = 1e-3 * apps::toNumber(*j, "--joint-noise-mm");
-    if (!(o.joint_noise_m >= 0)) throw UsageError("--joint-noise-mm must be a number ≥ 0");
-  }
-  if (auto side = args.get("side")) {
-    if (*side != "left" && *side != "right") throw UsageError("--side must be left or right");
-    o.side = *side == "left" ? perception::ArterySide::kLeft : perception::ArterySide::kRight;
-  }
-  if (auto mode = args.get("depth-mode")) o.depth_mode = perception::depthModeFromString(*mode);
-  sim::recordingScenarioByName(o.scenario);  // an unknown name is a usage error before any file is written
-  apps::ProgressBar bar("synth " + o.scenario);
-  const auto summary = sim::writeSyntheticRecording(o, [&](int done, int total) { bar.update(done, total); });
-  std::cout << "wrote " << summary.frames << " frames to " << o.out_dir << " (" << summary.occluded_frames
-            << " with the trajectory occluded, " << summary.absent_frames << " without the patient)\n";
-  return 0;
+Command synthCommand(CLI::App& root) {
+  auto* app = root.add_subcommand("synth", "Write a synthetic recording with ground truth (docs/formats.md)");
+  app->footer("Writes DIR/{recording.yaml,calibration.json,body_tracking.json,depth/,ground_truth.json}.");
+  auto o = std::make_shared<sim::SynthOptions>();
+  auto joint_noise_mm = std::make_shared<double>(1e3 * o->joint_noise_m);
+  auto side = std::make_shared<std::string>("right"), mode = std::make_shared<std::string>("NFOV_UNBINNED");
+  app->add_option("--scenario", o->scenario, "what the patient does")
+      ->required()
+      ->check(CLI::IsMember(sim::recordingScenarioNames()));
+  app->add_option("--out", o->out_dir, "the recording's directory")->required()->type_name("DIR");
+  apps::addSeedOption(*app, "--seed", o->seed, "the noise's and the motion's seed");
+  app->add_option("--frames", o->max_frames, "frames to write (default: the scenario's)")
+      ->check(CLI::Range(1, 100000));
+  app->add_option("--side", *side, "the artery side")
+      ->check(CLI::IsMember({"left", "right"}))
+      ->capture_default_str();
+  app->add_option("--calibration", o->calibration_path, "the Kinect calibration (default: the bundled one)")
+      ->check(CLI::ExistingFile);
+  app->add_option("--joint-noise-mm", *joint_noise_mm, "skeleton joint noise per axis, 1σ")
+      ->check(apps::finiteIn(0.0, 1000.0))
+      ->capture_default_str();
+  std::vector<std::string> modes;
+  for (auto m : {perception::DepthMode::kNfovUnbinned, perception::DepthMode::kNfov2x2Binned,
+                 perception::DepthMode::kWfov2x2Binned, perception::DepthMode::kWfovUnbinned})
+    modes.push_back(perception::toString(m));
+  app->add_option("--depth-mode", *mode, "the Azure Kinect depth mode")
+      ->check(CLI::IsMember(modes))
+      ->capture_default_str();
+  return {app, [=] {
+            sim::SynthOptions options = *o;
+            checkOutputDirectory(options.out_dir);
+            if (options.calibration_path.empty()) options.calibration_path = apps::defaultCalibration();
+            options.joint_noise_m = 1e-3 * *joint_noise_mm;
+            options.side = *side == "left" ? perception::ArterySide::kLeft : perception::ArterySide::kRight;
+            options.depth_mode = perception::depthModeFromString(*mode);
+            apps::ProgressBar bar("synth " + options.scenario);
+            const auto summary =
+                sim::writeSyntheticRecording(options, [&](int done, int total) { bar.update(done, total); });
+            std::cout << "wrote " << summary.frames << " frames to " << options.out_dir << " ("
+                      << summary.occluded_frames << " with the trajectory occluded, " << summary.absent_frames
+                      << " without the patient)\n";
+            return 0;
+          }};
 }
 
-int process(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"out", "bodies", "config", "set", "show-frame"}, {"causal"});
-  if (args.positional.size() != 1) throw UsageError("process takes one RECORDING");
-  const std::string out = args.need("out");
-  checkOutputDirectory(out);
-  const auto tree = loadConfig(args);
+struct ProcessOptions {
+  std::string recording, out, bodies;
+  apps::ConfigOptions config;
+  std::optional<int> show_frame;
+  bool causal = false;
+};
+
+int process(const ProcessOptions& o) {
+  checkOutputDirectory(o.out);
+  const auto tree = o.config.load();
   const auto config = perception::PerceptionConfig::fromConfig(tree);
 
-  const auto recording = perception::openRecording(args.positional[0], args.get("bodies"));
-  if (!fs::is_directory(args.positional[0]) && !args.has("bodies"))
-    std::cerr << "sonopath: note: no --bodies given: " << args.positional[0]
+  const auto bodies = o.bodies.empty() ? std::nullopt : std::optional(o.bodies);
+  const auto recording = perception::openRecording(o.recording, bodies);
+  if (!fs::is_directory(o.recording) && !bodies)
+    std::cerr << "sonopath: note: no --bodies given: " << o.recording
               << " is processed without skeletons (every frame: no patient)\n";
   const auto intrinsics = recording->depthIntrinsics();
   perception::NeckPipeline pipeline(config, intrinsics, recording->config());
@@ -128,18 +122,13 @@ int process(int argc, char** argv) {
   std::optional<perception::FrameResult> shown;
   std::optional<perception::RecordingFrame> shown_frame;
   const int n = recording->frameCount();
-  std::optional<long> show_frame;
-  if (auto f = args.get("show-frame")) {
-    show_frame = toInteger(*f, "--show-frame");
-    if (*show_frame < 0 || *show_frame >= n)
-      throw UsageError("--show-frame must be in 0.." + std::to_string(n - 1));
-  }
-  const bool causal = args.has("causal");
+  if (o.show_frame && (*o.show_frame < 0 || *o.show_frame >= n))
+    throw UsageError("--show-frame must be in 0.." + std::to_string(n - 1));
   {
     apps::ProgressBar bar("process");
     perception::processRecording(
         *recording, pipeline,
-        causal ? perception::FrameSmoothing::kCausal : perception::FrameSmoothing::kWholeRecording,
+        o.causal ? perception::FrameSmoothing::kCausal : perception::FrameSmoothing::kWholeRecording,
         [&](const perception::RecordingFrame& frame, perception::FrameResult& r) {
           trajectories.push_back(r.trajectory);
           total.push_back(r.times.total_ms);
@@ -148,7 +137,7 @@ int process(int argc, char** argv) {
           surface.push_back(r.times.surface_ms), traj.push_back(r.times.trajectory_ms);
           if (!r.trajectory.valid) ++reasons[core::invalidReasonName(r.trajectory.reason)];
           const bool better = !shown || (!shown->trajectory.valid && r.trajectory.valid);
-          if (show_frame ? frame.index == *show_frame : better) shown = r, shown_frame = frame;
+          if (o.show_frame ? frame.index == *o.show_frame : better) shown = r, shown_frame = frame;
         },
         [&](int done, int all) { bar.update(done, all); });
   }
@@ -160,11 +149,11 @@ int process(int argc, char** argv) {
       std::cerr << "sonopath: note: frame " << shown_frame->index
                 << "'s capture has no colour image: no colour_overlay.png\n";
   }
-  createOutputDirectory(out);
-  perception::writeTrajectoryJson((fs::path(out) / "trajectory.json").string(), trajectories);
+  createOutputDirectory(o.out);
+  perception::writeTrajectoryJson((fs::path(o.out) / "trajectory.json").string(), trajectories);
   const int valid = static_cast<int>(
       std::count_if(trajectories.begin(), trajectories.end(), [](auto& t) { return t.valid; }));
-  nlohmann::json summary = {{"recording", args.positional[0]},
+  nlohmann::json summary = {{"recording", o.recording},
                             {"frames", n},
                             {"valid_frames", valid},
                             {"median_ms_per_frame", median(total)},
@@ -176,87 +165,109 @@ int process(int argc, char** argv) {
                               {"surface_and_slice", median(surface)},
                               {"trajectory", median(traj)}}},
                             {"invalid_reasons", reasons},
-                            {"smoothing", causal ? "causal" : "whole_recording"},
+                            {"smoothing", o.causal ? "causal" : "whole_recording"},
                             {"config", tree.source()},
-                            {"overrides", args.sets}};
-  writeText(fs::path(out) / "summary.json", summary.dump(2));
+                            {"overrides", o.config.sets}};
+  writeText(fs::path(o.out) / "summary.json", summary.dump(2));
 
   bool colour_drawn = false;
   if (shown) {
-    apps::drawDepthOverlay((fs::path(out) / "depth_overlay.png").string(), *shown_frame, *shown, intrinsics);
-    apps::drawNeckCloud((fs::path(out) / "neck_cloud.png").string(), *shown);
-    apps::drawTrajectoriesOverTime((fs::path(out) / "trajectories_over_time.png").string(), trajectories,
+    apps::drawDepthOverlay((fs::path(o.out) / "depth_overlay.png").string(), *shown_frame, *shown,
+                           intrinsics);
+    apps::drawNeckCloud((fs::path(o.out) / "neck_cloud.png").string(), *shown);
+    apps::drawTrajectoriesOverTime((fs::path(o.out) / "trajectories_over_time.png").string(), trajectories,
                                    *shown, intrinsics);
     if (!colour_image.empty()) {
-      apps::drawColourOverlay((fs::path(out) / "colour_overlay.png").string(), colour_image, *shown_frame,
+      apps::drawColourOverlay((fs::path(o.out) / "colour_overlay.png").string(), colour_image, *shown_frame,
                               *shown, *recording->colourStream(), perception::RayTable(intrinsics));
       colour_drawn = true;
     }
   }
   std::cout << valid << " of " << n << " frames valid; median " << median(total) << " ms per frame; wrote "
-            << out
+            << o.out
             << "/{trajectory.json,summary.json,depth_overlay.png,neck_cloud.png,trajectories_over_time.png"
             << (colour_drawn ? ",colour_overlay.png" : "") << "}\n";
   return 0;
 }
 
-int evaluate(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"truth"});
-  if (args.positional.size() != 1) throw UsageError("evaluate takes one output DIR");
-  const auto dir = fs::path(args.positional[0]);
-  const auto est = perception::readTrajectoryJson((dir / "trajectory.json").string());
-  const auto truth = sim::GroundTruth::fromFile(args.need("truth"));
-  const auto report = sim::evaluateTrajectories(est, truth);
-  std::cout << report.toText();
-  writeText(dir / "evaluation.json", report.toJson());
-  return 0;
+Command processCommand(CLI::App& root) {
+  auto* app = root.add_subcommand("process", "Scan frames and probe trajectories from a recording");
+  app->footer(
+      "Writes DIR/{trajectory.json,summary.json,depth_overlay.png,neck_cloud.png,trajectories_over_time.png} "
+      "and colour_overlay.png when the recording has colour.\nRECORDING: a k4arecorder .mkv (--bodies: its "
+      "body-tracking JSON, matched by timestamp) or a recording directory (docs/formats.md).");
+  auto o = std::make_shared<ProcessOptions>();
+  app->add_option("RECORDING", o->recording, "a recording directory or a k4arecorder .mkv")
+      ->required()
+      ->check(CLI::ExistingPath);
+  app->add_option("--out", o->out, "the output directory")->required()->type_name("DIR");
+  app->add_option("--bodies", o->bodies, "the .mkv's body-tracking JSON")
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE");
+  o->config.addTo(*app);
+  app->add_option("--show-frame", o->show_frame,
+                  "the frame pictures (a) and (b) show (default: the first valid)");
+  app->add_flag("--causal", o->causal,
+                "each frame as a live system saw it (default: smoothed over the recording)");
+  return {app, [o] { return process(*o); }};
 }
 
-// The two kinds of scenario, listed from their own tables: names only, or with what each does.
-void printScenarios(std::ostream& out, bool described) {
+Command evaluateCommand(CLI::App& root) {
+  auto* app =
+      root.add_subcommand("evaluate", "Compare process's trajectories with a synthetic recording's truth");
+  app->footer("Prints the figures. Writes DIR/evaluation.json.");
+  auto dir = std::make_shared<std::string>(), truth = std::make_shared<std::string>();
+  app->add_option("DIR", *dir, "an output directory of process")->required()->check(CLI::ExistingDirectory);
+  app->add_option("--truth", *truth, "the recording's ground_truth.json")
+      ->required()
+      ->check(CLI::ExistingFile);
+  return {app, [=] {
+            const auto est = perception::readTrajectoryJson((fs::path(*dir) / "trajectory.json").string());
+            const auto report = sim::evaluateTrajectories(est, sim::GroundTruth::fromFile(*truth));
+            std::cout << report.toText();
+            writeText(fs::path(*dir) / "evaluation.json", report.toJson());
+            return 0;
+          }};
+}
+
+// Its own executable: it interposes malloc to count allocations, which no other command should run on. Its
+// options, --help among them, are sonopath-bench's.
+Command benchCommand(CLI::App& root) {
+  auto* app =
+      root.add_subcommand("bench", "Time the 1 kHz controller or perception (`sonopath bench --help`)");
+  app->set_help_flag();
+  app->prefix_command();
+  return {app, [app] {
+            apps::execSibling("sonopath-bench", app->remaining());
+            return 1;
+          }};
+}
+
+// The two kinds of scenario, each listed from its own table with what it does.
+std::string scenarioList() {
+  std::ostringstream out;
   const auto list = [&](const char* title, const std::vector<std::string>& names, const auto& describe) {
-    out << title << (described ? "\n" : " ");
-    for (const auto& name : names)
-      if (described)
-        out << "  " << name << ": " << describe(name) << '\n';
-      else
-        out << name << ' ';
-    if (!described) out << '\n';
+    out << title << '\n';
+    for (const auto& name : names) out << "  " << name << ": " << describe(name) << '\n';
   };
   list("recording scenarios (synth):", sim::recordingScenarioNames(),
        [](const std::string& n) { return sim::recordingScenarioByName(n).description; });
   list("closed-loop scenarios (simulate, live --source sim):", sim::closedLoopScenarioNames(),
        [](const std::string& n) { return sim::closedLoopScenarioByName(n).description; });
-}
-
-void printUsage(std::ostream& out) {
-  out << kUsage;
-  printScenarios(out, false);
-}
-
-int run(int argc, char** argv) {
-  const std::string cmd = argc > 1 ? argv[1] : "";
-  if (cmd == "synth") return synth(argc, argv);
-  if (cmd == "process") return process(argc, argv);
-  if (cmd == "export") return apps::exportCommand(argc, argv);
-  if (cmd == "evaluate") return evaluate(argc, argv);
-  if (cmd == "model") return apps::modelCommand(argc, argv);
-  if (cmd == "config") return apps::configCommand(argc, argv);
-  // Its own executable: it interposes malloc to count allocations, which no other command should run on.
-  if (cmd == "bench") apps::execSibling("sonopath-bench", argc, argv, 2);
-  if (cmd == "simulate") return apps::simulateCommand(argc, argv);
-  if (cmd == "campaign") return apps::campaignCommand(argc, argv);
-  if (cmd == "live") return apps::liveCommand(argc, argv);
-  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::cout << kUsage;
-    printScenarios(std::cout, true);
-    return 0;
-  }
-  throw UsageError(cmd.empty() ? "no command" : "unknown command '" + cmd + "'");
+  return out.str();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return apps::guarded([&] { return run(argc, argv); }, printUsage);
+  CLI::App app("Ultrasound scanning robot: perception, navigation and control (README.md)", "sonopath");
+  app.set_version_flag("--version", SONOPATH_VERSION);
+  app.require_subcommand(1);
+  app.footer(scenarioList());
+  const std::vector<Command> commands = {synthCommand(app),          processCommand(app),
+                                         apps::exportCommand(app),   evaluateCommand(app),
+                                         apps::modelCommand(app),    apps::configCommand(app),
+                                         benchCommand(app),          apps::simulateCommand(app),
+                                         apps::campaignCommand(app), apps::liveCommand(app)};
+  return apps::runCommandLine(app, commands, argc, argv);
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -49,16 +50,17 @@ void print(std::ostream& out, const std::string& title, const Eigen::MatrixBase<
     out << m.format(format) << "\n\n";
 }
 
-}  // namespace
+struct ModelOptions {
+  std::string q, dq;
+  ConfigOptions config;
+  bool json = false;
+};
 
-int modelCommand(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"q", "dq", "config", "set"}, {"json"});
-  if (!args.positional.empty()) throw UsageError("model takes no positional arguments");
-  const auto tree = loadConfig(args);
+int printModel(const ModelOptions& o) {
+  const auto tree = o.config.load();
   const auto model = control::RobotModel::fromConfig(tree, dataDir());
-  const core::JointVector q = jointVector(args.need("q"), "--q");
-  const core::JointVector dq =
-      args.has("dq") ? jointVector(args.need("dq"), "--dq") : core::JointVector::Zero();
+  const core::JointVector q = jointVector(o.q, "--q");
+  const core::JointVector dq = o.dq.empty() ? core::JointVector::Zero() : jointVector(o.dq, "--dq");
 
   control::RobotModelData data(model);
   control::RobotTerms terms;
@@ -73,7 +75,7 @@ int modelCommand(int argc, char** argv) {
                 << ", " << l.q_max[j] << "]\n";
     }
 
-  if (args.has("json")) {
+  if (o.json) {
     const nlohmann::json j = {{"q_rad", rows(q)},
                               {"dq_rad_per_s", rows(dq)},
                               {"flange", pose(flange)},
@@ -100,6 +102,19 @@ int modelCommand(int argc, char** argv) {
   print(std::cout, "g(q) [N·m]", terms.gravity);
   std::cout << "moving mass (links 1–7 and the tool) [kg]: " << model.movingMass() << '\n';
   return 0;
+}
+
+}  // namespace
+
+Command modelCommand(CLI::App& root) {
+  auto* app = root.add_subcommand("model", "The robot model at one state: poses, J, J̇q̇, M, C q̇, g");
+  app->footer("Prints to standard output (--json: as JSON); writes no file.");
+  auto o = std::make_shared<ModelOptions>();
+  app->add_option("--q", o->q, "the joint angles q1,...,q7 (rad)")->required();
+  app->add_option("--dq", o->dq, "the joint velocities dq1,...,dq7 (rad/s; default: 0)");
+  o->config.addTo(*app);
+  app->add_flag("--json", o->json, "print JSON");
+  return {app, [o] { return printModel(*o); }};
 }
 
 }  // namespace sonopath::apps

@@ -1,8 +1,10 @@
 #pragma once
 // `sonopath model`: the robot model at one state, for checking a robot description.
 
+#include "cli.hpp"
+
 namespace sonopath::apps {
 
-int modelCommand(int argc, char** argv);
+Command modelCommand(CLI::App& root);
 
 }  // namespace sonopath::apps

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli.hpp"
 #include "progress_bar.hpp"
@@ -17,41 +19,48 @@ namespace fs = std::filesystem;
 
 namespace sonopath::apps {
 
-sim::ClosedLoopOptions closedLoopOptions(const Args& args) {
+void LoopOptions::addTo(CLI::App& app) {
+  config.addTo(app);
+  app.add_option("--calibration", calibration, "the virtual Kinect's calibration (default: the bundled one)")
+      ->check(CLI::ExistingFile);
+}
+
+sim::ClosedLoopOptions LoopOptions::closedLoop() const {
   sim::ClosedLoopOptions o;
   o.data_dir = dataDir();
-  o.config = loadConfig(args);
+  o.config = config.load();
   o.world = sim::ScanWorldParams::fromConfig(o.config);
-  o.calibration_path = args.get("calibration")
-                           .value_or(o.data_dir + "/calibration/azure-kinect-calibration-001514394512.json");
+  o.calibration_path = calibration.empty() ? defaultCalibration() : calibration;
   return o;
 }
 
-int simulateCommand(int argc, char** argv) {
-  const Args args(
-      argc, argv, 2,
-      {"scenario", "episode-seed", "out", "seed", "duration", "snapshots", "config", "set", "calibration"});
-  if (!args.positional.empty()) throw UsageError("simulate takes no positional arguments");
-  if (args.has("scenario") == args.has("episode-seed"))
-    throw UsageError("simulate takes one of --scenario NAME or --episode-seed S");
-  if (args.has("episode-seed") && args.has("seed"))
-    throw UsageError("--seed: an episode's seed is its --episode-seed");
-  const std::string out = args.need("out");
-  checkOutputDirectory(out);
-  sim::ClosedLoopOptions o = closedLoopOptions(args);
-  if (auto d = args.get("duration")) o.duration_s = toDuration(*d, "--duration");
-  if (auto e = args.get("episode-seed")) {
+namespace {
+
+struct SimulateOptions {
+  std::string scenario, out, snapshots;
+  std::optional<std::uint64_t> episode_seed, seed;
+  std::optional<double> duration_s;
+  LoopOptions loop;
+};
+
+int simulate(const SimulateOptions& s) {
+  if (s.episode_seed && s.seed) throw UsageError("--seed: an episode's seed is its --episode-seed");
+  checkOutputDirectory(s.out);
+  sim::ClosedLoopOptions o = s.loop.closedLoop();
+  if (s.duration_s) o.duration_s = *s.duration_s;
+  if (s.episode_seed) {
     const double duration_s = o.duration_s > 0.0 ? o.duration_s : sim::kEpisodeDuration_s;
-    o = sim::episodeOptions(o, sim::drawEpisode(toSeed(*e, "--episode-seed")), duration_s);
+    o = sim::episodeOptions(o, sim::drawEpisode(*s.episode_seed), duration_s);
   } else {
-    o.scenario = sim::closedLoopScenarioByName(args.need("scenario"));
+    o.scenario = sim::closedLoopScenarioByName(s.scenario);
   }
-  if (auto s = args.get("seed")) o.seed = toSeed(*s, "--seed");
+  if (s.seed) o.seed = *s.seed;
   const std::vector<double> snapshots_s =
-      args.has("snapshots") ? toTimes(*args.get("snapshots"), "--snapshots") : o.scenario.snapshot_times_s;
+      s.snapshots.empty() ? o.scenario.snapshot_times_s : toTimes(s.snapshots, "--snapshots");
   for (double t : snapshots_s)
     if (t < (o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s)) o.snapshot_times_s.push_back(t);
   const auto control = control::ControllerParams::fromConfig(o.config);
+  const std::string& out = s.out;
 
   sim::ClosedLoopRun run;
   {
@@ -78,6 +87,33 @@ int simulateCommand(int argc, char** argv) {
             << "/{log.csv,frames.csv,summary.json,timeline.png"
             << (run.snapshots.empty() ? "" : ",snapshots.png") << "}\n";
   return 0;
+}
+
+}  // namespace
+
+Command simulateCommand(CLI::App& root) {
+  auto* app = root.add_subcommand("simulate",
+                                  "The closed loop in MuJoCo: a scenario, or one campaign episode replayed");
+  app->footer(
+      "Writes DIR/{log.csv,frames.csv,summary.json,timeline.png} and snapshots.png when it takes any.");
+  auto o = std::make_shared<SimulateOptions>();
+  auto* scenario = app->add_option("--scenario", o->scenario, "the scenario (listed by `sonopath --help`)")
+                       ->check(CLI::IsMember(sim::closedLoopScenarioNames()));
+  auto* episode = app->add_option("--episode-seed", o->episode_seed, "replay this campaign episode")
+                      ->check(CLI::NonNegativeNumber);
+  scenario->excludes(episode);
+  app->add_option("--out", o->out, "the output directory")->required()->type_name("DIR");
+  app->add_option("--seed", o->seed, "the sensors' and the patient's seed (default: the scenario's)")
+      ->check(CLI::NonNegativeNumber);
+  addDurationOption(*app, o->duration_s, "seconds to simulate (default: the scenario's)");
+  app->add_option("--snapshots", o->snapshots,
+                  "scene pictures at these times T[,T...] (default: the scenario's)");
+  o->loop.addTo(*app);
+  return {app, [o, scenario, episode] {
+            if (!*scenario && !*episode)
+              throw UsageError("simulate takes one of --scenario NAME or --episode-seed S");
+            return simulate(*o);
+          }};
 }
 
 }  // namespace sonopath::apps

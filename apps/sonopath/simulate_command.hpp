@@ -1,7 +1,6 @@
 #pragma once
-// `sonopath simulate (--scenario NAME | --episode-seed S) --out DIR [--seed S] [--duration S]`: the closed
-// loop in MuJoCo (sim/closed_loop.hpp); writes log.csv, frames.csv, summary.json, timeline.png and
-// snapshots.png.
+// `sonopath simulate (--scenario NAME | --episode-seed S) --out DIR [...]`: the closed loop in MuJoCo
+// (sim/closed_loop.hpp); writes log.csv, frames.csv, summary.json, timeline.png and snapshots.png.
 // --episode-seed replays one fault-campaign episode exactly (campaign_command.hpp).
 
 #include "cli.hpp"
@@ -9,10 +8,16 @@
 
 namespace sonopath::apps {
 
-int simulateCommand(int argc, char** argv);
+Command simulateCommand(CLI::App& root);
 
-// What simulate and campaign share: the config (--config, --set), the world from it, the data directory and
-// the virtual Kinect's calibration (--calibration).
-sim::ClosedLoopOptions closedLoopOptions(const Args& args);
+// What simulate and campaign share: the config (--config, --set) and the virtual Kinect's calibration
+// (--calibration); from them, the closed loop's options with the world and the data directory.
+struct LoopOptions {
+  ConfigOptions config;
+  std::string calibration;  // empty: the bundled one
+
+  void addTo(CLI::App& app);
+  sim::ClosedLoopOptions closedLoop() const;
+};
 
 }  // namespace sonopath::apps

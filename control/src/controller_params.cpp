@@ -2,59 +2,92 @@
 
 #include <string>
 
+#include "sonopath/core/config_schema.hpp"
+
 namespace sonopath::control {
 
 namespace {
 
-using Vector6d = ControllerParams::Vector6d;
+using P = ControllerParams;
+using R = core::ConfigRange;
 
-// [translational, rotational] pair → the diagonal 6-vector.
-Vector6d pair(const core::ConfigTree& t, const std::string& key, const Vector6d& fallback) {
-  const auto v = t.getDoubles(key);
-  if (!v) return fallback;
-  if (v->size() != 2 || !((*v)[0] > 0.0) || !((*v)[1] > 0.0))
-    throw ConfigError(t.sourceOf(key) + ": " + key + " must be [translational, rotational], both positive");
-  Vector6d out;
-  out << (*v)[0], (*v)[0], (*v)[0], (*v)[1], (*v)[1], (*v)[1];
-  return out;
+const core::ConfigSection<P>& section() {
+  static const auto s =
+      core::ConfigSection<P>()
+          .heading("control",
+                   "The impedance controller (docs/control.md). Pairs: [translational, rotational].")
+          .pair("control.desired_inertia", &P::desired_inertia, R::positive(), "M_d: kg, kg·m²")
+          .pair("control.max_stiffness", &P::max_stiffness, R::positive(), "K_g: N/m, N·m/rad")
+          .number("control.max_nullspace_stiffness_per_s2", &P::max_nullspace_stiffness_per_s2, R::positive(),
+                  "K_gn")
+          .pair("control.damping_floor", &P::damping_floor, R::positive(),
+                "C_d never below this: the released arm stops")
+          .number("control.nullspace_damping_floor_per_s", &P::nullspace_damping_floor_per_s, R::positive(),
+                  "K_vn never below this")
+          .number("control.joint_limit_buffer_rad", &P::joint_limit_buffer_rad, R::nonNegative(),
+                  "a joint this close to a limit is pushed back")
+          .number("control.joint_limit_stiffness_per_s2", &P::joint_limit_stiffness_per_s2, R::nonNegative(),
+                  "… through the null space, in every mode")
+          .number("control.singular_value_threshold", &P::singular_value_threshold, R::positive(),
+                  "σ_min(J) below this: damped J⁺")
+          .number("control.max_pseudo_inverse_damping", &P::max_pseudo_inverse_damping, R::positive(),
+                  "λ at σ_min = 0")
+          .heading("control.safety", "emergency stop (docs/control.md)")
+          .number(
+              "control.safety.max_force_N", [](P& p) -> double& { return p.safety.max_force_N; },
+              R::positive(), "contact force above: stop (docs/sources.md)")
+          .number(
+              "control.safety.max_torque_Nm", [](P& p) -> double& { return p.safety.max_torque_Nm; },
+              R::positive(), "")
+          .number(
+              "control.safety.max_torque_rate_Nm_per_s",
+              [](P& p) -> double& { return p.safety.max_torque_rate_Nm_per_s; }, R::positive(),
+              "Panda (docs/sources.md)")
+          .number(
+              "control.safety.joint_position_margin_rad",
+              [](P& p) -> double& { return p.safety.joint_position_margin_rad; }, R::positive(), "")
+          .number(
+              "control.safety.joint_velocity_fraction",
+              [](P& p) -> double& { return p.safety.joint_velocity_fraction; }, R{0.0, 1.0, true, false},
+              "of dq_max")
+          .number(
+              "control.safety.stop_damping_Nms_per_rad",
+              [](P& p) -> double& { return p.safety.stop_damping_Nms_per_rad; }, R::positive(), "")
+          .integer(
+              "control.safety.wrench_hold_cycles", [](P& p) -> int& { return p.safety.wrench_hold_cycles; },
+              R::closed(0, 50), "a NaN F/T sample or a spike: the last good one this long")
+          .number(
+              "control.safety.wrench_spike_step_N",
+              [](P& p) -> double& { return p.safety.wrench_spike_step_N; }, R::positive(),
+              "over the limit and this far from the last good sample: a spike")
+          .number(
+              "control.safety.wrench_spike_step_Nm",
+              [](P& p) -> double& { return p.safety.wrench_spike_step_Nm; }, R::positive(), "")
+          .heading("control.energy_tank", "passivity for K_d(t), K_dn(t) and the moving reference")
+          .flag(
+              "control.energy_tank.enabled", [](P& p) -> bool& { return p.energy_tank.enabled; },
+              "false: the ledger is kept and its deficit reported, nothing limited")
+          .number(
+              "control.energy_tank.initial_J", [](P& p) -> double& { return p.energy_tank.initial_J; },
+              R::positive(), "")
+          .number(
+              "control.energy_tank.max_J", [](P& p) -> double& { return p.energy_tank.max_J; }, R::positive(),
+              "refills stop here")
+          .number(
+              "control.energy_tank.min_J", [](P& p) -> double& { return p.energy_tank.min_J; }, R::positive(),
+              "never spent below this");
+  return s;
 }
 
 }  // namespace
 
+core::ConfigSchema ControllerParams::configSchema() {
+  return section().schema();
+}
+
 ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
-  ControllerParams p;
-  p.desired_inertia = pair(t, "control.desired_inertia", p.desired_inertia);
-  p.max_stiffness = pair(t, "control.max_stiffness", p.max_stiffness);
-  p.damping_floor = pair(t, "control.damping_floor", p.damping_floor);
-  p.max_nullspace_stiffness_per_s2 =
-      t.getPositive("control.max_nullspace_stiffness_per_s2", p.max_nullspace_stiffness_per_s2);
-  p.nullspace_damping_floor_per_s =
-      t.getPositive("control.nullspace_damping_floor_per_s", p.nullspace_damping_floor_per_s);
-  p.joint_limit_buffer_rad = t.getNonNegative("control.joint_limit_buffer_rad", p.joint_limit_buffer_rad);
-  p.joint_limit_stiffness_per_s2 =
-      t.getNonNegative("control.joint_limit_stiffness_per_s2", p.joint_limit_stiffness_per_s2);
-  p.singular_value_threshold = t.getPositive("control.singular_value_threshold", p.singular_value_threshold);
-  p.max_pseudo_inverse_damping =
-      t.getPositive("control.max_pseudo_inverse_damping", p.max_pseudo_inverse_damping);
-  SafetyLimits& s = p.safety;
-  s.max_force_N = t.getPositive("control.safety.max_force_N", s.max_force_N);
-  s.max_torque_Nm = t.getPositive("control.safety.max_torque_Nm", s.max_torque_Nm);
-  s.max_torque_rate_Nm_per_s =
-      t.getPositive("control.safety.max_torque_rate_Nm_per_s", s.max_torque_rate_Nm_per_s);
-  s.joint_position_margin_rad =
-      t.getPositive("control.safety.joint_position_margin_rad", s.joint_position_margin_rad);
-  s.joint_velocity_fraction =
-      t.getPositive("control.safety.joint_velocity_fraction", s.joint_velocity_fraction);
-  s.stop_damping_Nms_per_rad =
-      t.getPositive("control.safety.stop_damping_Nms_per_rad", s.stop_damping_Nms_per_rad);
-  s.wrench_hold_cycles = t.getInt("control.safety.wrench_hold_cycles", s.wrench_hold_cycles);
-  s.wrench_spike_step_N = t.getPositive("control.safety.wrench_spike_step_N", s.wrench_spike_step_N);
-  s.wrench_spike_step_Nm = t.getPositive("control.safety.wrench_spike_step_Nm", s.wrench_spike_step_Nm);
-  EnergyTankParams& e = p.energy_tank;
-  e.enabled = t.getBool("control.energy_tank.enabled", e.enabled);
-  e.initial_J = t.getPositive("control.energy_tank.initial_J", e.initial_J);
-  e.max_J = t.getPositive("control.energy_tank.max_J", e.max_J);
-  e.min_J = t.getPositive("control.energy_tank.min_J", e.min_J);
+  const ControllerParams p = section().read(t);
+  const EnergyTankParams& e = p.energy_tank;
   if (!(e.min_J < e.initial_J && e.initial_J <= e.max_J))
     throw ConfigError(t.sourceOfAny({"control.energy_tank.min_J", "control.energy_tank.initial_J",
                                      "control.energy_tank.max_J"}) +
@@ -62,13 +95,6 @@ ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
                       "control.energy_tank.max_J is needed, not " +
                       std::to_string(e.min_J) + ", " + std::to_string(e.initial_J) + ", " +
                       std::to_string(e.max_J));
-  if (s.wrench_hold_cycles < 0 || s.wrench_hold_cycles > 50)
-    throw ConfigError(t.sourceOf("control.safety.wrench_hold_cycles") +
-                      ": control.safety.wrench_hold_cycles must be in [0, 50], not " +
-                      std::to_string(s.wrench_hold_cycles));
-  if (s.joint_velocity_fraction > 1.0)
-    throw ConfigError(t.sourceOf("control.safety.joint_velocity_fraction") +
-                      ": control.safety.joint_velocity_fraction must not exceed 1");
   return p;
 }
 

@@ -19,21 +19,6 @@ Eigen::Isometry3d toEigen(const urdf::Pose& p) {
 
 }  // namespace
 
-ToolParams ToolParams::fromConfig(const core::ConfigTree& t) {
-  ToolParams p;
-  p.mass_kg = t.getDouble("robot.tool.mass_kg", p.mass_kg);
-  if (!(p.mass_kg >= 0.0))
-    throw ConfigError(t.sourceOf("robot.tool.mass_kg") + ": robot.tool.mass_kg must not be negative");
-  p.com_m = t.getVector3("robot.tool.com_m", p.com_m);
-  p.inertia_kgm2 = t.getVector3("robot.tool.inertia_kgm2", p.inertia_kgm2);
-  p.tcp_m = t.getVector3("robot.tool.tcp_m", p.tcp_m);
-  const Eigen::Vector3d& i = p.inertia_kgm2;
-  if (i.minCoeff() < 0.0 || i.x() + i.y() < i.z() || i.y() + i.z() < i.x() || i.z() + i.x() < i.y())
-    throw ConfigError(t.sourceOf("robot.tool.inertia_kgm2") +
-                      ": robot.tool.inertia_kgm2 must be principal moments obeying the triangle inequality");
-  return p;
-}
-
 RobotDescription RobotDescription::fromUrdf(const std::string& path, const ToolParams& tool,
                                             const std::string& base_link, const std::string& flange_link) {
   if (!std::filesystem::exists(path)) throw ModelError(path + ": no such robot description");

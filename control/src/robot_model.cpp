@@ -1,5 +1,7 @@
 #include "sonopath/control/robot_model.hpp"
 
+#include "sonopath/control/robot_config.hpp"
+
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -85,10 +87,9 @@ RobotModel RobotModel::fromDescription(const RobotDescription& d) {
 }
 
 RobotModel RobotModel::fromConfig(const core::ConfigTree& t, const std::string& data_dir) {
-  const std::string urdf = t.getString("robot.urdf", "robots/panda.urdf");
-  const std::string path = urdf.empty() || urdf[0] == '/' ? urdf : data_dir + "/" + urdf;
-  return fromUrdf(path, ToolParams::fromConfig(t), t.getString("robot.base_link", "panda_link0"),
-                  t.getString("robot.flange_link", "panda_link8"));
+  const RobotConfig c = RobotConfig::fromConfig(t);
+  const std::string path = c.urdf.empty() || c.urdf[0] == '/' ? c.urdf : data_dir + "/" + c.urdf;
+  return fromUrdf(path, c.tool, c.base_link, c.flange_link);
 }
 
 Eigen::Isometry3d RobotModel::flangePose(const core::JointVector& q) const {

@@ -2,73 +2,122 @@
 
 #include <cmath>
 
+#include "sonopath/core/config_schema.hpp"
+
 namespace sonopath::perception {
 
-PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
-  PerceptionConfig c;
-  const std::string p = "perception.";
-  if (const auto region = t.getDoubles(p + "scan_region_m")) {
-    if (region->size() != 3)
-      throw ConfigError(t.sourceOf("perception.scan_region_m") +
-                        ": perception.scan_region_m must hold 3 numbers");
-    c.scan_region_m = Eigen::Vector3d((*region)[0], (*region)[1], (*region)[2]);
-  }
-  const std::string method = t.getString(p + "method", "reference");
-  if (method == "fast")
-    c.method = PerceptionMethod::Fast;
-  else if (method != "reference")
-    throw ConfigError(t.sourceOf("perception.method") + ": perception.method is '" + method +
-                      "'; it must be 'reference' or 'fast'");
-  c.artery_angle_rad = t.getDouble(p + "artery_angle_rad", c.artery_angle_rad);
-  const std::string f = p + "scan_frame.";
-  c.joint_noise_m = t.getPositive(f + "joint_noise_m", c.joint_noise_m);
-  c.origin_accel_mps2 = t.getPositive(f + "origin_accel_mps2", c.origin_accel_mps2);
-  c.origin_axial_accel_mps2 = t.getPositive(f + "origin_axial_accel_mps2", c.origin_axial_accel_mps2);
-  c.axis_accel_radps2 = t.getPositive(f + "axis_accel_radps2", c.axis_accel_radps2);
-  c.face_accel_radps2 = t.getPositive(f + "face_accel_radps2", c.face_accel_radps2);
-  c.filter_reset_s = t.getPositive(f + "reset_s", c.filter_reset_s);
-  c.max_origin_sigma_m = t.getPositive(f + "max_origin_sigma_m", c.max_origin_sigma_m);
-  c.max_azimuth_sigma_rad = t.getPositive(f + "max_azimuth_sigma_rad", c.max_azimuth_sigma_rad);
-  const std::string cyl = p + "cylinder.";
-  c.cylinder_x_min_m = t.getDouble(cyl + "x_min_m", c.cylinder_x_min_m);
-  c.cylinder_x_max_m = t.getDouble(cyl + "x_max_m", c.cylinder_x_max_m);
-  c.cylinder_min_points = t.getInt(cyl + "min_points", c.cylinder_min_points);
-  c.cylinder_radius_min_m = t.getPositive(cyl + "radius_min_m", c.cylinder_radius_min_m);
-  c.cylinder_radius_max_m = t.getPositive(cyl + "radius_max_m", c.cylinder_radius_max_m);
-  c.cylinder_max_tilt_rad = t.getPositive(cyl + "max_tilt_rad", c.cylinder_max_tilt_rad);
-  c.cylinder_max_rms_m = t.getPositive(cyl + "max_rms_m", c.cylinder_max_rms_m);
-  c.cylinder_ellipticity_sigma = t.getPositive(cyl + "ellipticity_sigma", c.cylinder_ellipticity_sigma);
-  c.cylinder_point_floor_m = t.getPositive(cyl + "point_floor_m", c.cylinder_point_floor_m);
-  c.cylinder_axis_floor_rad = t.getPositive(cyl + "axis_floor_rad", c.cylinder_axis_floor_rad);
-  c.cylinder_depth_offset_sigma_m =
-      t.getPositive(cyl + "depth_offset_sigma_m", c.cylinder_depth_offset_sigma_m);
-  c.cylinder_depth_offset_walk_m_per_sqrt_s =
-      t.getPositive(cyl + "depth_offset_walk_m_per_sqrt_s", c.cylinder_depth_offset_walk_m_per_sqrt_s);
-  c.cylinder_depth_floor_m = t.getPositive(cyl + "depth_floor_m", c.cylinder_depth_floor_m);
-  c.segment_shape_time_constant_s =
-      t.getNonNegative(p + "rigid_segments.shape_time_constant_s", c.segment_shape_time_constant_s);
-  c.torso_rotation_time_constant_s =
-      t.getNonNegative(p + "rigid_segments.torso_rotation_time_constant_s", c.torso_rotation_time_constant_s);
-  c.anchor_time_constant_s = t.getNonNegative(p + "frame_anchor.time_constant_s", c.anchor_time_constant_s);
-  c.crop_radius_m = t.getPositive(p + "crop.radius_m", c.crop_radius_m);
-  c.crop_x_min_m = t.getDouble(p + "crop.x_min_m", c.crop_x_min_m);
-  c.crop_x_max_m = t.getDouble(p + "crop.x_max_m", c.crop_x_max_m);
-  c.hand_exclusion_m = t.getDouble(p + "crop.hand_exclusion_m", c.hand_exclusion_m);
-  c.mls_radius_m = t.getPositive(p + "mls.search_radius_m", c.mls_radius_m);
-  c.mls_order = t.getInt(p + "mls.polynomial_order", c.mls_order);
-  c.traj_x_start_m = t.getDouble(p + "trajectory.x_start_m", c.traj_x_start_m);
-  c.traj_x_end_m = t.getDouble(p + "trajectory.x_end_m", c.traj_x_end_m);
-  c.traj_points = t.getInt(p + "trajectory.points", c.traj_points);
-  c.depth_under_skin_m = t.getDouble(p + "trajectory.depth_under_skin_m", c.depth_under_skin_m);
-  c.normal_neighbours = t.getInt(p + "trajectory.normal_neighbours", c.normal_neighbours);
-  c.fast_window_x_m = t.getPositive(p + "fast.window_x_m", c.fast_window_x_m);
-  c.fast_window_s_m = t.getPositive(p + "fast.window_s_m", c.fast_window_s_m);
-  c.fast_max_gap_m = t.getPositive(p + "fast.max_gap_m", c.fast_max_gap_m);
-  c.fast_min_points = t.getInt(p + "fast.min_points", c.fast_min_points);
-  c.min_neck_points = t.getInt(p + "validity.min_neck_points", c.min_neck_points);
-  c.max_surface_gap_m = t.getPositive(p + "validity.max_surface_gap_m", c.max_surface_gap_m);
-  c.max_fit_rms_m = t.getPositive(p + "validity.max_fit_rms_m", c.max_fit_rms_m);
+namespace {
 
+using C = PerceptionConfig;
+using R = core::ConfigRange;
+
+const core::ConfigSection<C>& section() {
+  static const auto s =
+      core::ConfigSection<C>()
+          .heading("perception",
+                   "Neck, scan frame and trajectory from skeleton and depth (docs/conventions.md).")
+          .choice<PerceptionMethod>(
+              "perception.method", &C::method,
+              {{"reference", PerceptionMethod::Reference}, {"fast", PerceptionMethod::Fast}},
+              "reference: PCL MLS + CGAL slice; fast: scan_line_fit; ~: process reference, "
+              "simulate fast",
+              true)
+          .optionalVector3("perception.scan_region_m", &C::scan_region_m,
+                           "camera frame: the patient is the body whose NECK is nearest; ~: the optical axis")
+          .number("perception.artery_angle_rad", &C::artery_angle_rad, R::open(-M_PI, M_PI), "α_artery = π/3")
+          .heading("perception.scan_frame", "the frame from skeleton and neck cylinder, with its uncertainty")
+          .number("perception.scan_frame.joint_noise_m", &C::joint_noise_m, R::positive(),
+                  "skeleton joint noise per axis (1σ)")
+          .number("perception.scan_frame.origin_accel_mps2", &C::origin_accel_mps2, R::positive(),
+                  "RMS acceleration of the origin across the neck's axis")
+          .number("perception.scan_frame.origin_axial_accel_mps2", &C::origin_axial_accel_mps2, R::positive(),
+                  "… along it")
+          .number("perception.scan_frame.axis_accel_radps2", &C::axis_accel_radps2, R::positive(),
+                  "… of the axis's (and the torso's) turn")
+          .number("perception.scan_frame.face_accel_radps2", &C::face_accel_radps2, R::positive(),
+                  "… of the face's turn (a head turns fast)")
+          .number("perception.scan_frame.reset_s", &C::filter_reset_s, R::positive(),
+                  "a gap this long restarts the estimate")
+          .number("perception.scan_frame.max_origin_sigma_m", &C::max_origin_sigma_m, R::positive(),
+                  "a frame is valid once its origin's σ (√trace) is within this")
+          .number("perception.scan_frame.max_azimuth_sigma_rad", &C::max_azimuth_sigma_rad, R::positive(),
+                  "… and the trajectory's azimuth σ within this (3°)")
+          .heading("perception.cylinder", "the neck segmented as a cylinder (docs/conventions.md)")
+          .number("perception.cylinder.x_min_m", &C::cylinder_x_min_m, R::any(),
+                  "fitted to the crop's points from this scan-frame x")
+          .number("perception.cylinder.x_max_m", &C::cylinder_x_max_m, R::any(), "… to this one")
+          .integer("perception.cylinder.min_points", &C::cylinder_min_points, R::atLeast(10),
+                   "fewer: no cylinder this frame")
+          .number("perception.cylinder.radius_min_m", &C::cylinder_radius_min_m, R::positive(),
+                  "a neck's plausible radii")
+          .number("perception.cylinder.radius_max_m", &C::cylinder_radius_max_m, R::positive(), "")
+          .number("perception.cylinder.max_tilt_rad", &C::cylinder_max_tilt_rad, R::positive(),
+                  "from the skeleton's axis")
+          .number("perception.cylinder.max_rms_m", &C::cylinder_max_rms_m, R::positive(),
+                  "a worse fit is not a neck")
+          .number("perception.cylinder.ellipticity_sigma", &C::cylinder_ellipticity_sigma, R::positive(),
+                  "prior σ of the cross-section's ellipticity")
+          .number("perception.cylinder.point_floor_m", &C::cylinder_point_floor_m, R::positive(),
+                  "added to the fit's σ: a neck is not exactly a cylinder")
+          .number("perception.cylinder.axis_floor_rad", &C::cylinder_axis_floor_rad, R::positive(), "")
+          .number("perception.cylinder.depth_offset_sigma_m", &C::cylinder_depth_offset_sigma_m,
+                  R::positive(), "the axis's short-arc depth bias: its prior σ,")
+          .number("perception.cylinder.depth_offset_walk_m_per_sqrt_s",
+                  &C::cylinder_depth_offset_walk_m_per_sqrt_s, R::positive(), "its random walk,")
+          .number("perception.cylinder.depth_floor_m", &C::cylinder_depth_floor_m, R::positive(),
+                  "a frame's scatter about it beyond the fit's covariance")
+          .heading("perception.rigid_segments",
+                   "upper torso and head fitted as rigid bodies (docs/conventions.md)")
+          .number("perception.rigid_segments.shape_time_constant_s", &C::segment_shape_time_constant_s,
+                  R::nonNegative(), "their shapes are learned over this time; 0: no fit")
+          .number("perception.rigid_segments.torso_rotation_time_constant_s",
+                  &C::torso_rotation_time_constant_s, R::nonNegative(),
+                  "the torso's fitted rotation smoothed")
+          .heading("perception.frame_anchor", "the skin on the scan line holds the origin along y")
+          .number("perception.frame_anchor.time_constant_s", &C::anchor_time_constant_s, R::nonNegative(),
+                  "the skeleton places the origin over this time; 0: skeleton only")
+          .heading("perception.crop", "cylinder about NECK→HEAD, scan-frame coordinates")
+          .number("perception.crop.radius_m", &C::crop_radius_m, R::positive(), "")
+          .number("perception.crop.x_min_m", &C::crop_x_min_m, R::any(), "")
+          .number("perception.crop.x_max_m", &C::crop_x_max_m, R::any(), "")
+          .number("perception.crop.hand_exclusion_m", &C::hand_exclusion_m, R::nonNegative(),
+                  "points this close to a hand joint are not neck")
+          .heading("perception.mls", "moving least squares (the reference path)")
+          .number("perception.mls.search_radius_m", &C::mls_radius_m, R::positive(), "")
+          .integer("perception.mls.polynomial_order", &C::mls_order, R::closed(0, 4), "")
+          .heading("perception.trajectory", "extent inside the a_p > a_pt band (docs/conventions.md)")
+          .number("perception.trajectory.x_start_m", &C::traj_x_start_m, R::any(), "")
+          .number("perception.trajectory.x_end_m", &C::traj_x_end_m, R::any(), "")
+          // Beyond 10 000, points are closer than the depth pixels that measure them (0.06 m / 10⁴ = 6 µm).
+          .integer("perception.trajectory.points", &C::traj_points, R::closed(2, 10000),
+                   "the paper's table task2_params, N")
+          .number("perception.trajectory.depth_under_skin_m", &C::depth_under_skin_m, R::any(), "")
+          .integer("perception.trajectory.normal_neighbours", &C::normal_neighbours, R::atLeast(3), "")
+          .heading("perception.fast", "the fast path's fit window (half-sizes) and limits")
+          .number("perception.fast.window_x_m", &C::fast_window_x_m, R::positive(), "along the neck")
+          .number("perception.fast.window_s_m", &C::fast_window_s_m, R::positive(),
+                  "around it (arc length): bridges the strip the probe hides")
+          .number("perception.fast.max_gap_m", &C::fast_max_gap_m, R::positive(),
+                  "nearest measured point to a trajectory point")
+          .integer("perception.fast.min_points", &C::fast_min_points, R::atLeast(6),
+                   "a quadratic has six terms")
+          .integer("perception.validity.min_neck_points", &C::min_neck_points, R::atLeast(10), "")
+          .number("perception.validity.max_surface_gap_m", &C::max_surface_gap_m, R::positive(),
+                  "a skin point farther from any measured point is occluded")
+          .number("perception.validity.max_fit_rms_m", &C::max_fit_rms_m, R::positive(),
+                  "MLS residual (fast path: the fit's weighted RMS)");
+  return s;
+}
+
+}  // namespace
+
+core::ConfigSchema PerceptionConfig::configSchema() {
+  return section().schema();
+}
+
+PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
+  const PerceptionConfig c = section().read(t);
+  const std::string p = "perception.";
   // A check on these keys (relative to "perception."): the error names the override that set one, else the
   // file.
   const auto bad = [&](std::vector<std::string> keys, const std::string& what) {
@@ -88,20 +137,6 @@ PerceptionConfig PerceptionConfig::fromConfig(const core::ConfigTree& t) {
   if (!(c.cylinder_radius_min_m < c.cylinder_radius_max_m))
     bad({"cylinder.radius_min_m", "cylinder.radius_max_m"},
         "cylinder.radius_min_m must be below cylinder.radius_max_m");
-  if (c.cylinder_min_points < 10) bad({"cylinder.min_points"}, "cylinder.min_points must be at least 10");
-  // Beyond 10 000 a path's points are closer than the depth pixels that measure them (0.06 m / 10⁴ = 6 µm).
-  if (c.traj_points < 2 || c.traj_points > 10000)
-    bad({"trajectory.points"},
-        "trajectory.points is " + std::to_string(c.traj_points) + "; it must be in [2, 10000]");
-  if (c.mls_order < 0 || c.mls_order > 4) bad({"mls.polynomial_order"}, "mls.polynomial_order must be 0..4");
-  if (c.normal_neighbours < 3)
-    bad({"trajectory.normal_neighbours"}, "trajectory.normal_neighbours must be at least 3");
-  if (c.fast_min_points < 6)
-    bad({"fast.min_points"}, "fast.min_points must be at least 6 (a quadratic has six terms)");
-  if (c.min_neck_points < 10)
-    bad({"validity.min_neck_points"}, "validity.min_neck_points must be at least 10");
-  if (!(std::abs(c.artery_angle_rad) < M_PI))
-    bad({"artery_angle_rad"}, "artery_angle_rad must be within (-pi, pi)");
   return c;
 }
 

@@ -26,6 +26,7 @@
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/perception/recording_processor.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/sim/system_config.hpp"
 
 namespace py = pybind11;
 using namespace sonopath;
@@ -48,20 +49,17 @@ Eigen::Matrix4d homogeneous(const Eigen::Isometry3d& t) {
   return t.matrix();
 }
 
-// The system config: default.yaml (or `config`), then each override as `--set key=value` would give it, every
-// key checked against default.yaml's.
+// The system config as the CLI loads it, each override as `--set key=value` would give it.
 core::ConfigTree loadConfig(const std::string& data_dir, const std::optional<std::string>& config,
                             const std::map<std::string, py::object>& overrides) {
-  const std::string defaults = data_dir + "/config/default.yaml";
-  auto tree = core::ConfigTree::fromFile(config.value_or(defaults));
+  std::vector<std::string> assignments;
   for (const auto& [key, value] : overrides) {
     // Python's spelling of a bool is not YAML's; everything else (numbers, strings, lists) reads as written.
     const std::string text = py::isinstance<py::bool_>(value) ? (value.cast<bool>() ? "true" : "false")
                                                               : py::str(value).cast<std::string>();
-    tree.applyOverride(key + "=" + text);
+    assignments.push_back(key + "=" + text);
   }
-  tree.checkKeysAgainst(core::ConfigTree::fromFile(defaults));
-  return tree;
+  return sim::loadSystemConfig(data_dir, config, assignments);
 }
 
 // One frame of a recording, its arrays copied out.

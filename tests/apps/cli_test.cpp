@@ -64,12 +64,83 @@ double scanningForceSpreadN(const fs::path& log_csv, double t0_s) {
 TEST(Cli, UsageErrorsExitWithTwo) {
   auto r = run("");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("usage"), std::string::npos);
+  EXPECT_NE(r.output.find("sonopath --help"), std::string::npos) << r.output;
   EXPECT_EQ(run("frobnicate").code, 2);
   EXPECT_EQ(run("process").code, 2);
   EXPECT_EQ(run("synth --scenario nope --out /tmp/x").code, 2);
-  EXPECT_EQ(run("process /tmp --out /tmp/y --bogus 1").code, 2);
+  const auto bogus = run("process /tmp --out /tmp/y --bogus 1");
+  EXPECT_EQ(bogus.code, 2);
+  EXPECT_NE(bogus.output.find("--bogus"), std::string::npos) << bogus.output;
+  EXPECT_NE(bogus.output.find("sonopath process --help"), std::string::npos) << bogus.output;
   EXPECT_EQ(run("--help").code, 0);
+  const auto version = run("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_NE(version.output.find(SONOPATH_VERSION), std::string::npos) << version.output;
+}
+
+namespace {
+
+// The subcommands `sonopath --help` lists, in order.
+std::vector<std::string> subcommands(const std::string& help) {
+  std::vector<std::string> out;
+  std::istringstream lines(help.substr(help.find("Subcommands:")));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line) && line.rfind("  ", 0) == 0) {
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    out.push_back(word);
+  }
+  return out;
+}
+
+}  // namespace
+
+// Each command has its own help: its options, with their defaults, and what it writes.
+TEST(Cli, EveryCommandHasItsOwnHelp) {
+  const auto commands = subcommands(run("--help").output);
+  ASSERT_GE(commands.size(), 10u);
+  for (const auto& command : commands) {
+    if (command == "bench") continue;  // sonopath-bench's own subcommands, below
+    const auto r = run(command + " --help");
+    EXPECT_EQ(r.code, 0) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find("sonopath " + command + " [OPTIONS]"), std::string::npos) << r.output;
+    EXPECT_TRUE(r.output.find("Writes ") != std::string::npos ||
+                r.output.find("writes no file") != std::string::npos)
+        << command << " does not say what it writes:\n"
+        << r.output;
+  }
+  const auto process = run("process --help");
+  for (const char* option : {"--set", "--bodies", "--config", "--out", "--causal", "RECORDING"})
+    EXPECT_NE(process.output.find(option), std::string::npos) << option << "\n" << process.output;
+  for (const char* subject : {"controller", "perception"}) {
+    const auto r = run(std::string("bench ") + subject + " --help");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("--json"), std::string::npos) << r.output;
+  }
+  EXPECT_NE(run("campaign --help").output.find("--jobs INT:INT in [1 - 256]=1"), std::string::npos)
+      << run("campaign --help").output;
+}
+
+// CLI11 checks numbers, files and choices, naming the option; a command's own checks do too. Exit 2.
+TEST(Cli, UsageErrorsNameTheOption) {
+  for (const auto& [args, named] : std::vector<std::pair<std::string, std::string>>{
+           {"simulate --scenario carotid_restless --out /tmp/x --duration 1e9", "--duration"},
+           {"simulate --scenario carotid_restless --out /tmp/x --seed -1", "--seed"},
+           {"simulate --scenario nope --out /tmp/x", "--scenario"},
+           {"process /no/such/recording --out /tmp/x", "RECORDING"},
+           {"process /tmp --out /tmp/x --config /no/such.yaml", "--config"},
+           {"process /tmp --out /tmp/x --show-frame two", "--show-frame"},
+           {"synth --scenario static --out /tmp/x --side middle", "--side"},
+           {"export /tmp --frame -3 --out /tmp/x.ply", "--frame"},
+           {"model --q 1,2,3", "--q"},
+           {"bench controller --steps 10", "--steps"},
+           {"live --source sim --out /tmp/x", "--scenario"}}) {
+    const auto r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << args << "\n" << r.output;
+  }
 }
 
 // The two kinds of scenario are listed apart, each from its own table (a name may be in both: head_turn).
@@ -87,37 +158,26 @@ TEST(Cli, HelpListsRecordingAndClosedLoopScenariosApart) {
   }
   for (const char* name : {"  carotid_restless: ", "  grab_release: ", "  head_turn: "})
     EXPECT_NE(r.output.find(name, loop), std::string::npos) << name;
-  // A usage error lists the names alone.
+  // A bad name is answered with the names of its own kind.
   const auto bad = run("synth --scenario nope --out /tmp/x");
-  EXPECT_NE(bad.output.find("closed-loop scenarios (simulate, live --source sim): carotid_restless"),
-            std::string::npos)
-      << bad.output;
+  EXPECT_NE(bad.output.find("look_away"), std::string::npos) << bad.output;
+  EXPECT_EQ(bad.output.find("carotid_restless"), std::string::npos) << bad.output;
 }
 
-// The README's command list and the tool's usage name the same commands: neither can gain one alone.
-TEST(Cli, ReadmeListsTheCommandsTheUsageHas) {
-  const auto commands = [](const std::string& text, const std::string& prefix) {
-    std::set<std::string> out;
-    std::istringstream lines(text);
-    for (std::string line; std::getline(lines, line);) {
-      const auto at = line.find(prefix);
-      if (at == std::string::npos || line.find_first_not_of(' ') != at) continue;
-      std::istringstream words(line.substr(at + prefix.size()));
-      std::string word;
-      if (words >> word && word.front() != '-') out.insert(word);
-    }
-    return out;
-  };
+// The README's command list and the tool's help name the same commands: neither can gain one alone.
+TEST(Cli, ReadmeListsTheCommandsTheHelpHas) {
   std::ifstream readme(std::string(sonopath::test::kDataDir) + "/../README.md");
   ASSERT_TRUE(readme) << "README.md";
-  std::ostringstream text;
-  text << readme.rdbuf();
-  const auto usage = run("--help");
-  ASSERT_EQ(usage.code, 0);
-  const auto listed = commands(text.str(), "sonopath ");
-  const auto used = commands(usage.output, "sonopath ");
-  EXPECT_EQ(listed, used);
-  EXPECT_TRUE(used.count("config") && used.count("simulate") && used.count("live")) << usage.output;
+  std::set<std::string> listed;
+  for (std::string line; std::getline(readme, line);) {
+    std::istringstream words(line);
+    std::string first, command;
+    if (words >> first >> command && first == "sonopath" && command.front() != '-') listed.insert(command);
+  }
+  const auto help = run("--help");
+  ASSERT_EQ(help.code, 0);
+  const auto commands = subcommands(help.output);
+  EXPECT_EQ(listed, std::set<std::string>(commands.begin(), commands.end())) << help.output;
 }
 
 // `config --dump`: every value with where it came from; a typo or an out-of-range value is exit 2 naming it.
@@ -136,7 +196,7 @@ TEST(Cli, ConfigDumpShowsEachValueAndItsSource) {
   EXPECT_NE(typo.output.find("did you mean 'perception.mls.search_radius_m'"), std::string::npos);
   const auto negative = run("config --dump --set perception.mls.search_radius_m=-0.5");
   EXPECT_EQ(negative.code, 2);
-  EXPECT_NE(negative.output.find("'perception.mls.search_radius_m' must be positive"), std::string::npos)
+  EXPECT_NE(negative.output.find("perception.mls.search_radius_m is -0.5; it must be > 0"), std::string::npos)
       << negative.output;
   const auto tool = run("config --dump --set robot.tool.mass_kg=nan");
   EXPECT_EQ(tool.code, 2) << tool.output;
@@ -213,7 +273,7 @@ TEST(Cli, BadConfigExitsWithTwo) {
   const auto huge = run("process " + (dir.path() / "rec").string() + " --out " +
                         (dir.path() / "out").string() + " --set perception.trajectory.points=100000000");
   EXPECT_EQ(huge.code, 2) << huge.output;
-  EXPECT_NE(huge.output.find("--set perception.trajectory.points=100000000: perception: trajectory.points is "
+  EXPECT_NE(huge.output.find("--set perception.trajectory.points=100000000: perception.trajectory.points is "
                              "100000000; it must be in [2, 10000]"),
             std::string::npos)
       << huge.output;  // the override named, not the file it overrides
@@ -469,7 +529,9 @@ TEST(Cli, SimulateShortScenarioIsSafe) {
     const auto r =
         run("simulate --scenario approach_only --duration " + std::string(d) + " --out " + bad.string());
     EXPECT_EQ(r.code, 2) << d << "\n" << r.output;
-    EXPECT_NE(r.output.find("--duration must be between 0.1 and 3600 s"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--duration: '" + std::string(d) + "' is not a number in [0.1, 3600]"),
+              std::string::npos)
+        << r.output;
     EXPECT_FALSE(fs::exists(bad)) << d;
   }
   EXPECT_EQ(run("simulate --scenario approach_only --out " + out.string() +

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "config_rejection.hpp"
+#include "sonopath/control/robot_config.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "test_paths.hpp"
 
@@ -27,9 +28,10 @@ TEST(ControllerParams, DefaultConfigIsTheDocumentedOne) {
   EXPECT_DOUBLE_EQ(p.energy_tank.initial_J, built_in.energy_tank.initial_J);
   EXPECT_DOUBLE_EQ(p.energy_tank.max_J, built_in.energy_tank.max_J);
   EXPECT_DOUBLE_EQ(p.energy_tank.min_J, built_in.energy_tank.min_J);
-  const auto tool = control::ToolParams::fromConfig(tree);
-  EXPECT_DOUBLE_EQ(tool.mass_kg, control::ToolParams{}.mass_kg);
-  EXPECT_EQ(tool.tcp_m, control::ToolParams{}.tcp_m);
+  const auto robot = control::RobotConfig::fromConfig(tree);
+  EXPECT_DOUBLE_EQ(robot.tool.mass_kg, control::ToolParams{}.mass_kg);
+  EXPECT_EQ(robot.tool.tcp_m, control::ToolParams{}.tcp_m);
+  EXPECT_EQ(robot.urdf, "robots/panda.urdf");
   const auto model = control::RobotModel::fromConfig(tree, sonopath::test::kDataDir);
   EXPECT_NEAR(model.movingMass(), 16.062132 + 0.3, 1e-9);
 }
@@ -43,6 +45,6 @@ TEST(ControllerParams, BadValuesNameTheKey) {
        "control.safety.wrench_spike_step_Nm=-1", "control.energy_tank.enabled=maybe",
        "control.energy_tank.min_J=0", "control.energy_tank.initial_J=3", "control.energy_tank.min_J=1.5"});
   testsupport::expectEachOverrideRejectedNamingItsKey(
-      [](const core::ConfigTree& t) { control::ToolParams::fromConfig(t); },
+      [](const core::ConfigTree& t) { (void)control::RobotConfig::fromConfig(t); },
       {"robot.tool.inertia_kgm2=[1, 0.1, 0.1]", "robot.tool.mass_kg=-1", "robot.tool.tcp_m=[0, 0.15]"});
 }

@@ -1,22 +1,20 @@
 // libFuzzer target over the system config: the input is a YAML document, then (after a NUL byte) `--set`
-// overrides, one per line; every section's reader then reads it, as `sonopath simulate` does. ConfigError is
-// the one accepted outcome (the CLI's exit 2); anything else that escapes, a crash or a sanitizer report, is
-// a finding.
+// overrides, one per line; its keys are checked against the schema and every section read, as `sonopath
+// config --dump` does. ConfigError is the one accepted outcome (the CLI's exit 2); anything else that
+// escapes, a crash or a sanitizer report, is a finding.
 
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
 #include <string>
 
-#include "sonopath/control/controller_params.hpp"
-#include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
-#include "sonopath/navigation/navigation_params.hpp"
-#include "sonopath/perception/perception_config.hpp"
+#include "sonopath/sim/system_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sonopath;
   const std::string input(reinterpret_cast<const char*>(data), size);
+  static const auto known = core::ConfigTree::fromString(sim::defaultConfigYaml(), "the config schema");
   const auto nul = input.find('\0');
   try {
     auto tree = core::ConfigTree::fromString(input.substr(0, nul), "fuzz.yaml");
@@ -24,10 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::istringstream lines(input.substr(nul + 1));
       for (std::string line; std::getline(lines, line);) tree.applyOverride(line);
     }
-    perception::PerceptionConfig::fromConfig(tree);
-    control::ControllerParams::fromConfig(tree);
-    control::ToolParams::fromConfig(tree);
-    navigation::NavigationParams::fromConfig(tree);
+    tree.checkKeysAgainst(known);
+    (void)sim::SystemConfig::fromConfig(tree);
   } catch (const ConfigError&) {
   }
   return 0;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "sonopath/control/energy_tank.hpp"
+#include "sonopath/core/config_schema.hpp"
 #include "sonopath/core/config_tree.hpp"
 
 namespace sonopath::control {
@@ -43,6 +44,7 @@ struct ControllerParams {
   EnergyTankParams energy_tank;  // passivity for K_d(t), K_dn(t) and the moving reference (energy_tank.hpp)
 
   static ControllerParams fromConfig(const core::ConfigTree& tree);  // throws ConfigError
+  static core::ConfigSchema configSchema();                          // section control
 };
 
 }  // namespace sonopath::control

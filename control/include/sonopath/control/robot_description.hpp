@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sonopath/core/config_tree.hpp"
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::control {
 
@@ -26,8 +26,6 @@ struct ToolParams {
   Eigen::Vector3d com_m = Eigen::Vector3d(0.0, 0.0, 0.075);
   Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d(5.925e-4, 5.925e-4, 6.0e-5);  // principal, about the CoM
   Eigen::Vector3d tcp_m = Eigen::Vector3d(0.0, 0.0, 0.15);                     // the probe tip
-
-  static ToolParams fromConfig(const core::ConfigTree& tree);  // section robot.tool; throws ConfigError
 };
 
 struct LinkDescription {

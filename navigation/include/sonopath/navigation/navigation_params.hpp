@@ -2,6 +2,7 @@
 // Everything navigation reads from the system config: the paper's table task2_params (section "task") and the
 // choices the paper leaves open (section "navigation", documented in docs/navigation.md).
 
+#include "sonopath/core/config_schema.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/navigation/scan_frame_track.hpp"
 #include "sonopath/navigation/weighting_factors.hpp"
@@ -47,7 +48,9 @@ struct NavigationParams {
     double duration_s = 8.0;
   } park;
 
-  static NavigationParams fromConfig(const core::ConfigTree& tree);  // throws ConfigError
+  // Sections task and navigation; throws ConfigError.
+  static NavigationParams fromConfig(const core::ConfigTree& tree);
+  static core::ConfigSchema configSchema();
 };
 
 }  // namespace sonopath::navigation

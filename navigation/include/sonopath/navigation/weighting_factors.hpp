@@ -5,8 +5,6 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "sonopath/core/config_tree.hpp"
-
 namespace sonopath::navigation {
 
 // b(s) = 1/(1 + s⁶) for s ≥ 0, 1 for s < 0: a smooth step from 1 to 0 (b(1) = ½).
@@ -16,15 +14,13 @@ inline double basis(double s) noexcept {
   return 1.0 / (1.0 + s2 * s2 * s2);
 }
 
-// Parameters: the paper's table task2_params, section "task" of the system config.
+// Parameters: the paper's table task2_params, read with NavigationParams (section "task").
 struct WeightingParams {
   double r_h_m = 0.2;
   double r_p_m = 0.15;
   double x_top_m = 0.10;
   double x_bottom_m = -0.02;
   double f0_N = 12.5;
-
-  static WeightingParams fromConfig(const core::ConfigTree& tree);  // throws ConfigError
 };
 
 // a_h = b(‖d_h‖ / r_h): 1 when a hand holds the probe.

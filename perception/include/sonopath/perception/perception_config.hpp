@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include "sonopath/core/config_schema.hpp"
 #include "sonopath/core/config_tree.hpp"
 
 namespace sonopath::perception {
@@ -101,6 +102,7 @@ struct PerceptionConfig {
   }
 
   static PerceptionConfig fromConfig(const core::ConfigTree& tree);  // throws ConfigError
+  static core::ConfigSchema configSchema();                          // section perception
 };
 
 }  // namespace sonopath::perception

@@ -14,6 +14,7 @@
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/control/robot_state.hpp"
+#include "sonopath/core/config_schema.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/sim/clinic_scene.hpp"
 #include "sonopath/sim/tissue_model.hpp"
@@ -46,6 +47,7 @@ struct ScanWorldParams {
   static Eigen::Isometry3d defaultArmBase();
   // Section simulation: sensor.*, tissue.*, grip.* (data/config/default.yaml); throws ConfigError.
   static ScanWorldParams fromConfig(const core::ConfigTree& tree);
+  static core::ConfigSchema configSchema();
 };
 
 // What the script does to the probe besides the tissue.
