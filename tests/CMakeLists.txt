@@ -19,7 +19,8 @@ function(sonopath_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-sonopath_test(core_tests SOURCES core/config_tree_test.cpp core/so3_test.cpp LIBS sonopath::core LABELS unit)
+sonopath_test(core_tests SOURCES core/config_schema_test.cpp core/config_tree_test.cpp core/so3_test.cpp LIBS sonopath::core
+  LABELS unit)
 
 # The docs and comments stand alone: cited paper labels are in docs/paper.md, named files exist.
 add_executable(docs_tests docs/docs_test.cpp)

@@ -283,9 +283,7 @@ int main(int argc, char** argv) {
   perception->add_option("RECORDING", o->recording, "a recording directory or a k4arecorder .mkv")
       ->required()
       ->check(CLI::ExistingPath);
-  perception->add_option("--bodies", o->bodies, "the .mkv's body-tracking JSON")
-      ->check(CLI::ExistingFile)
-      ->type_name("FILE");
+  perception->add_option("--bodies", o->bodies, "the .mkv's body-tracking JSON")->check(CLI::ExistingFile);
   perception->add_option("--frames", o->frames, "frames to process (default: all)")
       ->check(CLI::Range(1, 1000000));
   json(*perception);

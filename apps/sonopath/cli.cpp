@@ -19,8 +19,7 @@ namespace sonopath::apps {
 
 void ConfigOptions::addTo(CLI::App& app) {
   app.add_option("--config", file, "the config file (default: the data directory's config/default.yaml)")
-      ->check(CLI::ExistingFile)
-      ->type_name("FILE");
+      ->check(CLI::ExistingFile);
   app.add_option("--set", sets,
                  "override one config key, as key=value (repeatable; `sonopath config --schema`)")
       ->allow_extra_args(false)
@@ -41,11 +40,6 @@ CLI::Validator finiteIn(double lo, double hi) {
         return "'" + text + "' is not a number in " + range;
       },
       "NUMBER in " + range.str());
-}
-
-CLI::Option* addSeedOption(CLI::App& app, const std::string& name, std::uint64_t& seed,
-                           const std::string& description) {
-  return app.add_option(name, seed, description)->check(CLI::NonNegativeNumber)->capture_default_str();
 }
 
 CLI::Option* addDurationOption(CLI::App& app, std::optional<double>& duration_s,

@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sonopath/core/config_tree.hpp"
@@ -33,9 +34,15 @@ struct ConfigOptions {
 
 // A number in [lo, hi]; unlike CLI::Range, NaN is refused.
 CLI::Validator finiteIn(double lo, double hi);
-// A seed: a whole number in [0, 2^64) (CLI11 would wrap "-1" round to 2^64 − 1).
-CLI::Option* addSeedOption(CLI::App& app, const std::string& name, std::uint64_t& seed,
-                           const std::string& description);
+// A seed (std::uint64_t, or std::optional of one): a whole number in [0, 2^64); unchecked, CLI11 would wrap
+// "-1" round to 2^64 − 1.
+template <class Seed>
+CLI::Option* addSeedOption(CLI::App& app, const std::string& name, Seed& seed,
+                           const std::string& description) {
+  auto* option = app.add_option(name, seed, description)->check(CLI::NonNegativeNumber);
+  if constexpr (std::is_same_v<Seed, std::uint64_t>) option->capture_default_str();
+  return option;
+}
 // A run's length in seconds: at least a tenth of a second (a timeline needs cycles to draw), at most an hour
 // (the 1 kHz log of an hour is 3.6 million rows; beyond, memory runs out before the run ends).
 CLI::Option* addDurationOption(CLI::App& app, std::optional<double>& duration_s,

@@ -146,11 +146,14 @@ Command liveCommand(CLI::App& root) {
       ->check(CLI::ExistingFile);
   app->add_option("--out", c->out, "the output directory")->required()->type_name("DIR");
   addDurationOption(*app, c->duration_s, "seconds to run (default: the scenario's, or the recording's)");
-  app->add_option("--seed", c->seed, "the simulated world's seed")->check(CLI::NonNegativeNumber);
+  addSeedOption(*app, "--seed", c->seed, "the simulated world's seed (default: the scenario's)");
   app->add_flag("--no-realtime", c->no_realtime, "ask for no SCHED_FIFO, mlockall or core of its own");
-  app->add_option("--camera-blackout", c->camera_blackout, "no frames in these windows");
-  app->add_option("--perception-stall", c->perception_stall, "perception blocked in these windows");
-  app->add_option("--skeleton-loss", c->skeleton_loss, "frames without skeletons in these windows");
+  app->add_option("--camera-blackout", c->camera_blackout, "no frames in these windows")
+      ->type_name("S:D[,S:D]");
+  app->add_option("--perception-stall", c->perception_stall, "perception blocked in these windows")
+      ->type_name("S:D[,S:D]");
+  app->add_option("--skeleton-loss", c->skeleton_loss, "frames without skeletons in these windows")
+      ->type_name("S:D[,S:D]");
   app->add_option("--calibration", c->calibration, "with --source sim: the virtual Kinect's calibration")
       ->check(CLI::ExistingFile);
   c->config.addTo(*app);

@@ -201,9 +201,7 @@ Command processCommand(CLI::App& root) {
       ->required()
       ->check(CLI::ExistingPath);
   app->add_option("--out", o->out, "the output directory")->required()->type_name("DIR");
-  app->add_option("--bodies", o->bodies, "the .mkv's body-tracking JSON")
-      ->check(CLI::ExistingFile)
-      ->type_name("FILE");
+  app->add_option("--bodies", o->bodies, "the .mkv's body-tracking JSON")->check(CLI::ExistingFile);
   o->config.addTo(*app);
   app->add_option("--show-frame", o->show_frame,
                   "the frame pictures (a) and (b) show (default: the first valid)");

@@ -110,8 +110,8 @@ Command modelCommand(CLI::App& root) {
   auto* app = root.add_subcommand("model", "The robot model at one state: poses, J, J̇q̇, M, C q̇, g");
   app->footer("Prints to standard output (--json: as JSON); writes no file.");
   auto o = std::make_shared<ModelOptions>();
-  app->add_option("--q", o->q, "the joint angles q1,...,q7 (rad)")->required();
-  app->add_option("--dq", o->dq, "the joint velocities dq1,...,dq7 (rad/s; default: 0)");
+  app->add_option("--q", o->q, "the joint angles (rad)")->required()->type_name("Q1,...,Q7");
+  app->add_option("--dq", o->dq, "the joint velocities (rad/s; default: 0)")->type_name("DQ1,...,DQ7");
   o->config.addTo(*app);
   app->add_flag("--json", o->json, "print JSON");
   return {app, [o] { return printModel(*o); }};

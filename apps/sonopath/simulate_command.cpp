@@ -99,15 +99,13 @@ Command simulateCommand(CLI::App& root) {
   auto o = std::make_shared<SimulateOptions>();
   auto* scenario = app->add_option("--scenario", o->scenario, "the scenario (listed by `sonopath --help`)")
                        ->check(CLI::IsMember(sim::closedLoopScenarioNames()));
-  auto* episode = app->add_option("--episode-seed", o->episode_seed, "replay this campaign episode")
-                      ->check(CLI::NonNegativeNumber);
+  auto* episode = addSeedOption(*app, "--episode-seed", o->episode_seed, "replay this campaign episode");
   scenario->excludes(episode);
   app->add_option("--out", o->out, "the output directory")->required()->type_name("DIR");
-  app->add_option("--seed", o->seed, "the sensors' and the patient's seed (default: the scenario's)")
-      ->check(CLI::NonNegativeNumber);
+  addSeedOption(*app, "--seed", o->seed, "the sensors' and the patient's seed (default: the scenario's)");
   addDurationOption(*app, o->duration_s, "seconds to simulate (default: the scenario's)");
-  app->add_option("--snapshots", o->snapshots,
-                  "scene pictures at these times T[,T...] (default: the scenario's)");
+  app->add_option("--snapshots", o->snapshots, "scene pictures at these times, s (default: the scenario's)")
+      ->type_name("T[,T...]");
   o->loop.addTo(*app);
   return {app, [o, scenario, episode] {
             if (!*scenario && !*episode)

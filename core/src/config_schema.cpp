@@ -134,16 +134,32 @@ namespace {
   throw ConfigError(t.sourceOf(key) + ": " + key + " is " + value + "; it must be " + range.requirement());
 }
 
+// A value of the wrong kind (ConfigTree's error names key and value): add what would do.
+[[noreturn]] void notOfItsKind(const ConfigError& e, const std::string& kind, const ConfigRange& range) {
+  const std::string bounds = range.text().empty() ? "" : " " + range.requirement();
+  throw ConfigError(std::string(e.what()) + " (" + kind + bounds + ")");
+}
+
 }  // namespace
 
 double number(const ConfigTree& t, const std::string& key, double fallback, const ConfigRange& range) {
-  const double v = t.getDouble(key, fallback);
+  double v = fallback;
+  try {
+    v = t.getDouble(key, fallback);
+  } catch (const ConfigError& e) {
+    notOfItsKind(e, "a finite number", range);
+  }
   if (!range.contains(v)) outOfRange(t, key, configNumberText(v), range);
   return v;
 }
 
 int integer(const ConfigTree& t, const std::string& key, int fallback, const ConfigRange& range) {
-  const int v = t.getInt(key, fallback);
+  int v = fallback;
+  try {
+    v = t.getInt(key, fallback);
+  } catch (const ConfigError& e) {
+    notOfItsKind(e, "a whole number", range);
+  }
   if (!range.contains(v)) outOfRange(t, key, std::to_string(v), range);
   return v;
 }

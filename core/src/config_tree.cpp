@@ -226,27 +226,6 @@ double ConfigTree::getDouble(const std::string& key, double fallback) const {
   return v;
 }
 
-double ConfigTree::getPositive(const std::string& key, double fallback) const {
-  const double v = getDouble(key, fallback);
-  if (!(v > 0.0))
-    throw ConfigError(sourceOf(key) + ": key '" + key + "' must be positive, got " + std::to_string(v));
-  return v;
-}
-
-double ConfigTree::getNonNegative(const std::string& key, double fallback) const {
-  const double v = getDouble(key, fallback);
-  if (!(v >= 0.0))
-    throw ConfigError(sourceOf(key) + ": key '" + key + "' must not be negative, got " + std::to_string(v));
-  return v;
-}
-
-Eigen::Vector3d ConfigTree::getVector3(const std::string& key, const Eigen::Vector3d& fallback) const {
-  const auto v = getDoubles(key);
-  if (!v) return fallback;
-  if (v->size() != 3) throw ConfigError(sourceOf(key) + ": " + key + " must hold 3 numbers");
-  return {(*v)[0], (*v)[1], (*v)[2]};
-}
-
 int ConfigTree::getInt(const std::string& key, int fallback) const {
   const auto node = lookup(impl_->root, key);
   return node.IsDefined() ? scalarAs<int>(node, sourceOf(key), key, "whole number") : fallback;

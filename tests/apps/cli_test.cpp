@@ -114,11 +114,13 @@ TEST(Cli, EveryCommandHasItsOwnHelp) {
   const auto process = run("process --help");
   for (const char* option : {"--set", "--bodies", "--config", "--out", "--causal", "RECORDING"})
     EXPECT_NE(process.output.find(option), std::string::npos) << option << "\n" << process.output;
+#ifndef SONOPATH_SANITIZED  // sonopath-bench is not built with a sanitizer
   for (const char* subject : {"controller", "perception"}) {
     const auto r = run(std::string("bench ") + subject + " --help");
     EXPECT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("--json"), std::string::npos) << r.output;
   }
+#endif
   EXPECT_NE(run("campaign --help").output.find("--jobs INT:INT in [1 - 256]=1"), std::string::npos)
       << run("campaign --help").output;
 }
@@ -135,7 +137,6 @@ TEST(Cli, UsageErrorsNameTheOption) {
            {"synth --scenario static --out /tmp/x --side middle", "--side"},
            {"export /tmp --frame -3 --out /tmp/x.ply", "--frame"},
            {"model --q 1,2,3", "--q"},
-           {"bench controller --steps 10", "--steps"},
            {"live --source sim --out /tmp/x", "--scenario"}}) {
     const auto r = run(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
@@ -445,7 +446,9 @@ TEST(Cli, BenchControllerWritesItsFigures) {
   EXPECT_EQ(j["allocations_per_step"].get<double>(), 0.0);
   EXPECT_EQ(j["scanning_fraction"].get<double>(), 1.0);
   EXPECT_EQ(run("bench robot").code, 2);
-  EXPECT_EQ(run("bench controller --steps 10").code, 2);
+  const auto few = run("bench controller --steps 10");
+  EXPECT_EQ(few.code, 2);
+  EXPECT_NE(few.output.find("--steps"), std::string::npos) << few.output;
 }
 
 // Both perception methods on the same frames of the bundled sample: the keys of issue 15, the accuracy

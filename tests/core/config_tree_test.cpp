@@ -69,8 +69,6 @@ TEST(ConfigTree, ErrorsNameTheSourceKeyAndValue) {
     EXPECT_NE(std::string(e.what()).find("/tmp: cannot open config file (it is a directory)"),
               std::string::npos);
   }
-  t.applyOverride("p=-1");
-  EXPECT_THROW(t.getPositive("p", 1.0), ConfigError);
   t.applyOverride("q=.nan");
   EXPECT_THROW(t.getDouble("q", 1.0), ConfigError);
 }
@@ -97,22 +95,9 @@ TEST(ConfigTree, ErrorsNameTheOverrideThatSetTheValue) {
   EXPECT_EQ(copy.sourceOf("a.b"), t.sourceOf("a.b"));
 }
 
-TEST(ConfigTree, VectorsOfThreeAndNonNegativeNumbers) {
-  auto t = ConfigTree::fromString("v: [1.0, -2.0, 3.5]\nw: [1, 2]\nz: 0\nn: -0.5\n", "v.yaml");
-  EXPECT_EQ(t.getVector3("v", Eigen::Vector3d::Zero()), Eigen::Vector3d(1.0, -2.0, 3.5));
-  EXPECT_EQ(t.getVector3("missing", Eigen::Vector3d(4, 5, 6)), Eigen::Vector3d(4, 5, 6));
-  try {
-    t.getVector3("w", Eigen::Vector3d::Zero());
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("w must hold 3 numbers"), std::string::npos) << e.what();
-  }
-  EXPECT_DOUBLE_EQ(t.getNonNegative("z", 1.0), 0.0);
-  EXPECT_THROW(t.getNonNegative("n", 1.0), ConfigError);
-}
-
-// Keys are checked against a schema (the CLI's is default.yaml): a typo in a file or an override is an error
-// naming where it came from and the nearest known key; a section where a value belongs is one too.
+// Keys are checked against a schema (the CLI's is the one the config schema writes): a typo in a file or an
+// override is an error naming where it came from and the nearest known key; a section where a value belongs
+// is one too.
 TEST(ConfigTree, UnknownKeysAreErrorsWithTheNearestKnownKey) {
   const auto schema = ConfigTree::fromString(
       "mls:\n  search_radius_m: 0.02\n  polynomial_order: 2\nn: 3\nmethod: ~\n", "schema");

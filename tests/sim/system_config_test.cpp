@@ -76,7 +76,10 @@ TEST(SystemConfig, AValueOutsideItsRangeNamesKeyValueAndRange) {
       {"robot.tool.com_m=[0, 0]", "robot.tool.com_m must hold 3 numbers, not 2"},
       {"navigation.trajectory_source=pre_scan",
        "navigation.trajectory_source is 'pre_scan'; it must be one of per_frame|prescan"},
-      {"simulation.tissue.k0_N_per_m=.nan", "simulation.tissue.k0_N_per_m' must be finite"},
+      {"simulation.tissue.k0_N_per_m=.nan",
+       "simulation.tissue.k0_N_per_m' must be finite (a finite number > 0)"},
+      {"perception.mls.search_radius_m=nan",
+       "perception.mls.search_radius_m' must be a number, got 'nan' (a finite number > 0)"},
   };
   for (const auto& [assignment, expected] : cases) {
     try {
@@ -88,24 +91,6 @@ TEST(SystemConfig, AValueOutsideItsRangeNamesKeyValueAndRange) {
       EXPECT_NE(m.find(expected), std::string::npos) << m;
     }
   }
-}
-
-TEST(ConfigSchema, RangesSayWhatTheyAllow) {
-  using R = core::ConfigRange;
-  EXPECT_EQ(R::positive().requirement(), "> 0");
-  EXPECT_EQ(R::closed(2, 10000).requirement(), "in [2, 10000]");
-  EXPECT_TRUE(R::positive().contains(1e-300));
-  EXPECT_FALSE(R::positive().contains(0.0));
-  EXPECT_FALSE(R::any().contains(std::nan("")));
-  EXPECT_TRUE(R::closed(2, 10000).contains(10000));
-  EXPECT_FALSE(R::open(0, 1).contains(1.0));
-}
-
-TEST(ConfigSchema, AMapWhoseKeysAreApartCannotBeWritten) {
-  core::ConfigSchema s;
-  s.keys = {
-      {"a.x", "number", "1.0", "", ""}, {"b.y", "number", "1.0", "", ""}, {"a.z", "number", "1.0", "", ""}};
-  EXPECT_THROW((void)s.yaml(""), std::logic_error);
 }
 
 }  // namespace

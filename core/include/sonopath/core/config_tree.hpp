@@ -3,7 +3,6 @@
 // Set-up code only: lookups throw ConfigError naming the source file, the key and the offending value.
 // `key: ~` (null) names a key and leaves it unset: lookups fall back to their default.
 
-#include <Eigen/Core>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -44,13 +43,6 @@ class ConfigTree {
   bool getBool(const std::string& dotted_key, bool fallback) const;
   std::string getString(const std::string& dotted_key, const std::string& fallback) const;
   std::optional<std::vector<double>> getDoubles(const std::string& dotted_key) const;
-
-  // A positive number, or ConfigError.
-  double getPositive(const std::string& dotted_key, double fallback) const;
-  // Zero or more, or ConfigError.
-  double getNonNegative(const std::string& dotted_key, double fallback) const;
-  // A list of exactly three numbers, or ConfigError.
-  Eigen::Vector3d getVector3(const std::string& dotted_key, const Eigen::Vector3d& fallback) const;
 
   const std::string& source() const { return source_; }
   // Where the value of these keys came from: "--set key=value" for the newest override that set one of them
