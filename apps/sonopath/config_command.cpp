@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/sim/system_config.hpp"

@@ -235,10 +235,7 @@ Command benchCommand(CLI::App& root) {
       root.add_subcommand("bench", "Time the 1 kHz controller or perception (`sonopath bench --help`)");
   app->set_help_flag();
   app->prefix_command();
-  return {app, [app] {
-            apps::execSibling("sonopath-bench", app->remaining());
-            return 1;
-          }};
+  return {app, [app]() -> int { apps::execSibling("sonopath-bench", app->remaining()); }};
 }
 
 // The two kinds of scenario, each listed from its own table with what it does.

@@ -22,13 +22,17 @@ std::string defaultConfigYaml() {
       "#   sonopath process REC --out DIR --set perception.mls.search_radius_m=0.015\n");
 }
 
+void checkSystemConfigKeys(const core::ConfigTree& tree) {
+  static const core::ConfigTree known =
+      core::ConfigTree::fromString(defaultConfigYaml(), "the config schema");
+  tree.checkKeysAgainst(known);
+}
+
 core::ConfigTree loadSystemConfig(const std::string& data_dir, const std::optional<std::string>& config_file,
                                   const std::vector<std::string>& overrides) {
   auto tree = core::ConfigTree::fromFile(config_file.value_or(data_dir + "/config/default.yaml"));
   for (const auto& assignment : overrides) tree.applyOverride(assignment);
-  static const core::ConfigTree known =
-      core::ConfigTree::fromString(defaultConfigYaml(), "the config schema");
-  tree.checkKeysAgainst(known);
+  checkSystemConfigKeys(tree);
   return tree;
 }
 

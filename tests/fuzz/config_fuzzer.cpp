@@ -14,7 +14,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sonopath;
   const std::string input(reinterpret_cast<const char*>(data), size);
-  static const auto known = core::ConfigTree::fromString(sim::defaultConfigYaml(), "the config schema");
   const auto nul = input.find('\0');
   try {
     auto tree = core::ConfigTree::fromString(input.substr(0, nul), "fuzz.yaml");
@@ -22,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::istringstream lines(input.substr(nul + 1));
       for (std::string line; std::getline(lines, line);) tree.applyOverride(line);
     }
-    tree.checkKeysAgainst(known);
+    sim::checkSystemConfigKeys(tree);
     (void)sim::SystemConfig::fromConfig(tree);
   } catch (const ConfigError&) {
   }

@@ -22,8 +22,11 @@ const core::ConfigSchema& systemConfigSchema();
 // data/config/default.yaml as the schema writes it (tests/sim/system_config_test.cpp keeps the two equal).
 std::string defaultConfigYaml();
 
-// `config_file` (default: data_dir/config/default.yaml), then each "key=value" override; every key checked
-// against the schema: ConfigError naming the key, where it came from and the nearest known key.
+// Every key of `tree` is one the schema has, or ConfigError naming the key, where it came from and the
+// nearest known key.
+void checkSystemConfigKeys(const core::ConfigTree& tree);
+
+// `config_file` (default: data_dir/config/default.yaml), then each "key=value" override; its keys checked.
 core::ConfigTree loadSystemConfig(const std::string& data_dir, const std::optional<std::string>& config_file,
                                   const std::vector<std::string>& overrides);
 
