@@ -43,6 +43,43 @@ YAML::Node lookup(const YAML::Node& root, const std::string& dotted, bool null_i
   return null_is_unset && node.IsNull() ? YAML::Node(YAML::NodeType::Undefined) : node;
 }
 
+// A document the dotted lookups can read whole: every key a name (a scalar, not empty, no '.': a key
+// "a.b" or [a, b] could never be looked up, so it would be silently ignored), and at most kMaxNodes nodes,
+// counting each use of an alias anew (every walk of the tree is then bounded, billion laughs included).
+constexpr std::size_t kMaxNodes = 100000;
+
+void checkDocument(const YAML::Node& node, const std::string& source, const std::string& prefix,
+                   std::size_t& nodes) {
+  if (++nodes > kMaxNodes)
+    throw ConfigError(source + ": more than " + std::to_string(kMaxNodes) +
+                      " values (aliases counted each time)");
+  if (node.IsSequence())
+    for (const auto& item : node) checkDocument(item, source, prefix, nodes);
+  if (!node.IsMap()) return;
+  const std::string where = prefix.empty() ? "at the top level" : "under '" + prefix + "'";
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar())
+      throw ConfigError(source + ": a key " + where + " is a " +
+                        (kv.first.IsMap()        ? "mapping"
+                         : kv.first.IsSequence() ? "list"
+                                                 : "null") +
+                        "; keys must be names");
+    const std::string key = prefix + kv.first.Scalar();
+    if (kv.first.Scalar().empty() || kv.first.Scalar().find('.') != std::string::npos)
+      throw ConfigError(source + ": key '" + key + "' " +
+                        (kv.first.Scalar().empty() ? "is empty" : "has a '.'; nest it as sections"));
+    checkDocument(kv.second, source, key + ".", nodes);
+  }
+}
+
+YAML::Node checkedRoot(YAML::Node root, const std::string& source) {
+  if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw ConfigError(source + ": top level must be a mapping");
+  std::size_t nodes = 0;
+  checkDocument(root, source, "", nodes);
+  return root;
+}
+
 }  // namespace
 
 ConfigTree::ConfigTree() : impl_(std::make_unique<Impl>()), source_("<defaults>") {}
@@ -64,10 +101,7 @@ ConfigTree ConfigTree::fromString(const std::string& yaml, const std::string& so
   ConfigTree tree;
   tree.source_ = source_name;
   try {
-    YAML::Node root = YAML::Load(yaml);
-    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    if (!root.IsMap()) throw ConfigError(source_name + ": top level must be a mapping");
-    tree.impl_->root = root;
+    tree.impl_->root = checkedRoot(YAML::Load(yaml), source_name);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source_name + ": invalid YAML: " + e.what());
   }
@@ -81,10 +115,7 @@ ConfigTree ConfigTree::fromFile(const std::string& path) {
   if (std::error_code ec; std::filesystem::is_directory(path, ec))
     throw ConfigError(path + ": cannot open config file (it is a directory)");
   try {
-    YAML::Node root = YAML::LoadFile(path);
-    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    if (!root.IsMap()) throw ConfigError(path + ": top level must be a mapping");
-    tree.impl_->root = root;
+    tree.impl_->root = checkedRoot(YAML::LoadFile(path), path);
   } catch (const YAML::BadFile&) {
     throw ConfigError(path + ": cannot open config file");
   } catch (const YAML::Exception& e) {
@@ -104,6 +135,10 @@ void ConfigTree::applyOverride(const std::string& assignment) {
   } catch (const YAML::Exception& e) {
     throw ConfigError("override '" + assignment + "': value is not valid YAML: " + e.what());
   }
+  std::string key = parts.front();
+  for (std::size_t i = 1; i < parts.size(); ++i) key += "." + parts[i];
+  std::size_t nodes = 0;
+  checkDocument(value, "--set " + assignment, key + ".", nodes);
   YAML::Node node;
   node.reset(impl_->root);
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -112,8 +147,6 @@ void ConfigTree::applyOverride(const std::string& assignment) {
     node.reset(child);
   }
   node[parts.back()] = value;
-  std::string key = parts.front();
-  for (std::size_t i = 1; i < parts.size(); ++i) key += "." + parts[i];
   impl_->overrides.emplace_back(key, assignment);
 }
 

@@ -131,3 +131,43 @@ TEST(ConfigTree, UnknownKeysAreErrorsWithTheNearestKnownKey) {
   EXPECT_EQ(message(flattened), "--set mls=0.02: 'mls' is a section (mls.*), not a value");
   EXPECT_EQ(message(ConfigTree::fromString("mls:\nn: 2\n", "user.yaml")), "");  // an empty section
 }
+
+// Every key is a name the dotted lookups can reach; one that is not (a list or mapping used as a key, an
+// empty key, "a.b" written as one key) would be silently ignored, so it is an error naming where it is.
+TEST(ConfigTree, KeysThatNoLookupCouldReachAreErrors) {
+  const auto message = [](const std::string& yaml, const std::string& assignment = "") -> std::string {
+    try {
+      auto tree = ConfigTree::fromString(yaml, "user.yaml");
+      if (!assignment.empty()) tree.applyOverride(assignment);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message("? [a, b]\n: 1\n"), "user.yaml: a key at the top level is a list; keys must be names");
+  EXPECT_EQ(message("mls:\n  {a: 1}: 2\n"), "user.yaml: a key under 'mls.' is a mapping; keys must be names");
+  EXPECT_EQ(message("mls:\n  ~: 2\n"), "user.yaml: a key under 'mls.' is a null; keys must be names");
+  EXPECT_EQ(message("task.duration_s: 5\n"),
+            "user.yaml: key 'task.duration_s' has a '.'; nest it as sections");
+  EXPECT_EQ(message("mls:\n  '': 2\n"), "user.yaml: key 'mls.' is empty");
+  EXPECT_EQ(message("list: [{[1]: 2}]\n"), "user.yaml: a key under 'list.' is a list; keys must be names");
+  EXPECT_EQ(message("", "mls={a.b: 1}"), "--set mls={a.b: 1}: key 'mls.a.b' has a '.'; nest it as sections");
+  EXPECT_EQ(message("mls:\n  a: 1\n", "mls.b=2"), "");
+}
+
+// Aliases share a node, so a small document can name a huge tree; it is refused before any walk of it.
+TEST(ConfigTree, AnAliasBombIsRefused) {
+  std::string yaml = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int level = 1; level < 8; ++level) {
+    const std::string below = "*a" + std::to_string(level - 1);
+    yaml += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i) yaml += (i ? ", " : "") + below;
+    yaml += "]\n";
+  }
+  try {
+    (void)ConfigTree::fromString(yaml, "bomb.yaml");
+    ADD_FAILURE() << "a document of 10^8 values was read";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "bomb.yaml: more than 100000 values (aliases counted each time)");
+  }
+}

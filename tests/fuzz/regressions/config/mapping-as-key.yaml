@@ -1,0 +1,2 @@
+perception:
+  {a: 1}: 2
