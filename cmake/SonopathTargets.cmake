@@ -8,7 +8,7 @@ if(NOT TARGET sonopath_pcl)
   add_library(sonopath_pcl INTERFACE)
   target_include_directories(sonopath_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
   target_link_libraries(sonopath_pcl INTERFACE pcl_common pcl_io pcl_search pcl_kdtree pcl_surface pcl_features
-    pcl_sample_consensus pcl_segmentation)
+    pcl_sample_consensus pcl_segmentation pcl_registration)
   target_compile_definitions(sonopath_pcl INTERFACE ${PCL_DEFINITIONS})
 endif()
 

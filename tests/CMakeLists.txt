@@ -37,6 +37,7 @@ sonopath_test(perception_tests
     perception/cylinder_crop_test.cpp
     perception/device_calibration_test.cpp
     perception/directory_recording_test.cpp
+    perception/head_tracker_test.cpp
     perception/mkv_recording_test.cpp
     perception/mls_smoother_test.cpp
     perception/output_file_test.cpp

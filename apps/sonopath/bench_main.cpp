@@ -88,14 +88,16 @@ json spreadMs(const std::vector<double>& ms) {
 
 // One method's run over the frames: stage times, trajectories, allocations per frame.
 struct MethodRun {
-  std::vector<double> total, scan_frame, crop, mls, surface, trajectory;
+  std::vector<double> total, head, scan_frame, crop, cylinder, mls, surface, trajectory;
   std::vector<core::ScanTrajectory> trajectories;
   std::vector<std::int64_t> allocations;
 
   void add(const perception::FrameResult& r, std::int64_t allocated) {
     total.push_back(r.times.total_ms);
+    head.push_back(r.times.head_ms);
     scan_frame.push_back(r.times.frame_ms);
     crop.push_back(r.times.crop_ms);
+    cylinder.push_back(r.times.cylinder_ms);
     mls.push_back(r.times.mls_ms);
     surface.push_back(r.times.surface_ms);
     trajectory.push_back(r.times.trajectory_ms);
@@ -113,7 +115,10 @@ struct MethodRun {
             {"first_frame", allocations.empty() ? 0 : allocations[0]}};
   }
   json toJson(bool reference, const sim::GroundTruth* truth) const {
-    json stages = {{"scan_frame", spreadMs(scan_frame)}, {"cylinder_crop", spreadMs(crop)}};
+    json stages = {{"head", spreadMs(head)},
+                   {"scan_frame", spreadMs(scan_frame)},
+                   {"cylinder_crop", spreadMs(crop)},
+                   {"neck_cylinder", spreadMs(cylinder)}};
     if (reference) {
       stages["mls"] = spreadMs(mls);
       stages["surface_and_slice"] = spreadMs(surface);

@@ -116,7 +116,7 @@ int process(const ProcessOptions& o) {
   perception::NeckPipeline pipeline(config, intrinsics, recording->config());
 
   std::vector<core::ScanTrajectory> trajectories;
-  std::vector<double> total, frame_ms, crop, cylinder, mls, surface, traj;
+  std::vector<double> total, head, frame_ms, crop, cylinder, mls, surface, traj;
   std::map<std::string, int> reasons;
   // Pictures (a) and (b) show --show-frame, else the first valid frame, else the first frame.
   std::optional<perception::FrameResult> shown;
@@ -132,7 +132,8 @@ int process(const ProcessOptions& o) {
         [&](const perception::RecordingFrame& frame, perception::FrameResult& r) {
           trajectories.push_back(r.trajectory);
           total.push_back(r.times.total_ms);
-          frame_ms.push_back(r.times.frame_ms), crop.push_back(r.times.crop_ms);
+          head.push_back(r.times.head_ms), frame_ms.push_back(r.times.frame_ms);
+          crop.push_back(r.times.crop_ms);
           cylinder.push_back(r.times.cylinder_ms), mls.push_back(r.times.mls_ms);
           surface.push_back(r.times.surface_ms), traj.push_back(r.times.trajectory_ms);
           if (!r.trajectory.valid) ++reasons[core::invalidReasonName(r.trajectory.reason)];
@@ -158,7 +159,8 @@ int process(const ProcessOptions& o) {
                             {"valid_frames", valid},
                             {"median_ms_per_frame", median(total)},
                             {"stage_median_ms",
-                             {{"scan_frame", median(frame_ms)},
+                             {{"head", median(head)},
+                              {"scan_frame", median(frame_ms)},
                               {"cylinder_crop", median(crop)},
                               {"neck_cylinder", median(cylinder)},
                               {"mls", median(mls)},

@@ -71,6 +71,7 @@ class BasicMotionFilter {
   }
 
   Eigen::Vector3d value() const { return x_.template head<3>(); }
+  const Vec& state() const { return x_; }
   Eigen::Matrix3d valueCovariance() const { return p_.template topLeftCorner<3, 3>(); }
   const Step& step() const { return step_; }
 

@@ -37,6 +37,7 @@ NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsic
       mls_(config.mls_radius_m, config.mls_order),
       fast_(config),
       cylinder_(config),
+      head_(config),
       max_points_(static_cast<std::size_t>(rays_.validCount())) {
   const auto n = static_cast<std::size_t>(config.traj_points);
   anchor_.reserve(n);
@@ -44,6 +45,9 @@ NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsic
   built_.poses.reserve(n);
   if (config.method == PerceptionMethod::Fast) fast_.reserve(max_points_);
   cylinder_.reserve(max_points_);
+  head_points_.reserve(max_points_);
+  head_crop_.exclusions_m.reserve(kReservedBodies * kHandJoints.size());
+  head_crop_.robot.reserve(kReservedCapsules);
 }
 
 void NeckPipeline::prepare(FrameResult& r) const {
@@ -144,7 +148,7 @@ void NeckPipeline::run(const RecordingFrame& frame, Pass pass, const std::option
   otherHands(frame.bodies, r.roles, t.hands_m);
   const bool estimating = pass != Pass::kGiven;
   if (!r.roles.patient) {
-    if (estimating) estimator_.reset();
+    if (estimating) estimator_.reset(), head_.reset();
     anchor_.reset();
     if (pass == Pass::kEstimate) estimated_.push_back(false);
     return finish(core::InvalidReason::kNoPatient);
@@ -153,7 +157,20 @@ void NeckPipeline::run(const RecordingFrame& frame, Pass pass, const std::option
   // The frame's estimate: the skeleton's prediction crops the neck, whose cylinder corrects it; or given.
   std::optional<FrameEstimate> estimate = given;
   if (estimating) {
-    const auto predicted = estimator_.predict(frame.bodies[*r.roles.patient], frame.timestamp_usec);
+    const Body& patient = frame.bodies[*r.roles.patient];
+    std::optional<HeadRotation> head;
+    if (config_.head_tracking) {
+      placeHeadCrop(patient, config_, head_crop_);
+      head_crop_.exclusions_m = t.hands_m;
+      head_crop_.robot = frame.robot;
+      if (frame.cloud_m)
+        head_crop_.apply(*frame.cloud_m, head_points_);
+      else
+        head_crop_.apply(frame.depth_mm, rays_, intrinsics_, head_points_);
+      head = head_.track(head_points_, frame.timestamp_usec);
+    }
+    r.times.head_ms = watch.lapMs();
+    const auto predicted = estimator_.predict(patient, frame.timestamp_usec, head);
     r.times.frame_ms = watch.lapMs();
     if (pass == Pass::kEstimate) estimated_.push_back(predicted.has_value());
     if (!predicted) return finish(core::InvalidReason::kDegenerateSkeleton);

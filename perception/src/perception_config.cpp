@@ -66,6 +66,35 @@ const core::ConfigSection<C>& section() {
                   &C::cylinder_depth_offset_walk_m_per_sqrt_s, R::positive(), "its random walk,")
           .number("perception.cylinder.depth_floor_m", &C::cylinder_depth_floor_m, R::positive(),
                   "a frame's scatter about it beyond the fit's covariance")
+          .heading("perception.head", "the head's rotation registered from its surface (docs/conventions.md)")
+          .flag("perception.head.tracking", &C::head_tracking, "off: the face from the skeleton alone")
+          .number("perception.head.radius_m", &C::head_radius_m, R::positive(),
+                  "the head's points: this far from NECK→HEAD,")
+          .number("perception.head.below_m", &C::head_below_m, R::nonNegative(), "from this far under HEAD")
+          .number("perception.head.above_m", &C::head_above_m, R::positive(), "to this far over it")
+          .integer("perception.head.moving_points", &C::head_moving_points, R::atLeast(10),
+                   "a frame's points thinned to this many")
+          .integer("perception.head.reference_points", &C::head_reference_points, R::atLeast(10),
+                   "the reference's")
+          .integer("perception.head.min_points", &C::head_min_points, R::atLeast(10),
+                   "fewer matched: no measurement")
+          .number("perception.head.min_matched_fraction", &C::head_min_matched_fraction, R::closed(0, 1),
+                  "… nor with fewer of a frame's points matched")
+          .number("perception.head.correspondence_m", &C::head_correspondence_m, R::positive(),
+                  "a match is a reference point this close")
+          .number("perception.head.residual_scale_m", &C::head_residual_scale_m, R::positive(),
+                  "width of the Cauchy weights")
+          .integer("perception.head.iterations", &C::head_iterations, R::closed(1, 100), "Gauss–Newton steps")
+          .number("perception.head.max_rms_m", &C::head_max_rms_m, R::positive(),
+                  "a worse fit: no measurement")
+          .integer("perception.head.max_misses", &C::head_max_misses, R::nonNegative(),
+                   "more in a row: the head is lost, the next seen a new reference")
+          .number("perception.head.renew_rad", &C::head_renew_rad, R::positive(),
+                  "turned this far from its reference, the head becomes the next")
+          .number("perception.head.rotation_floor_rad", &C::head_rotation_floor_rad, R::positive(),
+                  "added to the rotation's σ for what the fit's statistics leave out")
+          .number("perception.head.bias_walk_rad_per_sqrt_s", &C::head_bias_walk_rad_per_sqrt_s,
+                  R::nonNegative(), "random walk of the reference's facing")
           .heading("perception.rigid_segments",
                    "upper torso and head fitted as rigid bodies (docs/conventions.md)")
           .number("perception.rigid_segments.shape_time_constant_s", &C::segment_shape_time_constant_s,

@@ -10,18 +10,28 @@ void processRecording(const Recording& recording, NeckPipeline& pipeline, FrameS
   const int total = smooth ? 2 * n : n;
   FrameResult r;
   std::vector<std::optional<FrameEstimate>> estimates;
+  // Offline, each frame's times are both passes' (the head, the skeleton's frame and the neck's cylinder
+  // run in the first only).
+  std::vector<StageTimes> estimate_times;
   if (smooth) {
     for (int i = 0; i < n; ++i) {
       pipeline.estimate(recording.frame(i), r);
+      estimate_times.push_back(r.times);
       if (progress) progress(i + 1, total);
     }
     estimates = pipeline.smoothedEstimates();
   }
   for (int i = 0; i < n; ++i) {
     const RecordingFrame frame = recording.frame(i);
-    if (smooth)
+    if (smooth) {
       pipeline.process(frame, estimates[static_cast<std::size_t>(i)], r);
-    else
+      const StageTimes& first = estimate_times[static_cast<std::size_t>(i)];
+      r.times.head_ms += first.head_ms;
+      r.times.frame_ms += first.frame_ms;
+      r.times.crop_ms += first.crop_ms;
+      r.times.cylinder_ms += first.cylinder_ms;
+      r.times.total_ms += first.total_ms;
+    } else
       pipeline.process(frame, r);
     each(frame, r);
     if (progress) progress((smooth ? n : 0) + i + 1, total);

@@ -12,6 +12,8 @@ namespace {
 using detail::MotionFilter;
 // The origin with one more state: the depth offset of the cylinder's axis from the true one (see correct()).
 using OriginFilter = detail::BasicMotionFilter<1>;
+// The face with three more: where it faced in the head tracker's reference (see predict()).
+using FaceFilter = detail::BasicMotionFilter<3>;
 
 // Variance of a starting value no measurement has spoken for yet: the first measurement alone decides.
 constexpr double kVagueVariance = 1.0;
@@ -21,6 +23,8 @@ constexpr double kOriginRateSigmaMps = 0.1, kAxialRateSigmaMps = 0.01, kTurnRate
 // The radius that turns a sideways shift of the origin into an azimuth until a cylinder has been fitted:
 // a slim neck's, so that the azimuth's uncertainty is not understated.
 constexpr double kDefaultRadiusM = 0.05;
+// Added to the head measurement's variance in every direction: its own is singular along the face.
+constexpr double kHeadFloorVariance = 1e-8;
 
 // Component of v perpendicular to the unit axis, normalised; nullopt if (nearly) parallel.
 std::optional<Eigen::Vector3d> perpendicular(const Eigen::Vector3d& v, const Eigen::Vector3d& axis,
@@ -30,6 +34,12 @@ std::optional<Eigen::Vector3d> perpendicular(const Eigen::Vector3d& v, const Eig
   if (length) *length = n;
   if (!(n > 1e-6)) return std::nullopt;
   return p / n;
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
 }
 
 Eigen::Matrix3d isotropic(double sigma) {
@@ -113,14 +123,18 @@ std::optional<core::ScanFrame> scanFrameFromJoints(const Body& body, ArterySide 
 
 struct ScanFrameEstimator::State {
   OriginFilter origin;
-  MotionFilter axis, face, torso;
+  FaceFilter face;
+  MotionFilter axis, torso;
   bool started = false, torso_started = false, surface = false;
+  std::uint32_t head_reference = 0;  // the head tracker's reference the face's bias is linked to (0: none)
   std::int64_t last_usec = 0;
   double radius_m = kDefaultRadiusM;
 
   struct Record {
     OriginFilter::Step origin;
-    MotionFilter::Step axis, face, torso;
+    MotionFilter::Step axis;
+    FaceFilter::Step face;
+    MotionFilter::Step torso;
     bool torso_started, surface;
     double radius_m;
   };
@@ -140,7 +154,7 @@ struct ScanFrameEstimator::State {
 namespace {
 
 FrameEstimate estimateFrom(const OriginFilter::Step& origin, const MotionFilter::Step& axis,
-                           const MotionFilter::Step& face, const MotionFilter::Step* torso, double radius_m,
+                           const FaceFilter::Step& face, const MotionFilter::Step* torso, double radius_m,
                            bool surface, ArterySide side, double artery_angle) {
   FrameEstimate e;
   const Eigen::Vector3d f = face.post_x.head<3>();
@@ -187,7 +201,8 @@ void ScanFrameEstimator::reset() {
   state_->started = false;
 }
 
-std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, std::int64_t timestamp_usec) {
+std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, std::int64_t timestamp_usec,
+                                                         const std::optional<HeadRotation>& head) {
   Body fitted = patient;
   for (auto* s : {&torso_segment_, &head_segment_})
     if (*s) (*s)->apply(fitted, timestamp_usec);
@@ -207,7 +222,9 @@ std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, st
         OriginFilter::BiasMat::Constant(config_.cylinder_depth_offset_sigma_m *
                                         config_.cylinder_depth_offset_sigma_m));
     st.axis.start(sk->axis, isotropic(std::sqrt(kVagueVariance)), isotropic(kTurnRateSigmaRadps));
-    st.face.start(sk->face, isotropic(std::sqrt(kVagueVariance)), isotropic(kFaceRateSigmaRadps));
+    st.face.start(sk->face, isotropic(std::sqrt(kVagueVariance)), isotropic(kFaceRateSigmaRadps),
+                  FaceFilter::BiasMat::Identity() * kVagueVariance);
+    st.head_reference = head ? head->reference : 0;
     st.torso_started = false;
     st.started = true;
   } else {
@@ -217,7 +234,18 @@ std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, st
         dt, split(axis, density(config_.origin_accel_mps2), density(config_.origin_axial_accel_mps2)),
         OriginFilter::BiasMat::Constant(density(config_.cylinder_depth_offset_walk_m_per_sqrt_s)));
     st.axis.predict(dt, density(config_.axis_accel_radps2) * Eigen::Matrix3d::Identity());
-    st.face.predict(dt, density(config_.face_accel_radps2) * Eigen::Matrix3d::Identity());
+    // The facing in the tracker's reference walks slowly; it starts afresh with a new reference, and jumps
+    // by the link's error where the tracker renewed it.
+    Eigen::Matrix3d bias_density =
+        density(config_.head_bias_walk_rad_per_sqrt_s) * Eigen::Matrix3d::Identity();
+    if (head && head->reference != st.head_reference) {
+      bias_density += kVagueVariance / dt * Eigen::Matrix3d::Identity();
+      st.head_reference = head->reference;
+    } else if (head) {
+      const Eigen::Matrix3d b = skew(st.face.state().tail<3>());
+      bias_density += b * head->renewal_covariance_rad2 * b.transpose() / dt;
+    }
+    st.face.predict(dt, density(config_.face_accel_radps2) * Eigen::Matrix3d::Identity(), bias_density);
     if (st.torso_started)
       st.torso.predict(dt, density(config_.axis_accel_radps2) * Eigen::Matrix3d::Identity());
   }
@@ -225,6 +253,15 @@ std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, st
   st.origin.update(sk->neck_m, isotropic(sk->neck_sigma_m));
   st.axis.update(sk->axis, isotropic(sk->axis_sigma_rad));
   st.face.update(sk->face, isotropic(sk->face_sigma_rad));
+  if (head) {
+    // The tracker's rotation takes the face now to where it faced in the reference, the bias b:
+    // to_reference·f − b = 0, its error a small rotation of to_reference·f.
+    const Eigen::Vector3d turned = head->to_reference * st.face.value();
+    const Eigen::Matrix3d s = skew(turned);
+    const Eigen::Matrix3d r =
+        s * head->covariance_rad2 * s.transpose() + kHeadFloorVariance * Eigen::Matrix3d::Identity();
+    st.face.update<3>(head->to_reference, Eigen::Vector3d::Zero(), r, -Eigen::Matrix3d::Identity());
+  }
   if (sk->torso) {
     if (!st.torso_started)
       st.torso.start(*sk->torso, isotropic(std::sqrt(kVagueVariance)), isotropic(kTurnRateSigmaRadps));
@@ -267,7 +304,7 @@ std::vector<FrameEstimate> ScanFrameEstimator::smoothed() const {
   auto records = state_->history;
   OriginFilter::smooth(records, [](State::Record& r) -> OriginFilter::Step& { return r.origin; });
   MotionFilter::smooth(records, [](State::Record& r) -> MotionFilter::Step& { return r.axis; });
-  MotionFilter::smooth(records, [](State::Record& r) -> MotionFilter::Step& { return r.face; });
+  FaceFilter::smooth(records, [](State::Record& r) -> FaceFilter::Step& { return r.face; });
   MotionFilter::smooth(records, [](State::Record& r) -> MotionFilter::Step& { return r.torso; });
   std::vector<FrameEstimate> out;
   out.reserve(records.size());

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <optional>
 
 #include <pcl/io/pcd_io.h>
 
@@ -29,7 +30,8 @@ struct PipelineRun {
   sim::GroundTruth truth;
 };
 
-fs::path synthesize(const std::string& scenario, std::uint64_t seed, int frames = 0) {
+fs::path synthesize(const std::string& scenario, std::uint64_t seed, int frames = 0,
+                    std::optional<double> joint_noise_m = std::nullopt) {
   const fs::path dir =
       fs::temp_directory_path() / ("sonopath-acceptance-" + scenario + "-" + std::to_string(seed));
   fs::remove_all(dir);
@@ -39,6 +41,7 @@ fs::path synthesize(const std::string& scenario, std::uint64_t seed, int frames 
   o.calibration_path = test::kCalibrationFile;
   o.seed = seed;
   o.max_frames = frames;
+  if (joint_noise_m) o.joint_noise_m = *joint_noise_m;
   sim::writeSyntheticRecording(o);
   return dir;
 }
@@ -118,9 +121,10 @@ int expectInvalidWhere(const PipelineRun& run, const std::function<bool(const si
 
 // The fast path against the reference on the frames both found valid, point by point: most points agree
 // outright (skin within 0.3 mm, normal within 1°), and where they do not, the fast path is on average no
-// farther from the truth than the reference. The reference is an estimate too: in the head turn its normals
-// reach 6° off the truth (p95 3.5°) where the fast path's stay under 4° (p95 1.1°), and 85 % of the points
-// agree; in the still scenarios nearly all.
+// farther from the truth than the reference (skin to within 0.01 mm: in the still scenarios both are within
+// 0.05 mm of it where they differ, and which is the nearer turns on the last digit). The reference is an
+// estimate too: in the head turn its normals reach 6° off the truth (p95 3.5°) where the fast path's stay
+// under 4° (p95 1.1°), and 85 % of the points agree; in the still scenarios nearly all.
 void expectFastAgreesWithReference(const Runs& runs) {
   using sim::angleDeg;
   int points = 0, agreeing = 0;
@@ -149,8 +153,9 @@ void expectFastAgreesWithReference(const Runs& runs) {
   const int differing = points - agreeing;
   EXPECT_GE(agreeing, 0.8 * points) << differing << " of " << points << " points differ";
   if (differing == 0) return;
-  EXPECT_LE(skin_f, skin_r) << "mean skin error where they differ: fast " << 1e3 * skin_f / differing
-                            << " mm, reference " << 1e3 * skin_r / differing << " mm";
+  EXPECT_LE(skin_f, skin_r + 1e-5 * differing)
+      << "mean skin error where they differ: fast " << 1e3 * skin_f / differing << " mm, reference "
+      << 1e3 * skin_r / differing << " mm";
   EXPECT_LE(normal_f, normal_r) << "mean normal error where they differ: fast " << normal_f / differing
                                 << "°, reference " << normal_r / differing << "°";
 }
@@ -180,6 +185,29 @@ TEST(SyntheticAccuracy, HeadTurnIsFollowedWithinOneHundredMilliseconds) {
     ASSERT_TRUE(run->report.head_angle_lag_ms.has_value());
     EXPECT_LE(std::abs(*run->report.head_angle_lag_ms), 100.0) << run->report.toText();
     EXPECT_LE(run->report.head_angle_rms_deg, 8.0) << run->report.toText();
+  }
+}
+
+// Issue 16's recording: 12 frames at 30 Hz, the head turned 30° in 0.4 s, 10 mm of joint noise. Offline
+// nearly every frame is valid and none is wrong; what a live system would have seen (causal) is never wrong
+// either. Seed 4 is one the skeleton's face alone made three false-valid frames of (azimuth 5–6°).
+TEST(SyntheticAccuracy, AQuickHeadTurnGivesNoWrongFrame) {
+  for (const std::uint64_t seed : {4, 7}) {
+    const fs::path dir = synthesize("look_away", seed, 12, 0.010);
+    const auto truth = sim::GroundTruth::fromFile((dir / "ground_truth.json").string());
+    const auto offline = sim::evaluateTrajectories(processRecording(dir), truth);
+    std::cout << "look_away (seed " << seed << ", offline): " << offline.toText();
+    EXPECT_GE(offline.valid_frames, 11) << offline.toText();
+    EXPECT_EQ(offline.false_valid_frames, 0) << offline.toText();
+    EXPECT_LE(offline.origin_error_mm.median, 5.0) << offline.toText();
+    EXPECT_LE(offline.x_axis_error_deg.median, 1.5) << offline.toText();
+    EXPECT_LE(offline.azimuth_error_deg.max, 5.0) << offline.toText();
+    EXPECT_LE(offline.skin_rms_mm, 1.5) << offline.toText();
+    const auto causal = sim::evaluateTrajectories(
+        processRecording(dir, true, "reference", perception::FrameSmoothing::kCausal), truth);
+    std::cout << "look_away (seed " << seed << ", causal): " << causal.toText();
+    EXPECT_EQ(causal.false_valid_frames, 0) << causal.toText();
+    fs::remove_all(dir);
   }
 }
 

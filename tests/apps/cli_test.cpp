@@ -298,6 +298,8 @@ TEST(Cli, SynthProcessEvaluateEndToEnd) {
   EXPECT_EQ(summary["smoothing"], "whole_recording");
   EXPECT_GT(summary["median_ms_per_frame"].get<double>(), 0.0);
   EXPECT_TRUE(summary["stage_median_ms"].contains("mls"));
+  // Offline the head is registered in the first pass, and its time is still each frame's.
+  EXPECT_GT(summary["stage_median_ms"]["head"].get<double>(), 0.0);
   EXPECT_EQ(cv::imread((fs::path(out) / "neck_cloud.png").string()).cols, 1040);
   r = run("evaluate " + out + " --truth " + rec + "/ground_truth.json");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -468,7 +470,8 @@ TEST(Cli, BenchPerceptionComparesBothMethods) {
     const auto& m = j[method];
     EXPECT_GT(m["total_ms"]["median"].get<double>(), 0.0) << method;
     EXPECT_LE(m["total_ms"]["median"].get<double>(), m["total_ms"]["p99"].get<double>()) << method;
-    for (const char* stage : {"scan_frame", "cylinder_crop"}) EXPECT_TRUE(m["stages_ms"].contains(stage));
+    for (const char* stage : {"head", "scan_frame", "cylinder_crop", "neck_cylinder"})
+      EXPECT_TRUE(m["stages_ms"].contains(stage)) << stage;
     EXPECT_GT(m["valid_frames"].get<int>(), 3) << method;
     EXPECT_LT(m["rms_mm"].get<double>(), 0.5) << method;
     EXPECT_LT(m["normal_median_deg"].get<double>(), 2.0) << method;

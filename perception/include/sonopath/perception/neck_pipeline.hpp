@@ -1,17 +1,19 @@
 #pragma once
-// The reference perception pipeline, one frame at a time (paper "3D Vision"): patient → the skeleton's scan
-// frame, predicted → cylinder crop → the neck's cylinder fitted (neck_cylinder.hpp) into the frame's estimate
-// → PCL MLS → CGAL surface ∩ XY plane → trajectory (or the fast path's scan-line fit) → the frame's origin
-// anchored to that skin. A frame that cannot give a trustworthy trajectory is marked invalid with a reason,
-// never given a wrong one. Live, each frame is estimated from the frames before it (process()); offline the
-// frame estimates of the whole recording are smoothed first (estimate(), smoothedEstimates(), then
-// process() with the smoothed estimate: recording_processor.hpp runs the two passes).
+// The reference perception pipeline, one frame at a time (paper "3D Vision"): patient → the head's rotation
+// registered on its surface (head_tracker.hpp) → the skeleton's scan frame, predicted → cylinder crop → the
+// neck's cylinder fitted (neck_cylinder.hpp) into the frame's estimate → PCL MLS → CGAL surface ∩ XY plane →
+// trajectory (or the fast path's scan-line fit) → the frame's origin anchored to that skin. A frame that
+// cannot give a trustworthy trajectory is marked invalid with a reason, never given a wrong one. Live, each
+// frame is estimated from the frames before it (process()); offline the frame estimates of the whole
+// recording are smoothed first (estimate(), smoothedEstimates(), then process() with the smoothed estimate:
+// recording_processor.hpp runs the two passes).
 
 #include <memory>
 
 #include "sonopath/core/scan_trajectory.hpp"
 #include "sonopath/perception/camera_intrinsics.hpp"
 #include "sonopath/perception/cylinder_crop.hpp"
+#include "sonopath/perception/head_tracker.hpp"
 #include "sonopath/perception/mls_smoother.hpp"
 #include "sonopath/perception/neck_cylinder.hpp"
 #include "sonopath/perception/patient_selector.hpp"
@@ -28,7 +30,8 @@ namespace sonopath::perception {
 
 // Wall time per stage, milliseconds.
 struct StageTimes {
-  double frame_ms = 0, crop_ms = 0, cylinder_ms = 0, mls_ms = 0, surface_ms = 0, trajectory_ms = 0;
+  double head_ms = 0, frame_ms = 0, crop_ms = 0, cylinder_ms = 0, mls_ms = 0, surface_ms = 0,
+         trajectory_ms = 0;
   double total_ms = 0;
 };
 
@@ -83,6 +86,9 @@ class NeckPipeline {
   MlsSmoother mls_;
   ScanLineFit fast_;
   CylinderFit cylinder_;
+  HeadTracker head_;
+  CylinderCrop head_crop_;
+  Cloud head_points_;
   std::vector<bool> estimated_;  // offline: per estimate() call, whether it gave an estimate
   BuiltTrajectory built_;        // this frame's trajectory, either method
   std::size_t max_points_;       // a depth image's worth

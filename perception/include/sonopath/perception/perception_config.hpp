@@ -67,6 +67,32 @@ struct PerceptionConfig {
   double cylinder_depth_offset_walk_m_per_sqrt_s = 0.005;
   double cylinder_depth_floor_m = 0.002;
 
+  // Head rotation (head_tracker.hpp): the head's points, a cylinder of this radius about NECK→HEAD from
+  // below_m under HEAD to above_m over it, thinned to so many points (the reference to more), registered
+  // (correspondences within correspondence_m, Cauchy weights of width residual_scale_m, so many Gauss–Newton
+  // steps). A registration with fewer points, fewer of them matched or a larger residual is no measurement;
+  // after max_misses of those in a row the head is lost. Turned renew_rad from its reference, the head
+  // becomes the next. The floor is added to the rotation's σ for what the fit's statistics leave out (a head
+  // that is not quite rigid, the crop's edge moving with the joints): with it the σ covers the error
+  // measured against the truth (docs/conventions.md). The estimate's reference facing walks at bias_walk
+  // (rad/√s). Off: the face from the skeleton alone.
+  bool head_tracking = true;
+  double head_radius_m = 0.12;
+  double head_below_m = 0.05;
+  double head_above_m = 0.15;
+  int head_moving_points = 800;
+  int head_reference_points = 2000;
+  int head_min_points = 300;
+  double head_min_matched_fraction = 0.6;
+  double head_correspondence_m = 0.01;
+  double head_residual_scale_m = 0.002;
+  int head_iterations = 10;
+  double head_max_rms_m = 0.004;
+  int head_max_misses = 5;
+  double head_renew_rad = 0.26;
+  double head_rotation_floor_rad = 0.01;
+  double head_bias_walk_rad_per_sqrt_s = 0.005;
+
   // Cylinder fixed to the skeleton, in scan-frame coordinates (x along NECK→HEAD).
   double crop_radius_m = 0.10;
   double crop_x_min_m = -0.03;

@@ -5,7 +5,9 @@
 //   origin: the skeleton's NECK, moved onto the cylinder's axis across it; in depth the skeleton's mean
 //           and the cylinder's motion (the fit's depth offset is a state learned against NECK); along the
 //           axis only the skeleton knows where it is;
-//   f: the head's facing direction ⊥ x, from NOSE/EYEs against the EARs and from the ear line;
+//   f: the head's facing direction ⊥ x, from NOSE/EYEs against the EARs and from the ear line, and from the
+//      head's rotation that the tracker registers on its surface (head_tracker.hpp): the facing in the
+//      tracker's reference frame is a state of its own, learned against the skeleton;
 //   t: the torso's forward direction ⊥ x, from the clavicle line; α_head = signed angle t → f about x;
 //   y = R_x(±α_artery)·f toward the artery side, z = x × y.
 // Each of origin, axis, face and torso direction is Kalman-filtered with its rate (motion_filter.hpp), each
@@ -21,6 +23,7 @@
 
 #include "sonopath/core/scan_frame.hpp"
 #include "sonopath/perception/body.hpp"
+#include "sonopath/perception/head_tracker.hpp"
 #include "sonopath/perception/neck_cylinder.hpp"
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/perception/recording_config.hpp"
@@ -65,9 +68,10 @@ class ScanFrameEstimator {
   ~ScanFrameEstimator();
   ScanFrameEstimator(ScanFrameEstimator&&) noexcept;
 
-  // This frame's skeleton (rigid segments fitted first) fused with the prediction: the frame to crop by.
-  // nullopt when the joints are degenerate.
-  std::optional<FrameEstimate> predict(const Body& patient, std::int64_t timestamp_usec);
+  // This frame's skeleton (rigid segments fitted first) and the head's rotation, when the tracker measured
+  // one, fused with the prediction: the frame to crop by. nullopt when the joints are degenerate.
+  std::optional<FrameEstimate> predict(const Body& patient, std::int64_t timestamp_usec,
+                                       const std::optional<HeadRotation>& head = std::nullopt);
   // The neck's cylinder, when one was fitted, into the frame predict() gave; the frame's estimate.
   FrameEstimate correct(const std::optional<NeckCylinder>& cylinder);
   void reset();
