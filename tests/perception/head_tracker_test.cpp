@@ -1,5 +1,5 @@
 // The head's rotation from its surface: a known turn of a head-shaped surface (skull and jaw as ellipsoids,
-// the half a camera sees, 1 mm of depth noise) is followed to a fraction of a degree through renewed
+// the half a camera sees, 1 mm of depth noise) is followed within 1.5° and within its own σ through renewed
 // references; PCL's point-to-plane ICP, the reference, agrees with the tracker's own registration; what is
 // no head (too few points, a wall) is no measurement, and a head lost for long enough starts a new reference.
 
