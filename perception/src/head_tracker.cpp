@@ -10,9 +10,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "skew.hpp"
+
 namespace sonopath::perception {
 
 namespace {
+
+using detail::skew;
 
 // The grid's cells are capped so that its table can be reserved up front; a cloud larger than this many
 // cells across gets coarser ones.
@@ -40,12 +44,6 @@ void thin(const Cloud& cloud, std::size_t max_points, std::vector<Eigen::Vector3
     const Eigen::Vector3d p = cloud[i].getVector3fMap().cast<double>();
     if (p.allFinite()) out.push_back(p);
   }
-}
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
 }
 
 Eigen::Matrix3d exp(const Eigen::Vector3d& w) {

@@ -4,12 +4,14 @@
 #include <cmath>
 
 #include "motion_filter.hpp"
+#include "skew.hpp"
 
 namespace sonopath::perception {
 
 namespace {
 
 using detail::MotionFilter;
+using detail::skew;
 // The origin with one more state: the depth offset of the cylinder's axis from the true one (see correct()).
 using OriginFilter = detail::BasicMotionFilter<1>;
 // The face with three more: where it faced in the head tracker's reference (see predict()).
@@ -34,12 +36,6 @@ std::optional<Eigen::Vector3d> perpendicular(const Eigen::Vector3d& v, const Eig
   if (length) *length = n;
   if (!(n > 1e-6)) return std::nullopt;
   return p / n;
-}
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
 }
 
 Eigen::Matrix3d isotropic(double sigma) {
