@@ -28,6 +28,12 @@ const core::ConfigSection<P>& section() {
                   "a joint this close to a limit is pushed back")
           .number("control.joint_limit_stiffness_per_s2", &P::joint_limit_stiffness_per_s2, R::nonNegative(),
                   "… through the null space, in every mode")
+          .flag("control.hard_joint_limits", &P::hard_joint_limits,
+                "bound each joint's acceleration, redo the task with the others")
+          .number("control.joint_limit_guard_rad", &P::joint_limit_guard_rad, R::positive(),
+                  "a joint comes to rest this far before its limit")
+          .number("control.joint_limit_braking_rad_per_s2", &P::joint_limit_braking_rad_per_s2, R::positive(),
+                  "braked at no more than this")
           .number("control.singular_value_threshold", &P::singular_value_threshold, R::positive(),
                   "σ_min(J) below this: damped J⁺")
           .number("control.max_pseudo_inverse_damping", &P::max_pseudo_inverse_damping, R::positive(),
@@ -95,6 +101,12 @@ ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
                       "control.energy_tank.max_J is needed, not " +
                       std::to_string(e.min_J) + ", " + std::to_string(e.initial_J) + ", " +
                       std::to_string(e.max_J));
+  if (!(p.joint_limit_guard_rad > p.safety.joint_position_margin_rad))
+    throw ConfigError(
+        t.sourceOfAny({"control.joint_limit_guard_rad", "control.safety.joint_position_margin_rad"}) +
+        ": control.joint_limit_guard_rad must exceed control.safety.joint_position_margin_rad, not " +
+        std::to_string(p.joint_limit_guard_rad) +
+        " <= " + std::to_string(p.safety.joint_position_margin_rad));
   return p;
 }
 

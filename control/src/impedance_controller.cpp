@@ -108,6 +108,49 @@ core::JointVector ImpedanceController::jointLimitAcceleration(const core::JointV
   return p_.joint_limit_stiffness_per_s2 * (below - above);
 }
 
+bool ImpedanceController::boundJoints(const RobotState& s, const Jacobian& j,
+                                      const Eigen::Matrix<double, 6, 1>& task_accel,
+                                      const core::JointVector& nullspace_accel,
+                                      core::JointVector& qdd) const noexcept {
+  // The speed toward a limit from which braking at a stops the joint at the guard, d away: √(2ad) far
+  // off, d/T near it (smooth at d = 0, and pushing back inside the guard). The acceleration servoes q̇ to
+  // that speed in kServo_s: near the guard q̃ obeys τq̈ + q̇ + q̃/T = 0, ω 71 rad/s, ζ 0.71 — stiff enough
+  // that a wrench the sensor misreads (a drifting bias) moves the joint by millimetres past the guard.
+  constexpr double kServo_s = 0.01, kT_s = 0.02;
+  const double a = p_.joint_limit_braking_rad_per_s2;
+  const auto speed = [&](double d) {
+    return std::copysign(std::sqrt(2.0 * a * std::abs(d) + a * a * kT_s * kT_s) - a * kT_s, d);
+  };
+  core::JointVector lo, hi;
+  for (int i = 0; i < core::kJoints; ++i) {
+    hi[i] = (speed(limits_.q_max[i] - p_.joint_limit_guard_rad - s.q[i]) - s.dq[i]) / kServo_s;
+    lo[i] = (-speed(s.q[i] - limits_.q_min[i] - p_.joint_limit_guard_rad) - s.dq[i]) / kServo_s;
+  }
+  core::JointVector unbound = core::JointVector::Ones(), fixed = core::JointVector::Zero();
+  bool bounded = false;
+  for (int round = 0; round < core::kJoints; ++round) {
+    int worst = -1;
+    double most = 0.0;
+    for (int i = 0; i < core::kJoints; ++i) {
+      const double outside = std::max(qdd[i] - hi[i], lo[i] - qdd[i]);
+      if (unbound[i] > 0.0 && outside > most) {
+        most = outside;
+        worst = i;
+      }
+    }
+    if (worst < 0) break;
+    bounded = true;
+    unbound[worst] = 0.0;
+    fixed[worst] = std::clamp(qdd[worst], lo[worst], hi[worst]);
+    const Jacobian j_free = j * unbound.asDiagonal();
+    const PseudoInverse pinv =
+        dampedPseudoInverse(j_free, p_.singular_value_threshold, p_.max_pseudo_inverse_damping);
+    qdd = fixed + pinv.matrix * (task_accel - j * fixed) +
+          (JointMatrix::Identity() - pinv.matrix * j_free) * unbound.cwiseProduct(nullspace_accel);
+  }
+  return bounded;
+}
+
 const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotTerms& terms,
                                                const ImpedanceReference& ref) noexcept {
   if (!finite(s) || !finite(ref)) return fail(s, nullptr, StopReason::NonFiniteInput);
@@ -154,11 +197,22 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   const Vector6d task_accel = ref.acceleration -
                               (c.cwiseProduct(de) + k.cwiseProduct(e)).cwiseQuotient(p_.desired_inertia) -
                               terms.jacobian_dot_qdot;
-  const core::JointVector qdd_c =
-      j_pinv * task_accel + n * (-c_n * s.dq - k_n * (s.q - ref.q_dn) + jointLimitAcceleration(s.q));
-  // eq_controller
-  const core::JointVector u = terms.mass * qdd_c + terms.coriolis + terms.gravity - j.transpose() * f_e +
-                              terms.mass * (j_pinv * md_inv_fe);
+  const core::JointVector nullspace_accel =
+      -c_n * s.dq - k_n * (s.q - ref.q_dn) + jointLimitAcceleration(s.q);
+  const core::JointVector qdd_c = j_pinv * task_accel + n * nullspace_accel;
+  const core::JointVector qdd_f = j_pinv * md_inv_fe;
+  // eq_controller. −Jᵀf_e cancels the wrench acting, so the joints accelerate at q̈_c + J⁺M_d⁻¹f_e: that is
+  // what the hard bounds hold.
+  core::JointVector qdd = qdd_c + qdd_f;
+  // A law that overflowed is a stop, not something for the bounds to clamp into a finite command.
+  if (!qdd.allFinite()) return fail(s, &terms, StopReason::NonFiniteOutput);
+  core::JointVector u;
+  if (p_.hard_joint_limits && boundJoints(s, j, task_accel + md_inv_fe, nullspace_accel, qdd)) {
+    out_.flags |= kJointBounded;
+    u = terms.mass * qdd + terms.coriolis + terms.gravity - j.transpose() * f_e;
+  } else {
+    u = terms.mass * qdd_c + terms.coriolis + terms.gravity - j.transpose() * f_e + terms.mass * qdd_f;
+  }
 
   out_.error = e;
   out_.stiffness = k;

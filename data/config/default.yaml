@@ -61,6 +61,9 @@ control:
   nullspace_damping_floor_per_s: 2.0    # K_vn never below this (> 0)
   joint_limit_buffer_rad: 0.15          # a joint this close to a limit is pushed back (≥ 0)
   joint_limit_stiffness_per_s2: 100.0   # … through the null space, in every mode (≥ 0)
+  hard_joint_limits: true               # bound each joint's acceleration, redo the task with the others
+  joint_limit_guard_rad: 0.05           # a joint comes to rest this far before its limit (> 0)
+  joint_limit_braking_rad_per_s2: 5.0   # braked at no more than this (> 0)
   singular_value_threshold: 0.05        # σ_min(J) below this: damped J⁺ (> 0)
   max_pseudo_inverse_damping: 0.05      # λ at σ_min = 0 (> 0)
   safety:                               # emergency stop (docs/control.md)

@@ -7,6 +7,7 @@
 
 #include "arm_simulation.hpp"
 #include "sonopath/control/control_cycle.hpp"
+#include "sonopath/control/impedance_controller.hpp"
 #include "sonopath/instrumentation/allocation_counter.hpp"
 #include "test_paths.hpp"
 
@@ -59,4 +60,43 @@ TEST(ControlRealtime, NoHeapAllocationInOneHundredThousandCycles) {
   EXPECT_EQ(allocations, 0);
   for (int m = 0; m < 4; ++m)
     EXPECT_TRUE(saw_mode[m]) << navigation::modeName(static_cast<navigation::Mode>(m));
+}
+
+// The hard joint bounds re-solve the task once per bounded joint: that path too stays off the heap. Joint 7
+// starts 0.1 rad before its guard and the reference turns the probe further that way about the beam.
+TEST(ControlRealtime, NoHeapAllocationWhileAJointIsHeldAtItsBound) {
+  const auto model =
+      control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
+  const control::ControllerParams params;
+  control::ImpedanceController ctrl(params, model.limits());
+  const core::JointVector q0 = (core::JointVector() << 0.3, 0.4, -0.3, -2.0, 0.3, 2.2,
+                                model.limits().q_min[6] + params.joint_limit_guard_rad + 0.1)
+                                   .finished();
+  testsupport::ArmSimulation arm(model, q0);
+  const control::RobotTerms t0 = arm.terms();
+  std::int64_t allocations = 0;
+  int bounded = 0;
+  for (int k = 0; k < 3000; ++k) {
+    control::ImpedanceReference ref;
+    ref.position_m = t0.tcp_position_m;
+    ref.orientation = t0.tcp_orientation * Eigen::AngleAxisd(-0.2e-3 * k, Eigen::Vector3d::UnitZ());
+    ref.stiffness_scale = 1.0;
+    ref.q_dn = q0;
+    control::RobotState s = arm.state();
+    s.time_s = k * 1e-3;
+    const control::RobotTerms terms = arm.terms();
+    const control::ControlOutput* out = nullptr;
+    {
+      instrumentation::CountAllocations count;
+      Eigen::internal::set_is_malloc_allowed(false);
+      out = &ctrl.step(s, terms, ref);
+      Eigen::internal::set_is_malloc_allowed(true);
+      allocations += count.count();
+    }
+    ASSERT_FALSE(out->stopped) << control::stopReasonName(out->reason) << " at " << s.time_s;
+    bounded += (out->flags & control::kJointBounded) != 0;
+    arm.step(out->tau_full_Nm, control::Vector6d::Zero(), 1e-3);
+  }
+  EXPECT_GT(bounded, 1000);
+  EXPECT_EQ(allocations, 0);
 }

@@ -154,6 +154,81 @@ TEST(ImpedanceController, SelfMotionIsPushedOutOfTheJointLimitBuffer) {
   EXPECT_NEAR(std::get<0>(run(0.0)), 0.05, 1e-3);
 }
 
+namespace {
+
+struct BoundedRun {
+  bool stopped = false;
+  StopReason reason = StopReason::None;
+  double min_clearance_rad = std::numeric_limits<double>::infinity();  // of any joint, to its limit
+  double max_rot_error_rad = 0.0, max_tip_error_m = 0.0;
+  int bounded_cycles = 0;
+};
+
+// The probe held in place while its reference turns about the beam at `rate_rad_s`, up to `angle_rad`
+// (joint 7 alone would turn it), then holds for 2 s.
+BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_s) {
+  control::ControllerParams p;
+  p.hard_joint_limits = hard_limits;
+  control::ImpedanceController ctrl(p, model().limits());
+  // Not home(): there q₂ = 0 lines joint 1 up with joint 3, and without joint 7 the other six lose a
+  // direction.
+  const JointVector q0 = (JointVector() << 0.3, 0.4, -0.3, -2.0, 0.3, 2.2, -M_PI / 4).finished();
+  testsupport::ArmSimulation arm(model(), q0);
+  const control::RobotTerms t0 = arm.terms();
+  const control::JointLimits& l = model().limits();
+  BoundedRun r;
+  const int cycles = static_cast<int>((std::abs(angle_rad) / rate_rad_s + 2.0) / kDt);
+  for (int k = 0; k < cycles; ++k) {
+    const double t = k * kDt, sign = angle_rad < 0.0 ? -1.0 : 1.0;
+    const double turned = sign * std::min(std::abs(angle_rad), rate_rad_s * t);
+    const bool turning = rate_rad_s * t < std::abs(angle_rad);
+    control::ImpedanceReference ref = holding(t0, q0);
+    ref.orientation = t0.tcp_orientation * Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitZ());
+    ref.velocity.tail<3>() =
+        turning ? (sign * rate_rad_s * (t0.tcp_orientation * Eigen::Vector3d::UnitZ())).eval()
+                : Eigen::Vector3d::Zero();
+    control::RobotState s = arm.state();
+    s.time_s = t;
+    const control::RobotTerms terms = arm.terms();
+    const auto& out = ctrl.step(s, terms, ref);
+    if (out.stopped) {
+      r.stopped = true;
+      r.reason = out.reason;
+      break;
+    }
+    r.bounded_cycles += (out.flags & control::kJointBounded) != 0;
+    r.min_clearance_rad =
+        std::min({r.min_clearance_rad, (s.q - l.q_min).minCoeff(), (l.q_max - s.q).minCoeff()});
+    r.max_tip_error_m = std::max(r.max_tip_error_m, (terms.tcp_position_m - t0.tcp_position_m).norm());
+    r.max_rot_error_rad =
+        std::max(r.max_rot_error_rad, core::orientationError(terms.tcp_orientation, ref.orientation).norm());
+    arm.step(out.tau_full_Nm, Vector6d::Zero(), kDt);
+  }
+  return r;
+}
+
+}  // namespace
+
+// A turn about the beam that joint 7 alone cannot give (its limit is 2.1 rad from home; the turn is 2.4):
+// without the bounds the arm stops at the margin; with them joint 7 is held before its limit and the other
+// joints turn the probe the rest of the way, the probe kept where it was.
+TEST(ImpedanceController, ATaskThatRunsAJointToItsLimitIsRedoneByTheOthers) {
+  const double turn_rad = -2.3, rate_rad_s = 0.3;
+  const BoundedRun off = turnAboutTheBeam(false, turn_rad, rate_rad_s);
+  EXPECT_TRUE(off.stopped);
+  EXPECT_EQ(off.reason, StopReason::JointPosition);
+  const BoundedRun on = turnAboutTheBeam(true, turn_rad, rate_rad_s);
+  RecordProperty("min_clearance_rad", ::testing::PrintToString(on.min_clearance_rad));
+  RecordProperty("max_rot_error_rad", ::testing::PrintToString(on.max_rot_error_rad));
+  RecordProperty("max_tip_error_m", ::testing::PrintToString(on.max_tip_error_m));
+  RecordProperty("bounded_cycles", on.bounded_cycles);
+  EXPECT_FALSE(on.stopped) << control::stopReasonName(on.reason);
+  EXPECT_GT(on.bounded_cycles, 100);
+  EXPECT_GT(on.min_clearance_rad, control::ControllerParams{}.joint_limit_guard_rad - 0.01);
+  EXPECT_LT(on.max_rot_error_rad, 0.05);
+  EXPECT_LT(on.max_tip_error_m, 0.01);
+}
+
 TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
   // Human-guided: K_d = 0, x_d = x at rest, so M_d ẍ + C_d ẋ = f_e with the damping floor.
   const control::ControllerParams p;

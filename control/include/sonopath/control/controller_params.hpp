@@ -38,6 +38,13 @@ struct ControllerParams {
   // self-motion there; docs/control.md).
   double joint_limit_buffer_rad = 0.15;
   double joint_limit_stiffness_per_s2 = 100.0;
+  // Beyond the paper: hard joint bounds (saturation in the null space; docs/control.md). Each joint's
+  // acceleration is bounded so that, braked at no more than joint_limit_braking, it comes to rest
+  // joint_limit_guard before its limit; a joint at its bound is held there and the task redone by the
+  // others, instead of the arm stopping at the safety margin.
+  bool hard_joint_limits = true;
+  double joint_limit_guard_rad = 0.05;  // > safety.joint_position_margin_rad
+  double joint_limit_braking_rad_per_s2 = 5.0;
   double singular_value_threshold = 0.05;    // σ_min(J) below this: damped J⁺
   double max_pseudo_inverse_damping = 0.05;  // λ at σ_min = 0
   SafetyLimits safety;

@@ -6,8 +6,9 @@
 // so that the closed loop is M_d x̃̈ + C_d x̃̇ + K_d(t) x̃ = f_e (unifiedModel). C_d = 2√(M_d K_d(t)) and
 // K_vn = 2√K_dn(t) are recomputed every cycle — critical damping as K_d(t) varies — above a floor, so that
 // the released arm of the human-guided mode (K_d → 0) comes to rest. The stiffness scale (1 − a_h)(1 − a_f)
-// passes through an energy tank (energy_tank.hpp) that keeps the loop passive. With a safety layer; see
-// docs/control.md. step() is noexcept, lock-free and allocation-free.
+// passes through an energy tank (energy_tank.hpp) that keeps the loop passive. Joint accelerations that
+// would run a joint into its limit are bounded and the task redone by the other joints (boundJoints). With a
+// safety layer; see docs/control.md. step() is noexcept, lock-free and allocation-free.
 
 #include "sonopath/control/control_output.hpp"
 #include "sonopath/control/controller_params.hpp"
@@ -37,6 +38,11 @@ class ImpedanceController {
   [[nodiscard]] bool checkSafety(const RobotState& state) noexcept;
   // The null-space acceleration that pushes joints out of the buffer before their limits.
   core::JointVector jointLimitAcceleration(const core::JointVector& q) const noexcept;
+  // The hard joint bounds: if `qdd` leaves them, the worst joint is fixed at its bound and the task
+  // acceleration redone by the free joints (their null-space part kept), until none is outside. Returns
+  // whether any joint was bounded.
+  bool boundJoints(const RobotState& state, const Jacobian& j, const Eigen::Matrix<double, 6, 1>& task_accel,
+                   const core::JointVector& nullspace_accel, core::JointVector& qdd) const noexcept;
   void finish(const RobotState& state, const RobotTerms* terms, const core::JointVector& tau_full) noexcept;
 
   ControllerParams p_;
