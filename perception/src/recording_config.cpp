@@ -17,6 +17,12 @@ std::string toString(ArterySide side) {
 RecordingConfig RecordingConfig::fromFile(const std::string& path) {
   try {
     const auto tree = core::ConfigTree::fromFile(path);
+    // A misspelt key would otherwise be ignored and its default used without a word.
+    static const auto keys = core::ConfigTree::fromString(
+        "depth_mode: NFOV_UNBINNED\nartery_side: right\npatient_body_id: 0\n"
+        "camera_to_base: {rotation: [], translation: []}\n",
+        "recording.yaml's keys");
+    tree.checkKeysAgainst(keys);
     RecordingConfig c;
     c.depth_mode = depthModeFromString(tree.getString("depth_mode", "NFOV_UNBINNED"));
     const auto side = tree.getString("artery_side", "right");

@@ -210,6 +210,13 @@ std::vector<Case> cases() {
                  return process(d, r);
                },
                "artery_side"});
+  c.push_back({"recording", "a misspelt key in recording.yaml",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 writeText(d / "rec" / "recording.yaml", "artery_sde: left\n");
+                 return process(d, r);
+               },
+               "artery_sde"});
   c.push_back({"recording", "body_tracking.json cut short",
                [](const fs::path& d) {
                  const std::string r = rec(d);

@@ -114,6 +114,11 @@ TEST(DirectoryRecording, BadRecordingYaml) {
   EXPECT_MESSAGE(openAndRead(dir.path()), "unknown depth mode 'NFOV_HUGE'");
   writeText(dir.path() / "recording.yaml", "artery_side: middle\n");
   EXPECT_MESSAGE(openAndRead(dir.path()), "artery_side must be 'left' or 'right'");
+  writeText(dir.path() / "recording.yaml", "artery_sid: left\n");
+  EXPECT_MESSAGE(openAndRead(dir.path()), "unknown key 'artery_sid' (did you mean 'artery_side'?)");
+  writeText(dir.path() / "recording.yaml",
+            "camera_to_base: {rotation: [1,0,0, 0,1,0, 0,0,1], shift: [0,0,0]}\n");
+  EXPECT_MESSAGE(openAndRead(dir.path()), "unknown key 'camera_to_base.shift'");
   writeText(dir.path() / "recording.yaml",
             "camera_to_base: {rotation: [1,0,0, 0,2,0, 0,0,1], translation: [0,0,0]}\n");
   EXPECT_MESSAGE(openAndRead(dir.path()), "not a rotation matrix");
