@@ -61,6 +61,15 @@ std::string process(const fs::path& dir, const std::string& recording, const std
   return "process " + recording + " --out " + (dir / "out").string() + extra;
 }
 
+// `process` of a recording whose recording.yaml is `yaml`.
+auto processWithRecordingYaml(std::string yaml) {
+  return [yaml](const fs::path& d) {
+    const std::string r = rec(d);
+    writeText(d / "rec" / "recording.yaml", yaml);
+    return process(d, r);
+  };
+}
+
 // A one-frame recording with its depth image replaced by a point cloud, clouds/000000.<ext>.
 std::string cloudRec(const fs::path& dir, const std::string& ext, const std::string& bytes) {
   const std::string r = rec(dir, 1);
@@ -204,19 +213,9 @@ std::vector<Case> cases() {
                },
                "recording.yaml"});
   c.push_back({"recording", "a typo in recording.yaml's artery_side",
-               [](const fs::path& d) {
-                 const std::string r = rec(d);
-                 writeText(d / "rec" / "recording.yaml", "artery_side: rihgt\n");
-                 return process(d, r);
-               },
-               "artery_side"});
+               processWithRecordingYaml("artery_side: rihgt\n"), "artery_side"});
   c.push_back({"recording", "a misspelt key in recording.yaml",
-               [](const fs::path& d) {
-                 const std::string r = rec(d);
-                 writeText(d / "rec" / "recording.yaml", "artery_sde: left\n");
-                 return process(d, r);
-               },
-               "artery_sde"});
+               processWithRecordingYaml("artery_sde: left\n"), "artery_sde"});
   c.push_back({"recording", "body_tracking.json cut short",
                [](const fs::path& d) {
                  const std::string r = rec(d);
