@@ -205,6 +205,29 @@ TEST(Cli, ConfigDumpShowsEachValueAndItsSource) {
   EXPECT_EQ(run("config").code, 2);
 }
 
+// `config --schema`: the same keys as --dump, each with its default, type and range; nothing else is needed.
+TEST(Cli, ConfigSchemaListsEveryKeyWithItsTypeAndRange) {
+  const auto keys = [](const std::string& text) {
+    std::set<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      if (const auto colon = line.find(':'); colon != std::string::npos && line[0] != '#')
+        out.insert(line.substr(0, colon));
+    return out;
+  };
+  const auto schema = run("config --schema");
+  ASSERT_EQ(schema.code, 0) << schema.output;
+  const auto dump = run("config --dump");
+  ASSERT_EQ(dump.code, 0) << dump.output;
+  EXPECT_GT(keys(schema.output).size(), 100u);
+  EXPECT_EQ(keys(schema.output), keys(dump.output));
+  EXPECT_NE(schema.output.find("task.r_p_m: 0.15"), std::string::npos) << schema.output;
+  EXPECT_NE(schema.output.find("# number, > 0: a_p radius"), std::string::npos);
+  EXPECT_NE(schema.output.find("control.hard_joint_limits: true"), std::string::npos);
+  EXPECT_NE(schema.output.find("# true|false: "), std::string::npos);
+  EXPECT_EQ(run("config --schema --dump").code, 2);
+}
+
 // The campaign's and the replay's options are range-checked before any episode runs; nothing is written.
 TEST(Cli, CampaignOptionsAreCheckedFirst) {
   TempDir dir;
