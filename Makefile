@@ -39,9 +39,10 @@ test: build
 MEMCHECK := valgrind --tool=memcheck --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite -q
 memcheck: build
 	$(MEMCHECK) $(BUILD)/tests/navigation_tests --gtest_brief=1
+	$(MEMCHECK) $(BUILD)/tests/system_tests --gtest_brief=1 --gtest_filter=ControlCycle.*:KinematicBackend.*
 	$(MEMCHECK) $(BUILD)/tests/control_tests --gtest_brief=1 \
 	  --gtest_filter=-SpscRing.TwoThreadsLoseNothingAndKeepOrder:LatestValueBuffer.ConcurrentReadsAreNeverTornAndNeverGoBack:EnergyTankModel.*
-	@echo "memcheck: 0 errors in navigation_tests and control_tests"
+	@echo "memcheck: 0 errors in navigation_tests, the cycle in system_tests and control_tests"
 
 # ASan + UBSan (clang, -O1: libFuzzer's advice, and a third of -O3's compile time for the Eigen-heavy files):
 # one build of the whole tree, with the fuzzer's coverage in every library, serves both steps below.
@@ -87,12 +88,21 @@ tsan: deps
 	  --source sim --scenario approach_only --duration 20 --out $(TSAN_LIVE)/run
 	@echo "ThreadSanitizer: 0 reports in the 20-s live run ($(TSAN_LIVE)/run/live_summary.json)"
 
+# Two downstream projects against the installed package: one with perception and control, and one with control
+# and navigation only, configured with PCL, OpenCV, CGAL and MuJoCo disabled — a find of any fails it.
+NO_PERCEPTION_PACKAGES := -DCMAKE_DISABLE_FIND_PACKAGE_PCL=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON
 consumer:
 	cmake --install $(BUILD) --prefix $(CURDIR)/$(BUILD)/install-test
 	cmake -S tests/consumer -B $(BUILD)/consumer -G Ninja -DCMAKE_BUILD_TYPE=Release \
 	  -DCMAKE_PREFIX_PATH=$(CURDIR)/$(BUILD)/install-test
 	cmake --build $(BUILD)/consumer
 	$(BUILD)/consumer/sonopath_consumer $(CURDIR)/$(BUILD)/install-test/share/sonopath
+	rm -rf $(BUILD)/consumer_control
+	cmake -S tests/consumer_control -B $(BUILD)/consumer_control -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_PREFIX_PATH=$(CURDIR)/$(BUILD)/install-test $(NO_PERCEPTION_PACKAGES)
+	cmake --build $(BUILD)/consumer_control
+	$(BUILD)/consumer_control/sonopath_control_consumer $(CURDIR)/$(BUILD)/install-test/share/sonopath
 
 # examples/ built against the installed package, as a user's own project would be, and run: the bundled
 # sample processed from C++, 15 s of the perception → buffer → ControlCycle loop on the MuJoCo Panda, and the

@@ -2,8 +2,8 @@
 // so that a regression shows where it is.
 #include <benchmark/benchmark.h>
 
-#include "sonopath/control/control_cycle.hpp"
 #include "sonopath/instrumentation/scanning_cycle.hpp"
+#include "sonopath/system/control_cycle.hpp"
 
 using namespace sonopath;
 

@@ -1,10 +1,8 @@
 sonopath_module(control
-  src/control_cycle.cpp
   src/controller_params.cpp
   src/energy_tank.cpp
   src/impedance_controller.cpp
   src/inverse_kinematics.cpp
-  src/kinematic_backend.cpp
   src/periodic_clock.cpp
   src/pseudo_inverse.cpp
   src/realtime_thread.cpp
@@ -12,6 +10,6 @@ sonopath_module(control
   src/robot_description.cpp
   src/robot_model.cpp
   src/wrench_guard.cpp)
-target_link_libraries(sonopath_control PUBLIC sonopath::core sonopath::navigation Eigen3::Eigen
+target_link_libraries(sonopath_control PUBLIC sonopath::core Eigen3::Eigen
   PRIVATE Threads::Threads ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(sonopath_control SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

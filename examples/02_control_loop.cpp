@@ -15,7 +15,6 @@
 #include <string>
 #include <thread>
 
-#include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/controller_params.hpp"
 #include "sonopath/control/periodic_clock.hpp"
 #include "sonopath/control/robot_model.hpp"
@@ -29,6 +28,8 @@
 #include "sonopath/sim/clinic_camera.hpp"
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/sim_robot_backend.hpp"
+#include "sonopath/system/control_cycle.hpp"
+#include "sonopath/system/probe_volume.hpp"
 
 using namespace sonopath;
 
@@ -38,11 +39,11 @@ namespace {
 // throw; ControlCycle::step does none of these.
 class ScanCallback : public control::TorqueCallback {
  public:
-  ScanCallback(control::ControlCycle& cycle, double duration_s) : cycle_(cycle), duration_s_(duration_s) {}
+  ScanCallback(system::ControlCycle& cycle, double duration_s) : cycle_(cycle), duration_s_(duration_s) {}
 
   control::TorqueCommand operator()(const control::RobotState& state,
                                     const control::CycleTiming&) noexcept override {
-    const control::CycleOutput& out = cycle_.step(state);  // reads the newest trajectory, then steps
+    const system::CycleOutput& out = cycle_.step(state);  // reads the newest trajectory, then steps
     if (out.navigation.mode == navigation::Mode::Scanning) {
       ++scanning_cycles_;
       force_sum_N_ += out.control.fz_probe_N;
@@ -59,7 +60,7 @@ class ScanCallback : public control::TorqueCallback {
   bool stopped() const { return stopped_; }
 
  private:
-  control::ControlCycle& cycle_;
+  system::ControlCycle& cycle_;
   double duration_s_;
   long scanning_cycles_ = 0;
   double force_sum_N_ = 0.0;
@@ -80,12 +81,12 @@ int main(int argc, char** argv) try {
 
   // Set-up: everything that allocates happens here, before the real-time loop starts.
   const auto model = control::RobotModel::fromConfig(config, share);  // the Panda from its URDF, probe on it
-  control::TrajectoryBuffer buffer;  // perception → control: the newest trajectory, wait-free
-  control::ControlCycle cycle(model, control::ControllerParams::fromConfig(config),
-                              navigation::NavigationParams::fromConfig(config), buffer);
+  system::TrajectoryBuffer buffer;  // perception → control: the newest trajectory, wait-free
+  system::ControlCycle cycle(model, control::ControllerParams::fromConfig(config),
+                             navigation::NavigationParams::fromConfig(config), buffer);
 
   // The simulated robot and the world it stands in; the camera renders its own copy of that world.
-  const auto world_params = sim::ScanWorldParams::fromConfig(config);
+  const auto world_params = system::SimulationParams::fromConfig(config);
   sim::ScanWorld world(model.description(), sim::PatientShape{}, world_params, seed);
   sim::ScanWorld camera_world(model.description(), sim::PatientShape{}, world_params, seed);
   const core::JointVector q0 = sim::scanStartPose(model, world);
@@ -105,7 +106,7 @@ int main(int argc, char** argv) try {
   std::exception_ptr perception_error;  // a failure here leaves the buffer stale: navigation then waits
   std::thread perception_thread([&] {
     try {
-      const auto probe = sim::probeVolume(model.description().tool, 0.005);
+      const auto probe = system::probeVolume(model.description().tool, 0.005);
       std::mt19937_64 rng(seed);
       perception::FrameResult result;  // reused: the pipeline refills its storage
       control::PeriodicClock clock(33'333'333);
@@ -116,8 +117,7 @@ int main(int argc, char** argv) try {
         perception::RecordingFrame frame =
             camera.capture(camera_world, now.people, rng, static_cast<int>(frames), now.time_s);
         // The arm is in the camera's view: its probe's volume is cut from the neck's points.
-        frame.robot =
-            sim::ClinicCamera::inCamera(probe, camera.baseFromCamera().inverse() * model.tcpPose(now.q));
+        frame.robot = system::placeVolume(probe, camera.baseFromCamera().inverse() * model.tcpPose(now.q));
         pipeline.process(frame, result);
         navigation::fillTrajectoryUpdate(result.trajectory, camera.baseFromCamera(), now.time_s,
                                          buffer.writeSlot());

@@ -7,5 +7,5 @@ sonopath_warnings(sonopath_allocation_counter)
 
 add_library(sonopath_instrumentation STATIC src/scanning_cycle.cpp)
 target_include_directories(sonopath_instrumentation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sonopath_instrumentation PUBLIC sonopath::control)
+target_link_libraries(sonopath_instrumentation PUBLIC sonopath::system)
 sonopath_warnings(sonopath_instrumentation)

@@ -3,7 +3,8 @@ sonopath_module(live
   src/live_controller.cpp
   src/live_report.cpp
   src/live_runner.cpp
+  src/recording_source.cpp
 )
 target_link_libraries(sonopath_live
-  PUBLIC sonopath::sim sonopath::control sonopath::perception
+  PUBLIC sonopath::system sonopath::control sonopath::perception
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

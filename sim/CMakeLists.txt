@@ -14,14 +14,14 @@ sonopath_module(sim
   src/scene_snapshot.cpp
   src/sensor_faults.cpp
   src/sim_robot_backend.cpp
+  src/live_world.cpp
   src/synthetic_recording.cpp
-  src/system_config.cpp
   src/tissue_model.cpp
   src/trajectory_evaluation.cpp
   src/virtual_kinect.cpp
 )
 target_link_libraries(sonopath_sim
-  PUBLIC sonopath::perception sonopath::control nlohmann_json::nlohmann_json
+  PUBLIC sonopath::system sonopath::perception sonopath::control nlohmann_json::nlohmann_json
   PRIVATE mujoco::mujoco opencv_imgproc opencv_imgcodecs Threads::Threads
     ${SONOPATH_OSMESA_LIBRARY})
 target_include_directories(sonopath_sim SYSTEM PRIVATE ${SONOPATH_OSMESA_INCLUDE})

@@ -28,6 +28,12 @@ target_link_libraries(docs_tests PRIVATE GTest::gtest)
 sonopath_warnings(docs_tests)
 gtest_discover_tests(docs_tests EXTRA_ARGS ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# docs/architecture.md's module picture against the links CMake builds.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME ModuleGraph COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/module_graph_check.py
+  ${PROJECT_SOURCE_DIR}/docs/architecture.md ${PROJECT_BINARY_DIR}/module_graph.txt)
+set_tests_properties(ModuleGraph PROPERTIES LABELS unit)
+
 sonopath_test(perception_tests
   SOURCES
     perception/body_tracking_json_test.cpp
@@ -64,7 +70,7 @@ sonopath_test(perception_realtime_tests
 sonopath_test(sim_tests
   SOURCES sim/arm_mjcf_test.cpp sim/campaign_episode_test.cpp sim/campaign_report_test.cpp sim/clinic_scene_test.cpp
     sim/closed_loop_report_test.cpp sim/closed_loop_scenario_test.cpp sim/scan_world_test.cpp sim/sensor_faults_test.cpp
-    sim/system_config_test.cpp sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp sim/virtual_kinect_test.cpp
+    sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp sim/virtual_kinect_test.cpp
   LIBS sonopath::sim sonopath::control mujoco::mujoco
   LABELS unit)
 
@@ -159,12 +165,10 @@ sonopath_test(navigation_realtime_tests
 sonopath_test(control_tests
   SOURCES
     control/arm_simulation.cpp
-    control/control_cycle_test.cpp
     control/controller_params_test.cpp
     control/energy_tank_test.cpp
     control/impedance_controller_test.cpp
     control/inverse_kinematics_test.cpp
-    control/kinematic_backend_test.cpp
     control/latest_value_buffer_test.cpp
     control/pseudo_inverse_test.cpp
     control/robot_model_test.cpp
@@ -172,20 +176,26 @@ sonopath_test(control_tests
     control/wrench_guard_test.cpp
   LIBS sonopath::control urdfdom::urdfdom_model Threads::Threads
   LABELS unit)
+sonopath_test(system_tests
+  SOURCES control/arm_simulation.cpp system/control_cycle_test.cpp system/kinematic_backend_test.cpp
+    system/system_config_test.cpp
+  LIBS sonopath::system urdfdom::urdfdom_model
+  LABELS unit)
+target_include_directories(system_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/control)
 # Real-time rules for the whole 1 kHz cycle: malloc interposed, and Eigen's own allocation check armed in a copy
-# of the control and navigation sources built with EIGEN_RUNTIME_NO_MALLOC.
+# of the control and navigation sources and of ControlCycle built with EIGEN_RUNTIME_NO_MALLOC.
 get_target_property(control_sources sonopath_control SOURCES)
 get_target_property(navigation_sources sonopath_navigation SOURCES)
 list(TRANSFORM control_sources PREPEND ${PROJECT_SOURCE_DIR}/control/)
 list(TRANSFORM navigation_sources PREPEND ${PROJECT_SOURCE_DIR}/navigation/)
 sonopath_test(control_realtime_tests
   SOURCES control/control_realtime_test.cpp control/arm_simulation.cpp
-    ${control_sources} ${navigation_sources}
+    ${control_sources} ${navigation_sources} ${PROJECT_SOURCE_DIR}/system/src/control_cycle.cpp
   LIBS sonopath::core ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model sonopath_allocation_counter
   LABELS unit realtime)
 if(TARGET control_realtime_tests)
-  target_include_directories(control_realtime_tests PRIVATE
-    ${PROJECT_SOURCE_DIR}/control/include ${PROJECT_SOURCE_DIR}/navigation/include)
+  target_include_directories(control_realtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/control/include
+    ${PROJECT_SOURCE_DIR}/navigation/include ${PROJECT_SOURCE_DIR}/system/include)
   target_compile_definitions(control_realtime_tests PRIVATE EIGEN_RUNTIME_NO_MALLOC)
   target_compile_options(control_realtime_tests PRIVATE -UNDEBUG)  # Eigen's check is an eigen_assert
 endif()

@@ -16,7 +16,9 @@
 #include "cli.hpp"
 #include "sonopath/control/controller_params.hpp"
 #include "sonopath/control/robot_model.hpp"
+#include "sonopath/core/angles.hpp"
 #include "sonopath/core/error.hpp"
+#include "sonopath/core/quantile.hpp"
 #include "sonopath/instrumentation/allocation_counter.hpp"
 #include "sonopath/instrumentation/scanning_cycle.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
@@ -63,9 +65,7 @@ int benchController(const BenchOptions& o) {
     allocations = count.count();
   }
   std::sort(us.begin(), us.end());
-  const auto at = [&](double f) {
-    return us[std::min(us.size() - 1, static_cast<std::size_t>(f * us.size()))];
-  };
+  const auto at = [&](double q) { return core::quantileOfSorted(us, q); };
   const nlohmann::json j = {
       {"controller_step_us",
        {{"median", at(0.5)}, {"p99", at(0.99)}, {"p999", at(0.999)}, {"max", us.back()}}},
@@ -83,7 +83,7 @@ int benchController(const BenchOptions& o) {
 }
 
 json spreadMs(const std::vector<double>& ms) {
-  return {{"median", sim::quantile(ms, 0.5)}, {"p99", sim::quantile(ms, 0.99)}};
+  return {{"median", core::quantile(ms, 0.5)}, {"p99", core::quantile(ms, 0.99)}};
 }
 
 // One method's run over the frames: stage times, trajectories, allocations per frame.
@@ -143,10 +143,10 @@ struct MethodRun {
         for (const std::size_t k : {std::size_t{0}, t.normals.size() - 1}) {
           Eigen::Vector3d n;
           truth->frames[i].neck.distance(t.skin_points_m[k], &n);
-          ends.push_back(sim::angleDeg(t.normals[k], n));
+          ends.push_back(core::angleBetweenDeg(t.normals[k], n));
         }
       }
-      j["normal_ends_deg"] = {{"median", sim::quantile(ends, 0.5)},
+      j["normal_ends_deg"] = {{"median", core::quantile(ends, 0.5)},
                               {"max", ends.empty() ? 0.0 : *std::max_element(ends.begin(), ends.end())}};
     }
     return j;
@@ -164,12 +164,13 @@ json agreement(const MethodRun& reference, const MethodRun& fast) {
     ++frames;
     for (std::size_t k = 0; k < r.skin_points_m.size(); ++k) {
       skin_mm.push_back(1e3 * (r.skin_points_m[k] - f.skin_points_m[k]).norm());
-      normal_deg.push_back(sim::angleDeg(r.normals[k], f.normals[k]));
+      normal_deg.push_back(core::angleBetweenDeg(r.normals[k], f.normals[k]));
     }
   }
   const auto spread = [](const std::vector<double>& v) {
-    return json{
-        {"median", sim::quantile(v, 0.5)}, {"p95", sim::quantile(v, 0.95)}, {"max", sim::quantile(v, 1.0)}};
+    return json{{"median", core::quantile(v, 0.5)},
+                {"p95", core::quantile(v, 0.95)},
+                {"max", core::quantile(v, 1.0)}};
   };
   return {{"frames", frames}, {"skin_mm", spread(skin_mm)}, {"normal_deg", spread(normal_deg)}};
 }
@@ -227,7 +228,8 @@ int benchPerception(const BenchOptions& o) {
     reference_run.add(reference_result, allocated);
   }
 
-  const double ref_ms = sim::quantile(reference_run.total, 0.5), fast_ms = sim::quantile(fast_run.total, 0.5);
+  const double ref_ms = core::quantile(reference_run.total, 0.5),
+               fast_ms = core::quantile(fast_run.total, 0.5);
   const sim::GroundTruth* t = truth ? &*truth : nullptr;
   const auto fast_allocations = fast_run.allocationFigures();
   json j = {{"recording", path},
@@ -245,7 +247,7 @@ int benchPerception(const BenchOptions& o) {
               {"reference", reference_run.allocationFigures()["mean"]}}}};
   std::cout << std::fixed << std::setprecision(3) << "perception over " << frames << " frames of " << path
             << " (" << intrinsics.width() << "x" << intrinsics.height() << "): reference median " << ref_ms
-            << " ms, fast median " << fast_ms << " ms (p99 " << sim::quantile(fast_run.total, 0.99)
+            << " ms, fast median " << fast_ms << " ms (p99 " << core::quantile(fast_run.total, 0.99)
             << "), speedup " << std::setprecision(1) << j["speedup_median"].get<double>()
             << "x; fast allocations per frame after the first " << fast_allocations["mean"].get<double>()
             << std::setprecision(3);
@@ -254,7 +256,7 @@ int benchPerception(const BenchOptions& o) {
               << j["fast"]["rms_mm"].get<double>() << " mm, normal median "
               << j["reference"]["normal_median_deg"].get<double>() << " / "
               << j["fast"]["normal_median_deg"].get<double>() << " deg";
-  std::cout << "; decoding " << sim::quantile(decode_ms, 0.5) << " ms a frame (apart)\n";
+  std::cout << "; decoding " << core::quantile(decode_ms, 0.5) << " ms a frame (apart)\n";
   if (!o.json.empty()) writeText(o.json, j.dump(2));
   return 0;
 }

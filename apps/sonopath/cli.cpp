@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "sonopath/perception/output_file.hpp"
-#include "sonopath/sim/system_config.hpp"
+#include "sonopath/system/system_config.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,7 +27,7 @@ void ConfigOptions::addTo(CLI::App& app) {
 }
 
 core::ConfigTree ConfigOptions::load() const {
-  return sim::loadSystemConfig(dataDir(), file.empty() ? std::nullopt : std::optional(file), sets);
+  return system::loadSystemConfig(dataDir(), file.empty() ? std::nullopt : std::optional(file), sets);
 }
 
 CLI::Validator finiteIn(double lo, double hi) {

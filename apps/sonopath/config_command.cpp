@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "sonopath/control/robot_model.hpp"
-#include "sonopath/sim/system_config.hpp"
+#include "sonopath/system/system_config.hpp"
 
 namespace sonopath::apps {
 
@@ -24,7 +24,7 @@ void printAligned(const std::vector<std::pair<std::string, std::string>>& lines)
 void dump(const core::ConfigTree& tree) {
   const auto leaves = tree.leaves();
   std::vector<std::pair<std::string, std::string>> lines;
-  for (const auto& k : sim::systemConfigSchema().keys) {
+  for (const auto& k : system::systemConfigSchema().keys) {
     const auto leaf =
         std::find_if(leaves.begin(), leaves.end(), [&](const auto& l) { return l.first == k.key; });
     const bool given = leaf != leaves.end();
@@ -36,7 +36,7 @@ void dump(const core::ConfigTree& tree) {
 
 void schema() {
   std::vector<std::pair<std::string, std::string>> lines;
-  for (const auto& k : sim::systemConfigSchema().keys) {
+  for (const auto& k : system::systemConfigSchema().keys) {
     std::string comment = k.type;
     if (!k.range.empty()) comment += ", " + k.range;
     if (!k.description.empty()) comment += ": " + k.description;
@@ -71,7 +71,7 @@ Command configCommand(CLI::App& root) {
               return 0;
             }
             const auto tree = o->load();
-            (void)sim::SystemConfig::fromConfig(tree);
+            (void)system::SystemConfig::fromConfig(tree);
             (void)control::RobotModel::fromConfig(tree, dataDir());
             dump(tree);
             return 0;

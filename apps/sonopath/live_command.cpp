@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -12,12 +13,20 @@
 #include <sstream>
 
 #include "cli.hpp"
-#include "sonopath/control/controller_params.hpp"
+#include "sonopath/control/robot_model.hpp"
 #include "sonopath/core/error.hpp"
 #include "sonopath/live/live_report.hpp"
 #include "sonopath/live/live_runner.hpp"
+#include "sonopath/live/recording_source.hpp"
+#include "sonopath/perception/recording.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
-#include "sonopath/sim/closed_loop_report.hpp"
+#include "sonopath/sim/clinic_camera.hpp"
+#include "sonopath/sim/closed_loop.hpp"
+#include "sonopath/sim/live_world.hpp"
+#include "sonopath/system/camera_rate_perception.hpp"
+#include "sonopath/system/kinematic_backend.hpp"
+#include "sonopath/system/log_files.hpp"
+#include "sonopath/system/system_config.hpp"
 #include "timeline_plot.hpp"
 
 namespace fs = std::filesystem;
@@ -71,52 +80,104 @@ struct LiveCommandOptions {
   ConfigOptions config;
 };
 
+// The Panda's ready pose: the stand-in arm starts there when replaying a recording.
+core::JointVector readyPose() {
+  core::JointVector q;
+  q << 0.0, -M_PI / 4, 0.0, -3 * M_PI / 4, 0.0, M_PI / 2, M_PI / 4;
+  return q;
+}
+
+// Where the simulator's camera stands relative to the arm: the camera of a recording without extrinsics.
+Eigen::Isometry3d simulatorCameraPlacement(const control::RobotModel& model,
+                                           const perception::Recording& recording, std::uint64_t seed) {
+  const sim::ScanWorld placement(model.description(), sim::PatientShape{}, system::SimulationParams{}, seed);
+  return sim::ClinicCamera(placement, recording.depthIntrinsics(), recording.config().depth_mode, 0.0)
+      .baseFromCamera();
+}
+
 int runLiveCommand(const LiveCommandOptions& c) {
   checkOutputDirectory(c.out);
   live::LiveOptions o;
+  std::optional<sim::ClosedLoopScenario> scenario;
+  std::unique_ptr<perception::Recording> recording;
   if (c.source == "sim") {
     if (c.scenario.empty()) throw UsageError("--source sim needs --scenario NAME");
-    o.scenario = sim::closedLoopScenarioByName(c.scenario);
+    scenario = sim::closedLoopScenarioByName(c.scenario);
     if (!c.bodies.empty()) throw UsageError("--bodies is for a recording source, not --source sim");
   } else {
     if (!c.scenario.empty()) throw UsageError("--scenario needs --source sim");
     if (!fs::exists(c.source))
       throw InputError(c.source + ": no such recording (--source takes sim or a recording)");
-    o.recording = c.source;
-    if (!c.bodies.empty()) o.bodies = c.bodies;
-    if (!fs::is_directory(c.source) && !o.bodies)
+    if (!fs::is_directory(c.source) && c.bodies.empty())
       std::cerr << "sonopath: note: no --bodies given: " << c.source
                 << " is replayed without skeletons (every frame: no patient)\n";
+    recording = perception::openRecording(
+        c.source, c.bodies.empty() ? std::nullopt : std::optional<std::string>(c.bodies));
   }
-  if (c.duration_s) o.duration_s = *c.duration_s;
   if (c.seed) o.seed = *c.seed;
   addFaults(c.camera_blackout, "--camera-blackout", live::FaultKind::CameraBlackout, o.faults);
   addFaults(c.perception_stall, "--perception-stall", live::FaultKind::PerceptionStall, o.faults);
   addFaults(c.skeleton_loss, "--skeleton-loss", live::FaultKind::SkeletonLoss, o.faults);
   o.realtime = !c.no_realtime;
   o.on_realtime_warning = [](const std::string& w) { std::cerr << "sonopath: warning: " << w << '\n'; };
-  o.data_dir = dataDir();
-  o.config = c.config.load();
-  o.calibration_path = c.calibration.empty() ? defaultCalibration() : c.calibration;
-  const auto control = control::ControllerParams::fromConfig(o.config);
+  const auto config_tree = c.config.load();
+  const auto config = system::SystemConfig::fromConfig(config_tree);
+  const auto model = control::RobotModel::fromConfig(config_tree, dataDir());
+
+  // The parts: the cycle between perception's buffer and the arm, then the camera and the arm.
+  auto buffer = std::make_unique<system::TrajectoryBuffer>();
+  auto cycle = std::make_unique<system::ControlCycle>(model, config.control, config.navigation, *buffer);
+  live::LiveParts parts;
+  parts.model = &model;
+  parts.cycle = cycle.get();
+  std::unique_ptr<sim::LiveWorld> world;
+  std::unique_ptr<system::KinematicBackend> arm;
+  std::unique_ptr<live::RecordingSource> replay;
+  if (scenario) {
+    sim::LiveWorldOptions w;
+    w.scenario = *scenario;
+    w.seed = o.seed;
+    w.world = config.simulation;
+    w.calibration_path = c.calibration.empty() ? defaultCalibration() : c.calibration;
+    world = std::make_unique<sim::LiveWorld>(model, w);
+    parts.source = &world->source();
+    parts.backend = &world->backend();
+    parts.truth = &world->backend();
+    parts.perception = sim::virtualCameraPerception(config_tree, w.joint_noise_m);
+    parts.control_rate_hz = world->controlRateHz();
+    parts.source_name = "sim:" + scenario->name;
+    parts.backend_name = "sim";
+    o.duration_s = c.duration_s.value_or(scenario->duration_s);
+    o.scenario = scenario->name;
+  } else {
+    const Eigen::Isometry3d placement = simulatorCameraPlacement(model, *recording, o.seed);
+    arm = std::make_unique<system::KinematicBackend>(model, readyPose(), *cycle);
+    replay = std::make_unique<live::RecordingSource>(std::move(recording), *arm, placement);
+    parts.source = replay.get();
+    parts.backend = arm.get();
+    parts.perception = system::cameraRatePerception(config_tree);
+    parts.source_name = c.source;
+    parts.backend_name = "kinematic";
+    o.duration_s = c.duration_s.value_or(replay->lengthS() + 1.0);
+  }
 
   live::LiveRun run;
   {
     const InterruptHandler handler;
-    run = live::runLive(o, g_interrupts);
+    run = live::runLive(parts, o, g_interrupts);
   }
 
   createOutputDirectory(c.out);
   const auto cycles = live::cycleLogs(run);
-  std::vector<sim::FrameLog> frames;
+  std::vector<system::FrameLog> frames;
   for (const auto& f : run.frames) frames.push_back(f.log);
-  sim::writeCycleCsv((fs::path(c.out) / "log.csv").string(), cycles);
-  sim::writeFrameCsv((fs::path(c.out) / "frames.csv").string(), frames);
+  system::writeCycleCsv((fs::path(c.out) / "log.csv").string(), cycles);
+  system::writeFrameCsv((fs::path(c.out) / "frames.csv").string(), frames);
   perception::writeTrajectoryJson((fs::path(c.out) / "trajectory.json").string(), run.trajectories);
-  const std::string summary = live::liveSummaryJson(run, cycles, o, control.safety);
+  const std::string summary = live::liveSummaryJson(run, cycles, o, config.control.safety);
   writeText(fs::path(c.out) / "live_summary.json", summary);
   if (!cycles.empty())
-    drawTimeline((fs::path(c.out) / "timeline.png").string(), cycles, control.max_stiffness[0],
+    drawTimeline((fs::path(c.out) / "timeline.png").string(), cycles, config.control.max_stiffness[0],
                  "live " + run.source);
   const auto j = nlohmann::json::parse(summary);
   std::cout << "live " << run.source << ": " << j["duration_s"].get<double>() << " s"

@@ -26,6 +26,7 @@
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/core/error.hpp"
+#include "sonopath/core/quantile.hpp"
 #include "sonopath/perception/depth_mode.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/recording_processor.hpp"
@@ -44,10 +45,8 @@ using apps::writeText;
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+double median(const std::vector<double>& v) {
+  return core::quantile(v, 0.5);
 }
 
 Command synthCommand(CLI::App& root) {

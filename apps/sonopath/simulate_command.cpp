@@ -13,6 +13,7 @@
 #include "sonopath/sim/campaign_episode.hpp"
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
+#include "sonopath/system/log_files.hpp"
 #include "timeline_plot.hpp"
 
 namespace fs = std::filesystem;
@@ -29,7 +30,7 @@ sim::ClosedLoopOptions LoopOptions::closedLoop() const {
   sim::ClosedLoopOptions o;
   o.data_dir = dataDir();
   o.config = config.load();
-  o.world = sim::ScanWorldParams::fromConfig(o.config);
+  o.world = system::SimulationParams::fromConfig(o.config);
   o.calibration_path = calibration.empty() ? defaultCalibration() : calibration;
   return o;
 }
@@ -70,8 +71,8 @@ int simulate(const SimulateOptions& s) {
     });
   }
   createOutputDirectory(out);
-  sim::writeCycleCsv((fs::path(out) / "log.csv").string(), run.cycles);
-  sim::writeFrameCsv((fs::path(out) / "frames.csv").string(), run.frames);
+  system::writeCycleCsv((fs::path(out) / "log.csv").string(), run.cycles);
+  system::writeFrameCsv((fs::path(out) / "frames.csv").string(), run.frames);
   const std::string summary = sim::summaryJson(run, o, control);
   writeText(fs::path(out) / "summary.json", summary);
   drawTimeline((fs::path(out) / "timeline.png").string(), run.cycles, control.max_stiffness[0],

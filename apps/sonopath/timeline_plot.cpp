@@ -10,6 +10,7 @@
 #include "mode_colours.hpp"
 #include "plplot_picture.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
+#include "sonopath/system/run_figures.hpp"
 
 namespace sonopath::apps {
 
@@ -17,20 +18,20 @@ namespace {
 
 struct Series {
   std::string label;
-  std::function<double(const sim::CycleLog&)> value;
+  std::function<double(const system::CycleLog&)> value;
   int colour;
 };
 
-void plot(const std::string& file, const std::vector<sim::CycleLog>& cycles, double k_g,
+void plot(const std::string& file, const std::vector<system::CycleLog>& cycles, double k_g,
           const std::string& title) {
   if (cycles.empty()) throw std::invalid_argument("timeline: no cycles to draw");
   // Every 10th cycle (100 Hz) is plenty for the eye.
-  std::vector<const sim::CycleLog*> rows;
+  std::vector<const system::CycleLog*> rows;
   for (std::size_t i = 0; i < cycles.size(); i += 10) rows.push_back(&cycles[i]);
   std::vector<PLFLT> t;
   for (const auto* r : rows) t.push_back(r->t_s);
   const double t0 = cycles.front().t_s, t1 = cycles.back().t_s;
-  const auto intervals = sim::modeIntervals(cycles);
+  const auto intervals = system::modeIntervals(cycles);
 
   struct Panel {
     std::string ylabel;
@@ -38,22 +39,22 @@ void plot(const std::string& file, const std::vector<sim::CycleLog>& cycles, dou
     double ymin, ymax;  // ymax < ymin: automatic
   };
   const std::vector<Panel> panels = {
-      {"a#dh#u", {{"", [](const sim::CycleLog& c) { return c.a_h; }, kBlack}}, -0.05, 1.05},
-      {"a#dp#u", {{"", [](const sim::CycleLog& c) { return c.a_p; }, kBlack}}, -0.05, 1.05},
-      {"a#df#u", {{"", [](const sim::CycleLog& c) { return c.a_f; }, kBlack}}, -0.05, 1.05},
+      {"a#dh#u", {{"", [](const system::CycleLog& c) { return c.a_h; }, kBlack}}, -0.05, 1.05},
+      {"a#dp#u", {{"", [](const system::CycleLog& c) { return c.a_p; }, kBlack}}, -0.05, 1.05},
+      {"a#df#u", {{"", [](const system::CycleLog& c) { return c.a_f; }, kBlack}}, -0.05, 1.05},
       {"k#dd1#u [N/m]",
-       {{"", [](const sim::CycleLog& c) { return c.k_d1; }, kBlack}},
+       {{"", [](const system::CycleLog& c) { return c.k_d1; }, kBlack}},
        -0.05 * k_g,
        1.05 * k_g},
-      {"||x#u~#d|| [m]", {{"", [](const sim::CycleLog& c) { return c.err_m; }, kBlack}}, 1.0, 0.0},
+      {"||x#u~#d|| [m]", {{"", [](const system::CycleLog& c) { return c.err_m; }, kBlack}}, 1.0, 0.0},
       {"x#dd#u [m]",
-       {{"x", [](const sim::CycleLog& c) { return c.x_d.x(); }, kX},
-        {"y", [](const sim::CycleLog& c) { return c.x_d.y(); }, kY},
-        {"z", [](const sim::CycleLog& c) { return c.x_d.z(); }, kZ}},
+       {{"x", [](const system::CycleLog& c) { return c.x_d.x(); }, kX},
+        {"y", [](const system::CycleLog& c) { return c.x_d.y(); }, kY},
+        {"z", [](const system::CycleLog& c) { return c.x_d.z(); }, kZ}},
        1.0,
        0.0},
-      {"#u#fiE#fn#df#dz#u [N]", {{"", [](const sim::CycleLog& c) { return c.fz_N; }, kBlack}}, 1.0, 0.0},
-      {"tank [J]", {{"", [](const sim::CycleLog& c) { return c.tank_J; }, kBlack}}, 1.0, 0.0},
+      {"#u#fiE#fn#df#dz#u [N]", {{"", [](const system::CycleLog& c) { return c.fz_N; }, kBlack}}, 1.0, 0.0},
+      {"tank [J]", {{"", [](const system::CycleLog& c) { return c.tank_J; }, kBlack}}, 1.0, 0.0},
   };
 
   auto p = std::make_unique<plstream>();
@@ -113,7 +114,7 @@ void plot(const std::string& file, const std::vector<sim::CycleLog>& cycles, dou
 
 }  // namespace
 
-void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cycles, double k_g,
+void drawTimeline(const std::string& path, const std::vector<system::CycleLog>& cycles, double k_g,
                   const std::string& title) {
   writePlplotPicture(path, [&](const std::string& f) { plot(f, cycles, k_g, title); });
 }

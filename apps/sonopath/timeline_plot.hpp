@@ -7,10 +7,11 @@
 #include <vector>
 
 #include "sonopath/sim/closed_loop.hpp"
+#include "sonopath/system/cycle_log.hpp"
 
 namespace sonopath::apps {
 
-void drawTimeline(const std::string& path, const std::vector<sim::CycleLog>& cycles,
+void drawTimeline(const std::string& path, const std::vector<system::CycleLog>& cycles,
                   double max_stiffness_N_per_m, const std::string& title);
 
 }  // namespace sonopath::apps

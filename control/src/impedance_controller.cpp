@@ -109,7 +109,7 @@ core::JointVector ImpedanceController::jointLimitAcceleration(const core::JointV
 }
 
 bool ImpedanceController::boundJoints(const RobotState& s, const Jacobian& j,
-                                      const Eigen::Matrix<double, 6, 1>& task_accel,
+                                      const core::Vector6d& task_accel,
                                       const core::JointVector& nullspace_accel,
                                       core::JointVector& qdd) const noexcept {
   // The speed toward a limit from which braking at a stops the joint at the guard, d away: √(2ad) far
@@ -159,10 +159,9 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   if (out_.stopped || !checkSafety(s)) return fail(s, &terms, out_.reason);
   out_.flags = 0;
 
-  using Vector6d = Eigen::Matrix<double, 6, 1>;
   const Jacobian& j = terms.jacobian;
   // x̃ = x − x_d; its orientation part is the rotation vector of R R_dᵀ, the SO(3) error used throughout.
-  Vector6d e, de;
+  core::Vector6d e, de;
   e.head<3>() = terms.tcp_position_m - ref.position_m;
   e.tail<3>() = core::orientationError(terms.tcp_orientation, ref.orientation);
   de = j * s.dq - ref.velocity;
@@ -179,8 +178,9 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   const double scale = tank_.admit(ref.stiffness_scale, demand, dt);
   last_q_dn_ = ref.q_dn;
   if (tank_.limited()) out_.flags |= kTankLimited;
-  const Vector6d k = scale * p_.max_stiffness;
-  const Vector6d c = (2.0 * (p_.desired_inertia.cwiseProduct(k)).cwiseSqrt()).cwiseMax(p_.damping_floor);
+  const core::Vector6d k = scale * p_.max_stiffness;
+  const core::Vector6d c =
+      (2.0 * (p_.desired_inertia.cwiseProduct(k)).cwiseSqrt()).cwiseMax(p_.damping_floor);
   const double k_n = scale * p_.max_nullspace_stiffness_per_s2;
   const double c_n = std::max(2.0 * std::sqrt(k_n), p_.nullspace_damping_floor_per_s);
   tank_.dissipate(de.dot(c.cwiseProduct(de)), dt);
@@ -190,13 +190,13 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   const auto& j_pinv = pinv.matrix;
   if (pinv.damped) out_.flags |= kSingularityDamped;
   const JointMatrix n = JointMatrix::Identity() - j_pinv * j;
-  const Vector6d& f_e = s.wrench_ext_base;
-  const Vector6d md_inv_fe = f_e.cwiseQuotient(p_.desired_inertia);
+  const core::Vector6d& f_e = s.wrench_ext_base;
+  const core::Vector6d md_inv_fe = f_e.cwiseQuotient(p_.desired_inertia);
 
   // eq_unified
-  const Vector6d task_accel = ref.acceleration -
-                              (c.cwiseProduct(de) + k.cwiseProduct(e)).cwiseQuotient(p_.desired_inertia) -
-                              terms.jacobian_dot_qdot;
+  const core::Vector6d task_accel =
+      ref.acceleration - (c.cwiseProduct(de) + k.cwiseProduct(e)).cwiseQuotient(p_.desired_inertia) -
+      terms.jacobian_dot_qdot;
   const core::JointVector nullspace_accel =
       -c_n * s.dq - k_n * (s.q - ref.q_dn) + jointLimitAcceleration(s.q);
   const core::JointVector qdd_c = j_pinv * task_accel + n * nullspace_accel;

@@ -20,7 +20,7 @@ IkResult solveInverseKinematics(const RobotModel& model, const Eigen::Isometry3d
   const Eigen::Quaterniond goal(target.linear());
   for (int it = 0; it < max_iterations; ++it) {
     if (!data.compute(r.q, core::JointVector::Zero(), t)) return r;  // KDL failed: not converged
-    Vector6d e;
+    core::Vector6d e;
     e.head<3>() = target.translation() - t.tcp_position_m;
     e.tail<3>() = core::orientationError(goal, t.tcp_orientation);
     r.position_error_m = e.head<3>().norm();

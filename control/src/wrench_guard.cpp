@@ -9,7 +9,7 @@ WrenchGuard::WrenchGuard(const SafetyLimits& limits) noexcept
       spike_step_Nm_(limits.wrench_spike_step_Nm),
       hold_cycles_(limits.wrench_hold_cycles) {}
 
-bool WrenchGuard::plausible(const Vector6d& w) const noexcept {
+bool WrenchGuard::plausible(const core::Vector6d& w) const noexcept {
   if (!w.allFinite()) return false;
   const bool force_spike =
       w.head<3>().norm() > max_force_N_ && (w.head<3>() - last_.head<3>()).norm() > spike_step_N_;
@@ -18,7 +18,7 @@ bool WrenchGuard::plausible(const Vector6d& w) const noexcept {
   return !force_spike && !torque_spike;
 }
 
-WrenchGuard::Status WrenchGuard::filter(const Vector6d& raw, Vector6d& out) noexcept {
+WrenchGuard::Status WrenchGuard::filter(const core::Vector6d& raw, core::Vector6d& out) noexcept {
   if (plausible(raw)) {
     held_ = 0;
     last_ = raw;

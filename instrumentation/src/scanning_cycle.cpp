@@ -18,15 +18,15 @@ navigation::TrajectoryUpdate scanningUpdate(const control::RobotModel& model, co
 
 ScanningCycle::ScanningCycle(const control::RobotModel& model, const control::ControllerParams& control,
                              const navigation::NavigationParams& navigation)
-    : buffer_(std::make_unique<control::TrajectoryBuffer>()),
-      cycle_(std::make_unique<control::ControlCycle>(model, control, navigation, *buffer_)),
+    : buffer_(std::make_unique<system::TrajectoryBuffer>()),
+      cycle_(std::make_unique<system::ControlCycle>(model, control, navigation, *buffer_)),
       update_(std::make_unique<navigation::TrajectoryUpdate>()),
       home_((core::JointVector() << 0.1, -0.2, 0.1, -1.9, 0.05, 1.7, 0.6).finished()) {
   *update_ = scanningUpdate(model, home_);
   state_.q = home_;
 }
 
-const control::CycleOutput& ScanningCycle::step() noexcept {
+const system::CycleOutput& ScanningCycle::step() noexcept {
   ++cycles_;
   const double t = 1e-3 * static_cast<double>(cycles_);
   state_.time_s = t;

@@ -4,9 +4,9 @@
 
 namespace sonopath::live {
 
-LiveController::LiveController(control::ControlCycle& cycle, control::SpscRing<LiveCycleRecord>& log,
+LiveController::LiveController(system::ControlCycle& cycle, control::SpscRing<LiveCycleRecord>& log,
                                double duration_s, const std::atomic<int>& interrupts,
-                               const std::atomic<bool>& abort, const sim::SimRobotBackend* truth,
+                               const std::atomic<bool>& abort, const system::TruthAnnotator* truth,
                                const WindDown& wind_down)
     : cycle_(cycle),
       log_(log),
@@ -31,13 +31,13 @@ control::TorqueCommand LiveController::operator()(const control::RobotState& sta
   const std::int64_t read_end_ns = control::monotonicNowNs();
   // Winding down: the messages are left unread by navigation, so the reference goes stale.
   const bool take = fresh && !stop_at_s_;
-  const control::CycleOutput& out = cycle_.step(state, take ? newest : nullptr);
+  const system::CycleOutput& out = cycle_.step(state, take ? newest : nullptr);
 
   control::RobotState& published = states_.writeSlot();
   published = state;
   states_.publish();
 
-  record_.log = sim::cycleLog(state, out);
+  record_.log = system::cycleLog(state, out);
   if (truth_) truth_->annotate(record_.log);
   record_.period_ns = static_cast<std::int64_t>(timing.period_s * 1e9);
   record_.lateness_ns = timing.lateness_ns;

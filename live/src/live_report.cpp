@@ -5,19 +5,19 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "sonopath/sim/closed_loop_report.hpp"
+#include "sonopath/core/quantile.hpp"
+#include "sonopath/system/run_figures.hpp"
 
 namespace sonopath::live {
 
 namespace {
 
 using navigation::Mode;
-using sim::quantile;
 
 nlohmann::json quantiles(const std::vector<double>& v,
                          const std::vector<std::pair<const char*, double>>& qs) {
   nlohmann::json j;
-  for (const auto& [name, q] : qs) j[name] = quantile(v, q);
+  for (const auto& [name, q] : qs) j[name] = core::quantile(v, q);
   j["max"] = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
   j["n"] = v.size();
   return j;
@@ -28,7 +28,7 @@ nlohmann::json quantiles(const std::vector<double>& v,
 FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& w) {
   FaultOutcome f;
   f.window = w;
-  const sim::CycleLog *start = nullptr, *hold = nullptr;
+  const system::CycleLog *start = nullptr, *hold = nullptr;
   for (const auto& r : run.cycles) {
     const auto& c = r.log;
     if (c.t_s < w.start_s) continue;
@@ -54,8 +54,9 @@ FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& w) {
   return f;
 }
 
-std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>& logs, const LiveOptions& o,
-                            const control::SafetyLimits& limits, double late_threshold_us) {
+std::string liveSummaryJson(const LiveRun& run, const std::vector<system::CycleLog>& logs,
+                            const LiveOptions& o, const control::SafetyLimits& limits,
+                            double late_threshold_us) {
   std::vector<double> latency_ms, period_us, compute_us, read_ns;
   long missed = 0, stale_events = 0;
   bool was_available = false;
@@ -85,12 +86,12 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>
   nlohmann::json j;
   j["source"] = run.source;
   j["backend"] = run.backend;
-  if (o.scenario) j["scenario"] = o.scenario->name, j["seed"] = o.seed;
+  if (o.scenario) j["scenario"] = *o.scenario, j["seed"] = o.seed;
   const double dt = 1.0 / run.control_rate_hz;
   j["duration_s"] = run.cycles.empty() ? 0.0 : run.cycles.back().log.t_s + dt;
   j["wall_s"] = run.wall_s;
   j["interrupted"] = run.interrupted;
-  j["stop_requested_at_s"] = sim::jsonOrNull(run.stop_requested_at_s);
+  j["stop_requested_at_s"] = system::jsonOrNull(run.stop_requested_at_s);
   j["realtime"] = run.realtime.fifo;
   j["realtime_detail"] = {{"sched_fifo", run.realtime.fifo},
                           {"memory_locked", run.realtime.memory_locked},
@@ -113,10 +114,10 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>
   j["buffer_read_ns"] = quantiles(read_ns, {{"p50", 0.5}, {"p99.9", 0.999}});
   j["stale_reference_events"] = stale_events;
   j["scanning_reached"] = first_scanning_s.has_value();
-  j["first_scanning_s"] = sim::jsonOrNull(first_scanning_s);
+  j["first_scanning_s"] = system::jsonOrNull(first_scanning_s);
 
-  const auto safety = sim::safetyFigures(logs, dt, limits.max_torque_rate_Nm_per_s);
-  j.update(sim::safetyJson(safety, limits));
+  const auto safety = system::safetyFigures(logs, dt, limits.max_torque_rate_Nm_per_s);
+  j.update(system::safetyJson(safety, limits));
 
   nlohmann::json faults = nlohmann::json::array();
   for (const auto& w : o.faults.windows) {
@@ -125,12 +126,12 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>
                       {"start_s", w.start_s},
                       {"end_s", w.end_s()},
                       {"scanning_at_start", f.scanning_at_start},
-                      {"waiting_after_s", sim::jsonOrNull(f.waiting_after_s)},
+                      {"waiting_after_s", system::jsonOrNull(f.waiting_after_s)},
                       {"probe_motion_mm", 1e3 * f.probe_motion_m},
                       {"hold_motion_mm", 1e3 * f.hold_motion_m},
                       {"reference_motion_mm", 1e3 * f.reference_motion_m},
-                      {"reference_after_s", sim::jsonOrNull(f.reference_after_s)},
-                      {"scanning_after_s", sim::jsonOrNull(f.scanning_after_s)}});
+                      {"reference_after_s", system::jsonOrNull(f.reference_after_s)},
+                      {"scanning_after_s", system::jsonOrNull(f.scanning_after_s)}});
   }
   j["faults"] = faults;
   return j.dump(2);

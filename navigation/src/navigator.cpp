@@ -41,7 +41,7 @@ bool finite(const TrajectoryUpdate& u) noexcept {
   return true;
 }
 
-core::ProbePose withOffset(const core::ProbePose& pose, const Vector6d& e) noexcept {
+core::ProbePose withOffset(const core::ProbePose& pose, const core::Vector6d& e) noexcept {
   return {pose.position_m + e.head<3>(),
           (core::quaternionFromRotationVector(e.tail<3>()) * pose.orientation).normalized()};
 }
@@ -53,7 +53,7 @@ void startOffset(OffsetBlend& offset, double time_s, const std::array<core::Prob
                  const std::array<core::ProbePose, 3>& base, double duration_s,
                  double max_speed_mps = std::numeric_limits<double>::infinity(),
                  double max_turn_rate_rad_s = std::numeric_limits<double>::infinity()) noexcept {
-  std::array<Vector6d, 3> e;
+  std::array<core::Vector6d, 3> e;
   for (int i = 0; i < 3; ++i) {
     e[i].head<3>() = target[i].position_m - base[i].position_m;
     e[i].tail<3>() = core::orientationError(target[i].orientation, base[i].orientation);

@@ -2,8 +2,8 @@
 
 namespace sonopath::navigation {
 
-void OffsetBlend::start(double start_s, const Vector6d& e, const Vector6d& de, const Vector6d& dde,
-                        double duration_s) noexcept {
+void OffsetBlend::start(double start_s, const core::Vector6d& e, const core::Vector6d& de,
+                        const core::Vector6d& dde, double duration_s) noexcept {
   // The quintic with e, ė, ë given at 0 and all three zero at T.
   const double t = duration_s, t2 = t * t, t3 = t2 * t;
   start_s_ = start_s;
@@ -16,10 +16,10 @@ void OffsetBlend::start(double start_s, const Vector6d& e, const Vector6d& de, c
   c_[5] = -(12.0 * e + 6.0 * t * de + t2 * dde) / (2.0 * t3 * t2);
 }
 
-OffsetBlend::Vector6d OffsetBlend::at(double time_s) const noexcept {
+core::Vector6d OffsetBlend::at(double time_s) const noexcept {
   const double s = time_s - start_s_;
-  if (!(s < duration_s_)) return Vector6d::Zero();
-  Vector6d y = c_[5];
+  if (!(s < duration_s_)) return core::Vector6d::Zero();
+  core::Vector6d y = c_[5];
   for (int k = 4; k >= 0; --k) y = y * s + c_[k];  // Horner
   return y;
 }

@@ -21,17 +21,17 @@ bool PathSpline::set(const Eigen::Vector3d* positions, const Eigen::Quaterniond*
   // Natural spline, unit knot spacing: M[i−1] + 4 M[i] + M[i+1] = 6 (y[i+1] − 2 y[i] + y[i−1]) for the
   // interior knots; Thomas algorithm, the modified super-diagonal kept in scratch_.
   for (int i = 1; i < n - 1; ++i) {
-    const Vector6d rhs = 6.0 * (value_[i + 1] - 2.0 * value_[i] + value_[i - 1]);
+    const core::Vector6d rhs = 6.0 * (value_[i + 1] - 2.0 * value_[i] + value_[i - 1]);
     const double pivot = 4.0 - (i > 1 ? scratch_[i - 1] : 0.0);
     scratch_[i] = 1.0 / pivot;
-    second_[i] = (rhs - (i > 1 ? second_[i - 1] : Vector6d::Zero())) / pivot;
+    second_[i] = (rhs - (i > 1 ? second_[i - 1] : core::Vector6d::Zero())) / pivot;
   }
   for (int i = n - 3; i >= 1; --i) second_[i] -= scratch_[i] * second_[i + 1];
   return true;
 }
 
 core::ProbePose PathSpline::at(double u) const noexcept {
-  Vector6d y;
+  core::Vector6d y;
   if (n_ == 1) {
     y = value_[0];
   } else {

@@ -10,13 +10,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "skew.hpp"
+#include "sonopath/core/so3.hpp"
 
 namespace sonopath::perception {
 
 namespace {
 
-using detail::skew;
+using core::skew;
 
 // The grid's cells are capped so that its table can be reserved up front; a cloud larger than this many
 // cells across gets coarser ones.
@@ -44,12 +44,6 @@ void thin(const Cloud& cloud, std::size_t max_points, std::vector<Eigen::Vector3
     const Eigen::Vector3d p = cloud[i].getVector3fMap().cast<double>();
     if (p.allFinite()) out.push_back(p);
   }
-}
-
-Eigen::Matrix3d exp(const Eigen::Vector3d& w) {
-  const double angle = w.norm();
-  if (!(angle > 1e-12)) return Eigen::Matrix3d::Identity() + skew(w);
-  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
 }
 
 }  // namespace
@@ -238,7 +232,7 @@ std::optional<HeadRegistration> HeadTracker::registerToReference(const Cloud& mo
     if (r.matched < 6) return std::nullopt;
     const Vec6 step = -a.ldlt().solve(b);
     if (!step.allFinite()) return std::nullopt;
-    const Eigen::Matrix3d turn = exp(step.head<3>());
+    const Eigen::Matrix3d turn = core::quaternionFromRotationVector(step.head<3>()).toRotationMatrix();
     r.rotation = turn * r.rotation;
     r.translation_m = turn * (r.translation_m - centre) + centre + step.tail<3>();
     if (step.head<3>().norm() < kConvergedRad && step.tail<3>().norm() < kConvergedM) break;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sonopath/core/angles.hpp"
+
 namespace sonopath::perception {
 
 namespace {
@@ -64,7 +66,7 @@ std::optional<NeckCylinder> checked(const NeckCylinder& c, const core::ScanFrame
   CylinderMiss m = CylinderMiss::kNone;
   if (!(c.radius_m >= config.cylinder_radius_min_m && c.radius_m <= config.cylinder_radius_max_m))
     m = CylinderMiss::kRadius;
-  else if (std::acos(std::clamp(c.axis.dot(guess.rotation.col(0)), -1.0, 1.0)) > config.cylinder_max_tilt_rad)
+  else if (core::angleBetween(c.axis, guess.rotation.col(0)) > config.cylinder_max_tilt_rad)
     m = CylinderMiss::kTilt;
   else if (!(c.rms_m <= config.cylinder_max_rms_m))
     m = CylinderMiss::kPoorFit;

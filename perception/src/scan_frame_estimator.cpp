@@ -4,14 +4,15 @@
 #include <cmath>
 
 #include "motion_filter.hpp"
-#include "skew.hpp"
+#include "sonopath/core/angles.hpp"
+#include "sonopath/core/so3.hpp"
 
 namespace sonopath::perception {
 
 namespace {
 
+using core::skew;
 using detail::MotionFilter;
-using detail::skew;
 // The origin with one more state: the depth offset of the cylinder's axis from the true one (see correct()).
 using OriginFilter = detail::BasicMotionFilter<1>;
 // The face with three more: where it faced in the head tracker's reference (see predict()).
@@ -75,7 +76,7 @@ std::optional<SkeletonFrame> skeletonFrame(const Body& b, double noise, double n
   const double var_face = f_face ? 0.875 * noise * noise / (face_lever * face_lever) : 0.0;
   const double var_ears = f_ears ? 2.0 * noise * noise / (ear_lever * ear_lever) : 0.0;
   if (f_face && f_ears) {
-    const double delta = std::atan2(f_ears->cross(*f_face).dot(s.axis), f_ears->dot(*f_face));
+    const double delta = core::signedAngleAbout(s.axis, *f_ears, *f_face);
     const double turn = delta * var_ears / (var_face + var_ears);
     s.face = std::cos(turn) * *f_ears + std::sin(turn) * s.axis.cross(*f_ears);
     s.face_sigma_rad = std::sqrt(var_face * var_ears / (var_face + var_ears));
@@ -100,8 +101,7 @@ core::ScanFrame scanFrameFrom(const Eigen::Vector3d& origin, const Eigen::Vector
   core::ScanFrame frame;
   frame.origin_m = origin;
   if (torso)
-    if (const auto t = perpendicular(*torso, x))
-      frame.head_angle_rad = std::atan2(t->cross(f).dot(x), t->dot(f));
+    if (const auto t = perpendicular(*torso, x)) frame.head_angle_rad = core::signedAngleAbout(x, *t, f);
   // f × x points to the patient's right (x up, f forward).
   const double s = side == ArterySide::kRight ? 1.0 : -1.0;
   const Eigen::Vector3d y = std::cos(artery_angle) * f + s * std::sin(artery_angle) * f.cross(x);

@@ -26,7 +26,7 @@
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/perception/recording_processor.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
-#include "sonopath/sim/system_config.hpp"
+#include "sonopath/system/system_config.hpp"
 
 namespace py = pybind11;
 using namespace sonopath;
@@ -59,7 +59,7 @@ core::ConfigTree loadConfig(const std::string& data_dir, const std::optional<std
                                                               : py::str(value).cast<std::string>();
     assignments.push_back(key + "=" + text);
   }
-  return sim::loadSystemConfig(data_dir, config, assignments);
+  return system::loadSystemConfig(data_dir, config, assignments);
 }
 
 // One frame of a recording, its arrays copied out.

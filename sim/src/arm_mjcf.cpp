@@ -3,12 +3,14 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sonopath/system/probe_volume.hpp"
+
 namespace sonopath::sim {
 
 namespace {
 
-constexpr double kTipRadius = 0.012, kHousingRadius = 0.02;
-constexpr double kHousingStart = 0.15;  // where the housing starts, as a fraction of flange → TCP
+// The probe's shape is the self-filter's (probe_volume.hpp).
+using system::kProbeHousingRadius_m, system::kProbeHousingStart, system::kProbeTipRadius_m;
 
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream s;
@@ -73,11 +75,11 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   b << "<body name='" << kProbeBody << "'>\n";
   if (t.mass_kg > 0.0) b << inertial(t.mass_kg, t.com_m, t.inertia_kgm2.asDiagonal().toDenseMatrix()) << "\n";
   b << "<site name='" << kProbeMountSite << "' size='0.005'/>\n";
-  b << "<geom name='probe_housing' type='capsule' fromto='" << vec(kHousingStart * t.tcp_m) << ' '
-    << vec(t.tcp_m - (kTipRadius + kHousingRadius) * axis) << "' size='" << kHousingRadius
-    << "' rgba='0.2 0.3 0.55 1'/>\n";
-  b << "<geom name='" << kProbeTipGeom << "' type='sphere' pos='" << vec(t.tcp_m - kTipRadius * axis)
-    << "' size='" << kTipRadius << "' rgba='0.1 0.1 0.1 1'/>\n";
+  b << "<geom name='probe_housing' type='capsule' fromto='" << vec(kProbeHousingStart * t.tcp_m) << ' '
+    << vec(t.tcp_m - (kProbeTipRadius_m + kProbeHousingRadius_m) * axis) << "' size='"
+    << kProbeHousingRadius_m << "' rgba='0.2 0.3 0.55 1'/>\n";
+  b << "<geom name='" << kProbeTipGeom << "' type='sphere' pos='" << vec(t.tcp_m - kProbeTipRadius_m * axis)
+    << "' size='" << kProbeTipRadius_m << "' rgba='0.1 0.1 0.1 1'/>\n";
   b << "<site name='" << kTcpSite << "' pos='" << vec(t.tcp_m) << "' size='0.004'/>\n";
   b << "</body>\n";
   for (int i = 0; i < depth; ++i) b << "</body>\n";
@@ -86,15 +88,6 @@ ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& b
   out.sensors = std::string("<force name='") + kWristForceSensor + "' site='" + kProbeMountSite +
                 "'/>\n<torque name='" + kWristTorqueSensor + "' site='" + kProbeMountSite + "'/>\n";
   return out;
-}
-
-std::vector<perception::ExclusionCapsule> probeVolume(const control::ToolParams& tool, double margin_m) {
-  // The same geometry as the MJCF above, seen from the TCP: the probe lies along −axis.
-  const Eigen::Vector3d axis = tool.tcp_m.normalized();
-  const Eigen::Vector3d tip = -kTipRadius * axis;
-  return {{tip, tip, kTipRadius + margin_m},
-          {-(kTipRadius + kHousingRadius) * axis, -(1.0 - kHousingStart) * tool.tcp_m,
-           kHousingRadius + margin_m}};
 }
 
 }  // namespace sonopath::sim

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sonopath/core/quantile.hpp"
+
 namespace sonopath::sim {
 
 namespace {
@@ -39,7 +41,7 @@ EpisodeOutcome episodeOutcome(int index, const CampaignEpisode& e, const ClosedL
   o.wall_s = run.wall_s;
   const double dt = 1.0 / run.control_rate_hz;
   o.duration_s = run.cycles.empty() ? 0.0 : run.cycles.back().t_s + dt;
-  const SafetyFigures safety = safetyFigures(run.cycles, dt, limits.max_torque_rate_Nm_per_s);
+  const system::SafetyFigures safety = system::safetyFigures(run.cycles, dt, limits.max_torque_rate_Nm_per_s);
   o.max_contact_force_N = safety.max_contact_force_N;
   o.nan_torques = safety.nan_torques;
   o.torque_rate_violations = safety.torque_rate_violations;
@@ -51,7 +53,7 @@ EpisodeOutcome episodeOutcome(int index, const CampaignEpisode& e, const ClosedL
     over = c.contact_force_N > limits.max_force_N && !c.stopped ? over + 1 : 0;
     if (over == limits.wrench_hold_cycles + 2) ++o.force_breaches;  // counted once per run
   }
-  o.modes = modeIntervals(run.cycles);
+  o.modes = system::modeIntervals(run.cycles);
   return o;
 }
 
@@ -144,8 +146,9 @@ std::string campaignJson(std::vector<EpisodeOutcome> outcomes, std::uint64_t cam
   j["reachable_episodes"] = reachable;
   j["completed_episodes"] = completed;
   j["completion_rate"] = reachable ? static_cast<double>(completed) / reachable : 0.0;
-  j["max_contact_force_N"] = {
-      {"p50", quantile(forces, 0.5)}, {"p99", quantile(forces, 0.99)}, {"max", quantile(forces, 1.0)}};
+  j["max_contact_force_N"] = {{"p50", core::quantile(forces, 0.5)},
+                              {"p99", core::quantile(forces, 0.99)},
+                              {"max", core::quantile(forces, 1.0)}};
   j["events_drawn"] = events;
   j["failing_episodes"] = failing;
   j["per_episode"] = episodes;

@@ -47,15 +47,4 @@ perception::RecordingFrame ClinicCamera::capture(const ScanWorld& world, const P
   return f;
 }
 
-std::vector<perception::ExclusionCapsule> ClinicCamera::inCamera(
-    const std::vector<perception::ExclusionCapsule>& volume, const Eigen::Isometry3d& camera_from_tcp) {
-  std::vector<perception::ExclusionCapsule> out;
-  for (auto part : volume) {
-    part.a_m = camera_from_tcp * part.a_m;
-    part.b_m = camera_from_tcp * part.b_m;
-    out.push_back(part);
-  }
-  return out;
-}
-
 }  // namespace sonopath::sim

@@ -10,7 +10,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/controller_params.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/perception/device_calibration.hpp"
@@ -21,6 +20,9 @@
 #include "sonopath/sim/scene_snapshot.hpp"
 #include "sonopath/sim/trajectory_evaluation.hpp"
 #include "sonopath/sim/virtual_kinect.hpp"
+#include "sonopath/system/camera_rate_perception.hpp"
+#include "sonopath/system/control_cycle.hpp"
+#include "sonopath/system/probe_volume.hpp"
 
 namespace sonopath::sim {
 
@@ -103,47 +105,13 @@ double polylineDistance(const Eigen::Vector3d& p, const std::vector<Eigen::Vecto
 
 }  // namespace
 
-perception::PerceptionConfig cameraRatePerception(const core::ConfigTree& config) {
-  auto c = perception::PerceptionConfig::fromConfig(config);
-  if (!config.has("perception.method")) c.method = perception::PerceptionMethod::Fast;
-  return c;
-}
-
 perception::PerceptionConfig virtualCameraPerception(const core::ConfigTree& config, double joint_noise_m) {
-  auto c = cameraRatePerception(config);
+  auto c = system::cameraRatePerception(config);
   c.joint_noise_m = joint_noise_m;
   return c;
 }
 
-CycleLog cycleLog(const control::RobotState& state, const control::CycleOutput& out) {
-  CycleLog c;
-  c.t_s = state.time_s;
-  c.mode = out.navigation.mode;
-  c.a_h = out.navigation.a_h;
-  c.a_p = out.navigation.a_p;
-  c.a_f = out.navigation.a_f;
-  c.k_d1 = out.control.stiffness[0];
-  c.err_m = out.control.error.head<3>().norm();
-  c.rot_err_rad = out.control.error.tail<3>().norm();
-  c.w_d_rad_s = out.navigation.desired.velocity.tail<3>().norm();
-  c.x_d = out.navigation.desired.position_m;
-  c.x = out.terms.tcp_position_m;
-  c.fz_N = out.control.fz_probe_N;
-  c.tau_Nm = out.control.tau_libfranka_Nm;
-  c.q = state.q;
-  c.t_p_s = out.navigation.progress_s;
-  c.progress_complete = out.navigation.progress_complete;
-  c.stopped = out.control.stopped;
-  c.stop_reason = out.control.reason;
-  c.flags = out.control.flags;
-  c.tank_J = out.control.tank_J;
-  c.tank_injected_W = out.control.tank_injected_W;
-  c.tank_dissipated_W = out.control.tank_dissipated_W;
-  c.tank_deficit_J = out.control.tank_deficit_J;
-  return c;
-}
-
-void addTruth(CycleLog& c, const ScanWorld& world, const ProbeDisturbance& disturbance) {
+void addTruth(system::CycleLog& c, const ScanWorld& world, const ProbeDisturbance& disturbance) {
   const auto& truth = world.truth();
   c.touching = truth.contact.touching;
   c.contact_force_N = truth.contact.force_on_probe_N.norm();
@@ -166,7 +134,7 @@ std::optional<double> scanLineError(const ScanWorld& world, const TruthFrame& tr
 }
 
 // A perception result into its frame's log, against the scene's frame at capture (none: patient absent).
-void logResult(FrameLog& fl, const perception::FrameResult& result,
+void logResult(system::FrameLog& fl, const perception::FrameResult& result,
                const std::optional<core::ScanFrame>& true_frame) {
   const auto& tr = result.trajectory;
   fl.valid = tr.valid;
@@ -212,12 +180,12 @@ class LoopRun {
         script_(o.scenario),
         camera_(world_, intrinsics_, o.depth_mode, o.joint_noise_m),
         pipeline_(virtualCameraPerception(o.config, o.joint_noise_m), intrinsics_, camera_.recordingConfig()),
-        buffer_(std::make_unique<control::TrajectoryBuffer>()),
-        cycle_(std::make_unique<control::ControlCycle>(
-            model_, control::ControllerParams::fromConfig(o.config),
-            navigation::NavigationParams::fromConfig(o.config), *buffer_)),
+        buffer_(std::make_unique<system::TrajectoryBuffer>()),
+        cycle_(std::make_unique<system::ControlCycle>(model_, control::ControllerParams::fromConfig(o.config),
+                                                      navigation::NavigationParams::fromConfig(o.config),
+                                                      *buffer_)),
         worker_(pipeline_),
-        probe_volume_(probeVolume(model_.description().tool, o.probe_filter_margin_m)),
+        probe_volume_(system::probeVolume(model_.description().tool, o.probe_filter_margin_m)),
         rng_(o.seed ^ 0x9e3779b97f4a7c15ULL),
         fault_rng_(o.seed ^ 0x5851f42d4c957f2dULL),  // its own stream: no fault, no change
         snapshots_(world_.scene(), o.snapshot_times_s) {
@@ -242,7 +210,7 @@ class LoopRun {
     o_.faults.corrupt(state, fault_rng_);
     const auto& out = cycle_->step(state);
     mode_ = out.navigation.mode;
-    CycleLog c = cycleLog(state, out);
+    system::CycleLog c = system::cycleLog(state, out);
     world_.step(out.control.tau_full_Nm, people_, disturbance_);
     addTruth(c, world_, disturbance_);
     run.cycles.push_back(c);
@@ -257,12 +225,12 @@ class LoopRun {
         camera_.capture(world_, people_, rng_, static_cast<int>(run.frames.size()), t);
     o_.faults.corrupt(f, t, previous_capture_s_, ClinicScene::kPatientBodyId, camera_.kinect().rays());
     previous_capture_s_ = t;
-    f.robot = ClinicCamera::inCamera(probe_volume_, camera_.cameraFromWorld() * world_.truth().tcp);
+    f.robot = system::placeVolume(probe_volume_, camera_.cameraFromWorld() * world_.truth().tcp);
     worker_.submit(std::move(f));
     const double due_s = o_.faults.deliveredAt(static_cast<double>(k + latency_cycles_) * dt_);
     in_flight_.emplace_back(std::max(k + latency_cycles_, static_cast<long>(std::llround(due_s / dt_))), t);
 
-    FrameLog fl;
+    system::FrameLog fl;
     fl.capture_s = t;
     std::optional<TruthFrame> truth;
     if (people_.patient_present)
@@ -294,8 +262,8 @@ class LoopRun {
   ClinicCamera camera_;
   perception::NeckPipeline pipeline_;
   TruthSettings truth_settings_;
-  std::unique_ptr<control::TrajectoryBuffer> buffer_;
-  std::unique_ptr<control::ControlCycle> cycle_;
+  std::unique_ptr<system::TrajectoryBuffer> buffer_;
+  std::unique_ptr<system::ControlCycle> cycle_;
   PerceptionWorker worker_;  // after the pipeline it runs: its thread ends before the pipeline goes
   std::vector<perception::ExclusionCapsule> probe_volume_;
   std::mt19937_64 rng_, fault_rng_;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sonopath/core/angles.hpp"
 #include "sonopath/core/error.hpp"
 #include "sonopath/perception/input_file.hpp"
 #include "sonopath/perception/output_file.hpp"
@@ -37,7 +38,7 @@ TruthFrame truthFromScene(const ClinicScene& scene, const Eigen::Isometry3d& cam
   f.rotation.col(2) = x.cross(f.rotation.col(1));
   const Eigen::Vector3d torso_fwd = (camera_from_world.linear() * scene.torsoPose().linear()).col(0);
   const Eigen::Vector3d body = (torso_fwd - torso_fwd.dot(x) * x).normalized();
-  f.head_angle_rad = std::atan2(body.cross(face).dot(x), body.dot(face));
+  f.head_angle_rad = core::signedAngleAbout(x, body, face);
 
   t.trajectory.valid = true;
   for (int i = 0; i < s.points; ++i) {

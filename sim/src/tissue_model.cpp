@@ -5,7 +5,7 @@
 namespace sonopath::sim {
 
 TissueContact tissueContact(const NeckSurface& neck, const Eigen::Vector3d& tip, const Eigen::Vector3d& v,
-                            const TissueParams& p) {
+                            const system::TissueParams& p) {
   TissueContact c;
   if (!neck.withinHeight(tip)) return c;
   const Eigen::Vector3d l = neck.pose.inverse() * tip;

@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sonopath/core/angles.hpp"
 #include "sonopath/core/error.hpp"
+#include "sonopath/core/quantile.hpp"
 
 namespace sonopath::sim {
 
@@ -17,10 +19,7 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 Spread spread(std::vector<double> v) {
   if (v.empty()) return {};
   std::sort(v.begin(), v.end());
-  const auto at = [&](double q) {
-    return v[static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)))];
-  };
-  return {at(0.5), at(0.95), v.back()};
+  return {core::quantileOfSorted(v, 0.5), core::quantileOfSorted(v, 0.95), v.back()};
 }
 
 // The delay τ (ms) minimising Σ (est(t) − truth(t − τ))², truth interpolated linearly.
@@ -58,16 +57,9 @@ double azimuthErrorRad(const core::ScanTrajectory& e, const core::ScanFrame& tru
   std::vector<double> angles;
   for (const auto& p : e.skin_points_m) {
     const Eigen::Vector3d d = p - truth.origin_m;
-    angles.push_back(std::atan2(y.cross(d).dot(x), y.dot(d)));
+    angles.push_back(core::signedAngleAbout(x, y, d));
   }
-  if (angles.empty()) return 0.0;
-  std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2),
-                   angles.end());
-  return std::abs(angles[angles.size() / 2]);
-}
-
-double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
+  return std::abs(core::quantile(std::move(angles), 0.5));
 }
 
 EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& est,
@@ -103,15 +95,15 @@ EvaluationReport evaluateTrajectories(const std::vector<core::ScanTrajectory>& e
     est_head.push_back(e.frame.head_angle_rad * kRadToDeg);
     true_head.push_back(t.trajectory.frame.head_angle_rad * kRadToDeg);
     origin.push_back(1e3 * (e.frame.origin_m - t.patient.joint(perception::JointId::kNeck)).norm());
-    xaxis.push_back(angleDeg(e.frame.rotation.col(0), t.trajectory.frame.rotation.col(0)));
-    yaxis.push_back(angleDeg(e.frame.rotation.col(1), t.trajectory.frame.rotation.col(1)));
+    xaxis.push_back(core::angleBetweenDeg(e.frame.rotation.col(0), t.trajectory.frame.rotation.col(0)));
+    yaxis.push_back(core::angleBetweenDeg(e.frame.rotation.col(1), t.trajectory.frame.rotation.col(1)));
     for (std::size_t k = 0; k < e.skin_points_m.size(); ++k) {
       Eigen::Vector3d true_normal;
       const double d = t.neck.distance(e.skin_points_m[k], &true_normal);
       sum2 += d * d;
       ++n;
       r.skin_max_mm = std::max(r.skin_max_mm, 1e3 * d);
-      normal.push_back(angleDeg(e.normals[k], true_normal));
+      normal.push_back(core::angleBetweenDeg(e.normals[k], true_normal));
     }
     if (e.poses.size() == t.trajectory.poses.size())
       for (std::size_t k = 0; k < e.poses.size(); ++k)

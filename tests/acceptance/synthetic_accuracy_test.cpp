@@ -13,6 +13,7 @@
 
 #include <pcl/io/pcd_io.h>
 
+#include "sonopath/core/angles.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/recording_processor.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
@@ -126,7 +127,7 @@ int expectInvalidWhere(const PipelineRun& run, const std::function<bool(const si
 // estimate too: in the head turn its normals reach 6° off the truth (p95 3.5°) where the fast path's stay
 // under 4° (p95 1.1°), and 85 % of the points agree; in the still scenarios nearly all.
 void expectFastAgreesWithReference(const Runs& runs) {
-  using sim::angleDeg;
+  using core::angleBetweenDeg;
   int points = 0, agreeing = 0;
   double skin_r = 0, skin_f = 0, normal_r = 0, normal_f = 0;  // summed errors where the two differ
   for (std::size_t i = 0; i < runs.reference.trajectories.size(); ++i) {
@@ -141,12 +142,12 @@ void expectFastAgreesWithReference(const Runs& runs) {
       const double d_r = std::abs(neck.distance(r.skin_points_m[k], &n_r));
       const double d_f = std::abs(neck.distance(f.skin_points_m[k], &n_f));
       if ((r.skin_points_m[k] - f.skin_points_m[k]).norm() <= 0.0003 &&
-          angleDeg(r.normals[k], f.normals[k]) <= 1.0) {
+          angleBetweenDeg(r.normals[k], f.normals[k]) <= 1.0) {
         ++agreeing;
         continue;
       }
       skin_r += d_r, skin_f += d_f;
-      normal_r += angleDeg(r.normals[k], n_r), normal_f += angleDeg(f.normals[k], n_f);
+      normal_r += angleBetweenDeg(r.normals[k], n_r), normal_f += angleBetweenDeg(f.normals[k], n_f);
     }
   }
   ASSERT_GT(points, 1000);

@@ -11,12 +11,11 @@ ArmSimulation::ArmSimulation(const control::RobotModel& model, const core::Joint
     throw std::runtime_error("ArmSimulation: KDL failed at q0");
 }
 
-core::JointVector ArmSimulation::acceleration(const core::JointVector& u,
-                                              const control::Vector6d& f_e) const {
+core::JointVector ArmSimulation::acceleration(const core::JointVector& u, const core::Vector6d& f_e) const {
   return terms_.mass.ldlt().solve(u + terms_.jacobian.transpose() * f_e - terms_.coriolis - terms_.gravity);
 }
 
-void ArmSimulation::step(const core::JointVector& u, const control::Vector6d& f_e, double dt) {
+void ArmSimulation::step(const core::JointVector& u, const core::Vector6d& f_e, double dt) {
   state_.dq += acceleration(u, f_e) * dt;
   state_.q += state_.dq * dt;
   state_.time_s += dt;

@@ -4,6 +4,7 @@
 
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/control/robot_state.hpp"
+#include "sonopath/core/vector6d.hpp"
 
 namespace sonopath::testsupport {
 
@@ -14,9 +15,9 @@ class ArmSimulation {
   const control::RobotState& state() const { return state_; }
   const control::RobotTerms& terms() const { return terms_; }  // at state()
   // q̈ at the current state under torque u and the environment's wrench f_e (at the TCP, base frame).
-  core::JointVector acceleration(const core::JointVector& u, const control::Vector6d& f_e) const;
+  core::JointVector acceleration(const core::JointVector& u, const core::Vector6d& f_e) const;
   // Applies u for dt with f_e acting; the state's wrench becomes f_e (a perfect wrench estimate).
-  void step(const core::JointVector& u, const control::Vector6d& f_e, double dt);
+  void step(const core::JointVector& u, const core::Vector6d& f_e, double dt);
 
  private:
   control::RobotModelData data_;

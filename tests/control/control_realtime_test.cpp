@@ -6,9 +6,9 @@
 #include <memory>
 
 #include "arm_simulation.hpp"
-#include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/impedance_controller.hpp"
 #include "sonopath/instrumentation/allocation_counter.hpp"
+#include "sonopath/system/control_cycle.hpp"
 #include "test_paths.hpp"
 
 using namespace sonopath;
@@ -16,9 +16,9 @@ using namespace sonopath;
 TEST(ControlRealtime, NoHeapAllocationInOneHundredThousandCycles) {
   const auto model =
       control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
-  auto buffer = std::make_unique<control::TrajectoryBuffer>();
-  auto cycle = std::make_unique<control::ControlCycle>(model, control::ControllerParams{},
-                                                       navigation::NavigationParams{}, *buffer);
+  auto buffer = std::make_unique<system::TrajectoryBuffer>();
+  auto cycle = std::make_unique<system::ControlCycle>(model, control::ControllerParams{},
+                                                      navigation::NavigationParams{}, *buffer);
   const core::JointVector q0 = (core::JointVector() << 0, 0, 0, -M_PI / 2, 0, M_PI / 2, -M_PI / 4).finished();
   testsupport::ArmSimulation arm(model, q0);
   const Eigen::Vector3d start = arm.terms().tcp_position_m;
@@ -45,7 +45,7 @@ TEST(ControlRealtime, NoHeapAllocationInOneHundredThousandCycles) {
       buffer->writeSlot() = *update;
       buffer->publish();
     }
-    const control::CycleOutput* out = nullptr;
+    const system::CycleOutput* out = nullptr;
     {
       instrumentation::CountAllocations count;
       Eigen::internal::set_is_malloc_allowed(false);
@@ -55,7 +55,7 @@ TEST(ControlRealtime, NoHeapAllocationInOneHundredThousandCycles) {
     }
     ASSERT_FALSE(out->control.stopped) << control::stopReasonName(out->control.reason) << " at " << t;
     saw_mode[static_cast<int>(out->navigation.mode)] = true;
-    arm.step(out->control.tau_full_Nm, control::Vector6d::Zero(), 1e-3);
+    arm.step(out->control.tau_full_Nm, core::Vector6d::Zero(), 1e-3);
   }
   EXPECT_EQ(allocations, 0);
   for (int m = 0; m < 4; ++m)
@@ -95,7 +95,7 @@ TEST(ControlRealtime, NoHeapAllocationWhileAJointIsHeldAtItsBound) {
     }
     ASSERT_FALSE(out->stopped) << control::stopReasonName(out->reason) << " at " << s.time_s;
     bounded += (out->flags & control::kJointBounded) != 0;
-    arm.step(out->tau_full_Nm, control::Vector6d::Zero(), 1e-3);
+    arm.step(out->tau_full_Nm, core::Vector6d::Zero(), 1e-3);
   }
   EXPECT_GT(bounded, 1000);
   EXPECT_EQ(allocations, 0);

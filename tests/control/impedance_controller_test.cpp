@@ -15,7 +15,6 @@
 using namespace sonopath;
 using control::StopReason;
 using core::JointVector;
-using Vector6d = control::Vector6d;
 
 namespace {
 
@@ -41,7 +40,7 @@ control::ImpedanceReference holding(const control::RobotTerms& t, const JointVec
   return r;
 }
 
-Vector6d criticalDamping(const control::ControllerParams& p, const Vector6d& k) {
+core::Vector6d criticalDamping(const control::ControllerParams& p, const core::Vector6d& k) {
   return (2.0 * p.desired_inertia.cwiseProduct(k).cwiseSqrt()).cwiseMax(p.damping_floor);
 }
 
@@ -54,7 +53,7 @@ TEST(ImpedanceController, ClosedLoopIsTheUnifiedImpedanceModel) {
   control::ImpedanceController ctrl(p, model().limits());
   testsupport::ArmSimulation arm(model(), home());
   const control::RobotTerms t0 = arm.terms();
-  Vector6d wrench;
+  core::Vector6d wrench;
   wrench << 3.0, -2.0, 5.0, 0.1, 0.0, -0.05;
   const Eigen::Vector3d dir(1.0, 0.5, -0.3);
   double worst = 0.0, worst_rot = 0.0, max_error = 0.0;
@@ -62,7 +61,7 @@ TEST(ImpedanceController, ClosedLoopIsTheUnifiedImpedanceModel) {
     const double t = k * kDt;
     // Everything starts at rest and smoothly (within the torque-rate limit): the wrench fades in over 1 s,
     // x_d swings 2 cm back and forth along `dir`, the stiffness scale sinks from 1 to 0.3 and back.
-    const Vector6d f_e = 0.5 * (1.0 - std::cos(M_PI * std::min(t, 1.0))) * wrench;
+    const core::Vector6d f_e = 0.5 * (1.0 - std::cos(M_PI * std::min(t, 1.0))) * wrench;
     control::ImpedanceReference r = holding(t0, home());
     const double w = M_PI;
     r.position_m += 0.01 * (1.0 - std::cos(w * t)) * dir;
@@ -77,12 +76,12 @@ TEST(ImpedanceController, ClosedLoopIsTheUnifiedImpedanceModel) {
     ASSERT_EQ(out.flags, 0) << t;  // no limit touched: the law acts unaltered
     // ẍ = J q̈ + J̇ q̇ with q̈ from eq_dyn under this torque.
     const JointVector qdd = arm.acceleration(out.tau_full_Nm, f_e);
-    const Vector6d xdd = arm.terms().jacobian * qdd + arm.terms().jacobian_dot_qdot;
-    const Vector6d xd = arm.terms().jacobian * s.dq;
-    const Vector6d k_d = r.stiffness_scale * p.max_stiffness;
-    const Vector6d residual = p.desired_inertia.cwiseProduct(xdd - r.acceleration) +
-                              criticalDamping(p, k_d).cwiseProduct(xd - r.velocity) +
-                              k_d.cwiseProduct(out.error) - f_e;
+    const core::Vector6d xdd = arm.terms().jacobian * qdd + arm.terms().jacobian_dot_qdot;
+    const core::Vector6d xd = arm.terms().jacobian * s.dq;
+    const core::Vector6d k_d = r.stiffness_scale * p.max_stiffness;
+    const core::Vector6d residual = p.desired_inertia.cwiseProduct(xdd - r.acceleration) +
+                                    criticalDamping(p, k_d).cwiseProduct(xd - r.velocity) +
+                                    k_d.cwiseProduct(out.error) - f_e;
     worst = std::max(worst, residual.head<3>().norm());
     worst_rot = std::max(worst_rot, residual.tail<3>().norm());
     max_error = std::max(max_error, out.error.head<3>().norm());
@@ -109,7 +108,7 @@ TEST(ImpedanceController, NullSpaceMotionDoesNotMoveTheProbe) {
     s.time_s = k * kDt;
     const auto& out = ctrl.step(s, arm.terms(), holding(t0, q_dn));
     ASSERT_FALSE(out.stopped);
-    arm.step(out.tau_full_Nm, Vector6d::Zero(), kDt);
+    arm.step(out.tau_full_Nm, core::Vector6d::Zero(), kDt);
   }
   RecordProperty("null_space_joint_motion_rad", ::testing::PrintToString((arm.state().q - home()).norm()));
   RecordProperty("null_space_tip_drift_m",
@@ -139,7 +138,7 @@ TEST(ImpedanceController, SelfMotionIsPushedOutOfTheJointLimitBuffer) {
       const auto& out = ctrl.step(s, arm.terms(), r);
       EXPECT_FALSE(out.stopped) << control::stopReasonName(out.reason);
       if (out.stopped) break;
-      arm.step(out.tau_full_Nm, Vector6d::Zero(), kDt);
+      arm.step(out.tau_full_Nm, core::Vector6d::Zero(), kDt);
     }
     const double tip_m = (arm.terms().tcp_position_m - t0.tcp_position_m).norm();
     const double rot_rad = core::orientationError(arm.terms().tcp_orientation, t0.tcp_orientation).norm();
@@ -202,7 +201,7 @@ BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_
     r.max_tip_error_m = std::max(r.max_tip_error_m, (terms.tcp_position_m - t0.tcp_position_m).norm());
     r.max_rot_error_rad =
         std::max(r.max_rot_error_rad, core::orientationError(terms.tcp_orientation, ref.orientation).norm());
-    arm.step(out.tau_full_Nm, Vector6d::Zero(), kDt);
+    arm.step(out.tau_full_Nm, core::Vector6d::Zero(), kDt);
   }
   return r;
 }
@@ -238,8 +237,8 @@ TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
   for (int k = 0; k < 4000; ++k) {
     control::ImpedanceReference r = holding(arm.terms(), arm.state().q);
     r.stiffness_scale = 0.0;
-    const Vector6d f_e =
-        k < 300 ? (Vector6d() << 4.0, 0, 0, 0, 0, 0).finished() : Vector6d::Zero();  // a shove
+    const core::Vector6d f_e =
+        k < 300 ? (core::Vector6d() << 4.0, 0, 0, 0, 0, 0).finished() : core::Vector6d::Zero();  // a shove
     control::RobotState s = arm.state();
     s.time_s = k * kDt;
     s.wrench_ext_base = f_e;
@@ -250,7 +249,7 @@ TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
     arm.step(out.tau_full_Nm, f_e, kDt);
   }
   EXPECT_GT(peak_speed, 0.1);  // the shove moved it (terminal speed |f|/C_d = 0.2 m/s) …
-  const Vector6d v = arm.terms().jacobian * arm.state().dq;
+  const core::Vector6d v = arm.terms().jacobian * arm.state().dq;
   EXPECT_LT(v.head<3>().norm(),
             1e-3);  // … and it stopped on its own  // at rest again (time constant M_d/C_d = 0.15 s)
   EXPECT_LT(arm.state().dq.norm(), 0.02);
@@ -280,7 +279,7 @@ TEST(ImpedanceController, AStiffnessJumpOnAStretchedSpringIsWhatTheTankCanPay) {
       }
       EXPECT_GE(out.tank_J, p.energy_tank.min_J - 1e-12);
       EXPECT_LE(out.tank_J, p.energy_tank.max_J + 1e-12);
-      arm.step(out.tau_full_Nm, Vector6d::Zero(), kDt);
+      arm.step(out.tau_full_Nm, core::Vector6d::Zero(), kDt);
     }
     const auto& out = ctrl.output();
     if (enabled) {
@@ -299,7 +298,7 @@ TEST(ImpedanceController, AStiffnessJumpOnAStretchedSpringIsWhatTheTankCanPay) {
 TEST(ImpedanceController, WrenchSignConventions) {
   // The skin pushes the probe back with 10 N along −z of the probe: the probe presses with ᴱf_z = +10 N.
   const Eigen::Quaterniond probe(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()));
-  Vector6d f_e = Vector6d::Zero();
+  core::Vector6d f_e = core::Vector6d::Zero();
   f_e.head<3>() = -10.0 * (probe * Eigen::Vector3d::UnitZ());
   EXPECT_NEAR(control::probePushForce(f_e, probe), 10.0, 1e-12);
   // libfranka reports what the robot exerts on the environment: the opposite.

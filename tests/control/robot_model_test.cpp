@@ -124,7 +124,7 @@ TEST_F(RobotModelTest, JacobianDotTimesVelocityIsTheDerivativeOfJAlongTheMotion)
   for (const auto& [q, dq] : samples(model, 10)) {
     const auto t = at(q, dq);
     const auto a = at(q + h * dq, dq), b = at(q - h * dq, dq);
-    const control::Vector6d fd = (a.jacobian - b.jacobian) / (2 * h) * dq;
+    const core::Vector6d fd = (a.jacobian - b.jacobian) / (2 * h) * dq;
     EXPECT_LT((t.jacobian_dot_qdot - fd).norm(), 1e-6);
   }
 }

@@ -6,12 +6,11 @@
 
 using namespace sonopath;
 using control::WrenchGuard;
-using Vector6d = WrenchGuard::Vector6d;
 
 namespace {
 
-Vector6d force(double x_N) {
-  Vector6d w = Vector6d::Zero();
+core::Vector6d force(double x_N) {
+  core::Vector6d w = core::Vector6d::Zero();
   w[0] = x_N;
   return w;
 }
@@ -20,10 +19,10 @@ Vector6d force(double x_N) {
 
 TEST(WrenchGuard, PlausibleSamplesPassUnchanged) {
   WrenchGuard guard{control::SafetyLimits{}};
-  Vector6d out;
+  core::Vector6d out;
   EXPECT_EQ(guard.filter(force(12.0), out), WrenchGuard::Status::Passed);
   EXPECT_EQ(out, force(12.0));
-  Vector6d torque = Vector6d::Zero();
+  core::Vector6d torque = core::Vector6d::Zero();
   torque[4] = 3.9;
   EXPECT_EQ(guard.filter(torque, out), WrenchGuard::Status::Passed);
   EXPECT_EQ(out, torque);
@@ -35,9 +34,9 @@ TEST(WrenchGuard, HoldsImplausibleSamplesForHoldCyclesOnly) {
   control::SafetyLimits limits;
   limits.wrench_hold_cycles = 3;
   WrenchGuard guard(limits);
-  Vector6d out;
+  core::Vector6d out;
   EXPECT_EQ(guard.filter(force(10.0), out), WrenchGuard::Status::Passed);
-  const Vector6d nan = Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const core::Vector6d nan = core::Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(guard.filter(k == 1 ? force(80.0) : nan, out), WrenchGuard::Status::Held) << k;
     EXPECT_EQ(out, force(10.0)) << k;
@@ -56,17 +55,17 @@ TEST(WrenchGuard, HoldsImplausibleSamplesForHoldCyclesOnly) {
 TEST(WrenchGuard, AForceClimbingThroughTheLimitIsPassedAtOnce) {
   const control::SafetyLimits limits;  // 30 N, 5 N spike step
   WrenchGuard guard(limits);
-  Vector6d out;
+  core::Vector6d out;
   for (double f = 28.0; f < 31.0; f += 0.4) {
     EXPECT_EQ(guard.filter(force(f), out), WrenchGuard::Status::Passed) << f;
     EXPECT_EQ(out, force(f));
   }
   EXPECT_EQ(guard.filter(force(40.0), out), WrenchGuard::Status::Held);
   EXPECT_NEAR(out[0], 30.8, 1e-9);  // the last plausible sample, itself over the limit
-  Vector6d twist = Vector6d::Zero();
+  core::Vector6d twist = core::Vector6d::Zero();
   twist[5] = limits.max_torque_Nm + 0.1;
   guard.reset();
-  EXPECT_EQ(guard.filter(Vector6d::Zero(), out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(guard.filter(core::Vector6d::Zero(), out), WrenchGuard::Status::Passed);
   EXPECT_EQ(guard.filter(twist, out), WrenchGuard::Status::Held);  // 4.1 N·m in one cycle
 }
 
@@ -74,7 +73,7 @@ TEST(WrenchGuard, ZeroHoldCyclesPassesEverything) {
   control::SafetyLimits limits;
   limits.wrench_hold_cycles = 0;
   WrenchGuard guard(limits);
-  Vector6d out;
+  core::Vector6d out;
   EXPECT_EQ(guard.filter(force(31.0), out), WrenchGuard::Status::Passed);
   EXPECT_EQ(out, force(31.0));
 }

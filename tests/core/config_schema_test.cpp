@@ -17,7 +17,7 @@ struct Toy {
   Mode mode = Mode::kSlow;
   Eigen::Vector3d offset_m = Eigen::Vector3d(0.0, 0.0, 0.15);
   std::optional<Eigen::Vector3d> region_m;
-  Eigen::Matrix<double, 6, 1> gains = Eigen::Matrix<double, 6, 1>::Constant(1.0);
+  core::Vector6d gains = core::Vector6d::Constant(1.0);
   struct Inner {
     double period_s = 0.5;
   } inner;

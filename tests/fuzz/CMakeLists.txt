@@ -20,7 +20,7 @@ sonopath_fuzzer(mkv recording.mkv)
 sonopath_fuzzer(trajectory trajectory.json)
 
 add_executable(fuzz_config config_fuzzer.cpp)
-target_link_libraries(fuzz_config PRIVATE sonopath::sim)
+target_link_libraries(fuzz_config PRIVATE sonopath::system)
 target_compile_options(fuzz_config PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer)
 sonopath_warnings(fuzz_config)

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "sonopath/core/config_tree.hpp"
-#include "sonopath/sim/system_config.hpp"
+#include "sonopath/system/system_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sonopath;
@@ -21,8 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::istringstream lines(input.substr(nul + 1));
       for (std::string line; std::getline(lines, line);) tree.applyOverride(line);
     }
-    sim::checkSystemConfigKeys(tree);
-    (void)sim::SystemConfig::fromConfig(tree);
+    system::checkSystemConfigKeys(tree);
+    (void)system::SystemConfig::fromConfig(tree);
   } catch (const ConfigError&) {
   }
   return 0;

@@ -7,9 +7,9 @@ namespace sonopath::test {
 
 LiveCycleFixture::LiveCycleFixture(double duration_s, std::size_t ring_capacity)
     : model(control::RobotModel::fromUrdf(std::string(kDataDir) + "/robots/panda.urdf", {})),
-      buffer(std::make_unique<control::TrajectoryBuffer>()),
-      cycle(std::make_unique<control::ControlCycle>(model, control::ControllerParams{},
-                                                    navigation::NavigationParams{}, *buffer)),
+      buffer(std::make_unique<system::TrajectoryBuffer>()),
+      cycle(std::make_unique<system::ControlCycle>(model, control::ControllerParams{},
+                                                   navigation::NavigationParams{}, *buffer)),
       ring(ring_capacity),
       controller(
           std::make_unique<live::LiveController>(*cycle, ring, duration_s, interrupts, abort, nullptr)),

@@ -5,9 +5,9 @@
 #include <atomic>
 #include <memory>
 
-#include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/spsc_ring.hpp"
 #include "sonopath/live/live_controller.hpp"
+#include "sonopath/system/control_cycle.hpp"
 
 namespace sonopath::test {
 
@@ -20,8 +20,8 @@ struct LiveCycleFixture {
   control::TorqueCommand step(double time_s);
 
   control::RobotModel model;
-  std::unique_ptr<control::TrajectoryBuffer> buffer;
-  std::unique_ptr<control::ControlCycle> cycle;
+  std::unique_ptr<system::TrajectoryBuffer> buffer;
+  std::unique_ptr<system::ControlCycle> cycle;
   control::SpscRing<live::LiveCycleRecord> ring;
   std::atomic<int> interrupts{0};
   std::atomic<bool> abort{false};

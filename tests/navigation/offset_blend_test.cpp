@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 using sonopath::navigation::OffsetBlend;
-using V = OffsetBlend::Vector6d;
+using V = sonopath::core::Vector6d;
 
 TEST(OffsetBlend, StartsWithTheGivenDerivativesAndEndsAtRest) {
   V e, de, dde;

@@ -8,6 +8,8 @@
 #include <limits>
 #include <random>
 
+#include "sonopath/core/angles.hpp"
+
 using namespace sonopath;
 
 namespace {
@@ -44,10 +46,6 @@ struct Neck {
   Eigen::Vector3d inward() const { return -frame.rotation.col(1); }
 };
 
-double angleDeg(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-  return std::acos(std::clamp(u.normalized().dot(v.normalized()), -1.0, 1.0)) * 180 / M_PI;
-}
-
 void expectOnTheSkin(const perception::BuiltTrajectory& t, const Neck& neck,
                      const perception::PerceptionConfig& c, double tol_m, double tol_deg) {
   ASSERT_TRUE(t.valid) << t.reason;
@@ -55,7 +53,7 @@ void expectOnTheSkin(const perception::BuiltTrajectory& t, const Neck& neck,
   for (int i = 0; i < c.traj_points; ++i) {
     const double x = c.traj_x_start_m + (c.traj_x_end_m - c.traj_x_start_m) * i / (c.traj_points - 1);
     EXPECT_LT((t.skin_points_m[i] - neck.skin(x)).norm(), tol_m) << "x = " << x;
-    EXPECT_LT(angleDeg(t.normals[i], neck.inward()), tol_deg) << "x = " << x;
+    EXPECT_LT(core::angleBetweenDeg(t.normals[i], neck.inward()), tol_deg) << "x = " << x;
     // The probe pose sits depth_under_skin along the normal.
     EXPECT_NEAR((t.poses[i].position_m - t.skin_points_m[i]).dot(t.normals[i]), c.depth_under_skin_m, 1e-9);
   }

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "sonopath/control/robot_model.hpp"
+#include "sonopath/system/probe_volume.hpp"
 #include "test_paths.hpp"
 
 using namespace sonopath;
@@ -97,7 +98,7 @@ TEST(ArmMjcf, ProbeVolumeCoversTheProbesGeoms) {
   world_from_tcp.linear() =
       Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(w.d->site_xmat + 9 * tcp);
   constexpr double kMargin = 0.005;
-  const auto volume = sim::probeVolume(model.description().tool, kMargin);
+  const auto volume = system::probeVolume(model.description().tool, kMargin);
   const auto covered = [&](const Eigen::Vector3d& p_world) {
     const Eigen::Vector3d p = world_from_tcp.inverse() * p_world;
     return std::any_of(volume.begin(), volume.end(), [&](const auto& c) { return c.contains(p); });

@@ -11,7 +11,7 @@ namespace {
 sim::ClosedLoopRun run(double peak_force_N, int cycles_over, bool stop, bool complete) {
   sim::ClosedLoopRun r;
   for (int k = 0; k < 2000; ++k) {
-    sim::CycleLog c;
+    system::CycleLog c;
     c.t_s = k * 1e-3;
     c.mode = k < 1000 ? navigation::Mode::Recovery : navigation::Mode::Scanning;
     c.contact_force_N = k >= 1500 && k < 1500 + cycles_over ? peak_force_N : 10.0;

@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "sonopath/system/log_files.hpp"
+#include "sonopath/system/run_figures.hpp"
+
 using namespace sonopath;
 using navigation::Mode;
 
@@ -20,7 +23,7 @@ namespace {
 sim::ClosedLoopRun handMadeRun() {
   sim::ClosedLoopRun run;
   for (int k = 0; k < 8000; ++k) {
-    sim::CycleLog c;
+    system::CycleLog c;
     c.t_s = k * 1e-3;
     c.mode = c.t_s < 1.0 ? Mode::Waiting : c.t_s < 3.0 ? Mode::Recovery : Mode::Scanning;
     if (c.t_s >= 5.0 && c.t_s < 5.6) c.mode = Mode::Recovery;
@@ -47,7 +50,7 @@ sim::ClosedLoopRun handMadeRun() {
 }  // namespace
 
 TEST(ClosedLoopReport, ModeIntervalsAreTheRunsOfOneMode) {
-  const auto intervals = sim::modeIntervals(handMadeRun().cycles);
+  const auto intervals = system::modeIntervals(handMadeRun().cycles);
   ASSERT_EQ(intervals.size(), 5u);
   EXPECT_EQ(intervals[1].mode, Mode::Recovery);
   EXPECT_NEAR(intervals[1].start_s, 1.0, 1e-9);
@@ -106,12 +109,12 @@ TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
 
 // log.csv: every row has the header's columns; the controller's flags and the tank's figures at the end.
 TEST(ClosedLoopReport, CycleCsvRowsMatchTheHeader) {
-  std::vector<sim::CycleLog> cycles(2);
+  std::vector<system::CycleLog> cycles(2);
   cycles[1].flags = control::kTorqueRateLimited | control::kWrenchHeld;
   cycles[1].tank_J = 0.75;
   cycles[1].tank_deficit_J = 0.5;
   const std::string path = ::testing::TempDir() + "/cycle_log_test.csv";
-  sim::writeCycleCsv(path, cycles);
+  system::writeCycleCsv(path, cycles);
   std::ifstream in(path);
   std::vector<std::vector<std::string>> rows;
   for (std::string line; std::getline(in, line);) {

@@ -26,7 +26,7 @@ TEST(ScanWorld, WristSensorReadsAKnownPushWithTheRightSign) {
   const Eigen::Vector3d beam = f.world.truth().tcp.linear().col(2);
   sim::ProbeDisturbance push;
   push.push_N = -8.0 * beam + Eigen::Vector3d(0.0, 0.0, 3.0);
-  control::Vector6d w = control::Vector6d::Zero();
+  core::Vector6d w = core::Vector6d::Zero();
   w.head<3>() = f.world.armBase().linear().transpose() * push.push_N;
   f.world.step(f.holding(q, w), nobody(), push);
   const auto s = f.world.robotState(0.001);
@@ -53,7 +53,7 @@ TEST(ScanWorld, WristSensorReadsTheGripWrenchAboutTheTcp) {
   const Eigen::Vector3d torque = (f.world.gripPoint() - f.world.truth().tcp.translation()).cross(force) +
                                  f.params.grip_rot_stiffness_Nm_per_rad * turn;
   const Eigen::Matrix3d rt = f.world.armBase().linear().transpose();
-  control::Vector6d w;
+  core::Vector6d w;
   w << rt * force, rt * torque;
   f.world.step(f.holding(q, w), nobody(), grab);
   const auto s = f.world.robotState(0.001);
@@ -70,7 +70,7 @@ TEST(ScanWorld, TissuePushesTheProbeOutOfTheNeck) {
   people.patient_offset_m.y() = -0.225;
   f.world.reset(q, people);
   const double expected = sim::tissueNormalForce(0.005, f.params.tissue);
-  control::Vector6d w = control::Vector6d::Zero();
+  core::Vector6d w = core::Vector6d::Zero();
   w.head<3>() = f.world.armBase().linear().transpose() * (-expected * f.world.truth().tcp.linear().col(2));
   f.world.step(f.holding(q, w), people, {});
   EXPECT_TRUE(f.world.truth().contact.touching);
@@ -89,7 +89,7 @@ TEST(ScanWorld, WristSensorNoiseAndBiasAreConfigurable) {
   sim::ScanWorld world(f.model.description(), sim::PatientShape{}, f.params, 7);
   const core::JointVector q = f.probeAtNeck(0.22);
   world.reset(q, nobody());
-  world.step(f.holding(q, control::Vector6d::Zero()), nobody(), {});  // at rest: nothing but noise and bias
+  world.step(f.holding(q, core::Vector6d::Zero()), nobody(), {});  // at rest: nothing but noise and bias
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   double var = 0.0;
   constexpr int kSamples = 4000;

@@ -18,7 +18,7 @@ NeckSurface neck() {
 }  // namespace
 
 TEST(TissueModel, StiffensToAboutOneNewtonPerMillimetreAtTenNewtons) {
-  const TissueParams p;
+  const sonopath::system::TissueParams p;
   EXPECT_NEAR((tissueNormalForce(1e-4, p) - tissueNormalForce(0.0, p)) / 1e-4, 300.0,
               10.0);                                               // 0.3 N/mm first
   EXPECT_NEAR(tissueNormalForce(0.010, p), 10.0, 1e-9);            // 10 N at 10 mm
@@ -34,7 +34,7 @@ TEST(TissueModel, StiffensToAboutOneNewtonPerMillimetreAtTenNewtons) {
 }
 
 TEST(TissueModel, PushesOutwardOnlyInsideTheSkin) {
-  const TissueParams p;
+  const sonopath::system::TissueParams p;
   const NeckSurface n = neck();
   const auto outside = tissueContact(n, {0.0, 0.061, 0.05}, Eigen::Vector3d::Zero(), p);
   EXPECT_FALSE(outside.touching);

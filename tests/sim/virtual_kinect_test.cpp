@@ -91,7 +91,7 @@ TEST(VirtualKinect, MeasuresOnlyVisibleNonGrazingPoints) {
 TEST(VirtualKinect, TiledRenderEqualsMjRayOverAllGeoms) {
   const auto model =
       control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
-  sim::ScanWorld world(model.description(), sim::PatientShape{}, sim::ScanWorldParams{}, 1);
+  sim::ScanWorld world(model.description(), sim::PatientShape{}, system::SimulationParams{}, 1);
   core::JointVector q;
   q << 0.3, 0.2, 0.0, -1.8, 0.0, 2.0, 0.8;
   world.reset(q, sim::PeoplePose{});

@@ -6,6 +6,7 @@
 
 #include "sonopath/control/inverse_kinematics.hpp"
 #include "sonopath/control/robot_model.hpp"
+#include "sonopath/core/vector6d.hpp"
 #include "sonopath/sim/scan_world.hpp"
 #include "test_paths.hpp"
 
@@ -14,8 +15,8 @@ namespace sonopath::testsupport {
 struct ScanWorldFixture {
   control::RobotModel model =
       control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
-  sim::ScanWorldParams params = [] {
-    sim::ScanWorldParams p;
+  system::SimulationParams params = [] {
+    system::SimulationParams p;
     p.sensor.force_noise_N = p.sensor.torque_noise_Nm = 0.0;  // exact readings: this is a sign test
     return p;
   }();
@@ -35,7 +36,7 @@ struct ScanWorldFixture {
   }
 
   // Joint torques that hold the arm still against gravity and the wrench w (at the TCP, base frame).
-  core::JointVector holding(const core::JointVector& q, const control::Vector6d& w_base) const {
+  core::JointVector holding(const core::JointVector& q, const core::Vector6d& w_base) const {
     control::RobotModelData data(model);
     control::RobotTerms t;
     if (!data.compute(q, core::JointVector::Zero(), t)) throw std::runtime_error("holding: KDL failed");

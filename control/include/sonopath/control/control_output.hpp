@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "sonopath/core/joint_vector.hpp"
+#include "sonopath/core/vector6d.hpp"
 
 namespace sonopath::control {
 
@@ -60,9 +61,9 @@ struct ControlOutput {
   StopReason reason = StopReason::None;
   std::uint8_t flags = 0;
   // For logs and plots.
-  Eigen::Matrix<double, 6, 1> error = Eigen::Matrix<double, 6, 1>::Zero();  // x̃: position, rotation vector
-  Eigen::Matrix<double, 6, 1> stiffness = Eigen::Matrix<double, 6, 1>::Zero();  // K_d(t), diagonal
-  double fz_probe_N = 0.0;                                                      // ᴱf_z
+  core::Vector6d error = core::Vector6d::Zero();      // x̃: position, rotation vector
+  core::Vector6d stiffness = core::Vector6d::Zero();  // K_d(t), diagonal
+  double fz_probe_N = 0.0;                            // ᴱf_z
   // The energy tank (energy_tank.hpp): its energy, this cycle's net injection into the robot's storage and
   // the damping power it kept, and the energy injected so far that the tank did not hold.
   double tank_J = 0.0, tank_injected_W = 0.0, tank_dissipated_W = 0.0, tank_deficit_J = 0.0;

@@ -7,6 +7,7 @@
 #include "sonopath/control/energy_tank.hpp"
 #include "sonopath/core/config_schema.hpp"
 #include "sonopath/core/config_tree.hpp"
+#include "sonopath/core/vector6d.hpp"
 
 namespace sonopath::control {
 
@@ -26,13 +27,14 @@ struct SafetyLimits {
 };
 
 struct ControllerParams {
-  using Vector6d = Eigen::Matrix<double, 6, 1>;
-  Vector6d desired_inertia = (Vector6d() << 3.0, 3.0, 3.0, 0.1, 0.1, 0.1).finished();  // M_d, kg, kg·m²
-  Vector6d max_stiffness =
-      (Vector6d() << 630.0, 630.0, 630.0, 30.0, 30.0, 30.0).finished();  // K_g, N/m, N·m/rad
+  core::Vector6d desired_inertia =
+      (core::Vector6d() << 3.0, 3.0, 3.0, 0.1, 0.1, 0.1).finished();  // M_d, kg, kg·m²
+  core::Vector6d max_stiffness =
+      (core::Vector6d() << 630.0, 630.0, 630.0, 30.0, 30.0, 30.0).finished();  // K_g, N/m, N·m/rad
   double max_nullspace_stiffness_per_s2 = 25.0;  // K_gn (the null-space law is in accelerations)
-  Vector6d damping_floor = (Vector6d() << 20.0, 20.0, 20.0, 1.0, 1.0, 1.0).finished();  // C_d ≥ this, N·s/m
-  double nullspace_damping_floor_per_s = 2.0;                                           // K_vn ≥ this
+  core::Vector6d damping_floor =
+      (core::Vector6d() << 20.0, 20.0, 20.0, 1.0, 1.0, 1.0).finished();  // C_d ≥ this, N·s/m
+  double nullspace_damping_floor_per_s = 2.0;                            // K_vn ≥ this
   // Beyond the paper: a joint inside this buffer before a limit is pushed out of it through N, in every
   // mode and at every s (the null-space target follows q in recovery and guidance, so nothing else stops
   // self-motion there; docs/control.md).

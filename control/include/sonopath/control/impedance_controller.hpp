@@ -16,6 +16,7 @@
 #include "sonopath/control/impedance_reference.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/control/robot_state.hpp"
+#include "sonopath/core/vector6d.hpp"
 
 namespace sonopath::control {
 
@@ -41,7 +42,7 @@ class ImpedanceController {
   // The hard joint bounds: if `qdd` leaves them, the worst joint is fixed at its bound and the task
   // acceleration redone by the free joints (their null-space part kept), until none is outside. Returns
   // whether any joint was bounded.
-  bool boundJoints(const RobotState& state, const Jacobian& j, const Eigen::Matrix<double, 6, 1>& task_accel,
+  bool boundJoints(const RobotState& state, const Jacobian& j, const core::Vector6d& task_accel,
                    const core::JointVector& nullspace_accel, core::JointVector& qdd) const noexcept;
   void finish(const RobotState& state, const RobotTerms* terms, const core::JointVector& tau_full) noexcept;
 

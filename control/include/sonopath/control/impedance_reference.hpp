@@ -8,14 +8,15 @@
 #include <Eigen/Geometry>
 
 #include "sonopath/core/joint_vector.hpp"
+#include "sonopath/core/vector6d.hpp"
 
 namespace sonopath::control {
 
 struct ImpedanceReference {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  Eigen::Matrix<double, 6, 1> velocity = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::Matrix<double, 6, 1> acceleration = Eigen::Matrix<double, 6, 1>::Zero();
+  core::Vector6d velocity = core::Vector6d::Zero();
+  core::Vector6d acceleration = core::Vector6d::Zero();
   core::JointVector q_dn = core::JointVector::Zero();
   double stiffness_scale = 1.0;  // clamped to [0, 1] by the controller
 };

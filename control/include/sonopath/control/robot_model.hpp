@@ -12,10 +12,10 @@
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/core/joint_vector.hpp"
+#include "sonopath/core/vector6d.hpp"
 
 namespace sonopath::control {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Jacobian = Eigen::Matrix<double, 6, core::kJoints>;  // rows: linear, angular
 using JointMatrix = Eigen::Matrix<double, core::kJoints, core::kJoints>;
 
@@ -64,7 +64,7 @@ struct RobotTerms {
   Eigen::Vector3d tcp_position_m = Eigen::Vector3d::Zero();
   Eigen::Quaterniond tcp_orientation = Eigen::Quaterniond::Identity();  // probe → base
   Jacobian jacobian = Jacobian::Zero();                                 // J(q)
-  Vector6d jacobian_dot_qdot = Vector6d::Zero();                        // J̇(q, q̇) q̇
+  core::Vector6d jacobian_dot_qdot = core::Vector6d::Zero();            // J̇(q, q̇) q̇
   JointMatrix mass = JointMatrix::Identity();                           // M(q)
   core::JointVector coriolis = core::JointVector::Zero();               // C(q, q̇) q̇
   core::JointVector gravity = core::JointVector::Zero();                // g(q)

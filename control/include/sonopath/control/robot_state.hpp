@@ -13,24 +13,24 @@
 #include <array>
 
 #include "sonopath/core/joint_vector.hpp"
+#include "sonopath/core/vector6d.hpp"
 
 namespace sonopath::control {
 
 struct RobotState {
   double time_s = 0.0;
-  core::JointVector q = core::JointVector::Zero();                                    // rad
-  core::JointVector dq = core::JointVector::Zero();                                   // rad/s
-  Eigen::Matrix<double, 6, 1> wrench_ext_base = Eigen::Matrix<double, 6, 1>::Zero();  // f_e, N and N·m
+  core::JointVector q = core::JointVector::Zero();          // rad
+  core::JointVector dq = core::JointVector::Zero();         // rad/s
+  core::Vector6d wrench_ext_base = core::Vector6d::Zero();  // f_e, N and N·m
 };
 
 // f_e from libfranka's O_F_ext_hat_K (stiffness frame K set to the TCP).
-inline Eigen::Matrix<double, 6, 1> externalWrenchFromLibfranka(
-    const std::array<double, 6>& o_f_ext_hat_k) noexcept {
-  return -Eigen::Map<const Eigen::Matrix<double, 6, 1>>(o_f_ext_hat_k.data());
+inline core::Vector6d externalWrenchFromLibfranka(const std::array<double, 6>& o_f_ext_hat_k) noexcept {
+  return -Eigen::Map<const core::Vector6d>(o_f_ext_hat_k.data());
 }
 
 // ᴱf_z: the force the probe presses onto the skin along its beam, from f_e and the probe's orientation.
-inline double probePushForce(const Eigen::Matrix<double, 6, 1>& wrench_ext_base,
+inline double probePushForce(const core::Vector6d& wrench_ext_base,
                              const Eigen::Quaterniond& probe_orientation) noexcept {
   return -(probe_orientation * Eigen::Vector3d::UnitZ()).dot(wrench_ext_base.head<3>());
 }

@@ -12,26 +12,26 @@
 #include <Eigen/Core>
 
 #include "sonopath/control/controller_params.hpp"
+#include "sonopath/core/vector6d.hpp"
 
 namespace sonopath::control {
 
 class WrenchGuard {
  public:
-  using Vector6d = Eigen::Matrix<double, 6, 1>;
   enum class Status { Passed, Held };
 
   explicit WrenchGuard(const SafetyLimits& limits) noexcept;
   // The wrench to use this cycle for the raw sample `raw`.
-  [[nodiscard]] Status filter(const Vector6d& raw, Vector6d& out) noexcept;
+  [[nodiscard]] Status filter(const core::Vector6d& raw, core::Vector6d& out) noexcept;
   void reset() noexcept;
 
  private:
-  bool plausible(const Vector6d& w) const noexcept;
+  bool plausible(const core::Vector6d& w) const noexcept;
 
   double max_force_N_, max_torque_Nm_, spike_step_N_, spike_step_Nm_;
   int hold_cycles_;
   int held_ = 0;  // implausible samples in a row
-  Vector6d last_ = Vector6d::Zero();
+  core::Vector6d last_ = core::Vector6d::Zero();
 };
 
 }  // namespace sonopath::control

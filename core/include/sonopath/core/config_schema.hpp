@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sonopath/core/config_tree.hpp"
+#include "sonopath/core/vector6d.hpp"
 
 namespace sonopath::core {
 
@@ -72,7 +73,6 @@ class ConfigSection {
  public:
   template <class T>
   using Ref = std::function<T&(S&)>;  // a member pointer or a lambda reaching a nested member
-  using Vector6d = Eigen::Matrix<double, 6, 1>;
 
   ConfigSection& heading(const std::string& map_key, const std::string& text) {
     headings_.emplace_back(map_key, text);

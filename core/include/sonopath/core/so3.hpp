@@ -24,6 +24,13 @@ inline Eigen::Quaterniond quaternionFromRotationVector(const Eigen::Vector3d& v)
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
 }
 
+// The cross-product matrix: skew(v)·u = v × u (the tangent of exp at the identity).
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) noexcept {
+  Eigen::Matrix3d s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
+
 // The rotation vector e with a = exp(e)·b: the orientation error of a relative to b, in the parent frame.
 inline Eigen::Vector3d orientationError(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) noexcept {
   return rotationVector(a * b.conjugate());

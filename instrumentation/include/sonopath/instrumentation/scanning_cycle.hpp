@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "sonopath/control/control_cycle.hpp"
+#include "sonopath/system/control_cycle.hpp"
 
 namespace sonopath::instrumentation {
 
@@ -18,12 +18,12 @@ class ScanningCycle {
   ScanningCycle(const control::RobotModel& model, const control::ControllerParams& control,
                 const navigation::NavigationParams& navigation);
 
-  const control::CycleOutput& step() noexcept;  // one 1 ms cycle
+  const system::CycleOutput& step() noexcept;  // one 1 ms cycle
   bool scanning() const noexcept { return cycle_->output().navigation.mode == navigation::Mode::Scanning; }
 
  private:
-  std::unique_ptr<control::TrajectoryBuffer> buffer_;
-  std::unique_ptr<control::ControlCycle> cycle_;
+  std::unique_ptr<system::TrajectoryBuffer> buffer_;
+  std::unique_ptr<system::ControlCycle> cycle_;
   std::unique_ptr<navigation::TrajectoryUpdate> update_;
   core::JointVector home_;
   control::RobotState state_;

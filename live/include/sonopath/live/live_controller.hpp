@@ -15,18 +15,18 @@
 #include <cstdint>
 #include <optional>
 
-#include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/latest_value_buffer.hpp"
 #include "sonopath/control/robot_backend.hpp"
 #include "sonopath/control/spsc_ring.hpp"
-#include "sonopath/sim/closed_loop.hpp"
-#include "sonopath/sim/sim_robot_backend.hpp"
+#include "sonopath/system/control_cycle.hpp"
+#include "sonopath/system/cycle_log.hpp"
+#include "sonopath/system/truth_annotator.hpp"
 
 namespace sonopath::live {
 
 // One control cycle as the logger receives it.
 struct LiveCycleRecord {
-  sim::CycleLog log;
+  system::CycleLog log;
   std::int64_t period_ns = 0;    // since the previous cycle started
   std::int64_t lateness_ns = 0;  // after its deadline
   std::int64_t compute_ns = 0;   // the callback's own time: buffer read, ControlCycle, publishing, ring
@@ -43,10 +43,10 @@ struct WindDown {
 
 class LiveController : public control::TorqueCallback {
  public:
-  // `truth`: the simulated world's truth for the log (nullptr without one).
-  LiveController(control::ControlCycle& cycle, control::SpscRing<LiveCycleRecord>& log, double duration_s,
+  // `truth`: the world's truth for the log (nullptr without one).
+  LiveController(system::ControlCycle& cycle, control::SpscRing<LiveCycleRecord>& log, double duration_s,
                  const std::atomic<int>& interrupts, const std::atomic<bool>& abort,
-                 const sim::SimRobotBackend* truth, const WindDown& wind_down = {});
+                 const system::TruthAnnotator* truth, const WindDown& wind_down = {});
 
   control::TorqueCommand operator()(const control::RobotState& state,
                                     const control::CycleTiming& timing) noexcept override;
@@ -59,12 +59,12 @@ class LiveController : public control::TorqueCallback {
   std::optional<double> stopRequestedAtS() const noexcept { return stop_at_s_; }
 
  private:
-  control::ControlCycle& cycle_;
+  system::ControlCycle& cycle_;
   control::SpscRing<LiveCycleRecord>& log_;
   double duration_s_;
   const std::atomic<int>& interrupts_;
   const std::atomic<bool>& abort_;
-  const sim::SimRobotBackend* truth_;
+  const system::TruthAnnotator* truth_;
   WindDown wind_down_;
   control::LatestValueBuffer<control::RobotState> states_;
   LiveCycleRecord record_;

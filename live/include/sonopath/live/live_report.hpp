@@ -27,7 +27,7 @@ FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& window);
 
 // `logs`: cycleLogs(run), which the caller writes too; `limits`: the controller's safety limits in the run;
 // `late_threshold_us`: a cycle that starts later than this after its deadline is a missed deadline.
-std::string liveSummaryJson(const LiveRun& run, const std::vector<sim::CycleLog>& logs,
+std::string liveSummaryJson(const LiveRun& run, const std::vector<system::CycleLog>& logs,
                             const LiveOptions& options, const control::SafetyLimits& limits,
                             double late_threshold_us = 200.0);
 

@@ -1,9 +1,8 @@
 #pragma once
 // `sonopath live`: camera, perception and the 1 kHz control thread running concurrently in wall-clock time,
 // joined only by wait-free buffers and atomics (docs/live.md):
-//   camera      — with the simulator, renders its own copy of the MuJoCo world at 30 Hz from the newest
-//                 WorldSnapshot the robot backend published; with a recording, releases the frames at their
-//                 timestamps (never faster) — into a latest-value buffer;
+//   camera      — the FrameSource's frames (the simulator's virtual Kinect, a recording released at its
+//                 timestamps), with the fault windows applied, into a latest-value buffer;
 //   perception  — takes the newest frame (older ones are dropped and counted), runs NeckPipeline with the
 //                 probe's self-filter from the newest robot state, publishes the TrajectoryUpdate;
 //   control     — the backend's 1 kHz loop (SCHED_FIFO, locked memory, one core when permitted) stepping
@@ -18,40 +17,48 @@
 #include <vector>
 
 #include "sonopath/control/realtime_thread.hpp"
-#include "sonopath/core/config_tree.hpp"
+#include "sonopath/control/robot_backend.hpp"
+#include "sonopath/control/robot_model.hpp"
 #include "sonopath/core/scan_trajectory.hpp"
 #include "sonopath/live/fault_schedule.hpp"
 #include "sonopath/live/live_controller.hpp"
-#include "sonopath/perception/depth_mode.hpp"
-#include "sonopath/sim/closed_loop.hpp"
-#include "sonopath/sim/closed_loop_scenario.hpp"
+#include "sonopath/perception/perception_config.hpp"
+#include "sonopath/system/control_cycle.hpp"
+#include "sonopath/system/frame_log.hpp"
+#include "sonopath/system/frame_source.hpp"
+#include "sonopath/system/truth_annotator.hpp"
 
 namespace sonopath::live {
 
+// What a run is made of, built by its command and owned there: the camera, the arm, the cycle between them
+// (perception publishes into its buffer) and, where there is one, the world's truth.
+struct LiveParts {
+  const control::RobotModel* model = nullptr;
+  system::ControlCycle* cycle = nullptr;
+  system::FrameSource* source = nullptr;
+  control::RobotBackend* backend = nullptr;
+  const system::TruthAnnotator* truth = nullptr;
+  perception::PerceptionConfig perception;  // facing `source`'s camera
+  double control_rate_hz = 1000.0;
+  std::string source_name, backend_name;  // for the summary
+};
+
 struct LiveOptions {
-  // Source: the simulator with `scenario`, or a recording (k4arecorder MKV or directory) at `recording`.
-  std::optional<sim::ClosedLoopScenario> scenario;
-  std::string recording;
-  std::optional<std::string> bodies;
-  double duration_s = 0.0;  // 0: the scenario's, or the recording's length plus a second
-  std::uint64_t seed = 1;
-  core::ConfigTree config;
-  std::string data_dir;          // robot.urdf is relative to it
-  std::string calibration_path;  // the simulator's virtual Kinect
-  perception::DepthMode depth_mode = perception::DepthMode::kNfov2x2Binned;
-  double camera_rate_hz = 30.0;
-  double joint_noise_m = 0.007;
+  double duration_s = 0.0;  // on the robot's clock; > 0
   double probe_filter_margin_m = 0.005;
   FaultSchedule faults;
   bool realtime = true;  // ask for SCHED_FIFO, mlockall and a core
   int realtime_priority = 80;
   // Called once, on the calling thread, as soon as the control thread knows what it was refused.
   std::function<void(const std::string&)> on_realtime_warning;
+  // For the summary: the simulated scenario and its seed, when the source is the simulator.
+  std::optional<std::string> scenario;
+  std::uint64_t seed = 1;
 };
 
 // One camera frame as perception saw it (capture_s on the controller's clock).
 struct LiveFrame {
-  sim::FrameLog log;
+  system::FrameLog log;
   double camera_ms = 0.0;  // rendering or decoding before release
   double waited_ms = 0.0;  // from release until perception took it
 };
@@ -66,15 +73,15 @@ struct LiveRun {
   std::optional<double> stop_requested_at_s;  // none: ran to its duration without one
   double wall_s = 0.0;
   double control_rate_hz = 1000.0;
-  std::string backend;  // "sim" or "kinematic"
+  std::string backend;  // LiveParts' names
   std::string source;
 };
 
-// Throws InputError / ConfigError / std::invalid_argument at set-up (nothing has run then); a failure inside
-// a worker thread ends the run and is rethrown here once every thread has joined.
-LiveRun runLive(const LiveOptions& options, const std::atomic<int>& interrupts);
+// Throws ConfigError at set-up (nothing has run then); a failure inside a worker thread ends the run and is
+// rethrown here once every thread has joined.
+LiveRun runLive(const LiveParts& parts, const LiveOptions& options, const std::atomic<int>& interrupts);
 
 // The cycle logs alone (for log.csv and the timeline).
-std::vector<sim::CycleLog> cycleLogs(const LiveRun& run);
+std::vector<system::CycleLog> cycleLogs(const LiveRun& run);
 
 }  // namespace sonopath::live

@@ -14,6 +14,7 @@
 
 #include "sonopath/core/joint_vector.hpp"
 #include "sonopath/core/probe_pose.hpp"
+#include "sonopath/core/vector6d.hpp"
 #include "sonopath/navigation/mode.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/navigation/offset_blend.hpp"
@@ -22,8 +23,6 @@
 #include "sonopath/navigation/trajectory_update.hpp"
 
 namespace sonopath::navigation {
-
-using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 // The robot's state as navigation needs it, in the base frame.
 struct NavigationInput {
@@ -38,8 +37,8 @@ struct NavigationInput {
 struct PoseReference {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  Vector6d velocity = Vector6d::Zero();
-  Vector6d acceleration = Vector6d::Zero();
+  core::Vector6d velocity = core::Vector6d::Zero();
+  core::Vector6d acceleration = core::Vector6d::Zero();
 };
 
 enum class NavigationStatus : std::uint8_t {

@@ -9,30 +9,30 @@
 #include <algorithm>
 #include <array>
 
+#include "sonopath/core/vector6d.hpp"
+
 namespace sonopath::navigation {
 
 class OffsetBlend {
  public:
-  using Vector6d = Eigen::Matrix<double, 6, 1>;
-
   // Offset value e, rate de and second derivative dde at start_s, gone at start_s + duration_s (> 0).
-  void start(double start_s, const Vector6d& e, const Vector6d& de, const Vector6d& dde,
+  void start(double start_s, const core::Vector6d& e, const core::Vector6d& de, const core::Vector6d& dde,
              double duration_s) noexcept;
-  Vector6d at(double time_s) const noexcept;
+  core::Vector6d at(double time_s) const noexcept;
   // Time until the offset is gone (0 once it is).
   double remaining(double time_s) const noexcept { return std::max(0.0, start_s_ + duration_s_ - time_s); }
 
  private:
-  static std::array<Vector6d, 6> zero() noexcept {
-    std::array<Vector6d, 6> c;
-    c.fill(Vector6d::Zero());
+  static std::array<core::Vector6d, 6> zero() noexcept {
+    std::array<core::Vector6d, 6> c;
+    c.fill(core::Vector6d::Zero());
     return c;
   }
 
   double start_s_ = 0.0, duration_s_ = 0.0;
   // Polynomial coefficients in (t − start). Eigen leaves its types unset, and at() evaluates the polynomial
   // before the start too: a blend never started must be zero there.
-  std::array<Vector6d, 6> c_ = zero();
+  std::array<core::Vector6d, 6> c_ = zero();
 };
 
 }  // namespace sonopath::navigation

@@ -10,6 +10,7 @@
 #include <array>
 
 #include "sonopath/core/probe_pose.hpp"
+#include "sonopath/core/vector6d.hpp"
 #include "sonopath/navigation/trajectory_update.hpp"
 
 namespace sonopath::navigation {
@@ -23,7 +24,6 @@ inline double pathParameter(double progress_s, double duration_s, int points) no
 class PathSpline {
  public:
   static constexpr int kMaxPoints = TrajectoryUpdate::kMaxPoints;
-  using Vector6d = Eigen::Matrix<double, 6, 1>;
 
   // false (and unchanged) when n is outside [1, kMaxPoints].
   [[nodiscard]] bool set(const Eigen::Vector3d* positions, const Eigen::Quaterniond* orientations,
@@ -35,8 +35,8 @@ class PathSpline {
  private:
   int n_ = 0;
   Eigen::Quaterniond reference_ = Eigen::Quaterniond::Identity();
-  std::array<Vector6d, kMaxPoints> value_{};   // position, rotation vector about reference_
-  std::array<Vector6d, kMaxPoints> second_{};  // d²/du² at the knots
+  std::array<core::Vector6d, kMaxPoints> value_{};   // position, rotation vector about reference_
+  std::array<core::Vector6d, kMaxPoints> second_{};  // d²/du² at the knots
   std::array<double, kMaxPoints> scratch_{};
 };
 

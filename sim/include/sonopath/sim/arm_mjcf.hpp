@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "sonopath/control/robot_description.hpp"
-#include "sonopath/perception/exclusion_capsule.hpp"
 
 namespace sonopath::sim {
 
@@ -23,10 +22,6 @@ struct ArmMjcf {
 };
 
 ArmMjcf armMjcf(const control::RobotDescription& arm, const Eigen::Isometry3d& base);
-
-// The probe's geoms (tip ball, housing capsule), `margin_m` larger, in the TCP frame: the self-filter that
-// keeps the robot's own probe out of the neck cloud (the robot knows where its probe is without looking).
-std::vector<perception::ExclusionCapsule> probeVolume(const control::ToolParams& tool, double margin_m);
 
 // Names the simulator looks up.
 inline constexpr const char* kArmBaseBody = "arm_base";

@@ -12,6 +12,7 @@
 #include "sonopath/sim/campaign_episode.hpp"
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_report.hpp"
+#include "sonopath/system/run_figures.hpp"
 
 namespace sonopath::sim {
 
@@ -29,7 +30,7 @@ struct EpisodeOutcome {
   std::string estop = "none";        // the stop's reason (control_output.hpp), "none" without one
   std::optional<double> estop_at_s;  // when it stopped, if it did
   long nan_torques = 0, torque_rate_violations = 0;
-  std::vector<ModeInterval> modes;
+  std::vector<system::ModeInterval> modes;
   double wall_s = 0;  // timing only: never compared
 
   // Why it failed; empty when it did not: "force_breach", "nan_torque", "torque_rate", "estop",

@@ -2,14 +2,12 @@
 // The virtual Kinect of the closed loop (`simulate`) and of live mode (`live --source sim`): where it stands
 // (as in the synthetic recordings: 0.85 m from the neck, 35° toward the scanned right side), what it tells
 // perception about itself (RecordingConfig: camera → base extrinsics, artery side, patient body id), and one
-// capture: depth of the scene as it is, the people's skeletons with body-tracking noise, and the probe's
-// volume for the self-filter.
+// capture: depth of the scene as it is and the people's skeletons with body-tracking noise.
 
 #include <Eigen/Geometry>
 #include <random>
 #include <vector>
 
-#include "sonopath/perception/exclusion_capsule.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/sim/people_pose.hpp"
 #include "sonopath/sim/scan_world.hpp"
@@ -25,9 +23,6 @@ class ClinicCamera {
   // Depth and skeletons of `world` now (the people present per `people`); `robot` stays empty.
   perception::RecordingFrame capture(const ScanWorld& world, const PeoplePose& people, std::mt19937_64& rng,
                                      int index, double time_s);
-  // `volume` (probe frame, arm_mjcf.hpp's probeVolume) placed at the TCP, in the camera frame.
-  static std::vector<perception::ExclusionCapsule> inCamera(
-      const std::vector<perception::ExclusionCapsule>& volume, const Eigen::Isometry3d& camera_from_tcp);
 
   const VirtualKinect& kinect() const { return kinect_; }
   const Eigen::Isometry3d& cameraFromWorld() const { return camera_from_world_; }

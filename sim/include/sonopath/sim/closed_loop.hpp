@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/control_output.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/navigation/mode.hpp"
@@ -23,6 +22,9 @@
 #include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/scan_world.hpp"
 #include "sonopath/sim/sensor_faults.hpp"
+#include "sonopath/system/control_cycle.hpp"
+#include "sonopath/system/cycle_log.hpp"
+#include "sonopath/system/frame_log.hpp"
 
 namespace sonopath::sim {
 
@@ -38,51 +40,12 @@ struct ClosedLoopOptions {
   double perception_latency_s = 0.05;    // capture → buffer, simulated
   double joint_noise_m = 0.007;          // body tracking, per axis 1σ
   double probe_filter_margin_m = 0.005;  // the self-filter's spheres exceed the probe's geoms by this
-  ScanWorldParams world;
+  system::SimulationParams world;
   SensorFaults faults;  // none by default
   // The run ends at the first cycle after this time at which the task is complete (the campaign's
   // episodes: nothing is left to happen once the scan is done and every event is over). None: at duration_s.
   std::optional<double> end_when_complete_after_s;
   std::vector<double> snapshot_times_s;  // pictures of the scene (scene_snapshot.hpp) at these times
-};
-
-// One control cycle, as logged to log.csv.
-struct CycleLog {
-  double t_s = 0;
-  navigation::Mode mode = navigation::Mode::Waiting;
-  double a_h = 0, a_p = 0, a_f = 0;
-  double k_d1 = 0;         // translational stiffness K_d(t) along x, N/m
-  double err_m = 0;        // ‖x̃‖, translational
-  double rot_err_rad = 0;  // ‖x̃‖, rotational
-  double w_d_rad_s = 0;    // ‖ω_d‖: how fast the reference turns
-  Eigen::Vector3d x_d = Eigen::Vector3d::Zero(), x = Eigen::Vector3d::Zero();  // base frame
-  double fz_N = 0;  // ᴱf_z as the controller sees it (the wrist sensor)
-  core::JointVector tau_Nm = core::JointVector::Zero(), q = core::JointVector::Zero();
-  double t_p_s = 0;
-  bool progress_complete = false;
-  bool stopped = false;
-  control::StopReason stop_reason = control::StopReason::None;
-  std::uint8_t flags = 0;
-  double tank_J = 0, tank_injected_W = 0, tank_dissipated_W = 0, tank_deficit_J = 0;  // control_output.hpp
-  // Truth
-  bool touching = false;
-  double contact_force_N = 0;  // |tissue force|
-  bool grabbed = false;
-  double grip_gap_m = 0;  // hand to grip point while held
-};
-
-// One camera frame.
-struct FrameLog {
-  double capture_s = 0;
-  bool valid = false;
-  core::InvalidReason reason = core::InvalidReason::kNone;
-  double perception_ms = 0;
-  std::optional<double> surface_err_m;  // while scanning: probe contact point to the true scan line
-  std::optional<double> origin_sigma_m, azimuth_sigma_rad;  // the frame estimate's, when one was made
-  bool from_surface = false;                                // the neck's cylinder was fitted
-  // The estimate against the scene at capture: the origin's distance from the true NECK, and (valid
-  // trajectories) the azimuth error (trajectory_evaluation.hpp).
-  std::optional<double> origin_err_m, azimuth_err_rad;
 };
 
 struct Snapshot {
@@ -92,23 +55,19 @@ struct Snapshot {
 };
 
 struct ClosedLoopRun {
-  std::vector<CycleLog> cycles;
+  std::vector<system::CycleLog> cycles;
   std::vector<Snapshot> snapshots;
-  std::vector<FrameLog> frames;
+  std::vector<system::FrameLog> frames;
   double wall_s = 0;
   double control_rate_hz = 1000;
 };
 
-// Perception for runs at camera rate (`simulate`, `live`): the config's, with the fast path unless the config
-// names perception.method.
-perception::PerceptionConfig cameraRatePerception(const core::ConfigTree& config);
 // The same, facing the virtual Kinect: told its skeletons' joint noise (ClinicCamera's), as one configures a
 // tracker's measured noise, so that the frame estimate's σ is the camera's (docs/simulation.md).
 perception::PerceptionConfig virtualCameraPerception(const core::ConfigTree& config, double joint_noise_m);
 
-// The log line of one control cycle (t_s is the state's time), and the simulator's truth beside it.
-CycleLog cycleLog(const control::RobotState& state, const control::CycleOutput& out);
-void addTruth(CycleLog& log, const ScanWorld& world, const ProbeDisturbance& disturbance);
+// The simulator's truth beside a cycle's log line.
+void addTruth(system::CycleLog& log, const ScanWorld& world, const ProbeDisturbance& disturbance);
 
 ClosedLoopRun runClosedLoop(const ClosedLoopOptions& options,
                             const std::function<void(double t_s, double duration_s)>& progress = nullptr);

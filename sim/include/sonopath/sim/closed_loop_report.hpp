@@ -9,40 +9,12 @@
 
 #include "sonopath/control/controller_params.hpp"
 #include "sonopath/sim/closed_loop.hpp"
+#include "sonopath/system/run_figures.hpp"
 
 namespace sonopath::sim {
-
-// The q-quantile (0 ≤ q ≤ 1) of v as the element at rank ⌊q·n⌋; 0 for an empty v.
-double quantile(std::vector<double> v, double q);
-
-struct ModeInterval {
-  double start_s = 0, end_s = 0;
-  navigation::Mode mode = navigation::Mode::Waiting;
-};
-std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles);
-
-// The safety figures of a run's cycles (dt: the control period): the largest true contact force and ᴱf_z,
-// torque steps beyond the rate limit (control.safety.max_torque_rate_Nm_per_s), torques that were not finite,
-// and the first stop.
-struct SafetyFigures {
-  double max_contact_force_N = 0.0, max_fz_N = 0.0;
-  long torque_rate_violations = 0, torque_rate_limited_cycles = 0, torque_limited_cycles = 0, nan_torques = 0;
-  control::StopReason stop_reason = control::StopReason::None;
-  std::optional<double> stop_at_s;  // when the safety layer stopped the arm, if it did
-  bool stopped() const { return stop_at_s.has_value(); }
-};
-SafetyFigures safetyFigures(const std::vector<CycleLog>& cycles, double dt, double max_torque_rate_Nm_per_s);
-// The figures as summary.json and live_summary.json hold them, with the force limit they were held to.
-nlohmann::json safetyJson(const SafetyFigures& safety, const control::SafetyLimits& limits);
-// A time that may never have come, as JSON: null then.
-nlohmann::json jsonOrNull(const std::optional<double>& value);
 
 // `control`: the controller's parameters in the run (K_g for the guided latency — until k_d1 < 5 % of it —,
 // the force and torque-rate limits, whether the energy tank was on).
 std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& options,
                         const control::ControllerParams& control);
-void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles);  // throws on I/O failure
-// frames.csv: every camera frame — capture time, valid, perception time, surface error, reason.
-void writeFrameCsv(const std::string& path, const std::vector<FrameLog>& frames);
-
 }  // namespace sonopath::sim

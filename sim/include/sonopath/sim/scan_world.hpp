@@ -16,39 +16,12 @@
 #include "sonopath/control/robot_state.hpp"
 #include "sonopath/core/config_schema.hpp"
 #include "sonopath/core/config_tree.hpp"
+#include "sonopath/core/vector6d.hpp"
 #include "sonopath/sim/clinic_scene.hpp"
 #include "sonopath/sim/tissue_model.hpp"
+#include "sonopath/system/simulation_params.hpp"
 
 namespace sonopath::sim {
-
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-
-struct WristSensorParams {
-  double force_noise_N = 0.15;  // 1σ per axis, white, per control cycle
-  double torque_noise_Nm = 0.01;
-  Eigen::Vector3d force_bias_N = Eigen::Vector3d::Zero();  // in the probe frame
-  Eigen::Vector3d torque_bias_Nm = Eigen::Vector3d::Zero();
-};
-
-struct ScanWorldParams {
-  // The arm's base in the world: at the patient's right, its x axis toward the neck, so that the probe
-  // reaches the right side of the neck straight ahead, away from the camera's line of sight (front right).
-  Eigen::Isometry3d arm_base = defaultArmBase();
-  TissueParams tissue;
-  WristSensorParams sensor;
-  double grip_stiffness_N_per_m = 400.0;  // the doctor's hand on the probe housing
-  double grip_damping_Ns_per_m = 25.0;
-  // A hand grasps the housing: it holds the probe's attitude too, or a carried probe would trail behind the
-  // grip like a dragged pendulum and twist the wrist through its range.
-  double grip_rot_stiffness_Nm_per_rad = 5.0;
-  double grip_rot_damping_Nms_per_rad = 0.3;
-  double grip_offset_m = 0.08;  // where the hand holds the probe: this far from the flange along the probe
-
-  static Eigen::Isometry3d defaultArmBase();
-  // Section simulation: sensor.*, tissue.*, grip.* (data/config/default.yaml); throws ConfigError.
-  static ScanWorldParams fromConfig(const core::ConfigTree& tree);
-  static core::ConfigSchema configSchema();
-};
 
 // What the script does to the probe besides the tissue.
 struct ProbeDisturbance {
@@ -65,13 +38,14 @@ struct WorldTruth {
   TissueContact contact;
   Eigen::Vector3d grip_force_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d grip_torque_Nm = Eigen::Vector3d::Zero();  // the hand's, besides its force's moment
-  Vector6d wrench_at_tcp = Vector6d::Zero();  // environment on probe: force, torque about the TCP (world)
+  core::Vector6d wrench_at_tcp =
+      core::Vector6d::Zero();  // environment on probe: force, torque about the TCP (world)
 };
 
 class ScanWorld {
  public:
-  ScanWorld(const control::RobotDescription& arm, const PatientShape& shape, const ScanWorldParams& params,
-            std::uint64_t seed);
+  ScanWorld(const control::RobotDescription& arm, const PatientShape& shape,
+            const system::SimulationParams& params, std::uint64_t seed);
   ~ScanWorld();
   ScanWorld(const ScanWorld&) = delete;
   ScanWorld& operator=(const ScanWorld&) = delete;
@@ -96,7 +70,7 @@ class ScanWorld {
   void applyForces(const ProbeDisturbance& d, const NeckSurface& neck_before);
   void readTruth();
 
-  ScanWorldParams params_;
+  system::SimulationParams params_;
   control::RobotDescription arm_;
   std::unique_ptr<ClinicScene> scene_;
   int probe_body_ = -1, tcp_site_ = -1, mount_site_ = -1, force_adr_ = -1, torque_adr_ = -1;

@@ -14,6 +14,7 @@
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/scan_world.hpp"
+#include "sonopath/system/truth_annotator.hpp"
 
 namespace sonopath::sim {
 
@@ -23,7 +24,7 @@ struct WorldSnapshot {
   PeoplePose people;
 };
 
-class SimRobotBackend : public control::RobotBackend {
+class SimRobotBackend : public control::RobotBackend, public system::TruthAnnotator {
  public:
   // `world` is reset at q0 with the scenario's people at t = 0.
   SimRobotBackend(ScanWorld& world, ClosedLoopScenario scenario, const control::RobotModel& model,
@@ -36,7 +37,7 @@ class SimRobotBackend : public control::RobotBackend {
   // Consumer: the camera thread.
   control::LatestValueBuffer<WorldSnapshot>& snapshots() noexcept { return snapshots_; }
   // The truth of the world as the callback sees it (the last step's): for the log, on the control thread.
-  void annotate(CycleLog& log) const noexcept { addTruth(log, world_, disturbance_); }
+  void annotate(system::CycleLog& log) const noexcept override { addTruth(log, world_, disturbance_); }
 
  private:
   ScanWorld& world_;

@@ -12,16 +12,9 @@
 #include <Eigen/Core>
 
 #include "sonopath/sim/clinic_scene.hpp"
+#include "sonopath/system/simulation_params.hpp"
 
 namespace sonopath::sim {
-
-struct TissueParams {
-  double k0_N_per_m = 300.0;
-  double k1_N_per_m2 = 1.4e5;
-  double damping_Ns_per_m = 20.0;
-  double friction_coefficient = 0.2;           // μ, with coupling gel
-  double tangential_damping_Ns_per_m = 200.0;  // below μ f_n the skin drags the probe viscously
-};
 
 struct TissueContact {
   bool touching = false;
@@ -33,10 +26,10 @@ struct TissueContact {
 // tip_velocity: of the probe tip relative to the skin (world). Only the neck's side surface is in contact;
 // the head and the torso are not.
 TissueContact tissueContact(const NeckSurface& neck, const Eigen::Vector3d& tip_world,
-                            const Eigen::Vector3d& tip_velocity, const TissueParams& p);
+                            const Eigen::Vector3d& tip_velocity, const system::TissueParams& p);
 
 // f_n(δ) of the static law, for tests and documentation.
-inline double tissueNormalForce(double indentation_m, const TissueParams& p) {
+inline double tissueNormalForce(double indentation_m, const system::TissueParams& p) {
   return indentation_m <= 0.0
              ? 0.0
              : p.k0_N_per_m * indentation_m + 0.5 * p.k1_N_per_m2 * indentation_m * indentation_m;

@@ -44,9 +44,6 @@ struct EvaluationReport {
   std::string toText() const;
 };
 
-// The angle between two directions, degrees: how every direction error here is measured.
-double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
-
 // The azimuth error: |median| over the trajectory's skin points of their angle about the true axis from the
 // true y (the artery direction); 0 without skin points.
 double azimuthErrorRad(const core::ScanTrajectory& estimated, const core::ScanFrame& truth);

@@ -14,26 +14,27 @@
 #include "sonopath/navigation/navigator.hpp"
 #include "sonopath/navigation/trajectory_update.hpp"
 
-namespace sonopath::control {
+namespace sonopath::system {
 
-using TrajectoryBuffer = LatestValueBuffer<navigation::TrajectoryUpdate>;
+using TrajectoryBuffer = control::LatestValueBuffer<navigation::TrajectoryUpdate>;
 
 struct CycleOutput {
   navigation::NavigationOutput navigation;
-  ControlOutput control;
-  RobotTerms terms;  // the model at this cycle's state (x = TCP pose)
+  control::ControlOutput control;
+  control::RobotTerms terms;  // the model at this cycle's state (x = TCP pose)
 };
 
 class ControlCycle {
  public:
-  ControlCycle(const RobotModel& model, const ControllerParams& control,
+  ControlCycle(const control::RobotModel& model, const control::ControllerParams& control,
                const navigation::NavigationParams& nav, TrajectoryBuffer& perception);
 
   // Reads the newest message from the buffer, then steps.
-  const CycleOutput& step(const RobotState& state) noexcept;
+  const CycleOutput& step(const control::RobotState& state) noexcept;
   // For a caller that read the buffer itself (live mode times the read): `fresh_update` is the newest
   // message when it is new this cycle, else nullptr.
-  const CycleOutput& step(const RobotState& state, const navigation::TrajectoryUpdate* fresh_update) noexcept;
+  const CycleOutput& step(const control::RobotState& state,
+                          const navigation::TrajectoryUpdate* fresh_update) noexcept;
   TrajectoryBuffer& buffer() noexcept { return perception_; }
   void resetStop() noexcept {
     controller_.reset();
@@ -42,12 +43,12 @@ class ControlCycle {
   const CycleOutput& output() const noexcept { return out_; }
 
  private:
-  RobotModelData data_;
+  control::RobotModelData data_;
   navigation::Navigator navigator_;
-  ImpedanceController controller_;
-  WrenchGuard guard_;
+  control::ImpedanceController controller_;
+  control::WrenchGuard guard_;
   TrajectoryBuffer& perception_;
   CycleOutput out_;
 };
 
-}  // namespace sonopath::control
+}  // namespace sonopath::system

@@ -1,4 +1,4 @@
-#include "sonopath/control/kinematic_backend.hpp"
+#include "sonopath/system/kinematic_backend.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,11 +14,11 @@ using namespace sonopath;
 TEST(KinematicBackend, FollowsTheReference) {
   const auto model =
       control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
-  auto buffer = std::make_unique<control::TrajectoryBuffer>();
-  auto cycle = std::make_unique<control::ControlCycle>(model, control::ControllerParams{},
-                                                       navigation::NavigationParams{}, *buffer);
+  auto buffer = std::make_unique<system::TrajectoryBuffer>();
+  auto cycle = std::make_unique<system::ControlCycle>(model, control::ControllerParams{},
+                                                      navigation::NavigationParams{}, *buffer);
   const core::JointVector q0 = (core::JointVector() << 0.1, -0.5, 0.0, -2.2, 0.0, 1.7, 0.7).finished();
-  control::KinematicBackend arm(model, q0, *cycle);
+  system::KinematicBackend arm(model, q0, *cycle);
   const Eigen::Isometry3d start = model.tcpPose(q0);
   navigation::PoseReference d;
   d.position_m = start.translation() + Eigen::Vector3d(0.006, -0.005, 0.006);

@@ -1,4 +1,4 @@
-#include "sonopath/control/kinematic_backend.hpp"
+#include "sonopath/system/kinematic_backend.hpp"
 
 #include <cmath>
 
@@ -6,9 +6,9 @@
 #include "sonopath/control/pseudo_inverse.hpp"
 #include "sonopath/core/so3.hpp"
 
-namespace sonopath::control {
+namespace sonopath::system {
 
-KinematicBackend::KinematicBackend(const RobotModel& model, const core::JointVector& q0,
+KinematicBackend::KinematicBackend(const control::RobotModel& model, const core::JointVector& q0,
                                    const ControlCycle& cycle, double period_s)
     : data_(model), cycle_(cycle), period_s_(period_s) {
   state_.q = q0;
@@ -16,20 +16,20 @@ KinematicBackend::KinematicBackend(const RobotModel& model, const core::JointVec
 
 void KinematicBackend::follow(const navigation::PoseReference& d) noexcept {
   if (!data_.compute(state_.q, core::JointVector::Zero(), terms_)) return;
-  Vector6d v = d.velocity;  // ẋ_d plus the whole error in one period
+  core::Vector6d v = d.velocity;  // ẋ_d plus the whole error in one period
   v.head<3>() += (d.position_m - terms_.tcp_position_m) / period_s_;
   v.tail<3>() += core::orientationError(d.orientation, terms_.tcp_orientation) / period_s_;
-  const PseudoInverse pinv = dampedPseudoInverse(terms_.jacobian, 0.02, 0.05);
+  const control::PseudoInverse pinv = control::dampedPseudoInverse(terms_.jacobian, 0.02, 0.05);
   state_.dq = pinv.matrix * v;
   state_.q += period_s_ * state_.dq;
 }
 
-BackendResult KinematicBackend::control(TorqueCallback& callback) {
-  BackendResult r;
-  PeriodicClock clock(static_cast<std::int64_t>(std::llround(period_s_ * 1e9)));
-  CycleTiming timing = clock.start();
+control::BackendResult KinematicBackend::control(control::TorqueCallback& callback) {
+  control::BackendResult r;
+  control::PeriodicClock clock(static_cast<std::int64_t>(std::llround(period_s_ * 1e9)));
+  control::CycleTiming timing = clock.start();
   for (;;) {
-    const TorqueCommand cmd = callback(state_, timing);
+    const control::TorqueCommand cmd = callback(state_, timing);
     ++r.cycles;
     if (cmd.finished) {
       state_.dq.setZero();
@@ -46,4 +46,4 @@ BackendResult KinematicBackend::control(TorqueCallback& callback) {
   }
 }
 
-}  // namespace sonopath::control
+}  // namespace sonopath::system

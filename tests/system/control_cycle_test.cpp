@@ -1,4 +1,4 @@
-#include "sonopath/control/control_cycle.hpp"
+#include "sonopath/system/control_cycle.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,8 +21,8 @@ JointVector home() {
 
 // A default-configured cycle on the Panda and a simulated arm at home.
 struct Rig {
-  std::unique_ptr<control::TrajectoryBuffer> buffer = std::make_unique<control::TrajectoryBuffer>();
-  std::unique_ptr<control::ControlCycle> cycle = std::make_unique<control::ControlCycle>(
+  std::unique_ptr<system::TrajectoryBuffer> buffer = std::make_unique<system::TrajectoryBuffer>();
+  std::unique_ptr<system::ControlCycle> cycle = std::make_unique<system::ControlCycle>(
       model(), control::ControllerParams{}, navigation::NavigationParams{}, *buffer);
   testsupport::ArmSimulation arm{model(), home()};
 
@@ -70,7 +70,7 @@ TEST(ControlCycle, PerceptionDrivesTheModesThroughTheBuffer) {
     if (k == 999) mode_at_1s = out.navigation.mode;
     if (k == 4999) mode_at_5s = out.navigation.mode;
     if (k == 7999) mode_at_8s = out.navigation.mode;
-    arm.step(out.control.tau_full_Nm, control::Vector6d::Zero(), kDt);
+    arm.step(out.control.tau_full_Nm, core::Vector6d::Zero(), kDt);
     if (t < 1.0) {
       ASSERT_LT((arm.terms().tcp_position_m - start).norm(), 1e-3);  // waiting holds still
     }
@@ -105,7 +105,7 @@ TEST(ControlCycle, SensorGlitchesAreBridgedACollisionStops) {
       ASSERT_TRUE(out.control.stopped) << k;
       EXPECT_EQ(out.control.reason, control::StopReason::ExternalForce);
     }
-    arm.step(out.control.tau_full_Nm, control::Vector6d::Zero(), kDt);
+    arm.step(out.control.tau_full_Nm, core::Vector6d::Zero(), kDt);
   }
   EXPECT_EQ(held, 2 + 3 + 3);
 }

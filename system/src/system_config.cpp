@@ -1,6 +1,6 @@
-#include "sonopath/sim/system_config.hpp"
+#include "sonopath/system/system_config.hpp"
 
-namespace sonopath::sim {
+namespace sonopath::system {
 
 const core::ConfigSchema& systemConfigSchema() {
   static const core::ConfigSchema schema = [] {
@@ -8,7 +8,7 @@ const core::ConfigSchema& systemConfigSchema() {
     s += control::RobotConfig::configSchema();
     s += control::ControllerParams::configSchema();
     s += perception::PerceptionConfig::configSchema();
-    s += ScanWorldParams::configSchema();
+    s += SimulationParams::configSchema();
     return s;
   }();
   return schema;
@@ -39,7 +39,7 @@ core::ConfigTree loadSystemConfig(const std::string& data_dir, const std::option
 SystemConfig SystemConfig::fromConfig(const core::ConfigTree& tree) {
   return {navigation::NavigationParams::fromConfig(tree), control::RobotConfig::fromConfig(tree),
           control::ControllerParams::fromConfig(tree), perception::PerceptionConfig::fromConfig(tree),
-          ScanWorldParams::fromConfig(tree)};
+          SimulationParams::fromConfig(tree)};
 }
 
-}  // namespace sonopath::sim
+}  // namespace sonopath::system

@@ -1,4 +1,4 @@
-#include "sonopath/sim/system_config.hpp"
+#include "sonopath/system/system_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "test_paths.hpp"
 
-namespace sonopath::sim {
+namespace sonopath::system {
 namespace {
 
 const std::string kDefaultYaml = std::string(test::kDataDir) + "/config/default.yaml";
@@ -94,4 +94,4 @@ TEST(SystemConfig, AValueOutsideItsRangeNamesKeyValueAndRange) {
 }
 
 }  // namespace
-}  // namespace sonopath::sim
+}  // namespace sonopath::system

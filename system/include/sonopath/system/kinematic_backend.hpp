@@ -7,34 +7,34 @@
 
 #include <atomic>
 
-#include "sonopath/control/control_cycle.hpp"
 #include "sonopath/control/robot_backend.hpp"
 #include "sonopath/control/robot_model.hpp"
+#include "sonopath/system/control_cycle.hpp"
 
-namespace sonopath::control {
+namespace sonopath::system {
 
-class KinematicBackend : public RobotBackend {
+class KinematicBackend : public control::RobotBackend {
  public:
   // `cycle` is the one the callback steps; its output's x_d is what the arm follows.
-  KinematicBackend(const RobotModel& model, const core::JointVector& q0, const ControlCycle& cycle,
+  KinematicBackend(const control::RobotModel& model, const core::JointVector& q0, const ControlCycle& cycle,
                    double period_s = 1e-3);
 
-  [[nodiscard]] BackendResult control(TorqueCallback& callback) override;
+  [[nodiscard]] control::BackendResult control(control::TorqueCallback& callback) override;
   double timeS() const noexcept override { return time_s_.load(std::memory_order_relaxed); }
   bool visibleToCamera() const noexcept override { return false; }
 
   // One IK step onto `desired` (public for its test): the TCP reaches it within one cycle away from
   // singularities.
   void follow(const navigation::PoseReference& desired) noexcept;
-  const RobotState& state() const noexcept { return state_; }
+  const control::RobotState& state() const noexcept { return state_; }
 
  private:
-  RobotModelData data_;
+  control::RobotModelData data_;
   const ControlCycle& cycle_;
   double period_s_;
-  RobotState state_;
-  RobotTerms terms_;
+  control::RobotState state_;
+  control::RobotTerms terms_;
   std::atomic<double> time_s_{0.0};
 };
 
-}  // namespace sonopath::control
+}  // namespace sonopath::system

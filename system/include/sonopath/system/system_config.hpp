@@ -12,9 +12,9 @@
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/perception/perception_config.hpp"
-#include "sonopath/sim/scan_world.hpp"
+#include "sonopath/system/simulation_params.hpp"
 
-namespace sonopath::sim {
+namespace sonopath::system {
 
 // Every key there is, in default.yaml's order: task, navigation, robot, control, perception, simulation.
 const core::ConfigSchema& systemConfigSchema();
@@ -36,9 +36,9 @@ struct SystemConfig {
   control::RobotConfig robot;
   control::ControllerParams control;
   perception::PerceptionConfig perception;
-  ScanWorldParams simulation;
+  SimulationParams simulation;
 
   static SystemConfig fromConfig(const core::ConfigTree& tree);  // throws ConfigError for the first fault
 };
 
-}  // namespace sonopath::sim
+}  // namespace sonopath::system
