@@ -148,11 +148,11 @@ void pipelineBenchmark(benchmark::State& state, perception::PerceptionMethod met
 }
 
 void BM_PipelineReference(benchmark::State& state) {
-  pipelineBenchmark(state, perception::PerceptionMethod::Reference);
+  pipelineBenchmark(state, perception::PerceptionMethod::kReference);
 }
 
 void BM_PipelineFast(benchmark::State& state) {
-  pipelineBenchmark(state, perception::PerceptionMethod::Fast);
+  pipelineBenchmark(state, perception::PerceptionMethod::kFast);
 }
 
 }  // namespace

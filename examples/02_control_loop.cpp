@@ -30,6 +30,7 @@
 #include "sonopath/sim/sim_robot_backend.hpp"
 #include "sonopath/system/control_cycle.hpp"
 #include "sonopath/system/probe_volume.hpp"
+#include "sonopath/system/system_config.hpp"
 
 using namespace sonopath;
 
@@ -44,7 +45,7 @@ class ScanCallback : public control::TorqueCallback {
   control::TorqueCommand operator()(const control::RobotState& state,
                                     const control::CycleTiming&) noexcept override {
     const system::CycleOutput& out = cycle_.step(state);  // reads the newest trajectory, then steps
-    if (out.navigation.mode == navigation::Mode::Scanning) {
+    if (out.navigation.mode == navigation::Mode::kScanning) {
       ++scanning_cycles_;
       force_sum_N_ += out.control.fz_probe_N;
     }
@@ -76,17 +77,17 @@ int main(int argc, char** argv) try {
   }
   const std::string share = argv[1];
   const double duration_s = argc == 3 ? std::stod(argv[2]) : 20.0;
-  const auto config = core::ConfigTree::fromFile(share + "/config/default.yaml");
+  const auto config =
+      system::SystemConfig::fromConfig(core::ConfigTree::fromFile(share + "/config/default.yaml"));
   const std::uint64_t seed = 1;
 
   // Set-up: everything that allocates happens here, before the real-time loop starts.
-  const auto model = control::RobotModel::fromConfig(config, share);  // the Panda from its URDF, probe on it
+  const auto model = control::RobotModel::fromRobotConfig(config.robot, share);  // the Panda, probe on it
   system::TrajectoryBuffer buffer;  // perception → control: the newest trajectory, wait-free
-  system::ControlCycle cycle(model, control::ControllerParams::fromConfig(config),
-                             navigation::NavigationParams::fromConfig(config), buffer);
+  system::ControlCycle cycle(model, config.control, config.navigation, buffer);
 
   // The simulated robot and the world it stands in; the camera renders its own copy of that world.
-  const auto world_params = system::SimulationParams::fromConfig(config);
+  const auto& world_params = config.simulation;
   sim::ScanWorld world(model.description(), sim::PatientShape{}, world_params, seed);
   sim::ScanWorld camera_world(model.description(), sim::PatientShape{}, world_params, seed);
   const core::JointVector q0 = sim::scanStartPose(model, world);
@@ -141,7 +142,7 @@ int main(int argc, char** argv) try {
   std::printf("%ld control cycles, %ld camera frames (%ld valid); scanned %.1f s at a mean f_z of %.1f N%s\n",
               result.cycles, frames, valid_frames, 1e-3 * static_cast<double>(callback.scanningCycles()),
               callback.meanScanningForceN(), callback.stopped() ? "; the safety layer stopped the arm" : "");
-  return result.status == control::BackendStatus::Finished && callback.scanningCycles() > 0 &&
+  return result.status == control::BackendStatus::kFinished && callback.scanningCycles() > 0 &&
                  !callback.stopped()
              ? 0
              : 1;

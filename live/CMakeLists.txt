@@ -7,4 +7,5 @@ sonopath_module(live
 )
 target_link_libraries(sonopath_live
   PUBLIC sonopath::system sonopath::control sonopath::perception
-  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+  PUBLIC nlohmann_json::nlohmann_json  # live_report.hpp hands out a json value
+  PRIVATE Threads::Threads)

@@ -4,6 +4,7 @@ sonopath_module(system
   src/camera_rate_perception.cpp
   src/control_cycle.cpp
   src/cycle_log.cpp
+  src/data_dir.cpp
   src/kinematic_backend.cpp
   src/log_files.cpp
   src/probe_volume.cpp

@@ -179,14 +179,14 @@ int benchPerception(const BenchOptions& o) {
   const std::string& path = o.recording;
   const auto tree = o.config.load();
   auto reference_config = perception::PerceptionConfig::fromConfig(tree);
-  reference_config.method = perception::PerceptionMethod::Reference;
+  reference_config.method = perception::PerceptionMethod::kReference;
   // Every stage on every frame: a frame estimate not yet trusted would skip the surface's stages, so the
   // bench lifts the uncertainty limits (its accuracy figures then include frames a live system would not
   // yet have trusted; `process --causal` gives those).
   reference_config.max_origin_sigma_m = std::numeric_limits<double>::infinity();
   reference_config.max_azimuth_sigma_rad = std::numeric_limits<double>::infinity();
   auto fast_config = reference_config;
-  fast_config.method = perception::PerceptionMethod::Fast;
+  fast_config.method = perception::PerceptionMethod::kFast;
 
   const auto recording =
       perception::openRecording(path, o.bodies.empty() ? std::nullopt : std::optional(o.bodies));

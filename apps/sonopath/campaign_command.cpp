@@ -36,7 +36,7 @@ std::vector<sim::EpisodeOutcome> runEpisodes(const sim::ClosedLoopOptions& base,
                                              const MpiSession& mpi) {
   std::vector<int> mine;
   for (int i = mpi.rank(); i < episodes; i += mpi.size()) mine.push_back(i);
-  const auto control = control::ControllerParams::fromConfig(base.config);
+  const auto& control = base.config.control;
   std::vector<sim::EpisodeOutcome> outcomes(mine.size());
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
@@ -113,12 +113,11 @@ int campaign(const CampaignOptions& c) {
   timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   timing.ranks = mpi.size();
   timing.threads = jobs;
-  const std::string json = sim::campaignJson(all, seed, duration_s, timing);
+  const nlohmann::json j = sim::campaignJson(all, seed, duration_s, timing);
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
 
   createOutputDirectory(out);
-  writeText(fs::path(out) / "campaign.json", json);
-  const auto j = nlohmann::json::parse(json);
+  writeText(fs::path(out) / "campaign.json", j.dump(2) + "\n");
   std::ostringstream title;
   title << "fault campaign: " << episodes << " episodes, seed " << seed << ", "
         << j["failing_episodes"].size() << " failing";

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sonopath/perception/output_file.hpp"
+#include "sonopath/system/data_dir.hpp"
 #include "sonopath/system/system_config.hpp"
 
 namespace fs = std::filesystem;
@@ -88,14 +89,9 @@ std::vector<double> toTimes(const std::string& text, const std::string& what) {
 }
 
 std::string dataDir() {
-  if (const char* env = std::getenv("SONOPATH_DATA_DIR")) return env;
   std::error_code ec;
-  const auto exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const auto installed = exe.parent_path().parent_path() / "share" / "sonopath";
-    if (fs::exists(installed / "config" / "default.yaml")) return installed.string();
-  }
-  return SONOPATH_DATA_DIR;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);  // <prefix>/bin/sonopath
+  return system::findDataDir(ec ? fs::path() : exe.parent_path().parent_path(), SONOPATH_DATA_DIR);
 }
 
 std::string defaultCalibration() {

@@ -115,14 +115,13 @@ int runLiveCommand(const LiveCommandOptions& c) {
         c.source, c.bodies.empty() ? std::nullopt : std::optional<std::string>(c.bodies));
   }
   if (c.seed) o.seed = *c.seed;
-  addFaults(c.camera_blackout, "--camera-blackout", live::FaultKind::CameraBlackout, o.faults);
-  addFaults(c.perception_stall, "--perception-stall", live::FaultKind::PerceptionStall, o.faults);
-  addFaults(c.skeleton_loss, "--skeleton-loss", live::FaultKind::SkeletonLoss, o.faults);
+  addFaults(c.camera_blackout, "--camera-blackout", live::FaultKind::kCameraBlackout, o.faults);
+  addFaults(c.perception_stall, "--perception-stall", live::FaultKind::kPerceptionStall, o.faults);
+  addFaults(c.skeleton_loss, "--skeleton-loss", live::FaultKind::kSkeletonLoss, o.faults);
   o.realtime = !c.no_realtime;
   o.on_realtime_warning = [](const std::string& w) { std::cerr << "sonopath: warning: " << w << '\n'; };
-  const auto config_tree = c.config.load();
-  const auto config = system::SystemConfig::fromConfig(config_tree);
-  const auto model = control::RobotModel::fromConfig(config_tree, dataDir());
+  const auto config = system::SystemConfig::fromConfig(c.config.load());
+  const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
 
   // The parts: the cycle between perception's buffer and the arm, then the camera and the arm.
   auto buffer = std::make_unique<system::TrajectoryBuffer>();
@@ -143,7 +142,7 @@ int runLiveCommand(const LiveCommandOptions& c) {
     parts.source = &world->source();
     parts.backend = &world->backend();
     parts.truth = &world->backend();
-    parts.perception = sim::virtualCameraPerception(config_tree, w.joint_noise_m);
+    parts.perception = sim::virtualCameraPerception(config, w.joint_noise_m);
     parts.control_rate_hz = world->controlRateHz();
     parts.source_name = "sim:" + scenario->name;
     parts.backend_name = "sim";
@@ -155,7 +154,7 @@ int runLiveCommand(const LiveCommandOptions& c) {
     replay = std::make_unique<live::RecordingSource>(std::move(recording), *arm, placement);
     parts.source = replay.get();
     parts.backend = arm.get();
-    parts.perception = system::cameraRatePerception(config_tree);
+    parts.perception = system::cameraRatePerception(config);
     parts.source_name = c.source;
     parts.backend_name = "kinematic";
     o.duration_s = c.duration_s.value_or(replay->lengthS() + 1.0);
@@ -174,12 +173,11 @@ int runLiveCommand(const LiveCommandOptions& c) {
   system::writeCycleCsv((fs::path(c.out) / "log.csv").string(), cycles);
   system::writeFrameCsv((fs::path(c.out) / "frames.csv").string(), frames);
   perception::writeTrajectoryJson((fs::path(c.out) / "trajectory.json").string(), run.trajectories);
-  const std::string summary = live::liveSummaryJson(run, cycles, o, config.control.safety);
-  writeText(fs::path(c.out) / "live_summary.json", summary);
+  const nlohmann::json j = live::liveSummaryJson(run, cycles, o, config.control.safety);
+  writeText(fs::path(c.out) / "live_summary.json", j.dump(2));
   if (!cycles.empty())
     drawTimeline((fs::path(c.out) / "timeline.png").string(), cycles, config.control.max_stiffness[0],
                  "live " + run.source);
-  const auto j = nlohmann::json::parse(summary);
   std::cout << "live " << run.source << ": " << j["duration_s"].get<double>() << " s"
             << (run.interrupted ? " (interrupted)" : "") << "; frames " << j["frames"]["processed"] << " of "
             << j["frames"]["captured"] << " processed (" << j["frames"]["valid"]

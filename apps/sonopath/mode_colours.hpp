@@ -8,8 +8,9 @@
 
 namespace sonopath::apps {
 
-// Colour map 0 indices.
-enum Colour { kBackground, kBlack, kWaiting, kRecovery, kScanning, kGuided, kX, kY, kZ, kGrid };
+// Colour map 0 indices (PLplot takes them as integers).
+inline constexpr int kBackground = 0, kBlack = 1, kWaiting = 2, kRecovery = 3, kScanning = 4, kGuided = 5,
+                     kX = 6, kY = 7, kZ = 8, kGrid = 9;
 
 inline void setColours(plstream& p) {
   p.scol0(kBackground, 255, 255, 255);
@@ -26,13 +27,13 @@ inline void setColours(plstream& p) {
 
 inline int modeColour(navigation::Mode m) {
   switch (m) {
-    case navigation::Mode::Waiting:
+    case navigation::Mode::kWaiting:
       return kWaiting;
-    case navigation::Mode::Recovery:
+    case navigation::Mode::kRecovery:
       return kRecovery;
-    case navigation::Mode::Scanning:
+    case navigation::Mode::kScanning:
       return kScanning;
-    case navigation::Mode::HumanGuided:
+    case navigation::Mode::kHumanGuided:
       return kGuided;
   }
   return kBackground;

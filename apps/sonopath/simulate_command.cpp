@@ -29,8 +29,7 @@ void LoopOptions::addTo(CLI::App& app) {
 sim::ClosedLoopOptions LoopOptions::closedLoop() const {
   sim::ClosedLoopOptions o;
   o.data_dir = dataDir();
-  o.config = config.load();
-  o.world = system::SimulationParams::fromConfig(o.config);
+  o.config = system::SystemConfig::fromConfig(config.load());
   o.calibration_path = calibration.empty() ? defaultCalibration() : calibration;
   return o;
 }
@@ -60,7 +59,7 @@ int simulate(const SimulateOptions& s) {
       s.snapshots.empty() ? o.scenario.snapshot_times_s : toTimes(s.snapshots, "--snapshots");
   for (double t : snapshots_s)
     if (t < (o.duration_s > 0.0 ? o.duration_s : o.scenario.duration_s)) o.snapshot_times_s.push_back(t);
-  const auto control = control::ControllerParams::fromConfig(o.config);
+  const auto& control = o.config.control;
   const std::string& out = s.out;
 
   sim::ClosedLoopRun run;
@@ -73,12 +72,11 @@ int simulate(const SimulateOptions& s) {
   createOutputDirectory(out);
   system::writeCycleCsv((fs::path(out) / "log.csv").string(), run.cycles);
   system::writeFrameCsv((fs::path(out) / "frames.csv").string(), run.frames);
-  const std::string summary = sim::summaryJson(run, o, control);
-  writeText(fs::path(out) / "summary.json", summary);
+  const nlohmann::json j = sim::summaryJson(run, o, control);
+  writeText(fs::path(out) / "summary.json", j.dump(2));
   drawTimeline((fs::path(out) / "timeline.png").string(), run.cycles, control.max_stiffness[0],
                o.scenario.name);
   drawSnapshots((fs::path(out) / "snapshots.png").string(), run.snapshots);
-  const auto j = nlohmann::json::parse(summary);
   std::cout << o.scenario.name << ": " << j["duration_s"].get<double>() << " s simulated in " << run.wall_s
             << " s (realtime factor " << j["realtime_factor"].get<double>() << "); scanning mean fz "
             << j["scanning"]["mean_fz_N"].get<double>() << " N, max a_f "

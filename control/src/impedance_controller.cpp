@@ -15,8 +15,9 @@ bool finite(const RobotState& s) noexcept {
 }
 
 bool finite(const ImpedanceReference& r) noexcept {
-  return r.position_m.allFinite() && r.orientation.coeffs().allFinite() && r.velocity.allFinite() &&
-         r.acceleration.allFinite() && r.q_dn.allFinite() && std::isfinite(r.stiffness_scale);
+  return r.desired.position_m.allFinite() && r.desired.orientation.coeffs().allFinite() &&
+         r.desired.velocity.allFinite() && r.desired.acceleration.allFinite() && r.q_dn.allFinite() &&
+         std::isfinite(r.stiffness_scale);
 }
 
 }  // namespace
@@ -28,23 +29,23 @@ ImpedanceController::ImpedanceController(const ControllerParams& params, const J
 
 void ImpedanceController::reset() noexcept {
   out_.stopped = false;
-  out_.reason = StopReason::None;
+  out_.reason = StopReason::kNone;
 }
 
 bool ImpedanceController::checkSafety(const RobotState& s) noexcept {
   const SafetyLimits& l = p_.safety;
-  StopReason r = StopReason::None;
+  StopReason r = StopReason::kNone;
   if (s.wrench_ext_base.head<3>().norm() > l.max_force_N) {
-    r = StopReason::ExternalForce;
+    r = StopReason::kExternalForce;
   } else if (s.wrench_ext_base.tail<3>().norm() > l.max_torque_Nm) {
-    r = StopReason::ExternalTorque;
+    r = StopReason::kExternalTorque;
   } else if (((s.q - limits_.q_min).array() < l.joint_position_margin_rad).any() ||
              ((limits_.q_max - s.q).array() < l.joint_position_margin_rad).any()) {
-    r = StopReason::JointPosition;
+    r = StopReason::kJointPosition;
   } else if ((s.dq.array().abs() > l.joint_velocity_fraction * limits_.dq_max.array()).any()) {
-    r = StopReason::JointVelocity;
+    r = StopReason::kJointVelocity;
   }
-  if (r == StopReason::None) return true;
+  if (r == StopReason::kNone) return true;
   out_.stopped = true;
   out_.reason = r;
   return false;
@@ -153,8 +154,8 @@ bool ImpedanceController::boundJoints(const RobotState& s, const Jacobian& j,
 
 const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotTerms& terms,
                                                const ImpedanceReference& ref) noexcept {
-  if (!finite(s) || !finite(ref)) return fail(s, nullptr, StopReason::NonFiniteInput);
-  if (started_ && !(s.time_s > last_time_s_)) return fail(s, &terms, StopReason::TimeNotIncreasing);
+  if (!finite(s) || !finite(ref)) return fail(s, nullptr, StopReason::kNonFiniteInput);
+  if (started_ && !(s.time_s > last_time_s_)) return fail(s, &terms, StopReason::kTimeNotIncreasing);
   out_.fz_probe_N = probePushForce(s.wrench_ext_base, terms.tcp_orientation);
   if (out_.stopped || !checkSafety(s)) return fail(s, &terms, out_.reason);
   out_.flags = 0;
@@ -162,9 +163,9 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   const Jacobian& j = terms.jacobian;
   // x̃ = x − x_d; its orientation part is the rotation vector of R R_dᵀ, the SO(3) error used throughout.
   core::Vector6d e, de;
-  e.head<3>() = terms.tcp_position_m - ref.position_m;
-  e.tail<3>() = core::orientationError(terms.tcp_orientation, ref.orientation);
-  de = j * s.dq - ref.velocity;
+  e.head<3>() = terms.tcp_position_m - ref.desired.position_m;
+  e.tail<3>() = core::orientationError(terms.tcp_orientation, ref.desired.orientation);
+  de = j * s.dq - ref.desired.velocity;
 
   // eq_update1, eq_update2, through the energy tank; critical damping at that stiffness, above a floor.
   const double dt = started_ ? s.time_s - last_time_s_ : 0.0;
@@ -174,7 +175,7 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   demand.nullspace_spring_J = 0.5 * p_.max_nullspace_stiffness_per_s2 * q_err.dot(terms.mass * q_err);
   demand.nullspace_spring_before_J =
       0.5 * p_.max_nullspace_stiffness_per_s2 * q_err_before.dot(terms.mass * q_err_before);
-  demand.reference_power_W = -s.wrench_ext_base.dot(ref.velocity);
+  demand.reference_power_W = -s.wrench_ext_base.dot(ref.desired.velocity);
   const double scale = tank_.admit(ref.stiffness_scale, demand, dt);
   last_q_dn_ = ref.q_dn;
   if (tank_.limited()) out_.flags |= kTankLimited;
@@ -195,7 +196,7 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
 
   // eq_unified
   const core::Vector6d task_accel =
-      ref.acceleration - (c.cwiseProduct(de) + k.cwiseProduct(e)).cwiseQuotient(p_.desired_inertia) -
+      ref.desired.acceleration - (c.cwiseProduct(de) + k.cwiseProduct(e)).cwiseQuotient(p_.desired_inertia) -
       terms.jacobian_dot_qdot;
   const core::JointVector nullspace_accel =
       -c_n * s.dq - k_n * (s.q - ref.q_dn) + jointLimitAcceleration(s.q);
@@ -205,7 +206,7 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   // what the hard bounds hold.
   core::JointVector qdd = qdd_c + qdd_f;
   // A law that overflowed is a stop, not something for the bounds to clamp into a finite command.
-  if (!qdd.allFinite()) return fail(s, &terms, StopReason::NonFiniteOutput);
+  if (!qdd.allFinite()) return fail(s, &terms, StopReason::kNonFiniteOutput);
   core::JointVector u;
   if (p_.hard_joint_limits && boundJoints(s, j, task_accel + md_inv_fe, nullspace_accel, qdd)) {
     out_.flags |= kJointBounded;
@@ -220,7 +221,7 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   out_.tank_injected_W = tank_.injected_W();
   out_.tank_dissipated_W = tank_.dissipated_W();
   out_.tank_deficit_J = tank_.deficit_J();
-  if (!u.allFinite()) return fail(s, &terms, StopReason::NonFiniteOutput);
+  if (!u.allFinite()) return fail(s, &terms, StopReason::kNonFiniteOutput);
   finish(s, &terms, u);
   return out_;
 }

@@ -87,7 +87,10 @@ RobotModel RobotModel::fromDescription(const RobotDescription& d) {
 }
 
 RobotModel RobotModel::fromConfig(const core::ConfigTree& t, const std::string& data_dir) {
-  const RobotConfig c = RobotConfig::fromConfig(t);
+  return fromRobotConfig(RobotConfig::fromConfig(t), data_dir);
+}
+
+RobotModel RobotModel::fromRobotConfig(const RobotConfig& c, const std::string& data_dir) {
   const std::string path = c.urdf.empty() || c.urdf[0] == '/' ? c.urdf : data_dir + "/" + c.urdf;
   return fromUrdf(path, c.tool, c.base_link, c.flange_link);
 }

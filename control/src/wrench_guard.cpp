@@ -23,15 +23,15 @@ WrenchGuard::Status WrenchGuard::filter(const core::Vector6d& raw, core::Vector6
     held_ = 0;
     last_ = raw;
     out = raw;
-    return Status::Passed;
+    return Status::kPassed;
   }
   if (held_ < hold_cycles_) {
     ++held_;
     out = last_;
-    return Status::Held;
+    return Status::kHeld;
   }
   out = raw;
-  return Status::Passed;
+  return Status::kPassed;
 }
 
 void WrenchGuard::reset() noexcept {

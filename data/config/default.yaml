@@ -28,8 +28,8 @@ navigation:
   blend:                                # x_d, ẋ_d, ẍ_d stay continuous: the old reference fades into the new
     mode_switch_s: 0.5                  # (> 0)
     update_s: 0.3                       # also averages perception's jitter (> 0)
-    max_speed_mps: 0.05                 # fading never moves x_d faster (> 0)
-    max_turn_rate_rad_s: 0.3            # (> 0)
+    max_speed_m_per_s: 0.05             # fading never moves x_d faster (> 0)
+    max_turn_rate_rad_per_s: 0.3        # (> 0)
   recovery_qdn_period_cycles: 100       # table_mode (≥ 1)
   switch_debounce_s: 0.05               # scanning ↔ recovery once Algorithm 1's test held this long (≥ 0)
   waiting_withdraw:                     # waiting, pressing: the probe withdraws along its beam
@@ -89,10 +89,10 @@ perception:
   artery_angle_rad: 1.0471975511965976  # α_artery = π/3 (in (-3.141592653589793, 3.141592653589793))
   scan_frame:                           # the frame from skeleton and neck cylinder, with its uncertainty
     joint_noise_m: 0.01                 # skeleton joint noise per axis (1σ) (> 0)
-    origin_accel_mps2: 0.03             # RMS acceleration of the origin across the neck's axis (> 0)
-    origin_axial_accel_mps2: 0.02       # … along it (> 0)
-    axis_accel_radps2: 1.0              # … of the axis's (and the torso's) turn (> 0)
-    face_accel_radps2: 1.5              # … of the face's turn (a head turns fast) (> 0)
+    origin_accel_m_per_s2: 0.03         # RMS acceleration of the origin across the neck's axis (> 0)
+    origin_axial_accel_m_per_s2: 0.02   # … along it (> 0)
+    axis_accel_rad_per_s2: 1.0          # … of the axis's (and the torso's) turn (> 0)
+    face_accel_rad_per_s2: 1.5          # … of the face's turn (a head turns fast) (> 0)
     reset_s: 0.5                        # a gap this long restarts the estimate (> 0)
     max_origin_sigma_m: 0.005           # a frame is valid once its origin's σ (√trace) is within this (> 0)
     max_azimuth_sigma_rad: 0.05235987755982988 # … and the trajectory's azimuth σ within this (3°) (> 0)

@@ -8,11 +8,11 @@ namespace sonopath::live {
 
 const char* faultName(FaultKind kind) noexcept {
   switch (kind) {
-    case FaultKind::CameraBlackout:
+    case FaultKind::kCameraBlackout:
       return "camera_blackout";
-    case FaultKind::PerceptionStall:
+    case FaultKind::kPerceptionStall:
       return "perception_stall";
-    case FaultKind::SkeletonLoss:
+    case FaultKind::kSkeletonLoss:
       return "skeleton_loss";
   }
   return "unknown";

@@ -50,8 +50,8 @@ control::TorqueCommand LiveController::operator()(const control::RobotState& sta
   control::TorqueCommand cmd;
   cmd.tau_Nm = out.control.tau_libfranka_Nm;
   if (stop_at_s_) {
-    const bool at_rest = out.navigation.mode == navigation::Mode::Waiting &&
-                         state.dq.cwiseAbs().maxCoeff() < wind_down_.rest_speed_rad_s;
+    const bool at_rest = out.navigation.mode == navigation::Mode::kWaiting &&
+                         state.dq.cwiseAbs().maxCoeff() < wind_down_.rest_speed_rad_per_s;
     if (!at_rest)
       rest_since_s_.reset();
     else if (!rest_since_s_)

@@ -34,18 +34,18 @@ FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& w) {
     if (c.t_s < w.start_s) continue;
     if (!start) {
       start = &c;
-      f.scanning_at_start = c.mode == Mode::Scanning;
+      f.scanning_at_start = c.mode == Mode::kScanning;
     }
     if (c.t_s < w.end_s()) {
-      if (!f.waiting_after_s && c.mode == Mode::Waiting) f.waiting_after_s = c.t_s - w.start_s, hold = &c;
+      if (!f.waiting_after_s && c.mode == Mode::kWaiting) f.waiting_after_s = c.t_s - w.start_s, hold = &c;
       f.probe_motion_m = std::max(f.probe_motion_m, (c.x - start->x).norm());
-      if (hold && c.mode == Mode::Waiting) {
+      if (hold && c.mode == Mode::kWaiting) {
         f.hold_motion_m = std::max(f.hold_motion_m, (c.x - hold->x).norm());
         f.reference_motion_m = std::max(f.reference_motion_m, (c.x_d - hold->x_d).norm());
       }
     } else {
       if (!f.reference_after_s && r.reference_available) f.reference_after_s = c.t_s - w.end_s();
-      if (c.mode == Mode::Scanning) {
+      if (c.mode == Mode::kScanning) {
         f.scanning_after_s = c.t_s - w.end_s();
         break;
       }
@@ -54,9 +54,9 @@ FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& w) {
   return f;
 }
 
-std::string liveSummaryJson(const LiveRun& run, const std::vector<system::CycleLog>& logs,
-                            const LiveOptions& o, const control::SafetyLimits& limits,
-                            double late_threshold_us) {
+nlohmann::json liveSummaryJson(const LiveRun& run, const std::vector<system::CycleLog>& logs,
+                               const LiveOptions& o, const control::SafetyLimits& limits,
+                               double late_threshold_us) {
   std::vector<double> latency_ms, period_us, compute_us, read_ns;
   long missed = 0, stale_events = 0;
   bool was_available = false;
@@ -70,7 +70,7 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<system::CycleL
     missed += static_cast<double>(r.lateness_ns) * 1e-3 > late_threshold_us;
     stale_events += was_available && !r.reference_available;
     was_available = r.reference_available;
-    if (!first_scanning_s && r.log.mode == Mode::Scanning) first_scanning_s = r.log.t_s;
+    if (!first_scanning_s && r.log.mode == Mode::kScanning) first_scanning_s = r.log.t_s;
   }
   std::vector<double> perception_ms, camera_ms, waited_ms;
   int valid = 0;
@@ -134,7 +134,7 @@ std::string liveSummaryJson(const LiveRun& run, const std::vector<system::CycleL
                       {"scanning_after_s", system::jsonOrNull(f.scanning_after_s)}});
   }
   j["faults"] = faults;
-  return j.dump(2);
+  return j;
 }
 
 }  // namespace sonopath::live

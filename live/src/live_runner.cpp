@@ -54,11 +54,11 @@ double msSince(std::int64_t start_ns) {
 void camera(Shared& shared, const LiveOptions& o, system::FrameSource& source) {
   system::CapturedFrame captured;
   while (source.next(captured, shared.stop)) {
-    if (o.faults.active(FaultKind::CameraBlackout, captured.robot_time_s)) {
+    if (o.faults.active(FaultKind::kCameraBlackout, captured.robot_time_s)) {
       shared.blacked_out.fetch_add(1);
       continue;
     }
-    if (o.faults.active(FaultKind::SkeletonLoss, captured.robot_time_s)) captured.frame.bodies.clear();
+    if (o.faults.active(FaultKind::kSkeletonLoss, captured.robot_time_s)) captured.frame.bodies.clear();
     system::CapturedFrame& slot = shared.frames.writeSlot();
     std::swap(slot, captured);
     shared.captured.fetch_add(1);
@@ -90,7 +90,7 @@ void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pi
     const std::int64_t taken_ns = control::monotonicNowNs();
     // A stall: the thread sleeps through the window; frames meanwhile are dropped.
     // (The window is on the robot's clock: poll it, the robot may run behind the wall clock.)
-    const double stall_until = o.faults.activeUntil(FaultKind::PerceptionStall, backend.timeS());
+    const double stall_until = o.faults.activeUntil(FaultKind::kPerceptionStall, backend.timeS());
     while (backend.timeS() < stall_until && !shared.stop.load())
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     perception::RecordingFrame frame = f->frame;
@@ -224,7 +224,7 @@ LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<
   if (logger_error) std::rethrow_exception(logger_error);
   if (shared->camera_error) std::rethrow_exception(shared->camera_error);
   if (shared->perception_error) std::rethrow_exception(shared->perception_error);
-  if (result.status == control::BackendStatus::CommunicationError)
+  if (result.status == control::BackendStatus::kCommunicationError)
     throw std::runtime_error("live: the robot backend failed: " + result.message);
 
   run.frames = std::move(perceived.frames);

@@ -53,9 +53,10 @@ const core::ConfigSection<N>& section() {
           .number("navigation.blend.mode_switch_s", &N::mode_blend_s, R::positive(), "")
           .number("navigation.blend.update_s", &N::update_blend_s, R::positive(),
                   "also averages perception's jitter")
-          .number("navigation.blend.max_speed_mps", &N::blend_max_speed_mps, R::positive(),
+          .number("navigation.blend.max_speed_m_per_s", &N::blend_max_speed_m_per_s, R::positive(),
                   "fading never moves x_d faster")
-          .number("navigation.blend.max_turn_rate_rad_s", &N::blend_max_turn_rate_rad_s, R::positive(), "")
+          .number("navigation.blend.max_turn_rate_rad_per_s", &N::blend_max_turn_rate_rad_per_s,
+                  R::positive(), "")
           .integer("navigation.recovery_qdn_period_cycles", &N::recovery_qdn_period_cycles, R::atLeast(1),
                    "table_mode")
           .number("navigation.switch_debounce_s", &N::switch_debounce_s, R::nonNegative(),

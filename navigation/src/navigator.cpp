@@ -41,26 +41,27 @@ bool finite(const TrajectoryUpdate& u) noexcept {
   return true;
 }
 
-core::ProbePose withOffset(const core::ProbePose& pose, const core::Vector6d& e) noexcept {
+core::Pose withOffset(const core::Pose& pose, const core::Vector6d& e) noexcept {
   return {pose.position_m + e.head<3>(),
           (core::quaternionFromRotationVector(e.tail<3>()) * pose.orientation).normalized()};
 }
 
 // The offset (value, rate, second derivative at the middle sample) that turns `base` into `target`, fading
 // over `duration_s`, or longer when given rate limits: then long enough that fading it moves the reference at
-// most max_speed_mps and max_turn_rate_rad_s (a quintic's peak rate is 1.875 × its height over its duration).
-void startOffset(OffsetBlend& offset, double time_s, const std::array<core::ProbePose, 3>& target,
-                 const std::array<core::ProbePose, 3>& base, double duration_s,
-                 double max_speed_mps = std::numeric_limits<double>::infinity(),
-                 double max_turn_rate_rad_s = std::numeric_limits<double>::infinity()) noexcept {
+// most max_speed_m_per_s and max_turn_rate_rad_per_s (a quintic's peak rate is 1.875 × its height over its
+// duration).
+void startOffset(OffsetBlend& offset, double time_s, const std::array<core::Pose, 3>& target,
+                 const std::array<core::Pose, 3>& base, double duration_s,
+                 double max_speed_m_per_s = std::numeric_limits<double>::infinity(),
+                 double max_turn_rate_rad_per_s = std::numeric_limits<double>::infinity()) noexcept {
   std::array<core::Vector6d, 3> e;
   for (int i = 0; i < 3; ++i) {
     e[i].head<3>() = target[i].position_m - base[i].position_m;
     e[i].tail<3>() = core::orientationError(target[i].orientation, base[i].orientation);
   }
   constexpr double kPeak = 1.875;
-  const double t = std::max({duration_s, kPeak * e[1].head<3>().norm() / max_speed_mps,
-                             kPeak * e[1].tail<3>().norm() / max_turn_rate_rad_s});
+  const double t = std::max({duration_s, kPeak * e[1].head<3>().norm() / max_speed_m_per_s,
+                             kPeak * e[1].tail<3>().norm() / max_turn_rate_rad_per_s});
   offset.start(time_s, e[1], (e[2] - e[0]) / (2.0 * kStep_s),
                (e[2] - 2.0 * e[1] + e[0]) / (kStep_s * kStep_s), t);
 }
@@ -73,20 +74,20 @@ double Navigator::progressAt(double time_s) const noexcept {
   return std::clamp(progress0_s_ + progress_rate_ * (time_s - progress_time0_s_), 0.0, p_.task_duration_s);
 }
 
-core::ProbePose Navigator::pathPose(double time_s, double progress_s) const noexcept {
-  const FramePose f = track_.predict(time_s);
-  const core::ProbePose local = path_.at(pathParameter(progress_s, p_.task_duration_s, path_.points()));
-  return {f.origin_m + f.orientation * local.position_m, (f.orientation * local.orientation).normalized()};
+core::Pose Navigator::pathPose(double time_s, double progress_s) const noexcept {
+  const core::Pose f = track_.predict(time_s);
+  const core::Pose local = path_.at(pathParameter(progress_s, p_.task_duration_s, path_.points()));
+  return {f.position_m + f.orientation * local.position_m, (f.orientation * local.orientation).normalized()};
 }
 
-core::ProbePose Navigator::rawPose(double time_s) const noexcept {
+core::Pose Navigator::rawPose(double time_s) const noexcept {
   switch (mode_) {
-    case Mode::Scanning:
+    case Mode::kScanning:
       return pathPose(time_s, progressAt(time_s));
-    case Mode::Recovery: {
+    case Mode::kRecovery: {
       // eq. position_profile toward the moving x_f(t), the path point at the current t_p; orientation by
       // SLERP.
-      const core::ProbePose target = pathPose(time_s, progressAt(time_s));
+      const core::Pose target = pathPose(time_s, progressAt(time_s));
       // Before its start the profile is continued as the polynomial, not clamped: the switch's offset is
       // fitted to samples on both sides of it, and the clamp's jerk step would leak into ẍ_d there.
       const double elapsed = time_s - mode_start_s_;
@@ -95,7 +96,7 @@ core::ProbePose Navigator::rawPose(double time_s) const noexcept {
       return {anchor_.position_m + phi * (target.position_m - anchor_.position_m),
               anchor_.orientation.slerp(phi, target.orientation).normalized()};
     }
-    case Mode::Waiting: {
+    case Mode::kWaiting: {
       // Held, withdrawn, parked (NavigationParams::withdraw, park): each φ starts at rest, so x_d stays C²
       // without an offset.
       const double w = minimumJerkPhase(time_s - withdraw_start_s_, p_.withdraw.duration_s).phi;
@@ -105,13 +106,13 @@ core::ProbePose Navigator::rawPose(double time_s) const noexcept {
       return {held + park * (park_.position_m - held),
               anchor_.orientation.slerp(park, park_.orientation).normalized()};
     }
-    case Mode::HumanGuided:
+    case Mode::kHumanGuided:
       return anchor_;
   }
   return anchor_;
 }
 
-core::ProbePose Navigator::outputPose(double time_s) const noexcept {
+core::Pose Navigator::outputPose(double time_s) const noexcept {
   return withOffset(withOffset(rawPose(time_s), mode_offset_.at(time_s)), update_offset_.at(time_s));
 }
 
@@ -139,8 +140,8 @@ void Navigator::rebaseUpdateOffset(double time_s, const Samples& before) noexcep
   }
   // A large jump from perception — a path seen again after an occlusion, a jerk the tracker overshot — is
   // absorbed slowly instead of flung at the wrist.
-  startOffset(update_offset_, time_s, before, base, p_.update_blend_s, p_.blend_max_speed_mps,
-              p_.blend_max_turn_rate_rad_s);
+  startOffset(update_offset_, time_s, before, base, p_.update_blend_s, p_.blend_max_speed_m_per_s,
+              p_.blend_max_turn_rate_rad_per_s);
 }
 
 bool Navigator::acceptUpdate(const TrajectoryUpdate& u) noexcept {
@@ -201,18 +202,18 @@ double Navigator::nearestHandDistance(const Eigen::Vector3d& probe) const noexce
 // docs/navigation.md).
 Mode Navigator::chooseMode(const NavigationInput& in) noexcept {
   out_.path_error_m = 0.0;
-  if (out_.a_h >= p_.a_ht) return Mode::HumanGuided;
-  if (!out_.trajectory_available) return Mode::Waiting;
+  if (out_.a_h >= p_.a_ht) return Mode::kHumanGuided;
+  if (!out_.trajectory_available) return Mode::kWaiting;
   out_.path_error_m = (in.probe_position_m - pathPose(in.time_s, progressAt(in.time_s)).position_m).norm();
   const bool scan = (out_.path_error_m < p_.epsilon_m && out_.a_p > p_.a_pt) || out_.a_f > p_.a_ft;
-  return scan ? Mode::Scanning : Mode::Recovery;
+  return scan ? Mode::kScanning : Mode::kRecovery;
 }
 
 // Human-guided and waiting take over at once (safety, and nothing to track); between scanning and recovery
 // the test of alg_1 must hold for switch_debounce_s, so noise at ‖x̃‖ ≈ ε or a_p ≈ a_pt does not chatter.
 Mode Navigator::debounce(Mode wanted, double time_s) noexcept {
-  const bool swap = (wanted == Mode::Scanning && mode_ == Mode::Recovery) ||
-                    (wanted == Mode::Recovery && mode_ == Mode::Scanning);
+  const bool swap = (wanted == Mode::kScanning && mode_ == Mode::kRecovery) ||
+                    (wanted == Mode::kRecovery && mode_ == Mode::kScanning);
   if (!swap) {
     disagree_since_s_.reset();
     return wanted;
@@ -223,18 +224,18 @@ Mode Navigator::debounce(Mode wanted, double time_s) noexcept {
   return wanted;
 }
 
-void Navigator::enterMode(Mode next, const NavigationInput& in, const core::ProbePose* reference) noexcept {
+void Navigator::enterMode(Mode next, const NavigationInput& in, const core::Pose* reference) noexcept {
   const double t = in.time_s, tp = progressAt(t);
   // alg_1 line eq_tp: t_p advances only while scanning.
   progress0_s_ = tp;
   progress_time0_s_ = t;
-  progress_rate_ = next == Mode::Scanning && tp < p_.task_duration_s ? 1.0 : 0.0;
+  progress_rate_ = next == Mode::kScanning && tp < p_.task_duration_s ? 1.0 : 0.0;
   // x_i of a new recovery (every entry starts a fresh profile from where the probe is), the pose followed in
   // human-guided, and the pose held in waiting: table_mode fixes x_d on entering, so the reference of this
   // instant is held (the probe stays pressed as it was) — the probe's own pose only at start-up.
-  anchor_ = next == Mode::Waiting && reference
+  anchor_ = next == Mode::kWaiting && reference
                 ? *reference
-                : core::ProbePose{in.probe_position_m, in.probe_orientation.normalized()};
+                : core::Pose{in.probe_position_m, in.probe_orientation.normalized()};
   mode_start_s_ = t;
   withdraw_start_s_ = park_start_s_ = kNever;
   mode_ = next;
@@ -243,15 +244,15 @@ void Navigator::enterMode(Mode next, const NavigationInput& in, const core::Prob
 
 const NavigationOutput& Navigator::step(const NavigationInput& in, const TrajectoryUpdate* update) noexcept {
   if (!finite(in)) {
-    out_.status = NavigationStatus::NotFinite;
+    out_.status = NavigationStatus::kNotFinite;
     return out_;
   }
   if (started_ && !(in.time_s > last_time_s_)) {
-    out_.status = NavigationStatus::TimeNotIncreasing;
+    out_.status = NavigationStatus::kTimeNotIncreasing;
     return out_;
   }
   const double t = in.time_s;
-  out_.status = NavigationStatus::Ok;
+  out_.status = NavigationStatus::kOk;
   out_.update_rejected = false;
   // ᴱf_z low-passed for a_f, as the robot's own wrench estimate is: a_f feeds back into the stiffness, and
   // through the tissue into ᴱf_z again, with a loop gain near 1 at 10 N; unfiltered, that loop rings.
@@ -260,14 +261,14 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
   fz_filtered_N_ += k_force * (in.fz_probe_N - fz_filtered_N_);
   if (!started_) {
     started_ = true;
-    enterMode(Mode::Waiting, in, nullptr);
+    enterMode(Mode::kWaiting, in, nullptr);
     park_ = anchor_;
   }
   last_time_s_ = t;
   const Samples before = sampleOutput(t);
 
   bool mode_changed = false, raw_changed = false;
-  if (update && acceptUpdate(*update)) raw_changed = mode_ == Mode::Scanning || mode_ == Mode::Recovery;
+  if (update && acceptUpdate(*update)) raw_changed = mode_ == Mode::kScanning || mode_ == Mode::kRecovery;
   if (!track_.available(t)) have_path_ = false;
   out_.trajectory_available = have_path_;
 
@@ -275,18 +276,18 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
   out_.a_f = forceFactor(fz_filtered_N_, p_.weights);
   out_.a_p = 0.0;
   if (track_.available(t)) {
-    const FramePose f = track_.predict(t);
-    out_.a_p = positionFactor(f.orientation.conjugate() * (in.probe_position_m - f.origin_m), p_.weights);
+    const core::Pose f = track_.predict(t);
+    out_.a_p = positionFactor(f.orientation.conjugate() * (in.probe_position_m - f.position_m), p_.weights);
   }
 
   const Mode next = debounce(chooseMode(in), t);
   if (next != mode_) {
     enterMode(next, in, &before[1]);
     mode_changed = true;
-  } else if (mode_ == Mode::HumanGuided) {
+  } else if (mode_ == Mode::kHumanGuided) {
     anchor_ = {in.probe_position_m, in.probe_orientation.normalized()};  // x_d = x, at rest
   }
-  if (mode_ == Mode::Waiting) {
+  if (mode_ == Mode::kWaiting) {
     const double waited_s = t - mode_start_s_;
     if (withdraw_start_s_ == kNever && waited_s >= p_.withdraw.after_s &&
         fz_filtered_N_ > p_.withdraw.min_force_N)
@@ -296,7 +297,7 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
   // The task is done: hold the last pose, smoothly. Decided two steps early, so that the three samples the
   // re-fit keeps continuous (t ± 1 ms) all lie before t_p's clamp at T: samples across it read a kink in
   // ẋ_d as an acceleration (ω_d rose from 0.02 to 0.56 rad/s on a path that turns 0.5 rad along its length).
-  if (mode_ == Mode::Scanning && progress_rate_ > 0.0 &&
+  if (mode_ == Mode::kScanning && progress_rate_ > 0.0 &&
       progressAt(t + 2.0 * kStep_s) >= p_.task_duration_s) {
     progress0_s_ = p_.task_duration_s;
     progress_time0_s_ = t;
@@ -310,13 +311,13 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
 
   // table_mode: q_dn follows q every cycle when guided, every N cycles in recovery, and is held from the
   // moment of entry in waiting and scanning.
-  if (cycles_in_mode_ == 0 || mode_ == Mode::HumanGuided ||
-      (mode_ == Mode::Recovery && cycles_in_mode_ % p_.recovery_qdn_period_cycles == 0))
+  if (cycles_in_mode_ == 0 || mode_ == Mode::kHumanGuided ||
+      (mode_ == Mode::kRecovery && cycles_in_mode_ % p_.recovery_qdn_period_cycles == 0))
     out_.q_dn = in.q;
   ++cycles_in_mode_;
 
   const Samples now = sampleOutput(t);
-  PoseReference& d = out_.desired;
+  core::PoseReference& d = out_.desired;
   d.position_m = now[1].position_m;
   d.orientation = now[1].orientation;
   d.velocity.head<3>() = (now[2].position_m - now[0].position_m) / (2.0 * kStep_s);

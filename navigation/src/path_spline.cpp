@@ -30,7 +30,7 @@ bool PathSpline::set(const Eigen::Vector3d* positions, const Eigen::Quaterniond*
   return true;
 }
 
-core::ProbePose PathSpline::at(double u) const noexcept {
+core::Pose PathSpline::at(double u) const noexcept {
   core::Vector6d y;
   if (n_ == 1) {
     y = value_[0];

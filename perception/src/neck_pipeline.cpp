@@ -43,7 +43,7 @@ NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsic
   anchor_.reserve(n);
   for (auto* v : {&built_.skin_points_m, &built_.normals, &built_.measured_skin_m}) v->reserve(n);
   built_.poses.reserve(n);
-  if (config.method == PerceptionMethod::Fast) fast_.reserve(max_points_);
+  if (config.method == PerceptionMethod::kFast) fast_.reserve(max_points_);
   cylinder_.reserve(max_points_);
   head_points_.reserve(max_points_);
   head_crop_.exclusions_m.reserve(kReservedBodies * kHandJoints.size());
@@ -63,7 +63,7 @@ void NeckPipeline::prepare(FrameResult& r) const {
   r.crop.robot.reserve(kReservedCapsules);
   // A cloud someone else still holds (a FrameResult kept for pictures) is theirs.
   if (!r.neck_raw || r.neck_raw.use_count() > 1) r.neck_raw = std::make_shared<Cloud>();
-  if (config_.method == PerceptionMethod::Fast) r.neck_raw->reserve(max_points_);
+  if (config_.method == PerceptionMethod::kFast) r.neck_raw->reserve(max_points_);
 }
 
 void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
@@ -206,7 +206,7 @@ void NeckPipeline::run(const RecordingFrame& frame, Pass pass, const std::option
                   {.value = static_cast<double>(r.neck_raw->size()),
                    .limit = static_cast<double>(config_.min_neck_points)});
 
-  if (config_.method == PerceptionMethod::Fast) {
+  if (config_.method == PerceptionMethod::kFast) {
     fast_.fit(*r.neck_raw, scan_frame, built_);
     r.times.trajectory_ms = watch.lapMs();
     return finishBuilt();

@@ -18,7 +18,7 @@ const core::ConfigSection<C>& section() {
                    "Neck, scan frame and trajectory from skeleton and depth (docs/conventions.md).")
           .choice<PerceptionMethod>(
               "perception.method", &C::method,
-              {{"reference", PerceptionMethod::Reference}, {"fast", PerceptionMethod::Fast}},
+              {{"reference", PerceptionMethod::kReference}, {"fast", PerceptionMethod::kFast}},
               "reference: PCL MLS + CGAL slice; fast: scan_line_fit; ~: process reference, "
               "simulate fast",
               true)
@@ -28,13 +28,13 @@ const core::ConfigSection<C>& section() {
           .heading("perception.scan_frame", "the frame from skeleton and neck cylinder, with its uncertainty")
           .number("perception.scan_frame.joint_noise_m", &C::joint_noise_m, R::positive(),
                   "skeleton joint noise per axis (1σ)")
-          .number("perception.scan_frame.origin_accel_mps2", &C::origin_accel_mps2, R::positive(),
+          .number("perception.scan_frame.origin_accel_m_per_s2", &C::origin_accel_m_per_s2, R::positive(),
                   "RMS acceleration of the origin across the neck's axis")
-          .number("perception.scan_frame.origin_axial_accel_mps2", &C::origin_axial_accel_mps2, R::positive(),
-                  "… along it")
-          .number("perception.scan_frame.axis_accel_radps2", &C::axis_accel_radps2, R::positive(),
+          .number("perception.scan_frame.origin_axial_accel_m_per_s2", &C::origin_axial_accel_m_per_s2,
+                  R::positive(), "… along it")
+          .number("perception.scan_frame.axis_accel_rad_per_s2", &C::axis_accel_rad_per_s2, R::positive(),
                   "… of the axis's (and the torso's) turn")
-          .number("perception.scan_frame.face_accel_radps2", &C::face_accel_radps2, R::positive(),
+          .number("perception.scan_frame.face_accel_rad_per_s2", &C::face_accel_rad_per_s2, R::positive(),
                   "… of the face's turn (a head turns fast)")
           .number("perception.scan_frame.reset_s", &C::filter_reset_s, R::positive(),
                   "a gap this long restarts the estimate")

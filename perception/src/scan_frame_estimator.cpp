@@ -227,9 +227,9 @@ std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, st
     const Eigen::Vector3d axis = st.axis.value().normalized();
     const auto density = [](double accel) { return accel * accel; };  // q = a²·1 s
     st.origin.predict(
-        dt, split(axis, density(config_.origin_accel_mps2), density(config_.origin_axial_accel_mps2)),
+        dt, split(axis, density(config_.origin_accel_m_per_s2), density(config_.origin_axial_accel_m_per_s2)),
         OriginFilter::BiasMat::Constant(density(config_.cylinder_depth_offset_walk_m_per_sqrt_s)));
-    st.axis.predict(dt, density(config_.axis_accel_radps2) * Eigen::Matrix3d::Identity());
+    st.axis.predict(dt, density(config_.axis_accel_rad_per_s2) * Eigen::Matrix3d::Identity());
     // The facing in the tracker's reference walks slowly; it starts afresh with a new reference, and jumps
     // by the link's error where the tracker renewed it.
     Eigen::Matrix3d bias_density =
@@ -241,9 +241,9 @@ std::optional<FrameEstimate> ScanFrameEstimator::predict(const Body& patient, st
       const Eigen::Matrix3d b = skew(st.face.state().tail<3>());
       bias_density += b * head->renewal_covariance_rad2 * b.transpose() / dt;
     }
-    st.face.predict(dt, density(config_.face_accel_radps2) * Eigen::Matrix3d::Identity(), bias_density);
+    st.face.predict(dt, density(config_.face_accel_rad_per_s2) * Eigen::Matrix3d::Identity(), bias_density);
     if (st.torso_started)
-      st.torso.predict(dt, density(config_.axis_accel_radps2) * Eigen::Matrix3d::Identity());
+      st.torso.predict(dt, density(config_.axis_accel_rad_per_s2) * Eigen::Matrix3d::Identity());
   }
   st.last_usec = timestamp_usec;
   st.origin.update(sk->neck_m, isotropic(sk->neck_sigma_m));

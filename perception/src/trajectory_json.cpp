@@ -98,7 +98,7 @@ core::ScanTrajectory trajectoryFrameFromJson(const json& jf, const std::string& 
     if (const auto hands = jf.find("hands"); hands != jf.end())
       for (const auto& h : *hands) f.hands_m.push_back(toVec(h, path, "hands[]"));
     for (const auto& p : jf.at("poses")) {
-      core::ProbePose pose;
+      core::Pose pose;
       pose.position_m = toVec(p.at("position"), path, "poses[].position");
       const auto& q = p.at("quaternion");
       pose.orientation = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(),

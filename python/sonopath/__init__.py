@@ -29,13 +29,8 @@ __all__ = [
 def data_dir():
     """Where default.yaml, the calibration and the robot are: $SONOPATH_DATA_DIR, else the installed
     <prefix>/share/sonopath beside this package, else the source tree the module was built from."""
-    if "SONOPATH_DATA_DIR" in os.environ:
-        return os.environ["SONOPATH_DATA_DIR"]
-    # <prefix>/lib/python3.N/dist-packages/sonopath/__init__.py → <prefix>/share/sonopath
-    installed = Path(__file__).resolve().parents[4] / "share" / "sonopath"
-    if (installed / "config" / "default.yaml").is_file():
-        return str(installed)
-    return _sonopath.source_data_dir
+    # <prefix>/lib/python3.N/dist-packages/sonopath/__init__.py: the rule itself is the CLI's (C++).
+    return _sonopath.find_data_dir(str(Path(__file__).resolve().parents[4]))
 
 
 def _path(value, what):

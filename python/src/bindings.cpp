@@ -26,6 +26,7 @@
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/perception/recording_processor.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/system/data_dir.hpp"
 #include "sonopath/system/system_config.hpp"
 
 namespace py = pybind11;
@@ -210,7 +211,11 @@ class PyRobotModel {
 
 PYBIND11_MODULE(_sonopath, m) {
   m.doc() = "sonopath's C++ core (the package `sonopath` wraps it)";
-  m.attr("source_data_dir") = SONOPATH_SOURCE_DATA_DIR;
+  m.def(
+      "find_data_dir",
+      [](const std::string& prefix) { return system::findDataDir(prefix, SONOPATH_SOURCE_DATA_DIR); },
+      py::arg("prefix"),
+      "Where the data are: $SONOPATH_DATA_DIR, <prefix>/share/sonopath, or the source tree");
 
   // sonopath::Error and its kinds, as Python exceptions of the same names.
   static py::exception<Error> error(m, "Error", PyExc_RuntimeError);

@@ -135,7 +135,7 @@ CampaignEpisode drawEpisode(std::uint64_t seed) {
     add("ft_bias_drift");
   }
   if (d.chance(0.5)) {
-    f.joint_velocity_noise_rad_s = d.uniform(0.002, 0.02);
+    f.joint_velocity_noise_rad_per_s = d.uniform(0.002, 0.02);
     add("joint_velocity_noise");
   }
   if (d.chance(0.3)) {

@@ -13,8 +13,8 @@ namespace sonopath::sim {
 namespace {
 
 navigation::Mode modeNamed(const std::string& name) {
-  for (auto m : {navigation::Mode::Waiting, navigation::Mode::Recovery, navigation::Mode::Scanning,
-                 navigation::Mode::HumanGuided})
+  for (auto m : {navigation::Mode::kWaiting, navigation::Mode::kRecovery, navigation::Mode::kScanning,
+                 navigation::Mode::kHumanGuided})
     if (name == navigation::modeName(m)) return m;
   throw std::runtime_error("episode outcome: unknown mode \"" + name + "\"");
 }
@@ -104,8 +104,8 @@ EpisodeOutcome episodeOutcomeFromJson(const std::string& text) {
   }
 }
 
-std::string campaignJson(std::vector<EpisodeOutcome> outcomes, std::uint64_t campaign_seed, double duration_s,
-                         const CampaignTiming& timing) {
+nlohmann::json campaignJson(std::vector<EpisodeOutcome> outcomes, std::uint64_t campaign_seed,
+                            double duration_s, const CampaignTiming& timing) {
   std::sort(outcomes.begin(), outcomes.end(),
             [](const EpisodeOutcome& a, const EpisodeOutcome& b) { return a.index < b.index; });
   long breaches = 0, nan = 0, rate = 0;
@@ -161,7 +161,7 @@ std::string campaignJson(std::vector<EpisodeOutcome> outcomes, std::uint64_t cam
       {"episode_wall_s_sum", episode_wall},
       {"simulated_s_per_wall_s",
        timing.wall_s > 0 ? static_cast<double>(outcomes.size()) * duration_s / timing.wall_s : 0.0}};
-  return j.dump(2) + "\n";
+  return j;
 }
 
 }  // namespace sonopath::sim

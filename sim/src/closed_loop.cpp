@@ -105,7 +105,8 @@ double polylineDistance(const Eigen::Vector3d& p, const std::vector<Eigen::Vecto
 
 }  // namespace
 
-perception::PerceptionConfig virtualCameraPerception(const core::ConfigTree& config, double joint_noise_m) {
+perception::PerceptionConfig virtualCameraPerception(const system::SystemConfig& config,
+                                                     double joint_noise_m) {
   auto c = system::cameraRatePerception(config);
   c.joint_noise_m = joint_noise_m;
   return c;
@@ -173,17 +174,16 @@ class LoopRun {
  public:
   explicit LoopRun(const ClosedLoopOptions& o)
       : o_(o),
-        model_(control::RobotModel::fromConfig(o.config, o.data_dir)),
+        model_(control::RobotModel::fromRobotConfig(o.config.robot, o.data_dir)),
         intrinsics_(
             perception::DeviceCalibration::fromFile(o.calibration_path).depthIntrinsics(o.depth_mode)),
-        world_(model_.description(), PatientShape{}, o.world, o.seed),
+        world_(model_.description(), PatientShape{}, o.config.simulation, o.seed),
         script_(o.scenario),
         camera_(world_, intrinsics_, o.depth_mode, o.joint_noise_m),
         pipeline_(virtualCameraPerception(o.config, o.joint_noise_m), intrinsics_, camera_.recordingConfig()),
         buffer_(std::make_unique<system::TrajectoryBuffer>()),
-        cycle_(std::make_unique<system::ControlCycle>(model_, control::ControllerParams::fromConfig(o.config),
-                                                      navigation::NavigationParams::fromConfig(o.config),
-                                                      *buffer_)),
+        cycle_(
+            std::make_unique<system::ControlCycle>(model_, o.config.control, o.config.navigation, *buffer_)),
         worker_(pipeline_),
         probe_volume_(system::probeVolume(model_.description().tool, o.probe_filter_margin_m)),
         rng_(o.seed ^ 0x9e3779b97f4a7c15ULL),
@@ -236,7 +236,7 @@ class LoopRun {
     if (people_.patient_present)
       truth = truthFromScene(world_.scene(), camera_.cameraFromWorld(), truth_settings_);
     truth_frames_.push_back(truth ? std::optional(truth->trajectory.frame) : std::nullopt);
-    if (mode_ == navigation::Mode::Scanning && truth)
+    if (mode_ == navigation::Mode::kScanning && truth)
       fl.surface_err_m = scanLineError(world_, *truth, camera_.kinect().worldFromCamera());
     run.frames.push_back(fl);
   }
@@ -272,7 +272,7 @@ class LoopRun {
   long frame_every_ = 1, latency_cycles_ = 0;
   double previous_capture_s_ = -std::numeric_limits<double>::infinity();  // before the first capture
   std::deque<std::pair<long, double>> in_flight_;                         // delivery cycle, capture time
-  navigation::Mode mode_ = navigation::Mode::Waiting;
+  navigation::Mode mode_ = navigation::Mode::kWaiting;
   std::vector<std::optional<core::ScanFrame>> truth_frames_;  // per captured frame, camera coordinates
 };
 

@@ -83,7 +83,7 @@ nlohmann::json scanningFigures(const std::vector<system::CycleLog>& cs, const Cl
   } steady, all;
   std::optional<double> since;  // the start of this scanning interval
   for (const auto& c : cs) {
-    if (c.mode != Mode::Scanning) {
+    if (c.mode != Mode::kScanning) {
       since.reset();
       continue;
     }
@@ -152,7 +152,7 @@ nlohmann::json contactLosses(const std::vector<system::CycleLog>& cs) {
     std::optional<double> recovery_at, recontact_at, in_since;
     std::size_t k = out_index;
     for (; k < cs.size(); ++k) {
-      if (!recovery_at && cs[k].mode == Mode::Recovery) recovery_at = cs[k].t_s;
+      if (!recovery_at && cs[k].mode == Mode::kRecovery) recovery_at = cs[k].t_s;
       if (!cs[k].touching) {
         in_since.reset();
         continue;
@@ -204,8 +204,8 @@ nlohmann::json perceptionFigures(const std::vector<system::FrameLog>& frames) {
 
 }  // namespace
 
-std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o,
-                        const control::ControllerParams& control) {
+nlohmann::json summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o,
+                           const control::ControllerParams& control) {
   const auto& cs = run.cycles;
   const double dt = 1.0 / run.control_rate_hz;
   const double duration = cs.empty() ? 0.0 : cs.back().t_s + dt;
@@ -220,7 +220,7 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o,
   j["contact_losses"] = contactLosses(cs);
   const auto intervals = system::modeIntervals(cs);
   j["recoveries"] = std::count_if(intervals.begin(), intervals.end(),
-                                  [](const system::ModeInterval& m) { return m.mode == Mode::Recovery; });
+                                  [](const system::ModeInterval& m) { return m.mode == Mode::kRecovery; });
   j.update(system::safetyJson(system::safetyFigures(cs, dt, control.safety.max_torque_rate_Nm_per_s),
                               control.safety));
   j["tank"] = tankFigures(cs, control.energy_tank.enabled, dt);
@@ -236,7 +236,7 @@ std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o,
   for (const auto& m : intervals) modes.push_back({m.start_s, m.end_s + dt, navigation::modeName(m.mode)});
   j["mode_intervals"] = modes;
   j.update(perceptionFigures(run.frames));
-  return j.dump(2);
+  return j;
 }
 
 }  // namespace sonopath::sim

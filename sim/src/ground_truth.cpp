@@ -5,6 +5,7 @@
 
 #include "sonopath/core/angles.hpp"
 #include "sonopath/core/error.hpp"
+#include "sonopath/core/probe_pose.hpp"
 #include "sonopath/perception/input_file.hpp"
 #include "sonopath/perception/output_file.hpp"
 #include "sonopath/perception/trajectory_json.hpp"

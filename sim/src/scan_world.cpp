@@ -88,7 +88,7 @@ void ScanWorld::applyForces(const ProbeDisturbance& dist, const NeckSurface& nec
   const NeckSurface neck = scene_->neckSurface();
   const Eigen::Vector3d tip = truth_.tcp.translation();
   const Eigen::Vector3d skin_velocity = (neck.pose * (neck_before.pose.inverse() * tip) - tip) / dt;
-  truth_.contact = tissueContact(neck, tip, truth_.tcp_velocity_mps - skin_velocity, params_.tissue);
+  truth_.contact = tissueContact(neck, tip, truth_.tcp_velocity_m_per_s - skin_velocity, params_.tissue);
 
   truth_.grip_force_N.setZero();
   truth_.grip_torque_Nm.setZero();
@@ -126,7 +126,7 @@ void ScanWorld::readTruth() {
   truth_.tcp.linear() = mat(d->site_xmat + 9 * tcp_site_);
   mjtNum v[6];
   mj_objectVelocity(m, d, mjOBJ_SITE, tcp_site_, v, 0);
-  truth_.tcp_velocity_mps = Eigen::Vector3d(v[3], v[4], v[5]);
+  truth_.tcp_velocity_m_per_s = Eigen::Vector3d(v[3], v[4], v[5]);
 }
 
 core::JointVector ScanWorld::jointPositions() const {

@@ -44,8 +44,8 @@ void SensorFaults::corrupt(control::RobotState& s, std::mt19937_64& rng) const {
     else
       s.wrench_ext_base.head<3>() += g.force_N;
   }
-  if (joint_velocity_noise_rad_s > 0) {
-    std::normal_distribution<double> gauss(0.0, joint_velocity_noise_rad_s);
+  if (joint_velocity_noise_rad_per_s > 0) {
+    std::normal_distribution<double> gauss(0.0, joint_velocity_noise_rad_per_s);
     for (int i = 0; i < s.dq.size(); ++i) s.dq[i] += gauss(rng);
   }
 }

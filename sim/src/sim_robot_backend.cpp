@@ -31,7 +31,7 @@ control::BackendResult SimRobotBackend::control(control::TorqueCallback& callbac
     ++r.cycles;
     if (cmd.finished) return r;
     if (!model_data_.compute(state.q, state.dq, terms_)) {
-      r.status = control::BackendStatus::CommunicationError;
+      r.status = control::BackendStatus::kCommunicationError;
       r.message = "the simulated robot's model failed at this state (gravity not computed)";
       return r;
     }

@@ -2,9 +2,9 @@
 
 namespace sonopath::system {
 
-perception::PerceptionConfig cameraRatePerception(const core::ConfigTree& config) {
-  auto c = perception::PerceptionConfig::fromConfig(config);
-  if (!config.has("perception.method")) c.method = perception::PerceptionMethod::Fast;
+perception::PerceptionConfig cameraRatePerception(const SystemConfig& config) {
+  auto c = config.perception;
+  if (!config.perception_method_given) c.method = perception::PerceptionMethod::kFast;
   return c;
 }
 

@@ -8,25 +8,18 @@ namespace {
 // -Wswitch names a new status here.
 control::StopReason stopReasonFor(navigation::NavigationStatus status) noexcept {
   switch (status) {
-    case navigation::NavigationStatus::Ok:
-      return control::StopReason::None;
-    case navigation::NavigationStatus::NotFinite:
-      return control::StopReason::NonFiniteInput;
-    case navigation::NavigationStatus::TimeNotIncreasing:
-      return control::StopReason::TimeNotIncreasing;
+    case navigation::NavigationStatus::kOk:
+      return control::StopReason::kNone;
+    case navigation::NavigationStatus::kNotFinite:
+      return control::StopReason::kNonFiniteInput;
+    case navigation::NavigationStatus::kTimeNotIncreasing:
+      return control::StopReason::kTimeNotIncreasing;
   }
-  return control::StopReason::NonFiniteInput;  // not a value of the enum
+  return control::StopReason::kNonFiniteInput;  // not a value of the enum
 }
 
 control::ImpedanceReference impedanceReference(const navigation::NavigationOutput& n) noexcept {
-  control::ImpedanceReference r;
-  r.position_m = n.desired.position_m;
-  r.orientation = n.desired.orientation;
-  r.velocity = n.desired.velocity;
-  r.acceleration = n.desired.acceleration;
-  r.q_dn = n.q_dn;
-  r.stiffness_scale = n.stiffness_scale;
-  return r;
+  return {n.desired, n.q_dn, n.stiffness_scale};
 }
 
 }  // namespace
@@ -49,13 +42,13 @@ const CycleOutput& ControlCycle::step(const control::RobotState& raw,
                                       const navigation::TrajectoryUpdate* update) noexcept {
   control::RobotState s = raw;
   const bool held =
-      guard_.filter(raw.wrench_ext_base, s.wrench_ext_base) == control::WrenchGuard::Status::Held;
+      guard_.filter(raw.wrench_ext_base, s.wrench_ext_base) == control::WrenchGuard::Status::kHeld;
   if (!(s.q.allFinite() && s.dq.allFinite())) {
-    out_.control = controller_.fail(s, nullptr, control::StopReason::NonFiniteInput);
+    out_.control = controller_.fail(s, nullptr, control::StopReason::kNonFiniteInput);
     return out_;
   }
   if (!data_.compute(s.q, s.dq, out_.terms)) {
-    out_.control = controller_.fail(s, nullptr, control::StopReason::ModelFailure);
+    out_.control = controller_.fail(s, nullptr, control::StopReason::kModelFailure);
     return out_;
   }
   navigation::NavigationInput in;
@@ -65,7 +58,7 @@ const CycleOutput& ControlCycle::step(const control::RobotState& raw,
   in.q = s.q;
   in.fz_probe_N = control::probePushForce(s.wrench_ext_base, out_.terms.tcp_orientation);
   out_.navigation = navigator_.step(in, update);
-  if (out_.navigation.status == navigation::NavigationStatus::Ok)
+  if (out_.navigation.status == navigation::NavigationStatus::kOk)
     out_.control = controller_.step(s, out_.terms, impedanceReference(out_.navigation));
   else
     out_.control = controller_.fail(s, &out_.terms, stopReasonFor(out_.navigation.status));

@@ -12,7 +12,7 @@ CycleLog cycleLog(const control::RobotState& state, const CycleOutput& out) {
   c.k_d1 = out.control.stiffness[0];
   c.err_m = out.control.error.head<3>().norm();
   c.rot_err_rad = out.control.error.tail<3>().norm();
-  c.w_d_rad_s = out.navigation.desired.velocity.tail<3>().norm();
+  c.w_d_rad_per_s = out.navigation.desired.velocity.tail<3>().norm();
   c.x_d = out.navigation.desired.position_m;
   c.x = out.terms.tcp_position_m;
   c.fz_N = out.control.fz_probe_N;

@@ -14,7 +14,7 @@ KinematicBackend::KinematicBackend(const control::RobotModel& model, const core:
   state_.q = q0;
 }
 
-void KinematicBackend::follow(const navigation::PoseReference& d) noexcept {
+void KinematicBackend::follow(const core::PoseReference& d) noexcept {
   if (!data_.compute(state_.q, core::JointVector::Zero(), terms_)) return;
   core::Vector6d v = d.velocity;  // ẋ_d plus the whole error in one period
   v.head<3>() += (d.position_m - terms_.tcp_position_m) / period_s_;
@@ -36,7 +36,7 @@ control::BackendResult KinematicBackend::control(control::TorqueCallback& callba
       return r;
     }
     const auto& nav = cycle_.output().navigation;
-    if (nav.status == navigation::NavigationStatus::Ok && !cycle_.output().control.stopped)
+    if (nav.status == navigation::NavigationStatus::kOk && !cycle_.output().control.stopped)
       follow(nav.desired);
     else
       state_.dq.setZero();  // a stopped controller: the arm brakes where it is

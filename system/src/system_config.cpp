@@ -37,9 +37,12 @@ core::ConfigTree loadSystemConfig(const std::string& data_dir, const std::option
 }
 
 SystemConfig SystemConfig::fromConfig(const core::ConfigTree& tree) {
-  return {navigation::NavigationParams::fromConfig(tree), control::RobotConfig::fromConfig(tree),
-          control::ControllerParams::fromConfig(tree), perception::PerceptionConfig::fromConfig(tree),
-          SimulationParams::fromConfig(tree)};
+  return {navigation::NavigationParams::fromConfig(tree),
+          control::RobotConfig::fromConfig(tree),
+          control::ControllerParams::fromConfig(tree),
+          perception::PerceptionConfig::fromConfig(tree),
+          SimulationParams::fromConfig(tree),
+          tree.has("perception.method")};
 }
 
 }  // namespace sonopath::system

@@ -78,8 +78,8 @@ TEST(ControlRealtime, NoHeapAllocationWhileAJointIsHeldAtItsBound) {
   int bounded = 0;
   for (int k = 0; k < 3000; ++k) {
     control::ImpedanceReference ref;
-    ref.position_m = t0.tcp_position_m;
-    ref.orientation = t0.tcp_orientation * Eigen::AngleAxisd(-0.2e-3 * k, Eigen::Vector3d::UnitZ());
+    ref.desired.position_m = t0.tcp_position_m;
+    ref.desired.orientation = t0.tcp_orientation * Eigen::AngleAxisd(-0.2e-3 * k, Eigen::Vector3d::UnitZ());
     ref.stiffness_scale = 1.0;
     ref.q_dn = q0;
     control::RobotState s = arm.state();

@@ -33,8 +33,8 @@ const control::RobotModel& model() {
 // A reference that holds the given pose, at full stiffness.
 control::ImpedanceReference holding(const control::RobotTerms& t, const JointVector& q_dn) {
   control::ImpedanceReference r;
-  r.position_m = t.tcp_position_m;
-  r.orientation = t.tcp_orientation;
+  r.desired.position_m = t.tcp_position_m;
+  r.desired.orientation = t.tcp_orientation;
   r.stiffness_scale = 1.0;
   r.q_dn = q_dn;
   return r;
@@ -64,9 +64,9 @@ TEST(ImpedanceController, ClosedLoopIsTheUnifiedImpedanceModel) {
     const core::Vector6d f_e = 0.5 * (1.0 - std::cos(M_PI * std::min(t, 1.0))) * wrench;
     control::ImpedanceReference r = holding(t0, home());
     const double w = M_PI;
-    r.position_m += 0.01 * (1.0 - std::cos(w * t)) * dir;
-    r.velocity.head<3>() = 0.01 * w * std::sin(w * t) * dir;
-    r.acceleration.head<3>() = 0.01 * w * w * std::cos(w * t) * dir;
+    r.desired.position_m += 0.01 * (1.0 - std::cos(w * t)) * dir;
+    r.desired.velocity.head<3>() = 0.01 * w * std::sin(w * t) * dir;
+    r.desired.acceleration.head<3>() = 0.01 * w * w * std::cos(w * t) * dir;
     r.stiffness_scale = 0.65 + 0.35 * std::cos(0.5 * w * t);
     control::RobotState s = arm.state();
     s.wrench_ext_base = f_e;
@@ -79,8 +79,8 @@ TEST(ImpedanceController, ClosedLoopIsTheUnifiedImpedanceModel) {
     const core::Vector6d xdd = arm.terms().jacobian * qdd + arm.terms().jacobian_dot_qdot;
     const core::Vector6d xd = arm.terms().jacobian * s.dq;
     const core::Vector6d k_d = r.stiffness_scale * p.max_stiffness;
-    const core::Vector6d residual = p.desired_inertia.cwiseProduct(xdd - r.acceleration) +
-                                    criticalDamping(p, k_d).cwiseProduct(xd - r.velocity) +
+    const core::Vector6d residual = p.desired_inertia.cwiseProduct(xdd - r.desired.acceleration) +
+                                    criticalDamping(p, k_d).cwiseProduct(xd - r.desired.velocity) +
                                     k_d.cwiseProduct(out.error) - f_e;
     worst = std::max(worst, residual.head<3>().norm());
     worst_rot = std::max(worst_rot, residual.tail<3>().norm());
@@ -157,15 +157,15 @@ namespace {
 
 struct BoundedRun {
   bool stopped = false;
-  StopReason reason = StopReason::None;
+  StopReason reason = StopReason::kNone;
   double min_clearance_rad = std::numeric_limits<double>::infinity();  // of any joint, to its limit
   double max_rot_error_rad = 0.0, max_tip_error_m = 0.0;
   int bounded_cycles = 0;
 };
 
-// The probe held in place while its reference turns about the beam at `rate_rad_s`, up to `angle_rad`
+// The probe held in place while its reference turns about the beam at `rate_rad_per_s`, up to `angle_rad`
 // (joint 7 alone would turn it), then holds for 2 s.
-BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_s) {
+BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_per_s) {
   control::ControllerParams p;
   p.hard_joint_limits = hard_limits;
   control::ImpedanceController ctrl(p, model().limits());
@@ -176,15 +176,15 @@ BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_
   const control::RobotTerms t0 = arm.terms();
   const control::JointLimits& l = model().limits();
   BoundedRun r;
-  const int cycles = static_cast<int>((std::abs(angle_rad) / rate_rad_s + 2.0) / kDt);
+  const int cycles = static_cast<int>((std::abs(angle_rad) / rate_rad_per_s + 2.0) / kDt);
   for (int k = 0; k < cycles; ++k) {
     const double t = k * kDt, sign = angle_rad < 0.0 ? -1.0 : 1.0;
-    const double turned = sign * std::min(std::abs(angle_rad), rate_rad_s * t);
-    const bool turning = rate_rad_s * t < std::abs(angle_rad);
+    const double turned = sign * std::min(std::abs(angle_rad), rate_rad_per_s * t);
+    const bool turning = rate_rad_per_s * t < std::abs(angle_rad);
     control::ImpedanceReference ref = holding(t0, q0);
-    ref.orientation = t0.tcp_orientation * Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitZ());
-    ref.velocity.tail<3>() =
-        turning ? (sign * rate_rad_s * (t0.tcp_orientation * Eigen::Vector3d::UnitZ())).eval()
+    ref.desired.orientation = t0.tcp_orientation * Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitZ());
+    ref.desired.velocity.tail<3>() =
+        turning ? (sign * rate_rad_per_s * (t0.tcp_orientation * Eigen::Vector3d::UnitZ())).eval()
                 : Eigen::Vector3d::Zero();
     control::RobotState s = arm.state();
     s.time_s = t;
@@ -199,8 +199,8 @@ BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_
     r.min_clearance_rad =
         std::min({r.min_clearance_rad, (s.q - l.q_min).minCoeff(), (l.q_max - s.q).minCoeff()});
     r.max_tip_error_m = std::max(r.max_tip_error_m, (terms.tcp_position_m - t0.tcp_position_m).norm());
-    r.max_rot_error_rad =
-        std::max(r.max_rot_error_rad, core::orientationError(terms.tcp_orientation, ref.orientation).norm());
+    r.max_rot_error_rad = std::max(
+        r.max_rot_error_rad, core::orientationError(terms.tcp_orientation, ref.desired.orientation).norm());
     arm.step(out.tau_full_Nm, core::Vector6d::Zero(), kDt);
   }
   return r;
@@ -212,11 +212,11 @@ BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_
 // without the bounds the arm stops at the margin; with them joint 7 is held before its limit and the other
 // joints turn the probe the rest of the way, the probe kept where it was.
 TEST(ImpedanceController, ATaskThatRunsAJointToItsLimitIsRedoneByTheOthers) {
-  const double turn_rad = -2.3, rate_rad_s = 0.3;
-  const BoundedRun off = turnAboutTheBeam(false, turn_rad, rate_rad_s);
+  const double turn_rad = -2.3, rate_rad_per_s = 0.3;
+  const BoundedRun off = turnAboutTheBeam(false, turn_rad, rate_rad_per_s);
   EXPECT_TRUE(off.stopped);
-  EXPECT_EQ(off.reason, StopReason::JointPosition);
-  const BoundedRun on = turnAboutTheBeam(true, turn_rad, rate_rad_s);
+  EXPECT_EQ(off.reason, StopReason::kJointPosition);
+  const BoundedRun on = turnAboutTheBeam(true, turn_rad, rate_rad_per_s);
   RecordProperty("min_clearance_rad", ::testing::PrintToString(on.min_clearance_rad));
   RecordProperty("max_rot_error_rad", ::testing::PrintToString(on.max_rot_error_rad));
   RecordProperty("max_tip_error_m", ::testing::PrintToString(on.max_tip_error_m));
@@ -265,7 +265,7 @@ TEST(ImpedanceController, AStiffnessJumpOnAStretchedSpringIsWhatTheTankCanPay) {
     control::ImpedanceController ctrl(p, model().limits());
     testsupport::ArmSimulation arm(model(), home());
     control::ImpedanceReference r = holding(arm.terms(), home());
-    r.position_m += Eigen::Vector3d(0.0, 0.08, 0.0);
+    r.desired.position_m += Eigen::Vector3d(0.0, 0.08, 0.0);
     double first_k = -1.0;
     for (int k = 0; k < 2000; ++k) {
       r.stiffness_scale = k < 10 ? 0.0 : 1.0;
@@ -368,25 +368,26 @@ TEST_P(Safety, EachStopReasonFromACraftedInput) {
 INSTANTIATE_TEST_SUITE_P(
     Control, Safety,
     ::testing::Values(
-        SafetyCase{"force", StopReason::ExternalForce,
+        SafetyCase{"force", StopReason::kExternalForce,
                    [](control::RobotState& s, control::ImpedanceReference&) { s.wrench_ext_base[1] = 31.0; }},
-        SafetyCase{"torque", StopReason::ExternalTorque,
+        SafetyCase{"torque", StopReason::kExternalTorque,
                    [](control::RobotState& s, control::ImpedanceReference&) { s.wrench_ext_base[5] = 4.5; }},
-        SafetyCase{"joint_position", StopReason::JointPosition,
+        SafetyCase{"joint_position", StopReason::kJointPosition,
                    [](control::RobotState& s, control::ImpedanceReference&) { s.q[5] = 3.74; }},
-        SafetyCase{"joint_velocity", StopReason::JointVelocity,
+        SafetyCase{"joint_velocity", StopReason::kJointVelocity,
                    [](control::RobotState& s, control::ImpedanceReference&) { s.dq[4] = -2.5; }},
-        SafetyCase{"nan_state", StopReason::NonFiniteInput,
+        SafetyCase{"nan_state", StopReason::kNonFiniteInput,
                    [](control::RobotState& s, control::ImpedanceReference&) {
                      s.dq[2] = std::numeric_limits<double>::quiet_NaN();
                    }},
-        SafetyCase{"inf_reference", StopReason::NonFiniteInput,
+        SafetyCase{"inf_reference", StopReason::kNonFiniteInput,
                    [](control::RobotState&, control::ImpedanceReference& r) {
-                     r.acceleration[0] = std::numeric_limits<double>::infinity();
+                     r.desired.acceleration[0] = std::numeric_limits<double>::infinity();
                    }},
-        SafetyCase{"overflowing_law", StopReason::NonFiniteOutput,
-                   [](control::RobotState&, control::ImpedanceReference& r) { r.acceleration[0] = 1e308; }},
-        SafetyCase{"time_stands_still", StopReason::TimeNotIncreasing,
+        SafetyCase{
+            "overflowing_law", StopReason::kNonFiniteOutput,
+            [](control::RobotState&, control::ImpedanceReference& r) { r.desired.acceleration[0] = 1e308; }},
+        SafetyCase{"time_stands_still", StopReason::kTimeNotIncreasing,
                    [](control::RobotState& s, control::ImpedanceReference&) { s.time_s -= kDt; }}),
     [](const auto& info) { return std::string(info.param.name); });
 
@@ -397,7 +398,7 @@ TEST(ImpedanceController, LimitsAreFlaggedNeverSilent) {
   control::ImpedanceReference r = holding(arm.terms(), home());
   ASSERT_EQ(ctrl.step(s, arm.terms(), r).flags, 0);
   // x_d 50 cm away: the spring asks for more than the rate limit allows in 1 ms, then more than tau_max.
-  r.position_m.z() -= 0.5;
+  r.desired.position_m.z() -= 0.5;
   JointVector last = ctrl.output().tau_full_Nm;
   bool saw_torque_limit = false;
   for (int k = 1; k < 200; ++k) {

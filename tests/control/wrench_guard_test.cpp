@@ -20,11 +20,11 @@ core::Vector6d force(double x_N) {
 TEST(WrenchGuard, PlausibleSamplesPassUnchanged) {
   WrenchGuard guard{control::SafetyLimits{}};
   core::Vector6d out;
-  EXPECT_EQ(guard.filter(force(12.0), out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(guard.filter(force(12.0), out), WrenchGuard::Status::kPassed);
   EXPECT_EQ(out, force(12.0));
   core::Vector6d torque = core::Vector6d::Zero();
   torque[4] = 3.9;
-  EXPECT_EQ(guard.filter(torque, out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(guard.filter(torque, out), WrenchGuard::Status::kPassed);
   EXPECT_EQ(out, torque);
 }
 
@@ -35,18 +35,18 @@ TEST(WrenchGuard, HoldsImplausibleSamplesForHoldCyclesOnly) {
   limits.wrench_hold_cycles = 3;
   WrenchGuard guard(limits);
   core::Vector6d out;
-  EXPECT_EQ(guard.filter(force(10.0), out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(guard.filter(force(10.0), out), WrenchGuard::Status::kPassed);
   const core::Vector6d nan = core::Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
   for (int k = 0; k < 3; ++k) {
-    EXPECT_EQ(guard.filter(k == 1 ? force(80.0) : nan, out), WrenchGuard::Status::Held) << k;
+    EXPECT_EQ(guard.filter(k == 1 ? force(80.0) : nan, out), WrenchGuard::Status::kHeld) << k;
     EXPECT_EQ(out, force(10.0)) << k;
   }
-  EXPECT_EQ(guard.filter(force(80.0), out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(guard.filter(force(80.0), out), WrenchGuard::Status::kPassed);
   EXPECT_EQ(out, force(80.0));
-  EXPECT_EQ(guard.filter(nan, out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(guard.filter(nan, out), WrenchGuard::Status::kPassed);
   EXPECT_FALSE(out.allFinite());
-  EXPECT_EQ(guard.filter(force(11.0), out), WrenchGuard::Status::Passed);
-  EXPECT_EQ(guard.filter(nan, out), WrenchGuard::Status::Held);  // a fresh run is bridged again
+  EXPECT_EQ(guard.filter(force(11.0), out), WrenchGuard::Status::kPassed);
+  EXPECT_EQ(guard.filter(nan, out), WrenchGuard::Status::kHeld);  // a fresh run is bridged again
   EXPECT_EQ(out, force(11.0));
 }
 
@@ -57,16 +57,16 @@ TEST(WrenchGuard, AForceClimbingThroughTheLimitIsPassedAtOnce) {
   WrenchGuard guard(limits);
   core::Vector6d out;
   for (double f = 28.0; f < 31.0; f += 0.4) {
-    EXPECT_EQ(guard.filter(force(f), out), WrenchGuard::Status::Passed) << f;
+    EXPECT_EQ(guard.filter(force(f), out), WrenchGuard::Status::kPassed) << f;
     EXPECT_EQ(out, force(f));
   }
-  EXPECT_EQ(guard.filter(force(40.0), out), WrenchGuard::Status::Held);
+  EXPECT_EQ(guard.filter(force(40.0), out), WrenchGuard::Status::kHeld);
   EXPECT_NEAR(out[0], 30.8, 1e-9);  // the last plausible sample, itself over the limit
   core::Vector6d twist = core::Vector6d::Zero();
   twist[5] = limits.max_torque_Nm + 0.1;
   guard.reset();
-  EXPECT_EQ(guard.filter(core::Vector6d::Zero(), out), WrenchGuard::Status::Passed);
-  EXPECT_EQ(guard.filter(twist, out), WrenchGuard::Status::Held);  // 4.1 N·m in one cycle
+  EXPECT_EQ(guard.filter(core::Vector6d::Zero(), out), WrenchGuard::Status::kPassed);
+  EXPECT_EQ(guard.filter(twist, out), WrenchGuard::Status::kHeld);  // 4.1 N·m in one cycle
 }
 
 TEST(WrenchGuard, ZeroHoldCyclesPassesEverything) {
@@ -74,6 +74,6 @@ TEST(WrenchGuard, ZeroHoldCyclesPassesEverything) {
   limits.wrench_hold_cycles = 0;
   WrenchGuard guard(limits);
   core::Vector6d out;
-  EXPECT_EQ(guard.filter(force(31.0), out), WrenchGuard::Status::Passed);
+  EXPECT_EQ(guard.filter(force(31.0), out), WrenchGuard::Status::kPassed);
   EXPECT_EQ(out, force(31.0));
 }

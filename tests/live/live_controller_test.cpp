@@ -38,7 +38,7 @@ TEST(LiveController, RecordsEachCycleAndTheAgeOfANewReference) {
 TEST(LiveController, InterruptBringsTheArmToRestBeforeFinishing) {
   LiveCycleFixture f(100.0);
   double finished_at = -1.0;
-  navigation::Mode mode_at_1s = navigation::Mode::Waiting;
+  navigation::Mode mode_at_1s = navigation::Mode::kWaiting;
   for (int k = 1; k <= 5000 && finished_at < 0.0; ++k) {
     const double t = k * kDt;
     if (k % 33 == 1) f.publish(t, control::monotonicNowNs());
@@ -48,9 +48,9 @@ TEST(LiveController, InterruptBringsTheArmToRestBeforeFinishing) {
     }
     if (f.step(t).finished) finished_at = t;
   }
-  EXPECT_NE(mode_at_1s, navigation::Mode::Waiting);  // it had a reference to leave
+  EXPECT_NE(mode_at_1s, navigation::Mode::kWaiting);  // it had a reference to leave
   ASSERT_GT(finished_at, 0.0) << "never finished";
-  EXPECT_EQ(f.cycle->output().navigation.mode, navigation::Mode::Waiting);
+  EXPECT_EQ(f.cycle->output().navigation.mode, navigation::Mode::kWaiting);
   EXPECT_GE(finished_at, 1.0 + 0.5);        // not before the reference went stale …
   EXPECT_LE(finished_at, 1.0 + 0.5 + 0.2);  // … and rested
   EXPECT_TRUE(f.controller->interrupted());

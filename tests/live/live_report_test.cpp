@@ -17,8 +17,8 @@ live::LiveRun scripted(double waiting_s, double scanning_s, double speed) {
     live::LiveCycleRecord r;
     const double t = k * 1e-3;
     r.log.t_s = t;
-    r.log.mode = t < waiting_s ? Mode::Scanning : t < scanning_s ? Mode::Waiting : Mode::Scanning;
-    r.log.x = Eigen::Vector3d(r.log.mode == Mode::Waiting ? speed * (t - waiting_s) : 0.0, 0, 0);
+    r.log.mode = t < waiting_s ? Mode::kScanning : t < scanning_s ? Mode::kWaiting : Mode::kScanning;
+    r.log.x = Eigen::Vector3d(r.log.mode == Mode::kWaiting ? speed * (t - waiting_s) : 0.0, 0, 0);
     r.log.x_d = r.log.x + Eigen::Vector3d(0, 0.01, 0);
     r.period_ns = 1'000'000;
     r.lateness_ns = k % 1000 == 0 ? 300'000 : 10'000;
@@ -33,7 +33,7 @@ live::LiveRun scripted(double waiting_s, double scanning_s, double speed) {
 
 TEST(LiveReport, FaultOutcomeMeasuresWaitHoldAndResume) {
   const auto run = scripted(2.4, 4.3, 0.002);
-  const live::FaultWindow w{live::FaultKind::CameraBlackout, 2.0, 2.0};
+  const live::FaultWindow w{live::FaultKind::kCameraBlackout, 2.0, 2.0};
   const auto f = live::faultOutcome(run, w);
   EXPECT_TRUE(f.scanning_at_start);
   EXPECT_NEAR(f.waiting_after_s.value(), 0.4, 1e-9);
@@ -46,7 +46,7 @@ TEST(LiveReport, FaultOutcomeMeasuresWaitHoldAndResume) {
 
 TEST(LiveReport, FaultThatNeverResumesSaysSo) {
   const auto run = scripted(2.4, 99.0, 0.0);
-  const auto f = live::faultOutcome(run, {live::FaultKind::PerceptionStall, 2.0, 1.0});
+  const auto f = live::faultOutcome(run, {live::FaultKind::kPerceptionStall, 2.0, 1.0});
   EXPECT_FALSE(f.scanning_after_s.has_value());
   EXPECT_FALSE(f.reference_after_s.has_value());
   EXPECT_NEAR(f.waiting_after_s.value(), 0.4, 1e-9);
@@ -56,9 +56,8 @@ TEST(LiveReport, SummaryCountsDeadlinesStaleEventsAndLatency) {
   auto run = scripted(2.4, 4.3, 0.0);
   run.control_rate_hz = 1000.0;
   live::LiveOptions o;
-  o.faults.windows.push_back({live::FaultKind::CameraBlackout, 2.0, 2.0});
-  const auto j =
-      nlohmann::json::parse(live::liveSummaryJson(run, live::cycleLogs(run), o, control::SafetyLimits{}));
+  o.faults.windows.push_back({live::FaultKind::kCameraBlackout, 2.0, 2.0});
+  const auto j = live::liveSummaryJson(run, live::cycleLogs(run), o, control::SafetyLimits{});
   EXPECT_EQ(j["missed_deadlines"].get<long>(), 6);  // 300 µs late once a second
   EXPECT_EQ(j["stale_reference_events"].get<long>(), 1);
   EXPECT_DOUBLE_EQ(j["frame_to_reference_ms"]["p50"].get<double>(), 50.0);

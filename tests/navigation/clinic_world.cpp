@@ -5,7 +5,6 @@
 
 namespace sonopath::testsupport {
 
-using navigation::FramePose;
 using navigation::Mode;
 
 namespace {
@@ -34,7 +33,7 @@ const Eigen::Vector3d kNeckBase(0.55, 0.0, 0.35);
 
 ClinicWorld::ClinicWorld(navigation::NavigationParams params) : params_(params), nav_(params) {}
 
-FramePose ClinicWorld::neckFrame(const ClinicScript& s, double t) {
+core::Pose ClinicWorld::neckFrame(const ClinicScript& s, double t) {
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(s.head_angle_rad(t), Eigen::Vector3d::UnitX()));
   return {kNeckBase + s.neck_shift_m(t), Eigen::Quaterniond(baseFromScan()) * turn};
 }
@@ -44,17 +43,17 @@ Eigen::Vector3d ClinicWorld::homePosition() {
 }
 
 Eigen::Vector3d ClinicWorld::pathPoint(const ClinicScript& s, double t, double u) {
-  const FramePose f = neckFrame(s, t);
-  return f.origin_m + f.orientation * Eigen::Vector3d(kPathStart + kPathLength * u / (kPoints - 1),
-                                                      kNeckRadius - kDepth, 0.0);
+  const core::Pose f = neckFrame(s, t);
+  return f.position_m + f.orientation * Eigen::Vector3d(kPathStart + kPathLength * u / (kPoints - 1),
+                                                        kNeckRadius - kDepth, 0.0);
 }
 
 void ClinicWorld::publish(double capture_t, const ClinicScript& s, const Eigen::Vector3d& probe) {
   navigation::TrajectoryUpdate u;
-  const FramePose f = neckFrame(s, capture_t);
+  const core::Pose f = neckFrame(s, capture_t);
   u.capture_time_s = capture_t;
   u.frame_valid = true;
-  u.frame_origin_m = f.origin_m;
+  u.frame_origin_m = f.position_m;
   u.frame_orientation = f.orientation;
   u.path_valid = true;
   u.path_points = kPoints;
@@ -97,9 +96,9 @@ std::vector<CycleRecord> ClinicWorld::run(const ClinicScript& s) {
 
     // The robot: held by the doctor, pushed by the patient, or tracking x_d; the tissue stops it 10 mm deep.
     const auto& prev = nav_.output();
-    const double push = s.push_speed_mps(t);
-    const FramePose neck = neckFrame(s, t);
-    Eigen::Vector3d local = neck.orientation.conjugate() * (x - neck.origin_m);
+    const double push = s.push_speed_m_per_s(t);
+    const core::Pose neck = neckFrame(s, t);
+    Eigen::Vector3d local = neck.orientation.conjugate() * (x - neck.position_m);
     const Eigen::Vector3d outward = neck.orientation * Eigen::Vector3d(0, local.y(), local.z()).normalized();
     const auto carried = s.hand_carries_probe_by(t);
     if (carried) {
@@ -116,7 +115,7 @@ std::vector<CycleRecord> ClinicWorld::run(const ClinicScript& s) {
     }
     if (carried || push > 0.0) v.setZero();
     grabbed = carried.has_value();
-    local = neck.orientation.conjugate() * (x - neck.origin_m);
+    local = neck.orientation.conjugate() * (x - neck.position_m);
     const double radial = std::hypot(local.y(), local.z());
     double depth = local.x() > -0.05 && local.x() < 0.15 ? kNeckRadius - radial : -1.0;
     if (depth > kMaxIndent) {  // the tissue stops the probe: no motion further in
@@ -155,10 +154,10 @@ Continuity continuity(const std::vector<CycleRecord>& records, Mode skip_within)
     const double velocity_jump =
         (b.velocity - a.velocity - 0.5 * dt * (a.acceleration + b.acceleration)).head<3>().norm();
     if (jump > c.max_jump_m) c.max_jump_m = jump, c.max_jump_t = records[k].t;
-    if (velocity_jump > c.max_velocity_jump_mps)
-      c.max_velocity_jump_mps = velocity_jump, c.max_velocity_jump_t = records[k].t;
-    c.max_speed_mps = std::max(c.max_speed_mps, b.velocity.head<3>().norm());
-    c.max_accel_mps2 = std::max(c.max_accel_mps2, b.acceleration.head<3>().norm());
+    if (velocity_jump > c.max_velocity_jump_m_per_s)
+      c.max_velocity_jump_m_per_s = velocity_jump, c.max_velocity_jump_t = records[k].t;
+    c.max_speed_m_per_s = std::max(c.max_speed_m_per_s, b.velocity.head<3>().norm());
+    c.max_accel_m_per_s2 = std::max(c.max_accel_m_per_s2, b.acceleration.head<3>().norm());
   }
   return c;
 }

@@ -30,7 +30,7 @@ struct ClinicScript {
     return std::optional<Eigen::Vector3d>();
   };
   // While > 0, the patient pushes the probe away from the neck at this speed (m/s) with 20 N.
-  std::function<double(double)> push_speed_mps = [](double) { return 0.0; };
+  std::function<double(double)> push_speed_m_per_s = [](double) { return 0.0; };
 };
 
 struct CycleRecord {
@@ -53,7 +53,7 @@ class ClinicWorld {
   explicit ClinicWorld(navigation::NavigationParams params = {});
 
   // The true scan frame in base at time t, and the trajectory's point u ∈ [0, N − 1] on it.
-  static navigation::FramePose neckFrame(const ClinicScript& s, double t);
+  static core::Pose neckFrame(const ClinicScript& s, double t);
   static Eigen::Vector3d pathPoint(const ClinicScript& s, double t, double u);
   // Where the probe starts: 35 cm from the neck on the artery side.
   static Eigen::Vector3d homePosition();
@@ -76,7 +76,7 @@ std::vector<navigation::Mode> modeSequence(const std::vector<CycleRecord>& recor
 // Jumps of x_d and ẋ_d (linear part): the largest per-cycle change not explained by the reference's own
 // derivative (trapezoidal rule), so a fast but smooth reference scores ≈ 0 and a step scores its height.
 struct Continuity {
-  double max_jump_m = 0, max_velocity_jump_mps = 0, max_speed_mps = 0, max_accel_mps2 = 0;
+  double max_jump_m = 0, max_velocity_jump_m_per_s = 0, max_speed_m_per_s = 0, max_accel_m_per_s2 = 0;
   double max_jump_t = 0, max_velocity_jump_t = 0;  // where the largest jumps are
 };
 Continuity continuity(const std::vector<CycleRecord>& records, navigation::Mode skip_within);

@@ -42,6 +42,7 @@ TEST(NavigationParams, BadValuesNameTheKey) {
       [](const core::ConfigTree& t) { navigation::NavigationParams::fromConfig(t); },
       {"task.a_ht=1.5", "task.T_rec_s=0", "navigation.stale_after_s=-1",
        "navigation.recovery_qdn_period_cycles=0", "task.x_bottom_m=0.2", "navigation.switch_debounce_s=-0.1",
-       "navigation.force_filter_s=-1", "navigation.path_smoothing_s=-1", "navigation.blend.max_speed_mps=0",
-       "navigation.blend.max_turn_rate_rad_s=-1", "navigation.trajectory_source=once"});
+       "navigation.force_filter_s=-1", "navigation.path_smoothing_s=-1",
+       "navigation.blend.max_speed_m_per_s=0", "navigation.blend.max_turn_rate_rad_per_s=-1",
+       "navigation.trajectory_source=once"});
 }

@@ -48,7 +48,9 @@ std::vector<Case> cases() {
   ClinicScript full;
   full.duration_s = 125.0;
   full.camera_on = [](double t) { return t >= 10.0; };
-  full.push_speed_mps = [](double t) { return within(t, 35.0, 36.5) || within(t, 41.0, 42.5) ? 0.05 : 0.0; };
+  full.push_speed_m_per_s = [](double t) {
+    return within(t, 35.0, 36.5) || within(t, 41.0, 42.5) ? 0.05 : 0.0;
+  };
   full.hand_carries_probe_by = [](double t) {
     return t < 70.0 ? carried(t, 51.0, 59.0, 0.20) : carried(t, 79.0, 95.0, 0.10);
   };
@@ -57,8 +59,8 @@ std::vector<Case> cases() {
   };
   c.push_back({"experiment_timeline",
                full,
-               {M::Waiting, M::Recovery, M::Scanning, M::Recovery, M::Scanning, M::Recovery, M::Scanning,
-                M::HumanGuided, M::Recovery, M::Scanning, M::HumanGuided, M::Recovery, M::Scanning}});
+               {M::kWaiting, M::kRecovery, M::kScanning, M::kRecovery, M::kScanning, M::kRecovery, M::kScanning,
+                M::kHumanGuided, M::kRecovery, M::kScanning, M::kHumanGuided, M::kRecovery, M::kScanning}});
 
   // A hand approaches the probe while scanning: guided once it is within 0.159 m (a_h ≥ 0.8), and back when
   // it withdraws without having moved the probe.
@@ -69,7 +71,7 @@ std::vector<Case> cases() {
     const double d = t < 20.0 ? 0.5 - 0.08 * (t - 15.0) : 0.1 + 0.08 * (t - 20.0);  // 0.5 → 0.1 → 0.5 m
     return ClinicWorld::pathPoint({}, t, 0.0) + Eigen::Vector3d(-d, 0, 0);
   };
-  c.push_back({"hand_approaches", hand, {M::Waiting, M::Recovery, M::Scanning, M::HumanGuided, M::Scanning}});
+  c.push_back({"hand_approaches", hand, {M::kWaiting, M::kRecovery, M::kScanning, M::kHumanGuided, M::kScanning}});
 
   // The patient dodges: 10 cm back in 0.25 s, faster than the camera (30 Hz, 50 ms latency) lets the
   // reference follow. Contact is lost, recovery toward the moved trajectory, scanning again.
@@ -78,13 +80,13 @@ std::vector<Case> cases() {
   loss.neck_shift_m = [](double t) {
     return Eigen::Vector3d(0.10 * navigation::minimumJerkPhase(t - 18.0, 0.25).phi, 0, 0);
   };
-  c.push_back({"contact_lost", loss, {M::Waiting, M::Recovery, M::Scanning, M::Recovery, M::Scanning}});
+  c.push_back({"contact_lost", loss, {M::kWaiting, M::kRecovery, M::kScanning, M::kRecovery, M::kScanning}});
 
   // A push: firm contact (a_f > a_ft) keeps scanning while the probe is displaced; recovery after it.
   ClinicScript push;
   push.duration_s = 30.0;
-  push.push_speed_mps = [](double t) { return within(t, 18.0, 19.5) ? 0.05 : 0.0; };
-  c.push_back({"push", push, {M::Waiting, M::Recovery, M::Scanning, M::Recovery, M::Scanning}});
+  push.push_speed_m_per_s = [](double t) { return within(t, 18.0, 19.5) ? 0.05 : 0.0; };
+  c.push_back({"push", push, {M::kWaiting, M::kRecovery, M::kScanning, M::kRecovery, M::kScanning}});
 
   // A 40° head turn in 1.5 s: the trajectory turns with the head and the scan goes on.
   ClinicScript turn;
@@ -92,14 +94,14 @@ std::vector<Case> cases() {
   turn.head_angle_rad = [](double t) {
     return 40.0 * std::numbers::pi / 180.0 * navigation::minimumJerkPhase(t - 18.0, 1.5).phi;
   };
-  c.push_back({"head_turn", turn, {M::Waiting, M::Recovery, M::Scanning}});
+  c.push_back({"head_turn", turn, {M::kWaiting, M::kRecovery, M::kScanning}});
 
   ClinicScript blind;
   blind.duration_s = 30.0;
   blind.camera_on = [](double t) { return !within(t, 18.0, 20.0); };
   // The camera stops: waiting (holding the probe where it is, on the neck) once the reference is stale;
   // scanning again as soon as it returns, since the probe never left the trajectory.
-  c.push_back({"camera_lost", blind, {M::Waiting, M::Recovery, M::Scanning, M::Waiting, M::Scanning}});
+  c.push_back({"camera_lost", blind, {M::kWaiting, M::kRecovery, M::kScanning, M::kWaiting, M::kScanning}});
   return c;
 }
 
@@ -118,16 +120,16 @@ TEST_P(Narrative, ModeSequenceAndContinuity) {
   // Continuity everywhere, switches included: per 1 ms cycle x_d jumps by less than 1 µm and ẋ_d by less than
   // 1 mm/s beyond what their own derivatives explain (a hard switch would jump by centimetres). Human-guided
   // cycles are left out: there x_d = x by definition, at rest (eq_desired2), so it moves without a velocity.
-  const auto cont = testsupport::continuity(records, Mode::HumanGuided);
+  const auto cont = testsupport::continuity(records, Mode::kHumanGuided);
   EXPECT_LT(cont.max_jump_m, 1e-6) << "at " << cont.max_jump_t << " s";
-  EXPECT_LT(cont.max_velocity_jump_mps, 1e-3) << "at " << cont.max_velocity_jump_t << " s";
-  EXPECT_LT(cont.max_speed_mps, 1.5);  // twice the dodge's peak speed and acceleration: no spikes
-  EXPECT_LT(cont.max_accel_mps2, 20.0);
+  EXPECT_LT(cont.max_velocity_jump_m_per_s, 1e-3) << "at " << cont.max_velocity_jump_t << " s";
+  EXPECT_LT(cont.max_speed_m_per_s, 1.5);  // twice the dodge's peak speed and acceleration: no spikes
+  EXPECT_LT(cont.max_accel_m_per_s2, 20.0);
 
   // t_p advances only in scanning (alg_1 line eq_tp): it equals the time spent scanning.
   double scanning_s = 0.0;
   for (std::size_t k = 1; k < records.size(); ++k)
-    if (records[k - 1].out.mode == Mode::Scanning) scanning_s += ClinicWorld::kDt;
+    if (records[k - 1].out.mode == Mode::kScanning) scanning_s += ClinicWorld::kDt;
   EXPECT_NEAR(records.back().out.progress_s, std::min(scanning_s, 30.0), 0.01);
 }
 
@@ -143,7 +145,7 @@ TEST(Narrative, ScanningFiguresAndGuidedLatency) {
   double max_af = 0, max_err = 0, min_ap = 1, scanning_since = 0, worst_t = 0;
   for (const auto& r : records) {
     // Settled scanning: a second after the switch (which happens at ‖x̃‖ ≈ ε) or after a push.
-    if (r.out.mode != Mode::Scanning || r.fz_N > 15.0) scanning_since = r.t;
+    if (r.out.mode != Mode::kScanning || r.fz_N > 15.0) scanning_since = r.t;
     if (r.t - scanning_since < 1.0) continue;
     max_af = std::max(max_af, r.out.a_f);
     if (r.out.tracking_error_m > max_err) max_err = r.out.tracking_error_m, worst_t = r.t;  // ‖x − x_d‖

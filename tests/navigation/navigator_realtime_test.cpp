@@ -21,7 +21,7 @@ TEST(NavigatorRealtime, NoHeapAllocationInOneHundredThousandCycles) {
   // The signals of a restless session, recorded first (the recording allocates), replayed while counting.
   testsupport::ClinicScript script;
   script.duration_s = 100.0;
-  script.push_speed_mps = [](double t) { return t > 30.0 && t < 31.5 ? 0.05 : 0.0; };
+  script.push_speed_m_per_s = [](double t) { return t > 30.0 && t < 31.5 ? 0.05 : 0.0; };
   script.hand_carries_probe_by = [](double t) -> std::optional<Eigen::Vector3d> {
     if (t < 50.0 || t > 58.0) return std::nullopt;
     return Eigen::Vector3d(-0.1, 0, 0);
@@ -50,7 +50,7 @@ TEST(NavigatorRealtime, NoHeapAllocationInOneHundredThousandCycles) {
     ASSERT_EQ(replay[k].desired.position_m, records[k].out.desired.position_m) << k;
     seen[static_cast<int>(replay[k].mode)] = true;
   }
-  for (auto m : {navigation::Mode::Waiting, navigation::Mode::Recovery, navigation::Mode::Scanning,
-                 navigation::Mode::HumanGuided})
+  for (auto m : {navigation::Mode::kWaiting, navigation::Mode::kRecovery, navigation::Mode::kScanning,
+                 navigation::Mode::kHumanGuided})
     EXPECT_TRUE(seen[static_cast<int>(m)]) << navigation::modeName(m);
 }

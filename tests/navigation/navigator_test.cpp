@@ -65,8 +65,8 @@ TEST(Navigator, StartsWaitingWhereTheProbeIs) {
   Navigator nav({});
   const Eigen::Vector3d x(0.3, 0.1, 0.5);
   const auto& out = nav.step(at(1.0, x, Eigen::Quaterniond::Identity(), 5.0), nullptr);
-  EXPECT_EQ(out.status, navigation::NavigationStatus::Ok);
-  EXPECT_EQ(out.mode, Mode::Waiting);
+  EXPECT_EQ(out.status, navigation::NavigationStatus::kOk);
+  EXPECT_EQ(out.mode, Mode::kWaiting);
   EXPECT_FALSE(out.trajectory_available);
   EXPECT_LT((out.desired.position_m - x).norm(), 1e-12);
   EXPECT_TRUE(out.desired.velocity.isZero(1e-9));
@@ -88,13 +88,13 @@ TEST(Navigator, RecoveryIsAMinimumJerkMoveWithSlerp) {
   nav.step(at(0.0, xi, qi), nullptr);
   double t = kDt;
   const auto& first = nav.step(at(t, xi, qi), u.get());  // the probe stays where it is: recovery throughout
-  ASSERT_EQ(first.mode, Mode::Recovery);
+  ASSERT_EQ(first.mode, Mode::kRecovery);
   const double ti = t;
   EXPECT_LT((first.desired.position_m - xi).norm(), 1e-9);  // starts at x_i …
   EXPECT_LT(core::orientationError(first.desired.orientation, qi).norm(), 1e-9);
   for (; t < ti + 9.0; t += kDt) {
     const auto& out = nav.step(at(t, xi, qi), republish(*u, t));
-    ASSERT_EQ(out.mode, Mode::Recovery) << t;
+    ASSERT_EQ(out.mode, Mode::kRecovery) << t;
     const auto phase = navigation::minimumJerkPhase(t - ti, 8.0);
     // To 0.1 µm: the switch's blend picks up the O(h) error of differencing across the profile's jerk step.
     EXPECT_LT((out.desired.position_m - (xi + phase.phi * (xf - xi))).norm(), 1e-7) << t;
@@ -121,14 +121,14 @@ TEST(Navigator, WaitingHoldsTheReferenceWhereItWas) {
   nav.step(at(0.0, x0), u.get());
   double t = kDt;
   for (; t < 3.0; t += kDt)
-    ASSERT_EQ(nav.step(at(t, nav.output().desired.position_m + lag), republish(*u, t)).mode, Mode::Recovery);
+    ASSERT_EQ(nav.step(at(t, nav.output().desired.position_m + lag), republish(*u, t)).mode, Mode::kRecovery);
   // The camera stops: stale 0.5 s after the last capture.
   Eigen::Vector3d before = nav.output().desired.position_m;
-  for (; nav.output().mode != Mode::Waiting && t < 4.0; t += kDt) {
+  for (; nav.output().mode != Mode::kWaiting && t < 4.0; t += kDt) {
     before = nav.output().desired.position_m;
     nav.step(at(t, before + lag), nullptr);
   }
-  ASSERT_EQ(nav.output().mode, Mode::Waiting);
+  ASSERT_EQ(nav.output().mode, Mode::kWaiting);
   const Eigen::Vector3d entered = nav.output().desired.position_m;
   EXPECT_LT((entered - before).norm(), 1e-4);  // continuous
   for (const double end = t + 2.0; t < end; t += kDt) nav.step(at(t, entered + lag), nullptr);
@@ -155,17 +155,17 @@ TEST(Navigator, WaitingLongWithdrawsThenParksWhereItStarted) {
       const auto& d = nav.output().desired;
       nav.step(at(t, d.position_m, d.orientation), republish(*u, t));
     }
-    for (; nav.output().mode != Mode::Waiting; t += kDt) {
+    for (; nav.output().mode != Mode::kWaiting; t += kDt) {
       const auto& d = nav.output().desired;
       nav.step(at(t, d.position_m, d.orientation, fz_N), nullptr);
     }
     const double entered_s = t;
-    const core::ProbePose held{nav.output().desired.position_m, nav.output().desired.orientation};
-    std::vector<std::pair<double, core::ProbePose>> samples;
+    const core::Pose held{nav.output().desired.position_m, nav.output().desired.orientation};
+    std::vector<std::pair<double, core::Pose>> samples;
     double max_acc = 0.0;
     for (; t < entered_s + 20.0; t += kDt) {
       const auto& out = nav.step(at(t, held.position_m, held.orientation, fz_N), nullptr);
-      EXPECT_EQ(out.mode, Mode::Waiting);
+      EXPECT_EQ(out.mode, Mode::kWaiting);
       max_acc = std::max(max_acc, out.desired.acceleration.head<3>().norm());
       if (std::abs(t - entered_s - 2.9) < 0.5 * kDt || std::abs(t - entered_s - 9.9) < 0.5 * kDt ||
           std::abs(t - entered_s - 19.9) < 0.5 * kDt)
@@ -200,24 +200,24 @@ TEST(Navigator, RecoveryRestartsFromTheProbeWhenRetriggered) {
   const Eigen::Vector3d x0(0.25, 0.05, 0.4), x1(0.3, -0.1, 0.45);
   nav.step(at(0.0, x0), u.get());
   double t = kDt;
-  for (; t < 3.0; t += kDt) ASSERT_EQ(nav.step(at(t, x0), republish(*u, t)).mode, Mode::Recovery);
+  for (; t < 3.0; t += kDt) ASSERT_EQ(nav.step(at(t, x0), republish(*u, t)).mode, Mode::kRecovery);
   // The doctor takes the probe for 1 s and leaves it at x1.
   u->capture_time_s = t;
   u->hands = 1;
   u->hands_m[0] = x0;
-  ASSERT_EQ(nav.step(at(t, x0), u.get()).mode, Mode::HumanGuided);
+  ASSERT_EQ(nav.step(at(t, x0), u.get()).mode, Mode::kHumanGuided);
   for (t += kDt; t < 4.0; t += kDt) {
     const Eigen::Vector3d x = x0 + std::min(1.0, (t - 3.0) / 0.8) * (x1 - x0);  // carried by the hand
     u->hands_m[0] = x;
-    ASSERT_EQ(nav.step(at(t, x), republish(*u, t)).mode, Mode::HumanGuided) << t;
+    ASSERT_EQ(nav.step(at(t, x), republish(*u, t)).mode, Mode::kHumanGuided) << t;
   }
   u->capture_time_s = t;
   u->hands = 0;
-  ASSERT_EQ(nav.step(at(t, x1), u.get()).mode, Mode::Recovery);
+  ASSERT_EQ(nav.step(at(t, x1), u.get()).mode, Mode::kRecovery);
   const double t_retrigger = t;
   for (t += kDt; t < t_retrigger + 8.0 - 1e-9; t += kDt) {
     const auto& out = nav.step(at(t, x1), republish(*u, t));
-    ASSERT_EQ(out.mode, Mode::Recovery) << t;
+    ASSERT_EQ(out.mode, Mode::kRecovery) << t;
     if (t > t_retrigger + 0.5) {  // after the switch's blend: the profile from x1
       const double phi = navigation::minimumJerkPhase(t - t_retrigger, 8.0).phi;
       ASSERT_LT((out.desired.position_m - (x1 + phi * (pathPoint(*u, 0) - x1))).norm(), 1e-8) << t;
@@ -248,7 +248,7 @@ TEST(Navigator, NullSpaceTargetPerMode) {
   EXPECT_EQ(nav.step(at(0.5, far), nullptr).q_dn, at(0.0, far).q);
   u->capture_time_s = 1.0;
   const auto& entry = nav.step(at(1.0, far), u.get());  // recovery
-  ASSERT_EQ(entry.mode, Mode::Recovery);
+  ASSERT_EQ(entry.mode, Mode::kRecovery);
   EXPECT_EQ(entry.q_dn, at(1.0, far).q);
   double t = 1.0;
   for (int cycle = 1; cycle <= 250; ++cycle) {
@@ -263,7 +263,7 @@ TEST(Navigator, NullSpaceTargetPerMode) {
   for (int cycle = 0; cycle < 600; ++cycle) {
     t += kDt;
     const auto& out = nav.step(at(t, far), cycle == 0 ? u.get() : republish(*u, t));
-    ASSERT_EQ(out.mode, Mode::HumanGuided);
+    ASSERT_EQ(out.mode, Mode::kHumanGuided);
     EXPECT_EQ(out.q_dn, at(t, far).q);
     if (cycle > 500) {
       EXPECT_LT((out.desired.position_m - far).norm(), 1e-12);  // x_d = x once blended in
@@ -277,14 +277,14 @@ TEST(Navigator, BadInputChangesNothing) {
   const auto before = nav.step(at(1.0, x), nullptr);
   auto nan_input = at(1.001, x);
   nan_input.fz_probe_N = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(nav.step(nan_input, nullptr).status, navigation::NavigationStatus::NotFinite);
-  EXPECT_EQ(nav.step(at(1.0, x), nullptr).status, navigation::NavigationStatus::TimeNotIncreasing);
+  EXPECT_EQ(nav.step(nan_input, nullptr).status, navigation::NavigationStatus::kNotFinite);
+  EXPECT_EQ(nav.step(at(1.0, x), nullptr).status, navigation::NavigationStatus::kTimeNotIncreasing);
   EXPECT_LT((nav.output().desired.position_m - before.desired.position_m).norm(), 1e-15);
 
   auto u = neckUpdate(1.002);
   u->path_position_m[7].x() = std::numeric_limits<double>::infinity();
   const auto& out = nav.step(at(1.002, x), u.get());
-  EXPECT_EQ(out.status, navigation::NavigationStatus::Ok);
+  EXPECT_EQ(out.status, navigation::NavigationStatus::kOk);
   EXPECT_TRUE(out.update_rejected);
   EXPECT_FALSE(out.trajectory_available);
 
@@ -313,7 +313,7 @@ TEST(Navigator, FeedForwardOfAMovingNeck) {
     const auto& out =
         nav.step(at(t, on_path + Eigen::Vector3d(-0.02, 0, 0), Eigen::Quaterniond::Identity(), 10.0), fresh);
     if (t > 5.0) {
-      ASSERT_EQ(out.mode, Mode::Scanning);
+      ASSERT_EQ(out.mode, Mode::kScanning);
       const Eigen::Vector3d along = u->frame_orientation * Eigen::Vector3d(0.06 / 30.0, 0, 0);
       EXPECT_LT((out.desired.velocity.head<3>() - (v + along)).norm(), 2e-4) << t;
       EXPECT_LT(out.desired.acceleration.head<3>().norm(), 0.05) << t;
@@ -336,7 +336,7 @@ TEST(Navigator, LargePerceptionJumpsAreAbsorbedAtBoundedRates) {
   for (; t < 3.0; t += kDt) {  // the probe sits on the path: scanning
     x = nav.step(at(t, x, q0, 10.0), republish(*u, t)).desired.position_m;  // the probe tracks x_d exactly
   }
-  ASSERT_EQ(nav.output().mode, Mode::Scanning);
+  ASSERT_EQ(nav.output().mode, Mode::kScanning);
   for (int i = 0; i < 100; ++i) {
     u->path_position_m[i] += Eigen::Vector3d(0.0, 0.0, 0.03);
     u->path_orientation[i] =
@@ -346,12 +346,12 @@ TEST(Navigator, LargePerceptionJumpsAreAbsorbedAtBoundedRates) {
   for (const double end = t + 3.0; t < end; t += kDt) {
     const auto& out = nav.step(at(t, nav.output().desired.position_m, nav.output().desired.orientation, 10.0),
                                republish(*u, t));
-    ASSERT_EQ(out.mode, Mode::Scanning) << t;
+    ASSERT_EQ(out.mode, Mode::kScanning) << t;
     v_max = std::max(v_max, out.desired.velocity.head<3>().norm());
     w_max = std::max(w_max, out.desired.velocity.tail<3>().norm());
   }
-  EXPECT_LT(v_max, 1.1 * p.blend_max_speed_mps + 0.003);  // plus the slow motion along the path
-  EXPECT_LT(w_max, 1.1 * p.blend_max_turn_rate_rad_s);
+  EXPECT_LT(v_max, 1.1 * p.blend_max_speed_m_per_s + 0.003);  // plus the slow motion along the path
+  EXPECT_LT(w_max, 1.1 * p.blend_max_turn_rate_rad_per_s);
   const double t_p = nav.output().progress_s;
   const Eigen::Vector3d target =
       u->frame_origin_m +
@@ -373,7 +373,7 @@ TEST(Navigator, AJumpBeingFadedKeepsItsRatesThroughTheEndOfTheTask) {
   const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
   double t = 0.0;
   for (; t < 3.0; t += kDt) x = nav.step(at(t, x, q0, kFirm_N), republish(*u, t)).desired.position_m;
-  ASSERT_EQ(nav.output().mode, Mode::Scanning);
+  ASSERT_EQ(nav.output().mode, Mode::kScanning);
   while (nav.output().progress_s < p.task_duration_s - 0.5) {
     nav.step(at(t, nav.output().desired.position_m, nav.output().desired.orientation, kFirm_N),
              republish(*u, t));
@@ -386,11 +386,11 @@ TEST(Navigator, AJumpBeingFadedKeepsItsRatesThroughTheEndOfTheTask) {
   for (const double end = t + 5.0; t < end; t += kDt) {
     const auto& out = nav.step(
         at(t, nav.output().desired.position_m, nav.output().desired.orientation, kFirm_N), republish(*u, t));
-    ASSERT_EQ(out.mode, Mode::Scanning) << t;
+    ASSERT_EQ(out.mode, Mode::kScanning) << t;
     w_max = std::max(w_max, out.desired.velocity.tail<3>().norm());
   }
   ASSERT_TRUE(nav.output().progress_complete);
-  EXPECT_LT(w_max, 1.1 * p.blend_max_turn_rate_rad_s);
+  EXPECT_LT(w_max, 1.1 * p.blend_max_turn_rate_rad_per_s);
   const Eigen::Quaterniond last = u->frame_orientation * u->path_orientation[99];
   EXPECT_LT(nav.output().desired.orientation.angularDistance(last), 1e-3);  // arrived, and held
 }
@@ -435,7 +435,7 @@ TEST(Navigator, PathSmoothingAttenuatesAnOutlierFrame) {
   const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
   double t = 0.0;
   for (; t < 3.0; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
-  ASSERT_EQ(nav.output().mode, Mode::Scanning);
+  ASSERT_EQ(nav.output().mode, Mode::kScanning);
   auto outlier = std::make_unique<TrajectoryUpdate>(*u);
   outlier->capture_time_s = t;
   for (int i = 0; i < 100; ++i) outlier->path_position_m[i] += Eigen::Vector3d(0.0, 0.0, 0.02);
@@ -467,7 +467,7 @@ TEST(Navigator, PrescanKeepsThePatientsFirstPathUntilAGap) {
     };
     double t = 0.0;
     for (; t < 3.0; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
-    ASSERT_EQ(nav.output().mode, Mode::Scanning);
+    ASSERT_EQ(nav.output().mode, Mode::kScanning);
     EXPECT_NEAR(depthInFrame(), 0.0, 1e-3);
     // Perception now sees the path 2 cm further along z.
     for (int i = 0; i < 100; ++i) u->path_position_m[i].z() += 0.02;

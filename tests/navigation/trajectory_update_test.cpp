@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "sonopath/core/probe_pose.hpp"
 #include "sonopath/core/so3.hpp"
 
 using namespace sonopath;

@@ -20,10 +20,10 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
   EXPECT_DOUBLE_EQ(c.traj_x_end_m, 0.07);
   EXPECT_DOUBLE_EQ(c.mls_radius_m, builtin.mls_radius_m);
   EXPECT_DOUBLE_EQ(c.joint_noise_m, builtin.joint_noise_m);
-  EXPECT_DOUBLE_EQ(c.origin_accel_mps2, builtin.origin_accel_mps2);
-  EXPECT_DOUBLE_EQ(c.origin_axial_accel_mps2, builtin.origin_axial_accel_mps2);
-  EXPECT_DOUBLE_EQ(c.axis_accel_radps2, builtin.axis_accel_radps2);
-  EXPECT_DOUBLE_EQ(c.face_accel_radps2, builtin.face_accel_radps2);
+  EXPECT_DOUBLE_EQ(c.origin_accel_m_per_s2, builtin.origin_accel_m_per_s2);
+  EXPECT_DOUBLE_EQ(c.origin_axial_accel_m_per_s2, builtin.origin_axial_accel_m_per_s2);
+  EXPECT_DOUBLE_EQ(c.axis_accel_rad_per_s2, builtin.axis_accel_rad_per_s2);
+  EXPECT_DOUBLE_EQ(c.face_accel_rad_per_s2, builtin.face_accel_rad_per_s2);
   EXPECT_DOUBLE_EQ(c.max_origin_sigma_m, builtin.max_origin_sigma_m);
   EXPECT_DOUBLE_EQ(c.max_azimuth_sigma_rad, builtin.max_azimuth_sigma_rad);
   EXPECT_DOUBLE_EQ(c.cylinder_x_max_m, builtin.cylinder_x_max_m);
@@ -34,7 +34,7 @@ TEST(PerceptionConfig, ShippedDefaultsMatchTheBuiltInOnesAndThePaper) {
                    builtin.cylinder_depth_offset_walk_m_per_sqrt_s);
   EXPECT_DOUBLE_EQ(c.cylinder_depth_floor_m, builtin.cylinder_depth_floor_m);
   EXPECT_EQ(c.cylinder_min_points, builtin.cylinder_min_points);
-  EXPECT_EQ(c.method, perception::PerceptionMethod::Reference);  // `process` runs the paper's pipeline
+  EXPECT_EQ(c.method, perception::PerceptionMethod::kReference);  // `process` runs the paper's pipeline
   EXPECT_DOUBLE_EQ(c.fast_window_s_m, builtin.fast_window_s_m);
   EXPECT_DOUBLE_EQ(c.fast_max_gap_m, builtin.fast_max_gap_m);
   EXPECT_DOUBLE_EQ(c.anchor_time_constant_s, builtin.anchor_time_constant_s);
@@ -78,5 +78,5 @@ TEST(PerceptionConfig, RejectsInconsistentSettings) {
     EXPECT_NE(std::string(e.what()).find("perception.method is 'quick'"), std::string::npos) << e.what();
   }
   t = core::ConfigTree::fromString("perception:\n  method: fast\n", "ok.yaml");
-  EXPECT_EQ(perception::PerceptionConfig::fromConfig(t).method, perception::PerceptionMethod::Fast);
+  EXPECT_EQ(perception::PerceptionConfig::fromConfig(t).method, perception::PerceptionMethod::kFast);
 }

@@ -6,6 +6,7 @@
 
 #include "recording_fixture.hpp"
 #include "sonopath/core/error.hpp"
+#include "sonopath/core/probe_pose.hpp"
 
 using namespace sonopath;
 

@@ -13,10 +13,10 @@ sim::ClosedLoopRun run(double peak_force_N, int cycles_over, bool stop, bool com
   for (int k = 0; k < 2000; ++k) {
     system::CycleLog c;
     c.t_s = k * 1e-3;
-    c.mode = k < 1000 ? navigation::Mode::Recovery : navigation::Mode::Scanning;
+    c.mode = k < 1000 ? navigation::Mode::kRecovery : navigation::Mode::kScanning;
     c.contact_force_N = k >= 1500 && k < 1500 + cycles_over ? peak_force_N : 10.0;
     c.stopped = stop && k >= 1900;
-    if (c.stopped) c.stop_reason = control::StopReason::NonFiniteInput;
+    if (c.stopped) c.stop_reason = control::StopReason::kNonFiniteInput;
     c.progress_complete = complete && k >= 1800;
     r.cycles.push_back(c);
   }
@@ -39,7 +39,7 @@ TEST(CampaignReport, ABreachIsAForceOverTheLimitBeyondTheGuardsHold) {
   EXPECT_FALSE(o.completed);
   EXPECT_EQ(o.failures(), (std::vector<std::string>{"estop", "incomplete"}));
   ASSERT_EQ(o.modes.size(), 2u);
-  EXPECT_EQ(o.modes[1].mode, navigation::Mode::Scanning);
+  EXPECT_EQ(o.modes[1].mode, navigation::Mode::kScanning);
 }
 
 TEST(CampaignReport, OutcomesTravelAsJsonUnchanged) {
@@ -65,9 +65,9 @@ TEST(CampaignReport, CampaignJsonMergesInAnyOrder) {
     e.patient_stays_reachable = i != 3;
     outcomes.push_back(sim::episodeOutcome(i, e, run(12.0 + i, 1, false, i != 1), control::SafetyLimits{}));
   }
-  const auto a = nlohmann::json::parse(sim::campaignJson(outcomes, 1, 60.0, {10.0, 2, 1}));
+  const auto a = sim::campaignJson(outcomes, 1, 60.0, {10.0, 2, 1});
   std::reverse(outcomes.begin(), outcomes.end());
-  auto b = nlohmann::json::parse(sim::campaignJson(outcomes, 1, 60.0, {20.0, 1, 2}));
+  auto b = sim::campaignJson(outcomes, 1, 60.0, {20.0, 1, 2});
   EXPECT_EQ(a["reachable_episodes"], 3);
   EXPECT_EQ(a["completed_episodes"], 2);
   EXPECT_DOUBLE_EQ(a["completion_rate"].get<double>(), 2.0 / 3.0);

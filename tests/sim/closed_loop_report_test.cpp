@@ -25,8 +25,8 @@ sim::ClosedLoopRun handMadeRun() {
   for (int k = 0; k < 8000; ++k) {
     system::CycleLog c;
     c.t_s = k * 1e-3;
-    c.mode = c.t_s < 1.0 ? Mode::Waiting : c.t_s < 3.0 ? Mode::Recovery : Mode::Scanning;
-    if (c.t_s >= 5.0 && c.t_s < 5.6) c.mode = Mode::Recovery;
+    c.mode = c.t_s < 1.0 ? Mode::kWaiting : c.t_s < 3.0 ? Mode::kRecovery : Mode::kScanning;
+    if (c.t_s >= 5.0 && c.t_s < 5.6) c.mode = Mode::kRecovery;
     c.touching = c.t_s >= 2.5 && !(c.t_s >= 5.0 && c.t_s < 5.6);
     c.fz_N = c.touching ? 10.0 : 0.0;
     c.contact_force_N = c.fz_N;
@@ -34,7 +34,7 @@ sim::ClosedLoopRun handMadeRun() {
     c.err_m = 0.01;
     c.k_d1 = c.t_s >= 6.04 && c.t_s < 7.0 ? 10.0 : 630.0;
     c.tau_Nm.setConstant(k == 4000 ? 2.0 : 0.0);  // one 2 N·m step: a rate violation in and out
-    c.t_p_s = c.mode == Mode::Scanning ? c.t_s - 3.0 : 0.0;
+    c.t_p_s = c.mode == Mode::kScanning ? c.t_s - 3.0 : 0.0;
     // The tank: spends 0.5 W for 1 s at the grab (held back for 100 cycles), refilled at 0.25 W afterwards.
     c.tank_injected_W = c.t_s >= 6.0 && c.t_s < 7.0 ? 0.5 : 0.0;
     c.tank_dissipated_W = c.t_s >= 7.0 ? 0.25 : 0.0;
@@ -52,7 +52,7 @@ sim::ClosedLoopRun handMadeRun() {
 TEST(ClosedLoopReport, ModeIntervalsAreTheRunsOfOneMode) {
   const auto intervals = system::modeIntervals(handMadeRun().cycles);
   ASSERT_EQ(intervals.size(), 5u);
-  EXPECT_EQ(intervals[1].mode, Mode::Recovery);
+  EXPECT_EQ(intervals[1].mode, Mode::kRecovery);
   EXPECT_NEAR(intervals[1].start_s, 1.0, 1e-9);
   EXPECT_NEAR(intervals[3].start_s, 5.0, 1e-9);
 }
@@ -62,10 +62,10 @@ TEST(ClosedLoopReport, WhatNeverHappenedIsNullNotANumber) {
   for (auto& c : run.cycles) c.k_d1 = 630.0;  // the grab never softens the arm
   run.cycles.resize(5500);                    // and the run ends before the lost contact comes back
   for (auto& c : run.cycles)
-    if (c.t_s >= 5.0) c.mode = Mode::Scanning;  // nor did recovery answer it
+    if (c.t_s >= 5.0) c.mode = Mode::kScanning;  // nor did recovery answer it
   sim::ClosedLoopOptions o;
   o.scenario.grabs = {{5.0, 5.2, 5.4, 5.45, Eigen::Vector3d::Zero()}};
-  const auto j = nlohmann::json::parse(sim::summaryJson(run, o, control::ControllerParams{}));
+  const auto j = sim::summaryJson(run, o, control::ControllerParams{});
   EXPECT_TRUE(j["guided"]["events"][0]["latency_ms"].is_null()) << j["guided"].dump();
   EXPECT_TRUE(j["guided"]["latency_ms"].is_null()) << j["guided"].dump();
   ASSERT_EQ(j["contact_losses"].size(), 1u);
@@ -80,7 +80,7 @@ TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
   sim::ClosedLoopOptions o;
   o.scenario.name = "hand_made";
   o.scenario.grabs = {{5.8, 6.0, 7.0, 7.5, Eigen::Vector3d::Zero()}};
-  const auto j = nlohmann::json::parse(sim::summaryJson(handMadeRun(), o, control::ControllerParams{}));
+  const auto j = sim::summaryJson(handMadeRun(), o, control::ControllerParams{});
   EXPECT_NEAR(j["realtime_factor"].get<double>(), 2.0, 1e-9);
   EXPECT_NEAR(j["scanning"]["mean_fz_N"].get<double>(), 10.0, 1e-9);
   EXPECT_NEAR(j["scanning"]["max_af"].get<double>(), 0.2, 1e-9);

@@ -62,7 +62,7 @@ TEST(SensorFaults, StallsHoldResultsUntilTheirEnd) {
 
 TEST(SensorFaults, JointVelocityNoiseHasItsSigma) {
   SensorFaults f;
-  f.joint_velocity_noise_rad_s = 0.01;
+  f.joint_velocity_noise_rad_per_s = 0.01;
   std::mt19937_64 rng(7);
   double sum2 = 0;
   const int n = 20000;

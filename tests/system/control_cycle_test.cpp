@@ -75,9 +75,9 @@ TEST(ControlCycle, PerceptionDrivesTheModesThroughTheBuffer) {
       ASSERT_LT((arm.terms().tcp_position_m - start).norm(), 1e-3);  // waiting holds still
     }
   }
-  EXPECT_EQ(mode_at_1s, navigation::Mode::Waiting);
-  EXPECT_EQ(mode_at_5s, navigation::Mode::Recovery);  // 4 s into an 8 s minimum-jerk approach
-  EXPECT_EQ(mode_at_8s, navigation::Mode::Waiting);   // camera gone since 6 s
+  EXPECT_EQ(mode_at_1s, navigation::Mode::kWaiting);
+  EXPECT_EQ(mode_at_5s, navigation::Mode::kRecovery);  // 4 s into an 8 s minimum-jerk approach
+  EXPECT_EQ(mode_at_8s, navigation::Mode::kWaiting);   // camera gone since 6 s
   // Half way through the approach, the probe has come half the way (φ(0.5) = 0.5) toward the target.
   EXPECT_GT((arm.terms().tcp_position_m - start).x(), 0.03);
 }
@@ -103,7 +103,7 @@ TEST(ControlCycle, SensorGlitchesAreBridgedACollisionStops) {
       ASSERT_TRUE(out.control.tau_full_Nm.allFinite()) << k;
     } else {
       ASSERT_TRUE(out.control.stopped) << k;
-      EXPECT_EQ(out.control.reason, control::StopReason::ExternalForce);
+      EXPECT_EQ(out.control.reason, control::StopReason::kExternalForce);
     }
     arm.step(out.control.tau_full_Nm, core::Vector6d::Zero(), kDt);
   }

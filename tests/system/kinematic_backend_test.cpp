@@ -20,7 +20,7 @@ TEST(KinematicBackend, FollowsTheReference) {
   const core::JointVector q0 = (core::JointVector() << 0.1, -0.5, 0.0, -2.2, 0.0, 1.7, 0.7).finished();
   system::KinematicBackend arm(model, q0, *cycle);
   const Eigen::Isometry3d start = model.tcpPose(q0);
-  navigation::PoseReference d;
+  core::PoseReference d;
   d.position_m = start.translation() + Eigen::Vector3d(0.006, -0.005, 0.006);
   d.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(2.0 * M_PI / 180.0, Eigen::Vector3d::UnitY())) *
                   Eigen::Quaterniond(start.linear());

@@ -11,36 +11,36 @@
 namespace sonopath::control {
 
 enum class StopReason : std::uint8_t {
-  None,
-  ExternalForce,      // |f_e| above SafetyLimits::max_force_N
-  ExternalTorque,     // |τ_e| above SafetyLimits::max_torque_Nm
-  JointPosition,      // a joint within the margin of its limit
-  JointVelocity,      // a joint faster than the allowed fraction of dq_max
-  NonFiniteInput,     // NaN/Inf in the robot state or the reference
-  NonFiniteOutput,    // the law produced NaN/Inf
-  ModelFailure,       // a KDL solver failed
-  TimeNotIncreasing,  // the cycle's time did not advance
+  kNone,
+  kExternalForce,      // |f_e| above SafetyLimits::max_force_N
+  kExternalTorque,     // |τ_e| above SafetyLimits::max_torque_Nm
+  kJointPosition,      // a joint within the margin of its limit
+  kJointVelocity,      // a joint faster than the allowed fraction of dq_max
+  kNonFiniteInput,     // NaN/Inf in the robot state or the reference
+  kNonFiniteOutput,    // the law produced NaN/Inf
+  kModelFailure,       // a KDL solver failed
+  kTimeNotIncreasing,  // the cycle's time did not advance
 };
 
 constexpr const char* stopReasonName(StopReason r) noexcept {
   switch (r) {
-    case StopReason::None:
+    case StopReason::kNone:
       return "none";
-    case StopReason::ExternalForce:
+    case StopReason::kExternalForce:
       return "external_force";
-    case StopReason::ExternalTorque:
+    case StopReason::kExternalTorque:
       return "external_torque";
-    case StopReason::JointPosition:
+    case StopReason::kJointPosition:
       return "joint_position";
-    case StopReason::JointVelocity:
+    case StopReason::kJointVelocity:
       return "joint_velocity";
-    case StopReason::NonFiniteInput:
+    case StopReason::kNonFiniteInput:
       return "non_finite_input";
-    case StopReason::NonFiniteOutput:
+    case StopReason::kNonFiniteOutput:
       return "non_finite_output";
-    case StopReason::ModelFailure:
+    case StopReason::kModelFailure:
       return "model_failure";
-    case StopReason::TimeNotIncreasing:
+    case StopReason::kTimeNotIncreasing:
       return "time_not_increasing";
   }
   return "unknown";
@@ -58,7 +58,7 @@ struct ControlOutput {
   core::JointVector tau_full_Nm = core::JointVector::Zero();       // u of eq_controller, gravity included
   core::JointVector tau_libfranka_Nm = core::JointVector::Zero();  // u − g(q): the robot adds gravity itself
   bool stopped = false;  // latched until ImpedanceController::reset()
-  StopReason reason = StopReason::None;
+  StopReason reason = StopReason::kNone;
   std::uint8_t flags = 0;
   // For logs and plots.
   core::Vector6d error = core::Vector6d::Zero();      // x̃: position, rotation vector

@@ -4,19 +4,13 @@
 // stiffness scale (1 − a_h)(1 − a_f) of eq_update1 and eq_update2. ControlCycle fills it from navigation's
 // output; the controller itself knows nothing of navigation.
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
 #include "sonopath/core/joint_vector.hpp"
-#include "sonopath/core/vector6d.hpp"
+#include "sonopath/core/pose_reference.hpp"
 
 namespace sonopath::control {
 
 struct ImpedanceReference {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  core::Vector6d velocity = core::Vector6d::Zero();
-  core::Vector6d acceleration = core::Vector6d::Zero();
+  core::PoseReference desired;  // x_d, ẋ_d, ẍ_d
   core::JointVector q_dn = core::JointVector::Zero();
   double stiffness_scale = 1.0;  // clamped to [0, 1] by the controller
 };

@@ -33,12 +33,12 @@ class TorqueCallback {
 };
 
 enum class BackendStatus : std::uint8_t {
-  Finished,            // the callback said so
-  CommunicationError,  // the robot stopped answering or refused a command (message says which)
+  kFinished,            // the callback said so
+  kCommunicationError,  // the robot stopped answering or refused a command (message says which)
 };
 
 struct BackendResult {
-  BackendStatus status = BackendStatus::Finished;
+  BackendStatus status = BackendStatus::kFinished;
   long cycles = 0;
   std::string message;
 };

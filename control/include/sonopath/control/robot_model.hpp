@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sonopath/control/robot_config.hpp"
 #include "sonopath/control/robot_description.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/core/joint_vector.hpp"
@@ -34,6 +35,8 @@ class RobotModel {
   }
   // robot.urdf (relative to data_dir), robot.base_link, robot.flange_link, robot.tool.
   static RobotModel fromConfig(const core::ConfigTree& tree, const std::string& data_dir);
+  // The same from the section already read: robot.urdf relative to data_dir unless absolute.
+  static RobotModel fromRobotConfig(const RobotConfig& config, const std::string& data_dir);
 
   RobotModel(RobotModel&&) noexcept;
   RobotModel& operator=(RobotModel&&) noexcept;

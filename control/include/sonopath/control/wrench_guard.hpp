@@ -18,7 +18,7 @@ namespace sonopath::control {
 
 class WrenchGuard {
  public:
-  enum class Status { Passed, Held };
+  enum class Status { kPassed, kHeld };
 
   explicit WrenchGuard(const SafetyLimits& limits) noexcept;
   // The wrench to use this cycle for the raw sample `raw`.

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sonopath/core/invalid_reason.hpp"
-#include "sonopath/core/probe_pose.hpp"
+#include "sonopath/core/pose.hpp"
 #include "sonopath/core/scan_frame.hpp"
 
 namespace sonopath::core {
@@ -28,7 +28,7 @@ struct ScanTrajectory {
   bool surface_fitted = false;
   std::vector<Eigen::Vector3d> skin_points_m;  // on the skin, ordered from the neck base upward
   std::vector<Eigen::Vector3d> normals;        // unit, pointing into the neck
-  std::vector<ProbePose> poses;                // desired probe poses, under the skin
+  std::vector<core::Pose> poses;               // desired probe poses, under the skin
   std::vector<Eigen::Vector3d> hands_m;  // hand, hand-tip and thumb joints of the other people (for a_h)
 
   std::string reasonText() const { return describe(reason, reason_detail); }

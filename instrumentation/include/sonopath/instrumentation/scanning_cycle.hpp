@@ -19,7 +19,7 @@ class ScanningCycle {
                 const navigation::NavigationParams& navigation);
 
   const system::CycleOutput& step() noexcept;  // one 1 ms cycle
-  bool scanning() const noexcept { return cycle_->output().navigation.mode == navigation::Mode::Scanning; }
+  bool scanning() const noexcept { return cycle_->output().navigation.mode == navigation::Mode::kScanning; }
 
  private:
   std::unique_ptr<system::TrajectoryBuffer> buffer_;

@@ -9,11 +9,11 @@
 
 namespace sonopath::live {
 
-enum class FaultKind { CameraBlackout, PerceptionStall, SkeletonLoss };
+enum class FaultKind { kCameraBlackout, kPerceptionStall, kSkeletonLoss };
 const char* faultName(FaultKind kind) noexcept;
 
 struct FaultWindow {
-  FaultKind kind = FaultKind::CameraBlackout;
+  FaultKind kind = FaultKind::kCameraBlackout;
   double start_s = 0.0, duration_s = 0.0;
   double end_s() const noexcept { return start_s + duration_s; }
   bool contains(double t_s) const noexcept { return t_s >= start_s && t_s < end_s(); }

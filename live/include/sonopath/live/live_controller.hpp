@@ -8,8 +8,8 @@
 // worker thread failed), the arm is
 // brought to rest before the callback says finished: perception's messages are no longer taken, so the
 // reference goes stale and navigation enters waiting mode, which holds the pose it entered with; once in
-// waiting with every joint slower than `rest_speed_rad_s` for `rest_hold_s` (or after `wind_down_limit_s`)
-// the callback finishes.
+// waiting with every joint slower than `rest_speed_rad_per_s` for `rest_hold_s` (or after
+// `wind_down_limit_s`) the callback finishes.
 
 #include <atomic>
 #include <cstdint>
@@ -36,7 +36,7 @@ struct LiveCycleRecord {
 };
 
 struct WindDown {
-  double rest_speed_rad_s = 0.02;
+  double rest_speed_rad_per_s = 0.02;
   double rest_hold_s = 0.1;
   double wind_down_limit_s = 3.0;  // after the stop request, whatever the arm does
 };

@@ -4,6 +4,7 @@
 // `simulate` reports, and for each injected fault when waiting mode came, how far the probe moved and when
 // scanning resumed (docs/live.md defines each key).
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -27,8 +28,8 @@ FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& window);
 
 // `logs`: cycleLogs(run), which the caller writes too; `limits`: the controller's safety limits in the run;
 // `late_threshold_us`: a cycle that starts later than this after its deadline is a missed deadline.
-std::string liveSummaryJson(const LiveRun& run, const std::vector<system::CycleLog>& logs,
-                            const LiveOptions& options, const control::SafetyLimits& limits,
-                            double late_threshold_us = 200.0);
+nlohmann::json liveSummaryJson(const LiveRun& run, const std::vector<system::CycleLog>& logs,
+                               const LiveOptions& options, const control::SafetyLimits& limits,
+                               double late_threshold_us = 200.0);
 
 }  // namespace sonopath::live

@@ -5,17 +5,17 @@
 
 namespace sonopath::navigation {
 
-enum class Mode : std::uint8_t { Waiting, Recovery, Scanning, HumanGuided };
+enum class Mode : std::uint8_t { kWaiting, kRecovery, kScanning, kHumanGuided };
 
 constexpr const char* modeName(Mode m) noexcept {
   switch (m) {
-    case Mode::Waiting:
+    case Mode::kWaiting:
       return "waiting";
-    case Mode::Recovery:
+    case Mode::kRecovery:
       return "recovery";
-    case Mode::Scanning:
+    case Mode::kScanning:
       return "scanning";
-    case Mode::HumanGuided:
+    case Mode::kHumanGuided:
       return "human_guided";
   }
   return "unknown";

@@ -23,10 +23,10 @@ struct NavigationParams {
   double task_duration_s = 30.0;     // T: t_p ∈ [0, T]
   double recovery_duration_s = 8.0;  // T_rec
   ScanFrameTrack::Params frame;
-  double mode_blend_s = 0.5;          // offset decay after a mode switch or the end of the task
-  double update_blend_s = 0.3;        // offset decay after a perception update (filters its jitter)
-  double blend_max_speed_mps = 0.05;  // a blend lasts long enough to stay below these rates
-  double blend_max_turn_rate_rad_s = 0.3;
+  double mode_blend_s = 0.5;              // offset decay after a mode switch or the end of the task
+  double update_blend_s = 0.3;            // offset decay after a perception update (filters its jitter)
+  double blend_max_speed_m_per_s = 0.05;  // a blend lasts long enough to stay below these rates
+  double blend_max_turn_rate_rad_per_s = 0.3;
   TrajectorySource trajectory_source = TrajectorySource::kPerFrame;
   double path_smoothing_s = 0.6;         // time constant of the path's smoothing across updates; 0: none
   double force_filter_s = 0.1;           // ᴱf_z low-pass for a_f; 0: none

@@ -13,7 +13,8 @@
 #include <optional>
 
 #include "sonopath/core/joint_vector.hpp"
-#include "sonopath/core/probe_pose.hpp"
+#include "sonopath/core/pose.hpp"
+#include "sonopath/core/pose_reference.hpp"
 #include "sonopath/core/vector6d.hpp"
 #include "sonopath/navigation/mode.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
@@ -33,24 +34,16 @@ struct NavigationInput {
   double fz_probe_N = 0.0;  // ᴱf_z: environment on probe along the probe's z, > 0 when pressing on the skin
 };
 
-// x_d with ẋ_d and ẍ_d (linear then angular, base frame), C² in time.
-struct PoseReference {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  core::Vector6d velocity = core::Vector6d::Zero();
-  core::Vector6d acceleration = core::Vector6d::Zero();
-};
-
 enum class NavigationStatus : std::uint8_t {
-  Ok,
-  NotFinite,          // an input was NaN/Inf: nothing advanced, the previous reference is repeated
-  TimeNotIncreasing,  // time_s did not advance: nothing advanced, the previous reference is repeated
+  kOk,
+  kNotFinite,          // an input was NaN/Inf: nothing advanced, the previous reference is repeated
+  kTimeNotIncreasing,  // time_s did not advance: nothing advanced, the previous reference is repeated
 };
 
 struct NavigationOutput {
-  NavigationStatus status = NavigationStatus::Ok;
-  Mode mode = Mode::Waiting;
-  PoseReference desired;         // x_d
+  NavigationStatus status = NavigationStatus::kOk;
+  Mode mode = Mode::kWaiting;
+  core::PoseReference desired;   // x_d
   double stiffness_scale = 1.0;  // (1 − a_h)(1 − a_f): K_d = scale·K_g, K_dn = scale·K_gn
   core::JointVector q_dn = core::JointVector::Zero();
   double a_h = 0.0, a_p = 0.0, a_f = 0.0;
@@ -73,20 +66,20 @@ class Navigator {
   const NavigationParams& params() const noexcept { return p_; }
 
  private:
-  using Samples = std::array<core::ProbePose, 3>;  // at t − h, t, t + h
+  using Samples = std::array<core::Pose, 3>;  // at t − h, t, t + h
   static constexpr double kNever = std::numeric_limits<double>::infinity();
 
   double progressAt(double time_s) const noexcept;
-  core::ProbePose pathPose(double time_s, double progress_s) const noexcept;
-  core::ProbePose rawPose(double time_s) const noexcept;
-  core::ProbePose outputPose(double time_s) const noexcept;
+  core::Pose pathPose(double time_s, double progress_s) const noexcept;
+  core::Pose rawPose(double time_s) const noexcept;
+  core::Pose outputPose(double time_s) const noexcept;
   Samples sampleOutput(double time_s) const noexcept;
   bool acceptUpdate(const TrajectoryUpdate& u) noexcept;  // true when the frame or path changed
   void smoothPath(const TrajectoryUpdate& u) noexcept;
   Mode chooseMode(const NavigationInput& in) noexcept;
   Mode debounce(Mode wanted, double time_s) noexcept;
   // `reference`: x_d at this instant (nullptr on the first cycle).
-  void enterMode(Mode next, const NavigationInput& in, const core::ProbePose* reference) noexcept;
+  void enterMode(Mode next, const NavigationInput& in, const core::Pose* reference) noexcept;
   // After a change of the raw reference at time_s: the offset that keeps the output equal to `before`.
   void rebaseModeOffset(double time_s, const Samples& before) noexcept;
   void rebaseUpdateOffset(double time_s, const Samples& before) noexcept;
@@ -106,13 +99,13 @@ class Navigator {
   int hand_count_ = 0;
 
   // The raw reference of the current mode, a function of time.
-  Mode mode_ = Mode::Waiting;
+  Mode mode_ = Mode::kWaiting;
   double progress0_s_ = 0.0, progress_time0_s_ = 0.0, progress_rate_ = 0.0;  // t_p(τ), linear in τ
   double mode_start_s_ = 0.0;         // when the current mode was entered
   double withdraw_start_s_ = kNever;  // waiting: when the probe began to withdraw, and to park
   double park_start_s_ = kNever;
-  core::ProbePose park_;    // the probe's pose on the first cycle
-  core::ProbePose anchor_;  // recovery: x_i; waiting: the pose on entering; human-guided: x of this cycle
+  core::Pose park_;    // the probe's pose on the first cycle
+  core::Pose anchor_;  // recovery: x_i; waiting: the pose on entering; human-guided: x of this cycle
   // x_d = raw ⊕ mode offset ⊕ update offset: a mode switch fades out over mode_blend_s while perception
   // updates, arriving every 33 ms, each fade in over update_blend_s without cutting the slower fade short.
   OffsetBlend mode_offset_, update_offset_;

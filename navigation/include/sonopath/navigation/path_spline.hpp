@@ -9,7 +9,7 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "sonopath/core/probe_pose.hpp"
+#include "sonopath/core/pose.hpp"
 #include "sonopath/core/vector6d.hpp"
 #include "sonopath/navigation/trajectory_update.hpp"
 
@@ -30,7 +30,7 @@ class PathSpline {
                          int n) noexcept;
   int points() const noexcept { return n_; }
   // u is clamped to [0, N−1]. Requires points() ≥ 1.
-  core::ProbePose at(double u) const noexcept;
+  core::Pose at(double u) const noexcept;
 
  private:
   int n_ = 0;

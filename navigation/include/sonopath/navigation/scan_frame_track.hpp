@@ -9,12 +9,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace sonopath::navigation {
+#include "sonopath/core/pose.hpp"
 
-struct FramePose {
-  Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // scan → base
-};
+namespace sonopath::navigation {
 
 class ScanFrameTrack {
  public:
@@ -27,12 +24,12 @@ class ScanFrameTrack {
   explicit ScanFrameTrack(const Params& p) noexcept : p_(p) {}
 
   // A frame captured at time_s. Rejected (false) unless it is newer than the last one.
-  bool accept(double time_s, const FramePose& frame) noexcept;
+  bool accept(double time_s, const core::Pose& frame) noexcept;
   void reset() noexcept { have_ = false; }
 
   bool available(double now_s) const noexcept { return have_ && now_s - time_s_ <= p_.stale_after_s; }
   // The predicted frame at time_s. Requires a frame (have one: available() or since the last reset()).
-  FramePose predict(double time_s) const noexcept;
+  core::Pose predict(double time_s) const noexcept;
   Eigen::Vector3d linearVelocity() const noexcept { return v_; }
   Eigen::Vector3d angularVelocity() const noexcept { return w_; }
 
@@ -40,7 +37,7 @@ class ScanFrameTrack {
   Params p_;
   bool have_ = false;
   double time_s_ = 0.0;
-  FramePose last_;
+  core::Pose last_;
   Eigen::Vector3d v_ = Eigen::Vector3d::Zero(), w_ = Eigen::Vector3d::Zero();
 };
 

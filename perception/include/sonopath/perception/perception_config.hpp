@@ -13,10 +13,10 @@ namespace sonopath::perception {
 // ≈ 0.6 s a frame NFOV unbinned on a 2-core machine). Fast: the scan line fitted directly
 // (scan_line_fit.hpp), ≈ 1 ms a frame, and it bridges the strip the probe hides; what the live loop and the
 // simulator run.
-enum class PerceptionMethod { Reference, Fast };
+enum class PerceptionMethod { kReference, kFast };
 
 struct PerceptionConfig {
-  PerceptionMethod method = PerceptionMethod::Reference;
+  PerceptionMethod method = PerceptionMethod::kReference;
 
   // Patient choice when recording.yaml names none: the body whose NECK is nearest scan_region_m (camera
   // frame), or, without one, nearest the optical axis.
@@ -30,10 +30,10 @@ struct PerceptionConfig {
   // turns fast); a gap this long restarts the estimate. A frame is trusted once the standard deviations of
   // its origin and of the trajectory's azimuth are within the limits.
   double joint_noise_m = 0.010;
-  double origin_accel_mps2 = 0.03;
-  double origin_axial_accel_mps2 = 0.02;
-  double axis_accel_radps2 = 1.0;
-  double face_accel_radps2 = 1.5;
+  double origin_accel_m_per_s2 = 0.03;
+  double origin_axial_accel_m_per_s2 = 0.02;
+  double axis_accel_rad_per_s2 = 1.0;
+  double face_accel_rad_per_s2 = 1.5;
   double filter_reset_s = 0.5;
   double max_origin_sigma_m = 0.005;
   double max_azimuth_sigma_rad = 0.05235987755982988;  // 3°

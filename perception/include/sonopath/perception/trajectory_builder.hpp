@@ -21,7 +21,7 @@ struct BuiltTrajectory {
   core::ReasonDetail detail;
   std::vector<Eigen::Vector3d> skin_points_m;
   std::vector<Eigen::Vector3d> normals;
-  std::vector<core::ProbePose> poses;
+  std::vector<core::Pose> poses;
   // The skin at every abscissa, NaN where it was not measured — also when the trajectory as a whole is
   // invalid (then skin_points_m, normals and poses are empty): the frame anchor's input
   // (scan_frame_anchor.hpp). Empty when nothing was measured.

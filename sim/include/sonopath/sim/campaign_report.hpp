@@ -4,6 +4,7 @@
 // campaign is the same whichever process ran which episode.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,7 +52,7 @@ struct CampaignTiming {
 
 // campaign.json: the figures over `outcomes` (in any order: sorted by index here) and, under "timing", how
 // it ran. Everything but "timing" depends on the seeds alone.
-std::string campaignJson(std::vector<EpisodeOutcome> outcomes, std::uint64_t campaign_seed, double duration_s,
-                         const CampaignTiming& timing);
+nlohmann::json campaignJson(std::vector<EpisodeOutcome> outcomes, std::uint64_t campaign_seed,
+                            double duration_s, const CampaignTiming& timing);
 
 }  // namespace sonopath::sim

@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "sonopath/control/control_output.hpp"
-#include "sonopath/core/config_tree.hpp"
 #include "sonopath/navigation/mode.hpp"
 #include "sonopath/perception/depth_mode.hpp"
 #include "sonopath/perception/perception_config.hpp"
@@ -25,6 +24,7 @@
 #include "sonopath/system/control_cycle.hpp"
 #include "sonopath/system/cycle_log.hpp"
 #include "sonopath/system/frame_log.hpp"
+#include "sonopath/system/system_config.hpp"
 
 namespace sonopath::sim {
 
@@ -32,16 +32,16 @@ struct ClosedLoopOptions {
   ClosedLoopScenario scenario;
   double duration_s = 0.0;  // 0: the scenario's
   std::uint64_t seed = 1;
-  core::ConfigTree config;       // the system's one config: robot, control, navigation, perception
-  std::string data_dir;          // robot.urdf is relative to it
+  system::SystemConfig
+      config;            // the system's one config, read once: robot, control, navigation, perception, world
+  std::string data_dir;  // robot.urdf is relative to it
   std::string calibration_path;  // a real calibration.json for the virtual Kinect
   perception::DepthMode depth_mode = perception::DepthMode::kNfov2x2Binned;
   double camera_rate_hz = 30.0;
   double perception_latency_s = 0.05;    // capture → buffer, simulated
   double joint_noise_m = 0.007;          // body tracking, per axis 1σ
   double probe_filter_margin_m = 0.005;  // the self-filter's spheres exceed the probe's geoms by this
-  system::SimulationParams world;
-  SensorFaults faults;  // none by default
+  SensorFaults faults;                   // none by default
   // The run ends at the first cycle after this time at which the task is complete (the campaign's
   // episodes: nothing is left to happen once the scan is done and every event is over). None: at duration_s.
   std::optional<double> end_when_complete_after_s;
@@ -50,7 +50,7 @@ struct ClosedLoopOptions {
 
 struct Snapshot {
   double t_s = 0;
-  navigation::Mode mode = navigation::Mode::Waiting;
+  navigation::Mode mode = navigation::Mode::kWaiting;
   cv::Mat image;  // BGR
 };
 
@@ -64,7 +64,8 @@ struct ClosedLoopRun {
 
 // The same, facing the virtual Kinect: told its skeletons' joint noise (ClinicCamera's), as one configures a
 // tracker's measured noise, so that the frame estimate's σ is the camera's (docs/simulation.md).
-perception::PerceptionConfig virtualCameraPerception(const core::ConfigTree& config, double joint_noise_m);
+perception::PerceptionConfig virtualCameraPerception(const system::SystemConfig& config,
+                                                     double joint_noise_m);
 
 // The simulator's truth beside a cycle's log line.
 void addTruth(system::CycleLog& log, const ScanWorld& world, const ProbeDisturbance& disturbance);

@@ -15,6 +15,6 @@ namespace sonopath::sim {
 
 // `control`: the controller's parameters in the run (K_g for the guided latency — until k_d1 < 5 % of it —,
 // the force and torque-rate limits, whether the energy tank was on).
-std::string summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& options,
-                        const control::ControllerParams& control);
+nlohmann::json summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& options,
+                           const control::ControllerParams& control);
 }  // namespace sonopath::sim

@@ -51,7 +51,7 @@ struct SensorFaults {
   std::vector<Walker> walkers;
   std::vector<WrenchGlitch> wrench_glitches;
   std::vector<BiasDrift> bias_drifts;
-  double joint_velocity_noise_rad_s = 0;  // 1σ, white, every joint every cycle
+  double joint_velocity_noise_rad_per_s = 0;  // 1σ, white, every joint every cycle
 
   bool cameraDark(double t_s) const;
   // When a result due at `due_s` reaches the controller.

@@ -15,19 +15,19 @@ namespace sonopath::system {
 
 struct CycleLog {
   double t_s = 0;
-  navigation::Mode mode = navigation::Mode::Waiting;
+  navigation::Mode mode = navigation::Mode::kWaiting;
   double a_h = 0, a_p = 0, a_f = 0;
-  double k_d1 = 0;         // translational stiffness K_d(t) along x, N/m
-  double err_m = 0;        // ‖x̃‖, translational
-  double rot_err_rad = 0;  // ‖x̃‖, rotational
-  double w_d_rad_s = 0;    // ‖ω_d‖: how fast the reference turns
+  double k_d1 = 0;           // translational stiffness K_d(t) along x, N/m
+  double err_m = 0;          // ‖x̃‖, translational
+  double rot_err_rad = 0;    // ‖x̃‖, rotational
+  double w_d_rad_per_s = 0;  // ‖ω_d‖: how fast the reference turns
   Eigen::Vector3d x_d = Eigen::Vector3d::Zero(), x = Eigen::Vector3d::Zero();  // base frame
   double fz_N = 0;  // ᴱf_z as the controller sees it (the wrist sensor)
   core::JointVector tau_Nm = core::JointVector::Zero(), q = core::JointVector::Zero();
   double t_p_s = 0;
   bool progress_complete = false;
   bool stopped = false;
-  control::StopReason stop_reason = control::StopReason::None;
+  control::StopReason stop_reason = control::StopReason::kNone;
   std::uint8_t flags = 0;
   double tank_J = 0, tank_injected_W = 0, tank_dissipated_W = 0,
          tank_deficit_J = 0;  // control/control_output.hpp

@@ -9,6 +9,7 @@
 
 #include "sonopath/control/robot_backend.hpp"
 #include "sonopath/control/robot_model.hpp"
+#include "sonopath/core/pose_reference.hpp"
 #include "sonopath/system/control_cycle.hpp"
 
 namespace sonopath::system {
@@ -25,7 +26,7 @@ class KinematicBackend : public control::RobotBackend {
 
   // One IK step onto `desired` (public for its test): the TCP reaches it within one cycle away from
   // singularities.
-  void follow(const navigation::PoseReference& desired) noexcept;
+  void follow(const core::PoseReference& desired) noexcept;
   const control::RobotState& state() const noexcept { return state_; }
 
  private:

@@ -13,7 +13,7 @@ namespace sonopath::system {
 
 struct ModeInterval {
   double start_s = 0, end_s = 0;
-  navigation::Mode mode = navigation::Mode::Waiting;
+  navigation::Mode mode = navigation::Mode::kWaiting;
 };
 std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles);
 
@@ -23,7 +23,7 @@ std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles);
 struct SafetyFigures {
   double max_contact_force_N = 0.0, max_fz_N = 0.0;
   long torque_rate_violations = 0, torque_rate_limited_cycles = 0, torque_limited_cycles = 0, nan_torques = 0;
-  control::StopReason stop_reason = control::StopReason::None;
+  control::StopReason stop_reason = control::StopReason::kNone;
   std::optional<double> stop_at_s;  // when the safety layer stopped the arm, if it did
   bool stopped() const { return stop_at_s.has_value(); }
 };

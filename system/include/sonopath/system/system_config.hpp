@@ -19,7 +19,7 @@ namespace sonopath::system {
 // Every key there is, in default.yaml's order: task, navigation, robot, control, perception, simulation.
 const core::ConfigSchema& systemConfigSchema();
 
-// data/config/default.yaml as the schema writes it (tests/sim/system_config_test.cpp keeps the two equal).
+// data/config/default.yaml as the schema writes it (tests/system/system_config_test.cpp keeps the two equal).
 std::string defaultConfigYaml();
 
 // Every key of `tree` is one the schema has, or ConfigError naming the key, where it came from and the
@@ -37,6 +37,7 @@ struct SystemConfig {
   control::ControllerParams control;
   perception::PerceptionConfig perception;
   SimulationParams simulation;
+  bool perception_method_given = false;  // perception.method was set: camera-rate runs keep it
 
   static SystemConfig fromConfig(const core::ConfigTree& tree);  // throws ConfigError for the first fault
 };
