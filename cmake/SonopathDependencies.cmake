@@ -9,6 +9,8 @@ find_package(mujoco REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+# The two-machine link (dds/): Eclipse Cyclone DDS, the C API and idlc (Debian's cyclonedds-dev, -tools).
+find_package(CycloneDDS 0.10 REQUIRED)
 # MuJoCo's renderer offscreen without a display (sim/scene_snapshot.cpp); Debian's libosmesa6-dev.
 find_library(SONOPATH_OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(SONOPATH_OSMESA_INCLUDE GL/osmesa.h REQUIRED)

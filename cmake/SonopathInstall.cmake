@@ -5,11 +5,14 @@ include(CMakePackageConfigHelpers)
 set(SONOPATH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sonopath)
 # One export set per component (sonopathConfig.cmake finds each one's dependencies only when it is asked for);
 # PCL's wrapper target goes with perception.
-set(SONOPATH_COMPONENTS core perception navigation control system live sim)
+set(SONOPATH_COMPONENTS core perception navigation control system live dds sim)
 foreach(module IN LISTS SONOPATH_COMPONENTS)
   set(targets sonopath_${module})
   if(module STREQUAL "perception")
     list(APPEND targets sonopath_pcl)
+  elseif(module STREQUAL "dds")
+    list(APPEND targets sonopath_dds_messages)
+    install(FILES ${SONOPATH_DDS_MESSAGE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sonopath/dds/msg)
   endif()
   install(TARGETS ${targets}
     EXPORT sonopath-${module}-targets

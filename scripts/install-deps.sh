@@ -15,6 +15,8 @@ packages=(
   clang libclang-rt-14-dev valgrind  # fuzzing (libFuzzer), the memcheck step
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python bindings and their tests
   libcli11-dev                     # the command line (apps/sonopath)
+  cyclonedds-dev cyclonedds-tools  # the two-machine link over DDS (dds/), its C API and idlc
+  nftables iproute2                # the link tests: network namespaces with packet loss
 )
 
 missing=()

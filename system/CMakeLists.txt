@@ -10,6 +10,7 @@ sonopath_module(system
   src/probe_volume.cpp
   src/run_figures.cpp
   src/simulation_params.cpp
-  src/system_config.cpp)
+  src/system_config.cpp
+  src/trajectory_sink.cpp)
 target_link_libraries(sonopath_system
   PUBLIC sonopath::core sonopath::perception sonopath::navigation sonopath::control nlohmann_json::nlohmann_json)

@@ -120,6 +120,15 @@ add_test(NAME LiveCli COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_fil
 add_test(NAME LiveFaults COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_filter=LiveFaults.*)
 set_tests_properties(LiveCli LiveFaults PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 
+# The two-machine deployment as two processes over loopback DDS (docs/deployment.md): wall-clock runs with five
+# busy threads between them, so each test has the machine to itself.
+add_executable(two_node_tests apps/two_node_test.cpp support/recording_fixture.cpp support/run_command.cpp)
+target_include_directories(two_node_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(two_node_tests PRIVATE sonopath::perception nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest)
+sonopath_warnings(two_node_tests)
+add_test(NAME TwoNodes COMMAND two_node_tests $<TARGET_FILE:sonopath>)
+set_tests_properties(TwoNodes PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
+
 # The paper's experiment in the closed loop, once (≈ 4–6 min): the four tests share one run, so CTest runs them
 # as one test (all of the executable) that starts first.
 add_executable(carotid_scenario_tests apps/carotid_scenario_test.cpp support/recording_fixture.cpp

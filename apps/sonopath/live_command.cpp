@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "live_setup.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/core/error.hpp"
 #include "sonopath/live/live_report.hpp"
@@ -35,42 +36,6 @@ namespace sonopath::apps {
 
 namespace {
 
-std::atomic<int> g_interrupts{0};
-
-// First SIGINT/SIGTERM: the run winds down (the arm to rest, the summary written). Second: out at once.
-extern "C" void onInterrupt(int) {
-  if (g_interrupts.fetch_add(1) >= 1) _exit(130);
-}
-
-class InterruptHandler {
- public:
-  InterruptHandler() {
-    struct sigaction sa {};
-    sa.sa_handler = onInterrupt;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~InterruptHandler() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  InterruptHandler(const InterruptHandler&) = delete;
-  InterruptHandler& operator=(const InterruptHandler&) = delete;
-
- private:
-  struct sigaction old_int_ = {};
-  struct sigaction old_term_ = {};
-};
-
-// "S:D[,S:D…]" for one fault option.
-void addFaults(const std::string& text, const std::string& option, live::FaultKind kind,
-               live::FaultSchedule& out) {
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');)
-    out.windows.push_back(live::parseFaultWindow(kind, item, option));
-}
-
 struct LiveCommandOptions {
   std::string source, scenario, bodies, out, calibration;
   std::string camera_blackout, perception_stall, skeleton_loss;
@@ -79,21 +44,6 @@ struct LiveCommandOptions {
   bool no_realtime = false;
   ConfigOptions config;
 };
-
-// The Panda's ready pose: the stand-in arm starts there when replaying a recording.
-core::JointVector readyPose() {
-  core::JointVector q;
-  q << 0.0, -M_PI / 4, 0.0, -3 * M_PI / 4, 0.0, M_PI / 2, M_PI / 4;
-  return q;
-}
-
-// Where the simulator's camera stands relative to the arm: the camera of a recording without extrinsics.
-Eigen::Isometry3d simulatorCameraPlacement(const control::RobotModel& model,
-                                           const perception::Recording& recording, std::uint64_t seed) {
-  const sim::ScanWorld placement(model.description(), sim::PatientShape{}, system::SimulationParams{}, seed);
-  return sim::ClinicCamera(placement, recording.depthIntrinsics(), recording.config().depth_mode, 0.0)
-      .baseFromCamera();
-}
 
 int runLiveCommand(const LiveCommandOptions& c) {
   checkOutputDirectory(c.out);
@@ -106,13 +56,7 @@ int runLiveCommand(const LiveCommandOptions& c) {
     if (!c.bodies.empty()) throw UsageError("--bodies is for a recording source, not --source sim");
   } else {
     if (!c.scenario.empty()) throw UsageError("--scenario needs --source sim");
-    if (!fs::exists(c.source))
-      throw InputError(c.source + ": no such recording (--source takes sim or a recording)");
-    if (!fs::is_directory(c.source) && c.bodies.empty())
-      std::cerr << "sonopath: note: no --bodies given: " << c.source
-                << " is replayed without skeletons (every frame: no patient)\n";
-    recording = perception::openRecording(
-        c.source, c.bodies.empty() ? std::nullopt : std::optional<std::string>(c.bodies));
+    recording = openSourceRecording(c.source, c.bodies);
   }
   if (c.seed) o.seed = *c.seed;
   addFaults(c.camera_blackout, "--camera-blackout", live::FaultKind::kCameraBlackout, o.faults);
@@ -142,6 +86,7 @@ int runLiveCommand(const LiveCommandOptions& c) {
     parts.source = &world->source();
     parts.backend = &world->backend();
     parts.truth = &world->backend();
+    parts.arm_in_view = true;
     parts.perception = sim::virtualCameraPerception(config, w.joint_noise_m);
     parts.control_rate_hz = world->controlRateHz();
     parts.source_name = "sim:" + scenario->name;
@@ -151,7 +96,8 @@ int runLiveCommand(const LiveCommandOptions& c) {
   } else {
     const Eigen::Isometry3d placement = simulatorCameraPlacement(model, *recording, o.seed);
     arm = std::make_unique<system::KinematicBackend>(model, readyPose(), *cycle);
-    replay = std::make_unique<live::RecordingSource>(std::move(recording), *arm, placement);
+    replay = std::make_unique<live::RecordingSource>(
+        std::move(recording), [a = arm.get()] { return a->timeS(); }, placement);
     parts.source = replay.get();
     parts.backend = arm.get();
     parts.perception = system::cameraRatePerception(config);
@@ -163,7 +109,7 @@ int runLiveCommand(const LiveCommandOptions& c) {
   live::LiveRun run;
   {
     const InterruptHandler handler;
-    run = live::runLive(parts, o, g_interrupts);
+    run = live::runLive(parts, o, interrupts());
   }
 
   createOutputDirectory(c.out);

@@ -21,6 +21,7 @@
 #include "figures.hpp"
 #include "live_command.hpp"
 #include "model_command.hpp"
+#include "node_commands.hpp"
 #include "progress_bar.hpp"
 #include "simulate_command.hpp"
 #include "sonopath/control/robot_description.hpp"
@@ -260,10 +261,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", SONOPATH_VERSION);
   app.require_subcommand(1);
   app.footer(scenarioList());
-  const std::vector<Command> commands = {synthCommand(app),          processCommand(app),
-                                         apps::exportCommand(app),   evaluateCommand(app),
-                                         apps::modelCommand(app),    apps::configCommand(app),
-                                         benchCommand(app),          apps::simulateCommand(app),
-                                         apps::campaignCommand(app), apps::liveCommand(app)};
+  const std::vector<Command> commands = {
+      synthCommand(app),      processCommand(app),        apps::exportCommand(app),
+      evaluateCommand(app),   apps::modelCommand(app),    apps::configCommand(app),
+      benchCommand(app),      apps::simulateCommand(app), apps::campaignCommand(app),
+      apps::liveCommand(app), apps::perceiveCommand(app), apps::controlCommand(app)};
   return apps::runCommandLine(app, commands, argc, argv);
 }

@@ -36,6 +36,16 @@ control::TorqueCommand LiveController::operator()(const control::RobotState& sta
   control::RobotState& published = states_.writeSlot();
   published = state;
   states_.publish();
+  system::ControlStatus& st = status_.writeSlot();
+  st.time_s = state.time_s;
+  st.mode = out.navigation.mode;
+  st.a_h = out.navigation.a_h, st.a_p = out.navigation.a_p, st.a_f = out.navigation.a_f;
+  st.progress_s = out.navigation.progress_s;
+  st.progress_complete = out.navigation.progress_complete;
+  st.trajectory_available = out.navigation.trajectory_available;
+  st.stopped = out.control.stopped;
+  st.stop_reason = out.control.reason;
+  status_.publish();
 
   record_.log = system::cycleLog(state, out);
   if (truth_) truth_->annotate(record_.log);

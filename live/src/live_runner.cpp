@@ -30,6 +30,7 @@ struct Shared {
   std::atomic<bool> control_done{false};
   std::atomic<bool> abort{false};           // a worker failed: the controller brings the arm to rest and ends
   std::atomic<bool> realtime_known{false};  // the control thread has written LiveRun::realtime
+  std::atomic<bool> camera_done{false};     // the source has no more frames
   std::atomic<std::uint32_t> wake{0};       // bumped on every new frame and on stop: perception waits on it
   std::atomic<long> captured{0}, blacked_out{0};
   control::LatestValueBuffer<system::CapturedFrame> frames;
@@ -72,9 +73,10 @@ struct PerceptionResults {
   std::vector<core::ScanTrajectory> trajectories;
 };
 
+// `states`: the arm's newest state for the self-filter (nullptr: the arm is not in view).
 void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pipeline,
-              const control::RobotModel& model, const control::RobotBackend& backend,
-              control::LatestValueBuffer<control::RobotState>& states, system::TrajectoryBuffer& buffer,
+              const control::RobotModel& model, const std::function<double()>& robot_time_s,
+              control::LatestValueBuffer<control::RobotState>* states, system::TrajectorySink& sink,
               const Eigen::Isometry3d& base_from_camera, PerceptionResults& out) {
   const auto volume = system::probeVolume(model.description().tool, o.probe_filter_margin_m);
   perception::FrameResult result;  // reused: the pipeline refills its storage
@@ -83,27 +85,24 @@ void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pi
     bool fresh = false;
     const system::CapturedFrame* f = shared.frames.readLatest(&fresh);
     if (!fresh) {
-      if (shared.stop.load()) return;
+      if (shared.stop.load() || shared.camera_done.load()) return;
       shared.wake.wait(wake, std::memory_order_acquire);
       continue;
     }
     const std::int64_t taken_ns = control::monotonicNowNs();
     // A stall: the thread sleeps through the window; frames meanwhile are dropped.
     // (The window is on the robot's clock: poll it, the robot may run behind the wall clock.)
-    const double stall_until = o.faults.activeUntil(FaultKind::kPerceptionStall, backend.timeS());
-    while (backend.timeS() < stall_until && !shared.stop.load())
+    const double stall_until = o.faults.activeUntil(FaultKind::kPerceptionStall, robot_time_s());
+    while (robot_time_s() < stall_until && !shared.stop.load())
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     perception::RecordingFrame frame = f->frame;
-    if (backend.visibleToCamera())
-      if (const control::RobotState* s = states.readLatest())
+    if (states)
+      if (const control::RobotState* s = states->readLatest())
         frame.robot = system::placeVolume(volume, base_from_camera.inverse() * model.tcpPose(s->q));
     const std::int64_t start_ns = control::monotonicNowNs();
     pipeline.process(frame, result);
     const double perception_ms = msSince(start_ns);
-    navigation::TrajectoryUpdate& u = buffer.writeSlot();
-    navigation::fillTrajectoryUpdate(result.trajectory, base_from_camera, f->robot_time_s, u);
-    u.capture_monotonic_ns = f->capture_ns;
-    buffer.publish();
+    sink.publish(result.trajectory, *f, base_from_camera);
 
     LiveFrame lf;
     lf.camera_ms = f->camera_ms;
@@ -141,87 +140,130 @@ std::vector<system::CycleLog> cycleLogs(const LiveRun& run) {
 
 LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<int>& interrupts) {
   const auto wall_start = std::chrono::steady_clock::now();
-  if (!parts.model || !parts.cycle || !parts.source || !parts.backend)
-    throw std::invalid_argument("runLive: a model, a cycle, a source and a backend are needed");
+  if (!parts.model || (!parts.source && !parts.backend) || (parts.backend && !parts.cycle) ||
+      (!parts.backend && (!parts.sink || !parts.robot_time_s)))
+    throw std::invalid_argument("runLive: a model and a source or a backend (with its cycle) are needed");
   if (!(o.duration_s > 0.0)) throw std::invalid_argument("runLive: the duration must be positive");
-  if (parts.perception.traj_points > navigation::TrajectoryUpdate::kMaxPoints)
+  if (parts.source && parts.perception.traj_points > navigation::TrajectoryUpdate::kMaxPoints)
     throw ConfigError("perception.trajectory.points = " + std::to_string(parts.perception.traj_points) +
                       ": live mode hands at most " +
                       std::to_string(navigation::TrajectoryUpdate::kMaxPoints) + " poses to the controller");
   const control::RobotModel& model = *parts.model;
-  system::ControlCycle& cycle = *parts.cycle;
-  control::RobotBackend& backend = *parts.backend;
-  system::FrameSource& source = *parts.source;
   const double duration_s = o.duration_s;
-  const Eigen::Isometry3d base_from_camera = source.baseFromCamera();
-  auto pipeline = std::make_unique<perception::NeckPipeline>(parts.perception, source.depthIntrinsics(),
-                                                             source.recordingConfig());
   auto shared = std::make_unique<Shared>();
   LiveRun run;
   run.backend = parts.backend_name;
   run.source = parts.source_name;
   run.control_rate_hz = parts.control_rate_hz;
 
-  // Sized for the whole run plus a wind-down, so that a slow logger never makes the ring refuse a record.
-  control::SpscRing<LiveCycleRecord> ring(16384);
-  LiveController controller(cycle, ring, duration_s, interrupts, shared->abort, parts.truth);
-  run.cycles.reserve(static_cast<std::size_t>((duration_s + 4.0) * run.control_rate_hz));
-  PerceptionResults perceived;
-  std::exception_ptr control_error, logger_error;
+  // The robot PC's half: the backend's 1 kHz thread and the logger. The ring is sized for the whole run plus
+  // a wind-down, so that a slow logger never makes it refuse a record.
+  std::unique_ptr<control::SpscRing<LiveCycleRecord>> ring;
+  std::unique_ptr<LiveController> controller;
+  std::exception_ptr control_error, logger_error, publisher_error;
   control::BackendResult result;
+  std::thread logger, control_thread, publisher;
+  if (parts.backend) {
+    ring = std::make_unique<control::SpscRing<LiveCycleRecord>>(16384);
+    controller = std::make_unique<LiveController>(*parts.cycle, *ring, duration_s, interrupts, shared->abort,
+                                                  parts.truth);
+    run.cycles.reserve(static_cast<std::size_t>((duration_s + 4.0) * run.control_rate_hz));
+  }
+  const std::function<double()> robot_time_s =
+      parts.robot_time_s ? parts.robot_time_s : [backend = parts.backend] { return backend->timeS(); };
 
-  std::thread logger = worker(
-      logger_error,
-      [&] {
-        setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);  // below everything else
-        LiveCycleRecord r;
-        for (;;) {
-          const bool done = shared->control_done.load();
-          while (ring.pop(r)) run.cycles.push_back(r);
-          if (done) return;
-          std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        }
-      },
-      [] {});
-  std::thread perception_thread = worker(
-      shared->perception_error,
-      [&] {
-        perceive(*shared, o, *pipeline, model, backend, controller.robotStates(), cycle.buffer(),
-                 base_from_camera, perceived);
-      },
-      [&] {
-        if (shared->perception_error) shared->abort.store(true);
-        shared->requestStop();
-      });
-  std::thread camera_thread = worker(
-      shared->camera_error, [&] { camera(*shared, o, source); },
-      [&] {
-        if (shared->camera_error) shared->abort.store(true);
-      });
-  std::thread control_thread = worker(
-      control_error,
-      [&] {
-        run.realtime = o.realtime
-                           ? control::makeCurrentThreadRealtime(o.realtime_priority, -1, !kSanitized)
-                           : control::RealtimeGrant{false, false, false, -1, "real-time not requested"};
-        shared->realtime_known.store(true, std::memory_order_release);
-        result = backend.control(controller);
-      },
-      [&] { shared->control_done.store(true); });
+  // The camera PC's half: camera and perception threads.
+  std::unique_ptr<perception::NeckPipeline> pipeline;
+  std::unique_ptr<system::BufferSink> buffer_sink;
+  Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
+  control::LatestValueBuffer<control::RobotState>* states = nullptr;
+  if (parts.source) {
+    base_from_camera = parts.source->baseFromCamera();
+    pipeline = std::make_unique<perception::NeckPipeline>(parts.perception, parts.source->depthIntrinsics(),
+                                                          parts.source->recordingConfig());
+    if (!parts.sink) buffer_sink = std::make_unique<system::BufferSink>(parts.cycle->buffer());
+    if (parts.arm_in_view) states = parts.robot_states ? parts.robot_states : &controller->robotStates();
+  }
+  system::TrajectorySink* sink = parts.sink ? parts.sink : buffer_sink.get();
+  PerceptionResults perceived;
+  std::thread perception_thread, camera_thread;
 
-  while (!shared->realtime_known.load(std::memory_order_acquire) && !shared->control_done.load())
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  if (shared->realtime_known.load(std::memory_order_acquire) && !run.realtime.warning.empty() && o.realtime &&
-      o.on_realtime_warning)
-    o.on_realtime_warning(run.realtime.warning);
-  control_thread.join();
+  if (controller) {
+    logger = worker(
+        logger_error,
+        [&] {
+          setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);  // below everything else
+          LiveCycleRecord r;
+          for (;;) {
+            const bool done = shared->control_done.load();
+            while (ring->pop(r)) run.cycles.push_back(r);
+            if (done) return;
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+          }
+        },
+        [] {});
+  }
+  if (controller && parts.state_publisher)
+    publisher = worker(
+        publisher_error,
+        [&] {
+          parts.state_publisher->run(controller->robotStates(), controller->status(), shared->control_done);
+        },
+        [&] {
+          if (publisher_error) shared->abort.store(true);
+        });
+  if (parts.source) {
+    perception_thread = worker(
+        shared->perception_error,
+        [&] {
+          perceive(*shared, o, *pipeline, model, robot_time_s, states, *sink, base_from_camera, perceived);
+        },
+        [&] {
+          if (shared->perception_error) shared->abort.store(true);
+          shared->requestStop();
+        });
+    camera_thread = worker(
+        shared->camera_error, [&] { camera(*shared, o, *parts.source); },
+        [&] {
+          if (shared->camera_error) shared->abort.store(true);
+          shared->camera_done.store(true);
+          shared->wakePerception();
+        });
+  }
+  if (controller) {
+    control_thread = worker(
+        control_error,
+        [&] {
+          run.realtime = o.realtime
+                             ? control::makeCurrentThreadRealtime(o.realtime_priority, -1, !kSanitized)
+                             : control::RealtimeGrant{false, false, false, -1, "real-time not requested"};
+          shared->realtime_known.store(true, std::memory_order_release);
+          result = parts.backend->control(*controller);
+        },
+        [&] { shared->control_done.store(true); });
+    while (!shared->realtime_known.load(std::memory_order_acquire) && !shared->control_done.load())
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (shared->realtime_known.load(std::memory_order_acquire) && !run.realtime.warning.empty() &&
+        o.realtime && o.on_realtime_warning)
+      o.on_realtime_warning(run.realtime.warning);
+    control_thread.join();
+  } else {
+    // The camera PC alone: until the duration in wall time, an interrupt, a failed worker or the last frame.
+    const auto end = wall_start + std::chrono::duration<double>(duration_s);
+    while (std::chrono::steady_clock::now() < end && interrupts.load() == 0 && !shared->abort.load() &&
+           !(shared->camera_done.load() && shared->stop.load()))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    run.interrupted = interrupts.load() > 0;
+  }
   shared->requestStop();
-  camera_thread.join();
-  perception_thread.join();
-  logger.join();
+  if (camera_thread.joinable()) camera_thread.join();
+  if (perception_thread.joinable()) perception_thread.join();
+  if (logger.joinable()) logger.join();
+  if (publisher.joinable()) publisher.join();
 
   if (control_error) std::rethrow_exception(control_error);
   if (logger_error) std::rethrow_exception(logger_error);
+  if (publisher_error) std::rethrow_exception(publisher_error);
   if (shared->camera_error) std::rethrow_exception(shared->camera_error);
   if (shared->perception_error) std::rethrow_exception(shared->perception_error);
   if (result.status == control::BackendStatus::kCommunicationError)
@@ -232,9 +274,11 @@ LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<
   run.frames_captured = shared->captured.load();
   run.frames_dropped = run.frames_captured - static_cast<long>(run.frames.size());  // incl. unread at the end
   run.frames_blacked_out = shared->blacked_out.load();
-  run.log_dropped = controller.droppedRecords();
-  run.interrupted = controller.interrupted();
-  run.stop_requested_at_s = controller.stopRequestedAtS();
+  if (controller) {
+    run.log_dropped = controller->droppedRecords();
+    run.interrupted = controller->interrupted();
+    run.stop_requested_at_s = controller->stopRequestedAtS();
+  }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return run;
 }

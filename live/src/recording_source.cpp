@@ -8,10 +8,10 @@
 namespace sonopath::live {
 
 RecordingSource::RecordingSource(std::unique_ptr<perception::Recording> recording,
-                                 const control::RobotBackend& clock,
+                                 std::function<double()> robot_time_s,
                                  const Eigen::Isometry3d& base_from_camera)
     : recording_(std::move(recording)),
-      clock_(clock),
+      robot_time_s_(std::move(robot_time_s)),
       intrinsics_(recording_->depthIntrinsics()),
       base_from_camera_(recording_->config().base_from_camera.value_or(base_from_camera)) {
   if (recording_->frameCount() < 1) throw InputError(recording_->path() + ": the recording has no frames");
@@ -34,8 +34,9 @@ bool RecordingSource::next(system::CapturedFrame& out, const std::atomic<bool>& 
   while (control::monotonicNowNs() < release_ns && !stop.load())  // wake now and then for stop
     control::sleepUntilNs(std::min(release_ns, control::monotonicNowNs() + 50'000'000));
   if (stop.load()) return false;
-  out.robot_time_s = clock_.timeS();
+  out.robot_time_s = robot_time_s_();
   out.capture_ns = control::monotonicNowNs();
+  out.capture_realtime_ns = control::realtimeNowNs();
   return true;
 }
 

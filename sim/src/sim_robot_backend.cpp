@@ -13,6 +13,7 @@ SimRobotBackend::SimRobotBackend(ScanWorld& world, ClosedLoopScenario scenario,
   world_.reset(q0, people_);
   WorldSnapshot& s = snapshots_.writeSlot();
   s.time_s = 0.0;
+  s.realtime_ns = control::realtimeNowNs();
   s.q = q0;
   s.people = people_;
   snapshots_.publish();
@@ -39,6 +40,7 @@ control::BackendResult SimRobotBackend::control(control::TorqueCallback& callbac
     time_s_.store(t + dt, std::memory_order_relaxed);
     WorldSnapshot& s = snapshots_.writeSlot();
     s.time_s = t + dt;
+    s.realtime_ns = control::realtimeNowNs();
     s.q = world_.jointPositions();
     s.people = people_;
     snapshots_.publish();

@@ -41,6 +41,8 @@ def cmake_edges(path):
 
 def main():
     doc, built = doc_edges(sys.argv[1]), cmake_edges(sys.argv[2])
+    # Edges between modules only (a module's own helper libraries, e.g. dds_messages, are not modules).
+    built = {m: deps & set(built) for m, deps in built.items()}
     faults = []
     for module in sorted(set(doc) | set(built)):
         if module not in built:

@@ -10,6 +10,8 @@
 namespace sonopath::control {
 
 std::int64_t monotonicNowNs() noexcept;
+// CLOCK_REALTIME, ns since the epoch: the clock of stamps that cross machines (as ROS 2 header stamps).
+std::int64_t realtimeNowNs() noexcept;
 // Sleeps until `deadline_ns` on CLOCK_MONOTONIC (returns at once if it has passed).
 void sleepUntilNs(std::int64_t deadline_ns) noexcept;
 

@@ -50,8 +50,6 @@ class RobotBackend {
   [[nodiscard]] virtual BackendResult control(TorqueCallback& callback) = 0;
   // The robot's clock (RobotState::time_s) as last stepped; any thread may read it.
   virtual double timeS() const noexcept = 0;
-  // Whether the arm stands in the camera's view (perception then filters the probe's volume out).
-  virtual bool visibleToCamera() const noexcept = 0;
 };
 
 }  // namespace sonopath::control

@@ -19,6 +19,7 @@
 #include "sonopath/control/robot_backend.hpp"
 #include "sonopath/control/spsc_ring.hpp"
 #include "sonopath/system/control_cycle.hpp"
+#include "sonopath/system/control_status.hpp"
 #include "sonopath/system/cycle_log.hpp"
 #include "sonopath/system/truth_annotator.hpp"
 
@@ -51,8 +52,10 @@ class LiveController : public control::TorqueCallback {
   control::TorqueCommand operator()(const control::RobotState& state,
                                     const control::CycleTiming& timing) noexcept override;
 
-  // Consumer: perception (the probe's self-filter).
+  // Consumer: perception (the probe's self-filter), or the link that publishes joint states.
   control::LatestValueBuffer<control::RobotState>& robotStates() noexcept { return states_; }
+  // Consumer: the link that publishes the status.
+  control::LatestValueBuffer<system::ControlStatus>& status() noexcept { return status_; }
   // After control() has returned.
   long droppedRecords() const noexcept { return dropped_; }
   bool interrupted() const noexcept { return interrupted_; }
@@ -67,6 +70,7 @@ class LiveController : public control::TorqueCallback {
   const system::TruthAnnotator* truth_;
   WindDown wind_down_;
   control::LatestValueBuffer<control::RobotState> states_;
+  control::LatestValueBuffer<system::ControlStatus> status_;
   LiveCycleRecord record_;
   long dropped_ = 0;
   bool interrupted_ = false;

@@ -26,20 +26,33 @@
 #include "sonopath/system/control_cycle.hpp"
 #include "sonopath/system/frame_log.hpp"
 #include "sonopath/system/frame_source.hpp"
+#include "sonopath/system/state_publisher.hpp"
+#include "sonopath/system/trajectory_sink.hpp"
 #include "sonopath/system/truth_annotator.hpp"
 
 namespace sonopath::live {
 
-// What a run is made of, built by its command and owned there: the camera, the arm, the cycle between them
-// (perception publishes into its buffer) and, where there is one, the world's truth.
+// What a run is made of, built by its command and owned there. Both halves in one process: a camera and an
+// arm with the cycle between them (perception publishes into its buffer). The camera PC alone: a source and a
+// sink, no backend. The robot PC alone: a backend and the cycle, no source (the buffer is fed from afar).
 struct LiveParts {
   const control::RobotModel* model = nullptr;
-  system::ControlCycle* cycle = nullptr;
-  system::FrameSource* source = nullptr;
+  system::ControlCycle* cycle = nullptr;  // with a backend
   control::RobotBackend* backend = nullptr;
   const system::TruthAnnotator* truth = nullptr;
-  perception::PerceptionConfig perception;  // facing `source`'s camera
+  system::StatePublisher* state_publisher = nullptr;  // the robot PC's: joint states and status
   double control_rate_hz = 1000.0;
+
+  system::FrameSource* source = nullptr;
+  perception::PerceptionConfig perception;  // facing `source`'s camera
+  bool arm_in_view = false;                 // the self-filter cuts the probe out of each frame
+  // Where perception's results go; none: the cycle's buffer.
+  system::TrajectorySink* sink = nullptr;
+  // The arm's newest state for the self-filter; none: the controller's own (both halves here).
+  control::LatestValueBuffer<control::RobotState>* robot_states = nullptr;
+  // The robot's clock for the fault windows and the frame log; none: the backend's.
+  std::function<double()> robot_time_s;
+
   std::string source_name, backend_name;  // for the summary
 };
 
@@ -77,8 +90,10 @@ struct LiveRun {
   std::string source;
 };
 
-// Throws ConfigError at set-up (nothing has run then); a failure inside a worker thread ends the run and is
-// rethrown here once every thread has joined.
+// Runs the threads the parts call for, until the duration on the robot's clock (without a backend: in wall
+// time, or once the source has no more frames), an interrupt or a failed worker. Throws ConfigError at set-up
+// (nothing has run then); a failure inside a worker thread ends the run and is rethrown here once every
+// thread has joined.
 LiveRun runLive(const LiveParts& parts, const LiveOptions& options, const std::atomic<int>& interrupts);
 
 // The cycle logs alone (for log.csv and the timeline).

@@ -1,13 +1,14 @@
 #pragma once
-// A recording as a live camera: each frame decoded ahead and released at its timestamp (never faster), on
-// the robot's clock as the backend reports it. Recordings of a real camera carry no arm: the stand-in arm
-// (system::KinematicBackend) follows the reference instead.
+// A recording as a live camera: each frame decoded ahead and released at its timestamp (never faster),
+// stamped with the robot's clock as `robot_time_s` reads it (the backend's, in one process). Recordings of a
+// real camera carry no arm: the stand-in arm (system::KinematicBackend) follows the reference instead.
 
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 
-#include "sonopath/control/robot_backend.hpp"
+#include <functional>
+
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/system/frame_source.hpp"
 
@@ -16,7 +17,7 @@ namespace sonopath::live {
 class RecordingSource : public system::FrameSource {
  public:
   // `base_from_camera`: where the camera stood, used when the recording does not say (RecordingConfig).
-  RecordingSource(std::unique_ptr<perception::Recording> recording, const control::RobotBackend& clock,
+  RecordingSource(std::unique_ptr<perception::Recording> recording, std::function<double()> robot_time_s,
                   const Eigen::Isometry3d& base_from_camera);
 
   bool next(system::CapturedFrame& out, const std::atomic<bool>& stop) override;
@@ -29,7 +30,7 @@ class RecordingSource : public system::FrameSource {
 
  private:
   std::unique_ptr<perception::Recording> recording_;
-  const control::RobotBackend& clock_;
+  std::function<double()> robot_time_s_;
   perception::CameraIntrinsics intrinsics_;
   Eigen::Isometry3d base_from_camera_;
   int index_ = 0;

@@ -31,11 +31,12 @@ struct LiveWorldOptions {
   double joint_noise_m = 0.007;  // body tracking, per axis 1σ
 };
 
-// The virtual Kinect at camera rate, posed from the backend's snapshots.
+// The virtual Kinect at camera rate, posed from the newest snapshot of the world: the backend's in one
+// process, the control node's across machines. Throws InputError for an unreadable calibration.
 class SimCameraSource : public system::FrameSource {
  public:
-  SimCameraSource(SimRobotBackend& backend, std::unique_ptr<ScanWorld> replica,
-                  std::unique_ptr<ClinicCamera> camera, double rate_hz, std::uint64_t seed);
+  SimCameraSource(const control::RobotModel& model, const LiveWorldOptions& options,
+                  control::LatestValueBuffer<WorldSnapshot>& snapshots);
 
   bool next(system::CapturedFrame& out, const std::atomic<bool>& stop) override;
   const perception::CameraIntrinsics& depthIntrinsics() const override;
@@ -43,7 +44,7 @@ class SimCameraSource : public system::FrameSource {
   Eigen::Isometry3d baseFromCamera() const override { return camera_->baseFromCamera(); }
 
  private:
-  SimRobotBackend& backend_;
+  control::LatestValueBuffer<WorldSnapshot>& snapshots_;
   std::unique_ptr<ScanWorld> replica_;
   std::unique_ptr<ClinicCamera> camera_;
   control::PeriodicClock clock_;
@@ -52,9 +53,9 @@ class SimCameraSource : public system::FrameSource {
   bool started_ = false;
 };
 
+// Both halves in one process: the backend and the camera on its snapshots.
 class LiveWorld {
  public:
-  // Throws InputError for an unreadable calibration.
   LiveWorld(const control::RobotModel& model, const LiveWorldOptions& options);
 
   SimRobotBackend& backend() noexcept { return *backend_; }

@@ -19,7 +19,8 @@
 namespace sonopath::sim {
 
 struct WorldSnapshot {
-  double time_s = 0.0;  // the robot's clock
+  double time_s = 0.0;           // the robot's clock
+  std::int64_t realtime_ns = 0;  // CLOCK_REALTIME at the step: the capture stamp of a frame rendered from it
   core::JointVector q = core::JointVector::Zero();
   PeoplePose people;
 };
@@ -32,7 +33,6 @@ class SimRobotBackend : public control::RobotBackend, public system::TruthAnnota
 
   [[nodiscard]] control::BackendResult control(control::TorqueCallback& callback) override;
   double timeS() const noexcept override { return time_s_.load(std::memory_order_relaxed); }
-  bool visibleToCamera() const noexcept override { return true; }
 
   // Consumer: the camera thread.
   control::LatestValueBuffer<WorldSnapshot>& snapshots() noexcept { return snapshots_; }

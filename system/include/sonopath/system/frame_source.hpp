@@ -14,9 +14,10 @@ namespace sonopath::system {
 
 struct CapturedFrame {
   perception::RecordingFrame frame;
-  double robot_time_s = 0.0;    // the controller's clock at capture
-  std::int64_t capture_ns = 0;  // CLOCK_MONOTONIC at capture (at release, for a recording)
-  double camera_ms = 0.0;       // rendering or decoding before release
+  double robot_time_s = 0.0;             // the controller's clock at capture
+  std::int64_t capture_ns = 0;           // CLOCK_MONOTONIC at capture (at release, for a recording)
+  std::int64_t capture_realtime_ns = 0;  // the same instant on CLOCK_REALTIME: the stamp across machines
+  double camera_ms = 0.0;                // rendering or decoding before release
 };
 
 class FrameSource {

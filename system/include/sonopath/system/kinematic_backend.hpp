@@ -22,7 +22,6 @@ class KinematicBackend : public control::RobotBackend {
 
   [[nodiscard]] control::BackendResult control(control::TorqueCallback& callback) override;
   double timeS() const noexcept override { return time_s_.load(std::memory_order_relaxed); }
-  bool visibleToCamera() const noexcept override { return false; }
 
   // One IK step onto `desired` (public for its test): the TCP reaches it within one cycle away from
   // singularities.

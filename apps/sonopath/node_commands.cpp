@@ -1,0 +1,301 @@
+#include "node_commands.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "live_setup.hpp"
+#include "sonopath/control/periodic_clock.hpp"
+#include "sonopath/core/error.hpp"
+#include "sonopath/core/quantile.hpp"
+#include "sonopath/dds/camera_link.hpp"
+#include "sonopath/dds/robot_link.hpp"
+#include "sonopath/live/live_report.hpp"
+#include "sonopath/live/live_runner.hpp"
+#include "sonopath/live/recording_source.hpp"
+#include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/sim/closed_loop.hpp"
+#include "sonopath/sim/closed_loop_scenario.hpp"
+#include "sonopath/sim/live_world.hpp"
+#include "sonopath/system/camera_rate_perception.hpp"
+#include "sonopath/system/kinematic_backend.hpp"
+#include "sonopath/system/log_files.hpp"
+#include "sonopath/system/system_config.hpp"
+#include "timeline_plot.hpp"
+#include "world_link.hpp"
+
+namespace fs = std::filesystem;
+
+namespace sonopath::apps {
+
+namespace {
+
+constexpr int kMaxDomain = 232;  // the highest domain ROS 2's port mapping allows
+
+dds::LinkNames linkNames(const system::SystemConfig& config, const control::RobotModel& model) {
+  dds::LinkNames n;
+  n.base_frame = config.robot.base_link;
+  for (const auto& link : model.description().links)
+    if (link.revolute) n.joints.push_back(link.joint_name);
+  return n;
+}
+
+void addDomainOption(CLI::App& app, int& domain) {
+  app.add_option("--domain", domain, "the DDS domain (ROS_DOMAIN_ID), 0 to 232")
+      ->check(CLI::Range(0, kMaxDomain))
+      ->default_val(0);
+}
+
+void sayUnauthenticated(const char* node) {
+  std::cerr << "sonopath " << node
+            << ": note: the link is not authenticated: anyone on this domain can publish on its topics\n";
+}
+
+// ---- perceive -----------------------------------------------------------------------------------------
+
+struct PerceiveOptions {
+  std::string source, bodies, out, calibration;
+  std::string camera_blackout, perception_stall, skeleton_loss;
+  std::optional<double> duration_s;
+  std::optional<std::uint64_t> seed;
+  int domain = 0;
+  ConfigOptions config;
+};
+
+nlohmann::json perceiveSummary(const live::LiveRun& run, const dds::CameraLink& link, long world_received) {
+  std::vector<double> perception_ms;
+  long valid = 0;
+  for (const auto& f : run.frames) perception_ms.push_back(f.log.perception_ms), valid += f.log.valid;
+  return {{"source", run.source},
+          {"wall_s", run.wall_s},
+          {"interrupted", run.interrupted},
+          {"frames",
+           {{"captured", run.frames_captured},
+            {"processed", run.frames.size()},
+            {"valid", valid},
+            {"dropped", run.frames_dropped},
+            {"blacked_out", run.frames_blacked_out}}},
+          {"perception_ms",
+           {{"p50", core::quantile(perception_ms, 0.5)}, {"p99", core::quantile(perception_ms, 0.99)}}},
+          {"link",
+           {{"trajectories", link.counters().json()},
+            {"controllers_matched", link.matchedControllers()},
+            {"joint_states_received", link.jointStatesReceived()},
+            {"world_snapshots_received", world_received}}}};
+}
+
+int runPerceive(const PerceiveOptions& c) {
+  checkOutputDirectory(c.out);
+  const auto config = system::SystemConfig::fromConfig(c.config.load());
+  const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
+  live::LiveOptions o;
+  if (c.seed) o.seed = *c.seed;
+  addFaults(c.camera_blackout, "--camera-blackout", live::FaultKind::kCameraBlackout, o.faults);
+  addFaults(c.perception_stall, "--perception-stall", live::FaultKind::kPerceptionStall, o.faults);
+  addFaults(c.skeleton_loss, "--skeleton-loss", live::FaultKind::kSkeletonLoss, o.faults);
+
+  auto link = std::make_unique<dds::CameraLink>(c.domain, linkNames(config, model));
+  sayUnauthenticated("perceive");
+  live::LiveParts parts;
+  parts.model = &model;
+  parts.sink = link.get();
+  std::unique_ptr<control::LatestValueBuffer<sim::WorldSnapshot>> snapshots;
+  std::unique_ptr<WorldSubscriber> world;
+  std::unique_ptr<system::FrameSource> source;
+  const std::int64_t start_ns = control::monotonicNowNs();
+  if (c.source == "sim") {
+    if (!c.bodies.empty()) throw UsageError("--bodies is for a recording source, not --source sim");
+    // The world the control node simulates, rendered here from its snapshots; its clock is the snapshots'.
+    sim::LiveWorldOptions w;
+    w.seed = o.seed;
+    w.world = config.simulation;
+    w.calibration_path = c.calibration.empty() ? defaultCalibration() : c.calibration;
+    snapshots = std::make_unique<control::LatestValueBuffer<sim::WorldSnapshot>>();
+    auto camera = std::make_unique<sim::SimCameraSource>(model, w, *snapshots);
+    world = std::make_unique<WorldSubscriber>(c.domain, *snapshots);
+    source = std::move(camera);
+    parts.perception = sim::virtualCameraPerception(config, w.joint_noise_m);
+    parts.arm_in_view = true;
+    parts.robot_states = &link->robotStates();
+    // The newest robot time the world told: the fault windows' clock (the frames carry their own).
+    parts.robot_time_s = [start_ns] {
+      return static_cast<double>(control::monotonicNowNs() - start_ns) * 1e-9;
+    };
+    parts.source_name = "sim";
+    o.duration_s = c.duration_s.value_or(3600.0);
+    std::cerr << "sonopath perceive: rendering the world the control node publishes on domain " << c.domain
+              << " (" << dds::kWorldTopic << ")\n";
+  } else {
+    auto recording = openSourceRecording(c.source, c.bodies);
+    const Eigen::Isometry3d placement = simulatorCameraPlacement(model, *recording, o.seed);
+    const auto clock = [start_ns] {
+      return static_cast<double>(control::monotonicNowNs() - start_ns) * 1e-9;
+    };
+    auto replay = std::make_unique<live::RecordingSource>(std::move(recording), clock, placement);
+    o.duration_s = c.duration_s.value_or(replay->lengthS() + 1.0);
+    source = std::move(replay);
+    parts.perception = system::cameraRatePerception(config);
+    parts.robot_time_s = clock;
+    parts.source_name = c.source;
+  }
+  parts.source = source.get();
+
+  live::LiveRun run;
+  {
+    const InterruptHandler handler;
+    run = live::runLive(parts, o, interrupts());
+  }
+  createOutputDirectory(c.out);
+  std::vector<system::FrameLog> frames;
+  for (const auto& f : run.frames) frames.push_back(f.log);
+  system::writeFrameCsv((fs::path(c.out) / "frames.csv").string(), frames);
+  perception::writeTrajectoryJson((fs::path(c.out) / "trajectory.json").string(), run.trajectories);
+  const nlohmann::json j = perceiveSummary(run, *link, world ? world->received() : 0);
+  writeText(fs::path(c.out) / "perceive_summary.json", j.dump(2));
+  std::cout << "perceive " << run.source << ": " << run.frames.size() << " frames processed, "
+            << j["frames"]["valid"] << " valid; " << j["link"]["trajectories"]["published"]
+            << " trajectories published to " << j["link"]["controllers_matched"] << " control node(s); wrote "
+            << c.out << "/{perceive_summary.json,frames.csv,trajectory.json}\n";
+  return 0;
+}
+
+// ---- control ------------------------------------------------------------------------------------------
+
+struct ControlOptions {
+  std::string backend, scenario, out;
+  std::optional<double> duration_s;
+  std::optional<std::uint64_t> seed;
+  double clock_offset_s = 0.0;
+  int domain = 0;
+  bool no_realtime = false;
+  ConfigOptions config;
+};
+
+int runControl(const ControlOptions& c) {
+  checkOutputDirectory(c.out);
+  if (c.backend == "sim" && c.scenario.empty()) throw UsageError("--backend sim needs --scenario NAME");
+  if (c.backend == "kinematic" && !c.scenario.empty()) throw UsageError("--scenario needs --backend sim");
+  const auto config = system::SystemConfig::fromConfig(c.config.load());
+  const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
+  live::LiveOptions o;
+  if (c.seed) o.seed = *c.seed;
+  o.realtime = !c.no_realtime;
+  o.on_realtime_warning = [](const std::string& w) { std::cerr << "sonopath: warning: " << w << '\n'; };
+
+  auto buffer = std::make_unique<system::TrajectoryBuffer>();
+  auto cycle = std::make_unique<system::ControlCycle>(model, config.control, config.navigation, *buffer);
+  live::LiveParts parts;
+  parts.model = &model;
+  parts.cycle = cycle.get();
+  std::unique_ptr<sim::LiveWorld> world;
+  std::unique_ptr<system::KinematicBackend> arm;
+  if (c.backend == "sim") {
+    sim::LiveWorldOptions w;
+    w.scenario = sim::closedLoopScenarioByName(c.scenario);
+    w.seed = o.seed;
+    w.world = config.simulation;
+    w.calibration_path = defaultCalibration();
+    world = std::make_unique<sim::LiveWorld>(model, w);
+    parts.backend = &world->backend();
+    parts.truth = &world->backend();
+    parts.control_rate_hz = world->controlRateHz();
+    parts.backend_name = "sim";
+    o.duration_s = c.duration_s.value_or(w.scenario.duration_s);
+    o.scenario = w.scenario.name;
+  } else {
+    arm = std::make_unique<system::KinematicBackend>(model, readyPose(), *cycle);
+    parts.backend = arm.get();
+    parts.backend_name = "kinematic";
+    o.duration_s = c.duration_s.value_or(3600.0);
+  }
+  dds::RobotLinkOptions link_options;
+  link_options.clock_offset_s = c.clock_offset_s;
+  control::RobotBackend* backend = parts.backend;
+  auto link = std::make_unique<dds::RobotLink>(
+      c.domain, linkNames(config, model), *buffer, [backend] { return backend->timeS(); }, link_options);
+  parts.state_publisher = link.get();
+  parts.source_name = "dds:" + std::to_string(c.domain);
+  sayUnauthenticated("control");
+  std::unique_ptr<WorldPublisher> world_out;
+  if (world) world_out = std::make_unique<WorldPublisher>(c.domain, world->backend().snapshots());
+
+  live::LiveRun run;
+  {
+    const InterruptHandler handler;
+    run = live::runLive(parts, o, interrupts());
+  }
+  world_out.reset();
+  createOutputDirectory(c.out);
+  const auto cycles = live::cycleLogs(run);
+  system::writeCycleCsv((fs::path(c.out) / "log.csv").string(), cycles);
+  nlohmann::json j = live::liveSummaryJson(run, cycles, o, config.control.safety);
+  j["link"] = {{"trajectories", link->counters().json()},
+               {"cameras_matched", link->matchedCameras()},
+               {"clock_offset_s", c.clock_offset_s}};
+  writeText(fs::path(c.out) / "control_summary.json", j.dump(2));
+  if (!cycles.empty())
+    drawTimeline((fs::path(c.out) / "timeline.png").string(), cycles, config.control.max_stiffness[0],
+                 "control " + run.backend);
+  std::cout << "control " << run.backend << ": " << j["duration_s"].get<double>() << " s"
+            << (run.interrupted ? " (interrupted)" : "") << "; trajectories "
+            << j["link"]["trajectories"]["accepted"] << " accepted of "
+            << j["link"]["trajectories"]["received"] << " received (" << j["link"]["trajectories"]["lost"]
+            << " lost); frame → reference p50 " << j["frame_to_reference_ms"]["p50"].get<double>()
+            << " ms; scanning " << (j["scanning_reached"].get<bool>() ? "reached" : "not reached")
+            << "; wrote " << c.out << "/{control_summary.json,log.csv,timeline.png}\n";
+  return 0;
+}
+
+}  // namespace
+
+Command perceiveCommand(CLI::App& root) {
+  auto* app = root.add_subcommand(
+      "perceive", "The camera PC: camera → perception → the trajectory topic over DDS (docs/deployment.md)");
+  app->footer("Writes DIR/{perceive_summary.json,frames.csv,trajectory.json}.");
+  auto c = std::make_shared<PerceiveOptions>();
+  app->add_option("--source", c->source, "sim (the world the control node simulates) or a recording")
+      ->required();
+  app->add_option("--bodies", c->bodies, "with an .mkv source: its body-tracking JSON")
+      ->check(CLI::ExistingFile);
+  app->add_option("--out", c->out, "the output directory")->required()->type_name("DIR");
+  addDomainOption(*app, c->domain);
+  addDurationOption(*app, c->duration_s, "seconds to run (default: the recording's length, or an hour)");
+  addSeedOption(*app, "--seed", c->seed, "the simulated world's seed (default: 1)");
+  app->add_option("--camera-blackout", c->camera_blackout, "no frames in these windows")
+      ->type_name("S:D[,S:D]");
+  app->add_option("--perception-stall", c->perception_stall, "perception blocked in these windows")
+      ->type_name("S:D[,S:D]");
+  app->add_option("--skeleton-loss", c->skeleton_loss, "frames without skeletons in these windows")
+      ->type_name("S:D[,S:D]");
+  app->add_option("--calibration", c->calibration, "with --source sim: the virtual Kinect's calibration")
+      ->check(CLI::ExistingFile);
+  c->config.addTo(*app);
+  return {app, [c] { return runPerceive(*c); }};
+}
+
+Command controlCommand(CLI::App& root) {
+  auto* app = root.add_subcommand(
+      "control", "The robot PC: the trajectory topic over DDS → the 1 kHz controller (docs/deployment.md)");
+  app->footer("Writes DIR/{control_summary.json,log.csv,timeline.png}.");
+  auto c = std::make_shared<ControlOptions>();
+  app->add_option("--backend", c->backend, "sim (the MuJoCo Panda) or kinematic (the stand-in arm)")
+      ->required()
+      ->check(CLI::IsMember({"sim", "kinematic"}));
+  app->add_option("--scenario", c->scenario, "with --backend sim: the scenario")
+      ->check(CLI::IsMember(sim::closedLoopScenarioNames()));
+  app->add_option("--out", c->out, "the output directory")->required()->type_name("DIR");
+  addDomainOption(*app, c->domain);
+  addDurationOption(*app, c->duration_s, "seconds to run (default: the scenario's, or an hour)");
+  addSeedOption(*app, "--seed", c->seed, "the simulated world's seed (default: 1)");
+  app->add_option("--clock-offset", c->clock_offset_s,
+                  "the camera PC's clock minus this PC's, seconds, as chrony or PTP measures it")
+      ->check(CLI::Range(-10.0, 10.0))
+      ->default_val(0.0);
+  app->add_flag("--no-realtime", c->no_realtime, "ask for no SCHED_FIFO, mlockall or core of its own");
+  c->config.addTo(*app);
+  return {app, [c] { return runControl(*c); }};
+}
+
+}  // namespace sonopath::apps

@@ -1,0 +1,22 @@
+# The two-machine link over DDS (docs/deployment.md): ROS 2's wire types generated from dds/idl by Cyclone's
+# idlc (one library, sonopath_dds_messages, so each descriptor is defined once), typed endpoints, and the two
+# ends: the camera PC's CameraLink and the robot PC's RobotLink. No simulator.
+idlc_generate(TARGET sonopath_dds_idl
+  FILES idl/builtin_interfaces.idl idl/std_msgs.idl idl/geometry_msgs.idl idl/sensor_msgs.idl idl/tf2_msgs.idl
+    idl/visualization_msgs.idl idl/sonopath_msgs.idl
+  INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl
+  DEFAULT_EXTENSIBILITY final)
+get_target_property(generated sonopath_dds_idl INTERFACE_SOURCES)
+add_library(sonopath_dds_messages STATIC ${generated})
+add_library(sonopath::dds_messages ALIAS sonopath_dds_messages)
+add_dependencies(sonopath_dds_messages sonopath_dds_idl_generate)
+set_target_properties(sonopath_dds_messages PROPERTIES EXPORT_NAME dds_messages LINKER_LANGUAGE C)
+target_include_directories(sonopath_dds_messages PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
+  $<INSTALL_INTERFACE:include/sonopath/dds/msg>)
+target_link_libraries(sonopath_dds_messages PUBLIC CycloneDDS::ddsc)
+list(FILTER generated INCLUDE REGEX "\\.h$")
+set(SONOPATH_DDS_MESSAGE_HEADERS ${generated} PARENT_SCOPE)
+
+sonopath_module(dds src/camera_link.cpp src/endpoint.cpp src/link_counters.cpp src/robot_link.cpp)
+target_link_libraries(sonopath_dds PUBLIC sonopath::system sonopath::dds_messages CycloneDDS::ddsc
+  nlohmann_json::nlohmann_json)
