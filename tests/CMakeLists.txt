@@ -120,6 +120,9 @@ add_test(NAME LiveCli COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_fil
 add_test(NAME LiveFaults COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_filter=LiveFaults.*)
 set_tests_properties(LiveCli LiveFaults PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 
+# The link's two ends in one process over loopback DDS: conversions, clocks, every bad message dropped.
+sonopath_test(dds_tests SOURCES dds/link_test.cpp LIBS sonopath::dds LABELS unit)
+
 # The two-machine deployment as two processes over loopback DDS (docs/deployment.md): wall-clock runs with five
 # busy threads between them, so each test has the machine to itself.
 add_executable(two_node_tests apps/two_node_test.cpp support/recording_fixture.cpp support/run_command.cpp)

@@ -61,17 +61,19 @@ struct RobotLink::Impl {
     const std::int64_t now_rt = control::realtimeNowNs(), now_mono = control::monotonicNowNs();
     const double now_robot = robot_time_s();
     counters.received.fetch_add(1);
+    // A new writer (a restarted perceive) counts its frames from 0 again. A number never seen is lost.
+    if (info.publication_handle != publication)
+      publication = info.publication_handle, last_frame.reset(), newest_seen.reset();
+    if (newest_seen && m.frame_number > *newest_seen + 1)
+      counters.lost.fetch_add(m.frame_number - *newest_seen - 1);
+    if (!newest_seen || m.frame_number > *newest_seen) newest_seen = m.frame_number;
     const auto drop = [&](DropReason r) { counters.dropped[static_cast<std::size_t>(r)].fetch_add(1); };
     if (const auto why = check(m, names.base_frame)) return drop(*why);
-    // A new writer (a restarted perceive) counts its frames from 0 again.
-    if (info.publication_handle != publication) publication = info.publication_handle, last_frame.reset();
     if (last_frame && m.frame_number <= *last_frame) return drop(DropReason::kOutOfOrder);
     const std::int64_t age_ns = now_rt - wire::nanoseconds(m.header.stamp) -
                                 static_cast<std::int64_t>(std::llround(options.clock_offset_s * 1e9));
     if (static_cast<double>(age_ns) * 1e-9 < -options.future_tolerance_s)
       return drop(DropReason::kStampInFuture);
-    if (last_frame && m.frame_number > *last_frame + 1)
-      counters.lost.fetch_add(m.frame_number - *last_frame - 1);
     last_frame = m.frame_number;
 
     navigation::TrajectoryUpdate& u = buffer.writeSlot();
@@ -99,7 +101,7 @@ struct RobotLink::Impl {
   std::function<double()> robot_time_s;
   LinkCounters counters;
   dds_instance_handle_t publication = 0;
-  std::optional<std::uint32_t> last_frame;
+  std::optional<std::uint32_t> last_frame, newest_seen;  // the last taken, the highest received
   Entity participant;
   Writer<JointStateMsg> joint_states;
   Writer<StatusMsg> status;

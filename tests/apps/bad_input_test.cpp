@@ -163,6 +163,19 @@ std::vector<Case> cases() {
   c.push_back({"command line", "campaign --episodes 1e9",
                [](const fs::path& d) { return "campaign --episodes 1e9 --out " + (d / "out").string(); },
                "--episodes"});
+  c.push_back({"command line", "control --domain 999 (ROS 2 allows 0 to 232)",
+               [](const fs::path& d) {
+                 return "control --backend kinematic --domain 999 --out " + (d / "out").string();
+               },
+               "--domain"});
+  c.push_back({"command line", "control --backend sim without a scenario",
+               [](const fs::path& d) { return "control --backend sim --out " + (d / "out").string(); },
+               "--scenario"});
+  c.push_back({"command line", "perceive from a recording that does not exist",
+               [](const fs::path& d) {
+                 return "perceive --source " + (d / "nothing").string() + " --out " + (d / "out").string();
+               },
+               "nothing"});
   // --- configuration
   c.push_back({"configuration", "a typo in a --set key",
                [&](const fs::path& d) { return p(d) + " --set perception.mls.serach_radius_m=0.5"; },

@@ -23,7 +23,7 @@ const char* dropReasonName(DropReason r) noexcept;
 
 struct LinkCounters {
   std::atomic<std::uint64_t> published{0}, publish_failed{0};
-  std::atomic<std::uint64_t> received{0}, accepted{0}, lost{0};  // lost: gaps in frame_number
+  std::atomic<std::uint64_t> received{0}, accepted{0}, lost{0};  // lost: frame numbers never received
   std::array<std::atomic<std::uint64_t>, kDropReasons> dropped{};
   std::uint64_t droppedTotal() const noexcept;
   nlohmann::json json() const;
