@@ -19,6 +19,8 @@ LiveController::LiveController(system::ControlCycle& cycle, control::SpscRing<Li
 control::TorqueCommand LiveController::operator()(const control::RobotState& state,
                                                   const control::CycleTiming& timing) noexcept {
   const std::int64_t entry_ns = control::monotonicNowNs();
+  robot_zero_realtime_end_s_ = 1e-9 * static_cast<double>(control::realtimeNowNs()) - state.time_s;
+  if (!robot_zero_realtime_s_) robot_zero_realtime_s_ = robot_zero_realtime_end_s_;
   if (!stop_at_s_) {
     const bool interrupt = interrupts_.load(std::memory_order_relaxed) > 0;
     if (interrupt || abort_.load(std::memory_order_relaxed) || state.time_s >= duration_s_) {

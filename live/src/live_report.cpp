@@ -92,6 +92,9 @@ nlohmann::json liveSummaryJson(const LiveRun& run, const std::vector<system::Cyc
   j["wall_s"] = run.wall_s;
   j["interrupted"] = run.interrupted;
   j["stop_requested_at_s"] = system::jsonOrNull(run.stop_requested_at_s);
+  j["robot_clock_zero_realtime_s"] = {
+      {"first_cycle", system::jsonOrNull(run.robot_clock_zero_realtime_s)},
+      {"last_cycle", system::jsonOrNull(run.robot_clock_zero_realtime_at_end_s)}};
   j["realtime"] = run.realtime.fifo;
   j["realtime_detail"] = {{"sched_fifo", run.realtime.fifo},
                           {"memory_locked", run.realtime.memory_locked},

@@ -278,6 +278,8 @@ LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<
     run.log_dropped = controller->droppedRecords();
     run.interrupted = controller->interrupted();
     run.stop_requested_at_s = controller->stopRequestedAtS();
+    run.robot_clock_zero_realtime_s = controller->robotClockZeroRealtimeS();
+    run.robot_clock_zero_realtime_at_end_s = controller->robotClockZeroRealtimeAtEndS();
   }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return run;

@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
 
 #include "recording_fixture.hpp"
 #include "run_command.hpp"
@@ -114,6 +116,68 @@ TEST(TwoNodes, ReplayGivesWhatProcessGives) {
         EXPECT_NEAR(pa[k][e].get<double>(), pb[k][e].get<double>(), 1e-9) << "frame " << i;
   }
   EXPECT_GT(valid, 20);  // 31 of 60 in one process (Live.ReplayGivesWhatProcessGives)
+}
+
+// The camera node crashes mid-scan (SIGKILL: no goodbye) and is started again: the controller goes to waiting
+// once the reference is stale and scans again on the new node's trajectories, without a stop. On a neck
+// phantom, so that what the probe does meanwhile is the controller's alone.
+TEST(TwoNodes, ACrashedCameraNodeMeansWaitingThenScanningAgain) {
+  TempDir dir;
+  const std::string d = " --domain " + std::to_string(domainFor(4));
+  const auto control = dir.path() / "control";
+  const std::string perceive = g_binary + " perceive --source sim" + d + " --out ";
+  // The kill's CLOCK_REALTIME, mapped onto the robot's clock through the control node's summary.
+  const auto r = sonopath::test::runCommand(
+      "(" + g_binary + " control --no-realtime --backend sim --scenario phantom --duration 26" + d +
+      " --out " + control.string() + " & c=$!; " + perceive + (dir.path() / "p1").string() +
+      " & p=$!; sleep 12; kill -9 $p; echo kill_at_ns=$(date +%s%N); sleep 3; " + perceive +
+      (dir.path() / "p2").string() + " & p=$!; wait $c; rc=$?; kill -INT $p; wait $p; " +
+      "echo control=$rc perceive=$?)");
+  ASSERT_NE(r.output.find("control=0 perceive=0"), std::string::npos) << r.output;
+  const auto at = r.output.find("kill_at_ns=");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const auto c = jsonOf(control / "control_summary.json");
+  // The robot's clock falls behind the wall's in the simulator: its zero drifts, linearly over the run, from
+  // the first cycle's estimate to the last's.
+  const double kill_rt = 1e-9 * std::stod(r.output.substr(at + 11));
+  const double z0 = c["robot_clock_zero_realtime_s"]["first_cycle"].get<double>();
+  const double z1 = c["robot_clock_zero_realtime_s"]["last_cycle"].get<double>();
+  const double kill_s = (kill_rt - z0) / (1.0 + (z1 - z0) / c["duration_s"].get<double>());
+  expectSafe(c);
+  EXPECT_GE(c["stale_reference_events"].get<long>(), 1);
+  // The modes after the kill, from log.csv: waiting within the staleness limit, then scanning again.
+  const std::string log = sonopath::test::readText(control / "log.csv");
+  std::istringstream in(log);
+  std::string line;
+  std::getline(in, line);  // the header
+  std::optional<double> waiting_s, scanning_again_s;
+  bool scanned_before = false;
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    const double t = std::stod(line.substr(0, comma));
+    const std::string mode = line.substr(comma + 1, line.find(',', comma + 1) - comma - 1);
+    if (t < kill_s) {
+      scanned_before = scanned_before || mode == "scanning";
+      continue;
+    }
+    if (!waiting_s && mode == "waiting") waiting_s = t;
+    if (waiting_s && !scanning_again_s && mode == "scanning") scanning_again_s = t;
+  }
+  EXPECT_TRUE(scanned_before);
+  ASSERT_TRUE(waiting_s.has_value()) << "no waiting after the kill at " << kill_s << " s";
+  // navigation.stale_after_s = 0.5 (data/config/default.yaml) after the last frame, which is at most 1/30 s
+  // before the kill; 0.1 s for the cycle that notices it.
+  EXPECT_LE(*waiting_s - kill_s, 0.5 + 0.1);
+  EXPECT_GE(*waiting_s - kill_s, -0.1);  // not before it (0.1 s: the clock mapping's slack)
+  ASSERT_TRUE(scanning_again_s.has_value()) << "no scanning after the restart";
+  // Scanning again on the second camera node's trajectories: the controller took some of them too.
+  const auto p2 = jsonOf(dir.path() / "p2" / "perceive_summary.json");
+  const long second = p2["link"]["trajectories"]["published"].get<long>();
+  EXPECT_GT(second, 30);
+  EXPECT_GT(c["link"]["trajectories"]["accepted"].get<long>(), second);
+  EXPECT_EQ(c["link"]["trajectories"]["dropped"].get<long>(), 0);
+  std::cout << "killed at " << kill_s << " s, waiting at " << *waiting_s << " s, scanning again at "
+            << *scanning_again_s << " s (robot clock)\n";
 }
 
 // Bad input: a node without its peer is a status, not a hang (the control node waits; its summary says no

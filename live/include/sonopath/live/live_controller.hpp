@@ -60,6 +60,10 @@ class LiveController : public control::TorqueCallback {
   long droppedRecords() const noexcept { return dropped_; }
   bool interrupted() const noexcept { return interrupted_; }
   std::optional<double> stopRequestedAtS() const noexcept { return stop_at_s_; }
+  // CLOCK_REALTIME when the robot's clock read 0, seen from the first cycle and from the last: maps a wall
+  // time onto the robot's clock (which may fall behind, in the simulator: the two differ by that drift).
+  std::optional<double> robotClockZeroRealtimeS() const noexcept { return robot_zero_realtime_s_; }
+  std::optional<double> robotClockZeroRealtimeAtEndS() const noexcept { return robot_zero_realtime_end_s_; }
 
  private:
   system::ControlCycle& cycle_;
@@ -75,6 +79,7 @@ class LiveController : public control::TorqueCallback {
   long dropped_ = 0;
   bool interrupted_ = false;
   std::optional<double> stop_at_s_;  // none: running
+  std::optional<double> robot_zero_realtime_s_, robot_zero_realtime_end_s_;
   std::optional<double> rest_since_s_;
 };
 

@@ -84,6 +84,7 @@ struct LiveRun {
   control::RealtimeGrant realtime;
   bool interrupted = false;
   std::optional<double> stop_requested_at_s;  // none: ran to its duration without one
+  std::optional<double> robot_clock_zero_realtime_s, robot_clock_zero_realtime_at_end_s;  // LiveController's
   double wall_s = 0.0;
   double control_rate_hz = 1000.0;
   std::string backend;  // LiveParts' names
