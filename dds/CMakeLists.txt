@@ -17,6 +17,6 @@ target_link_libraries(sonopath_dds_messages PUBLIC CycloneDDS::ddsc)
 list(FILTER generated INCLUDE REGEX "\\.h$")
 set(SONOPATH_DDS_MESSAGE_HEADERS ${generated} PARENT_SCOPE)
 
-sonopath_module(dds src/camera_link.cpp src/endpoint.cpp src/link_counters.cpp src/robot_link.cpp)
+sonopath_module(dds src/camera_link.cpp src/driver_source.cpp src/endpoint.cpp src/link_counters.cpp src/robot_link.cpp)
 target_link_libraries(sonopath_dds PUBLIC sonopath::system sonopath::dds_messages CycloneDDS::ddsc
   nlohmann_json::nlohmann_json)

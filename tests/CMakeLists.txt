@@ -129,7 +129,11 @@ add_executable(two_node_tests apps/two_node_test.cpp support/recording_fixture.c
 target_include_directories(two_node_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(two_node_tests PRIVATE sonopath::perception nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest)
 sonopath_warnings(two_node_tests)
-add_test(NAME TwoNodes COMMAND two_node_tests $<TARGET_FILE:sonopath>)
+# A recording played as the Azure Kinect ROS 2 driver's topics, for `perceive --source ros2`.
+add_executable(k4a_driver_player support/k4a_driver_player.cpp)
+target_link_libraries(k4a_driver_player PRIVATE sonopath::dds sonopath::perception)
+sonopath_warnings(k4a_driver_player)
+add_test(NAME TwoNodes COMMAND two_node_tests $<TARGET_FILE:sonopath> $<TARGET_FILE:k4a_driver_player>)
 set_tests_properties(TwoNodes PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 
 # The paper's experiment in the closed loop, once (≈ 4–6 min): the four tests share one run, so CTest runs them

@@ -11,11 +11,13 @@
 #include "sonopath/core/error.hpp"
 #include "sonopath/core/quantile.hpp"
 #include "sonopath/dds/camera_link.hpp"
+#include "sonopath/dds/driver_source.hpp"
 #include "sonopath/dds/robot_link.hpp"
 #include "sonopath/live/live_report.hpp"
 #include "sonopath/live/live_runner.hpp"
 #include "sonopath/live/recording_source.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/sim/clinic_camera.hpp"
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/live_world.hpp"
@@ -56,7 +58,7 @@ void sayUnauthenticated(const char* node) {
 // ---- perceive -----------------------------------------------------------------------------------------
 
 struct PerceiveOptions {
-  std::string source, bodies, out, calibration;
+  std::string source, bodies, out, calibration, recording_config, driver_namespace;
   std::string camera_blackout, perception_stall, skeleton_loss;
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
@@ -64,26 +66,35 @@ struct PerceiveOptions {
   ConfigOptions config;
 };
 
-nlohmann::json perceiveSummary(const live::LiveRun& run, const dds::CameraLink& link, long world_received) {
+nlohmann::json perceiveSummary(const live::LiveRun& run, const dds::CameraLink& link, long world_received,
+                               const dds::DriverSource* driver) {
   std::vector<double> perception_ms;
   long valid = 0;
   for (const auto& f : run.frames) perception_ms.push_back(f.log.perception_ms), valid += f.log.valid;
-  return {{"source", run.source},
-          {"wall_s", run.wall_s},
-          {"interrupted", run.interrupted},
-          {"frames",
-           {{"captured", run.frames_captured},
-            {"processed", run.frames.size()},
-            {"valid", valid},
-            {"dropped", run.frames_dropped},
-            {"blacked_out", run.frames_blacked_out}}},
-          {"perception_ms",
-           {{"p50", core::quantile(perception_ms, 0.5)}, {"p99", core::quantile(perception_ms, 0.99)}}},
-          {"link",
-           {{"trajectories", link.counters().json()},
-            {"controllers_matched", link.matchedControllers()},
-            {"joint_states_received", link.jointStatesReceived()},
-            {"world_snapshots_received", world_received}}}};
+  return {
+      {"source", run.source},
+      {"wall_s", run.wall_s},
+      {"interrupted", run.interrupted},
+      {"frames",
+       {{"captured", run.frames_captured},
+        {"processed", run.frames.size()},
+        {"valid", valid},
+        {"dropped", run.frames_dropped},
+        {"blacked_out", run.frames_blacked_out}}},
+      {"perception_ms",
+       {{"p50", core::quantile(perception_ms, 0.5)}, {"p99", core::quantile(perception_ms, 0.99)}}},
+      {"link",
+       {{"trajectories", link.counters().json()},
+        {"controllers_matched", link.matchedControllers()},
+        {"joint_states_received", link.jointStatesReceived()},
+        {"world_snapshots_received", world_received}}},
+      {"driver", driver ? nlohmann::json{{"images", driver->counts().images},
+                                         {"marker_arrays", driver->counts().marker_arrays},
+                                         {"camera_infos", driver->counts().camera_infos},
+                                         {"frames", driver->counts().frames},
+                                         {"frames_without_bodies", driver->counts().frames_without_bodies},
+                                         {"rejected_images", driver->counts().rejected_images}}
+                        : nlohmann::json(nullptr)}};
 }
 
 int runPerceive(const PerceiveOptions& c) {
@@ -127,7 +138,34 @@ int runPerceive(const PerceiveOptions& c) {
     o.duration_s = c.duration_s.value_or(3600.0);
     std::cerr << "sonopath perceive: rendering the world the control node publishes on domain " << c.domain
               << " (" << dds::kWorldTopic << ")\n";
+  } else if (c.source == "ros2") {
+    if (!c.bodies.empty()) throw UsageError("--bodies is for a recording source, not --source ros2");
+    // The Azure Kinect ROS 2 driver's topics; the scene's facts (artery side, patient, extrinsics) from
+    // --recording-config, else the artery on the right and the camera where the simulator's stands.
+    dds::DriverSourceOptions d;
+    if (!c.recording_config.empty()) d.recording = perception::RecordingConfig::fromFile(c.recording_config);
+    d.topic_prefix = "rt/" + c.driver_namespace;
+    const auto clock = [start_ns] {
+      return static_cast<double>(control::monotonicNowNs() - start_ns) * 1e-9;
+    };
+    d.robot_time_s = clock;
+    auto driver = std::make_unique<dds::DriverSource>(c.domain, d);
+    if (!d.recording.base_from_camera) {
+      const sim::ScanWorld placement(model.description(), sim::PatientShape{}, system::SimulationParams{},
+                                     o.seed);
+      driver->setDefaultBaseFromCamera(
+          sim::ClinicCamera(placement, driver->depthIntrinsics(), driver->recordingConfig().depth_mode, 0.0)
+              .baseFromCamera());
+    }
+    source = std::move(driver);
+    parts.perception = system::cameraRatePerception(config);
+    parts.arm_in_view = true;
+    parts.robot_states = &link->robotStates();
+    parts.robot_time_s = clock;
+    parts.source_name = "ros2:" + d.topic_prefix;
+    o.duration_s = c.duration_s.value_or(3600.0);
   } else {
+    if (!c.recording_config.empty()) throw UsageError("--recording-config is for --source ros2");
     auto recording = openSourceRecording(c.source, c.bodies);
     const Eigen::Isometry3d placement = simulatorCameraPlacement(model, *recording, o.seed);
     const auto clock = [start_ns] {
@@ -152,7 +190,8 @@ int runPerceive(const PerceiveOptions& c) {
   for (const auto& f : run.frames) frames.push_back(f.log);
   system::writeFrameCsv((fs::path(c.out) / "frames.csv").string(), frames);
   perception::writeTrajectoryJson((fs::path(c.out) / "trajectory.json").string(), run.trajectories);
-  const nlohmann::json j = perceiveSummary(run, *link, world ? world->received() : 0);
+  const nlohmann::json j = perceiveSummary(run, *link, world ? world->received() : 0,
+                                           dynamic_cast<const dds::DriverSource*>(source.get()));
   writeText(fs::path(c.out) / "perceive_summary.json", j.dump(2));
   std::cout << "perceive " << run.source << ": " << run.frames.size() << " frames processed, "
             << j["frames"]["valid"] << " valid; " << j["link"]["trajectories"]["published"]
@@ -255,8 +294,15 @@ Command perceiveCommand(CLI::App& root) {
       "perceive", "The camera PC: camera → perception → the trajectory topic over DDS (docs/deployment.md)");
   app->footer("Writes DIR/{perceive_summary.json,frames.csv,trajectory.json}.");
   auto c = std::make_shared<PerceiveOptions>();
-  app->add_option("--source", c->source, "sim (the world the control node simulates) or a recording")
+  app->add_option(
+         "--source", c->source,
+         "sim (the world the control node simulates), ros2 (the Azure Kinect ROS 2 driver) or a recording")
       ->required();
+  app->add_option("--recording-config", c->recording_config,
+                  "with --source ros2: a recording.yaml with the artery side, patient id and camera_to_base")
+      ->check(CLI::ExistingFile);
+  app->add_option("--driver-namespace", c->driver_namespace,
+                  "with --source ros2: the driver's namespace, e.g. k4a/ (default: none)");
   app->add_option("--bodies", c->bodies, "with an .mkv source: its body-tracking JSON")
       ->check(CLI::ExistingFile);
   app->add_option("--out", c->out, "the output directory")->required()->type_name("DIR");

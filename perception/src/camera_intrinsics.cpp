@@ -17,6 +17,16 @@ CameraIntrinsics CameraIntrinsics::fromRaw(const RawBrownConrady& raw, const Sen
   return c;
 }
 
+CameraIntrinsics CameraIntrinsics::fromPixels(int width, int height, double fx, double fy, double cx,
+                                              double cy, const std::array<double, 8>& d) {
+  CameraIntrinsics c;
+  c.d_.k1 = d[0], c.d_.k2 = d[1], c.d_.p1 = d[2], c.d_.p2 = d[3];
+  c.d_.k3 = d[4], c.d_.k4 = d[5], c.d_.k5 = d[6], c.d_.k6 = d[7];
+  c.width_ = width, c.height_ = height;
+  c.fx_ = fx, c.fy_ = fy, c.cx_ = cx, c.cy_ = cy;
+  return c;
+}
+
 std::array<double, 8> CameraIntrinsics::opencvDistortion() const {
   return {d_.k1, d_.k2, d_.p1, d_.p2, d_.k3, d_.k4, d_.k5, d_.k6};
 }

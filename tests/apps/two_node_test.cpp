@@ -18,7 +18,7 @@ using sonopath::test::TempDir;
 
 namespace {
 
-std::string g_binary;
+std::string g_binary, g_player;  // sonopath, k4a_driver_player
 
 // A domain no other test process uses at the same time: from the pid, within ROS 2's 0..232.
 int domainFor(int test) {
@@ -33,6 +33,27 @@ void expectSafe(const nlohmann::json& j) {
   EXPECT_EQ(j["nan_torques"].get<long>(), 0);
   EXPECT_EQ(j["torque_rate_violations"].get<long>(), 0);
   EXPECT_FALSE(j["estop"]["stopped"].get<bool>()) << j["estop"].dump();
+}
+
+// Frame by frame: the same frames valid, and each valid one's skin points within 1e-9 m; the valid count.
+int sameValidTrajectories(const fs::path& a_json, const fs::path& b_json) {
+  const auto a = jsonOf(a_json)["frames"];
+  const auto b = jsonOf(b_json)["frames"];
+  EXPECT_EQ(a.size(), b.size());
+  if (a.size() != b.size()) return 0;
+  int valid = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i]["valid"], b[i]["valid"]) << "frame " << i;
+    if (!a[i]["valid"].get<bool>() || !b[i]["valid"].get<bool>()) continue;
+    ++valid;
+    const auto& pa = a[i]["skin_points"];
+    const auto& pb = b[i]["skin_points"];
+    EXPECT_EQ(pa.size(), pb.size()) << "frame " << i;
+    for (std::size_t k = 0; k < std::min(pa.size(), pb.size()); ++k)
+      for (int e = 0; e < 3; ++e)
+        EXPECT_NEAR(pa[k][e].get<double>(), pb[k][e].get<double>(), 1e-9) << "frame " << i;
+  }
+  return valid;
 }
 
 // The control node in the background for `control_args`, the camera node for `perceive_args` until the
@@ -98,24 +119,35 @@ TEST(TwoNodes, ReplayGivesWhatProcessGives) {
   EXPECT_EQ(link["accepted"].get<long>(), link["received"].get<long>());
   EXPECT_EQ(link["lost"].get<long>(), 0);
   EXPECT_EQ(p["link"]["trajectories"]["published"].get<long>(), p["frames"]["processed"].get<long>());
-  // Frame by frame, the processed frames are the offline ones (a frame perception skipped is not compared).
-  const auto a = jsonOf(perceive / "trajectory.json")["frames"];
-  const auto b = jsonOf(offline / "trajectory.json")["frames"];
   ASSERT_EQ(p["frames"]["dropped"].get<long>(), 0) << "the replay dropped frames: this run compares nothing";
-  ASSERT_EQ(a.size(), b.size());
-  int valid = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i]["valid"], b[i]["valid"]) << "frame " << i;
-    if (!a[i]["valid"].get<bool>()) continue;
-    ++valid;
-    const auto& pa = a[i]["skin_points"];
-    const auto& pb = b[i]["skin_points"];
-    ASSERT_EQ(pa.size(), pb.size());
-    for (std::size_t k = 0; k < pa.size(); ++k)
-      for (int e = 0; e < 3; ++e)
-        EXPECT_NEAR(pa[k][e].get<double>(), pb[k][e].get<double>(), 1e-9) << "frame " << i;
-  }
-  EXPECT_GT(valid, 20);  // 31 of 60 in one process (Live.ReplayGivesWhatProcessGives)
+  EXPECT_GT(sameValidTrajectories(perceive / "trajectory.json", offline / "trajectory.json"),
+            20);  // 31 of 60
+}
+
+// The camera node on the Azure Kinect ROS 2 driver's topics: the bundled sample played as the driver
+// publishes a live camera gives process --causal's trajectories, frame by frame.
+TEST(TwoNodes, TheAzureKinectDriversTopicsGiveWhatProcessGives) {
+  ASSERT_FALSE(g_player.empty()) << "the test needs k4a_driver_player as its second argument";
+  TempDir dir;
+  const int domain = domainFor(5);
+  const std::string sample = std::string(sonopath::test::kDataDir) + "/samples/restless";
+  const std::string settings =
+      " --set perception.method=fast --set perception.scan_frame.max_azimuth_sigma_rad=0.07";
+  const auto perceive = dir.path() / "perceive", offline = dir.path() / "process";
+  const auto r = sonopath::test::runCommand(
+      "(" + g_player + " " + sample + " " + std::to_string(domain) + " 2 3 & d=$!; " + g_binary +
+      " perceive --source ros2 --recording-config " + sample + "/recording.yaml" + settings + " --domain " +
+      std::to_string(domain) + " --out " + perceive.string() +
+      " & p=$!; wait $d; rd=$?; sleep 1; kill -INT $p; " + "wait $p; echo driver=$rd perceive=$?)");
+  ASSERT_NE(r.output.find("driver=0 perceive=0"), std::string::npos) << r.output;
+  const auto offline_run = sonopath::test::runBinary(
+      g_binary, "process " + sample + " --causal" + settings + " --out " + offline.string());
+  ASSERT_EQ(offline_run.code, 0) << offline_run.output;
+  const auto p = jsonOf(perceive / "perceive_summary.json");
+  EXPECT_EQ(p["driver"]["frames"].get<long>(), 60) << p.dump(1);
+  EXPECT_EQ(p["driver"]["frames_without_bodies"].get<long>(), 0);
+  ASSERT_EQ(p["frames"]["dropped"].get<long>(), 0) << "perception dropped frames: this run compares nothing";
+  EXPECT_GT(sameValidTrajectories(perceive / "trajectory.json", offline / "trajectory.json"), 20);
 }
 
 // The camera node crashes mid-scan (SIGKILL: no goodbye) and is started again: the controller goes to waiting
@@ -203,5 +235,6 @@ TEST(TwoNodes, AMissingPeerIsAStatusNotAHang) {
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   if (argc > 1) g_binary = argv[1];
+  if (argc > 2) g_player = argv[2];
   return RUN_ALL_TESTS();
 }

@@ -28,6 +28,11 @@ class CameraIntrinsics {
   static CameraIntrinsics fromRaw(const RawBrownConrady& raw, DepthMode mode) {
     return fromRaw(raw, geometry(mode));
   }
+  // From pixel parameters as a ROS CameraInfo carries them (the Azure Kinect ROS driver's
+  // rational_polynomial: K's fx fy cx cy, d = k1 k2 p1 p2 k3 k4 k5 k6). CameraInfo has no metric radius: none
+  // is applied.
+  static CameraIntrinsics fromPixels(int width, int height, double fx, double fy, double cx, double cy,
+                                     const std::array<double, 8>& opencv_distortion);
 
   int width() const { return width_; }
   int height() const { return height_; }
