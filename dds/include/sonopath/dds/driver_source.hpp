@@ -3,7 +3,7 @@
 // 16UC1 millimetres, not undistorted), depth/camera_info (its rational_polynomial model unprojects) and
 // body_tracking_data (visualization_msgs/MarkerArray, Humble's: a marker per joint of every body, id =
 // body × 100 + joint in the Body Tracking SDK's order, positions in metres in the depth camera frame) —
-// microsoft/Azure_Kinect_ROS_Driver, humble branch, docs/usage.md and src/k4a_ros_device.cpp. An image and
+// the driver's usage notes and its device source (microsoft/Azure_Kinect_ROS_Driver, humble). An image and
 // the markers with its stamp make one frame; an image whose markers have not come 0.5 s later goes on
 // without skeletons (perception then sees no patient). Readers are best effort, so they match the driver's
 // writers whatever their reliability.
