@@ -133,7 +133,8 @@ sonopath_warnings(two_node_tests)
 add_executable(k4a_driver_player support/k4a_driver_player.cpp)
 target_link_libraries(k4a_driver_player PRIVATE sonopath::dds sonopath::perception)
 sonopath_warnings(k4a_driver_player)
-add_test(NAME TwoNodes COMMAND two_node_tests $<TARGET_FILE:sonopath> $<TARGET_FILE:k4a_driver_player>)
+add_test(NAME TwoNodes COMMAND two_node_tests $<TARGET_FILE:sonopath> $<TARGET_FILE:k4a_driver_player>
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/netns_link.sh)
 set_tests_properties(TwoNodes PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 
 # The paper's experiment in the closed loop, once (≈ 4–6 min): the four tests share one run, so CTest runs them

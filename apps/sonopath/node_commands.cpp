@@ -63,6 +63,7 @@ struct PerceiveOptions {
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
   int domain = 0;
+  double inject_delay_ms = 0.0;
   ConfigOptions config;
 };
 
@@ -107,7 +108,7 @@ int runPerceive(const PerceiveOptions& c) {
   addFaults(c.perception_stall, "--perception-stall", live::FaultKind::kPerceptionStall, o.faults);
   addFaults(c.skeleton_loss, "--skeleton-loss", live::FaultKind::kSkeletonLoss, o.faults);
 
-  auto link = std::make_unique<dds::CameraLink>(c.domain, linkNames(config, model));
+  auto link = std::make_unique<dds::CameraLink>(c.domain, linkNames(config, model), 1e-3 * c.inject_delay_ms);
   sayUnauthenticated("perceive");
   live::LiveParts parts;
   parts.model = &model;
@@ -317,6 +318,10 @@ Command perceiveCommand(CLI::App& root) {
       ->type_name("S:D[,S:D]");
   app->add_option("--calibration", c->calibration, "with --source sim: the virtual Kinect's calibration")
       ->check(CLI::ExistingFile);
+  app->add_option("--inject-delay-ms", c->inject_delay_ms,
+                  "hold every trajectory this long before publishing it (tests of a slow link)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->default_val(0.0);
   c->config.addTo(*app);
   return {app, [c] { return runPerceive(*c); }};
 }

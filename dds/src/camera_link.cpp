@@ -1,10 +1,16 @@
 #include "sonopath/dds/camera_link.hpp"
 
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "geometry_msgs.h"
 #include "sensor_msgs.h"
+#include "sonopath/control/periodic_clock.hpp"
 #include "sonopath/dds/endpoint.hpp"
 #include "sonopath_msgs.h"
 #include "tf2_msgs.h"
@@ -18,8 +24,17 @@ using PoseArrayMsg = geometry_msgs_msg_dds__PoseArray_;
 using TfMsg = tf2_msgs_msg_dds__TFMessage_;
 
 struct CameraLink::Impl {
-  Impl(int domain, LinkNames n)
+  // One frame's message as it will be sent (owned: it may wait in the delay queue).
+  struct Item {
+    navigation::TrajectoryUpdate update;
+    std::int64_t stamp_ns = 0, due_ns = 0;
+    std::uint8_t reason = 0;
+    Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
+  };
+
+  Impl(int domain, LinkNames n, double delay_s)
       : names(std::move(n)),
+        delay_ns(static_cast<std::int64_t>(delay_s * 1e9)),
         participant(createParticipant(domain)),
         trajectories(participant.get(), kTrajectoryTopic, &sonopath_msgs_msg_dds__ScanTrajectory__desc,
                      Qos::kDefault),
@@ -31,7 +46,38 @@ struct CameraLink::Impl {
     path.reserve(navigation::TrajectoryUpdate::kMaxPoints);
     hands.reserve(navigation::TrajectoryUpdate::kMaxHands);
     base_poses.reserve(navigation::TrajectoryUpdate::kMaxPoints);
+    if (delay_ns > 0) delayer = std::thread([this] { delayLoop(); });
   }
+  ~Impl() {
+    if (!delayer.joinable()) return;
+    {
+      std::lock_guard lock(queue_mutex);
+      stopping = true;
+    }
+    queue_ready.notify_all();
+    delayer.join();
+  }
+
+  // The delay's thread: each item sent when due, in order.
+  void delayLoop() {
+    std::unique_lock lock(queue_mutex);
+    for (;;) {
+      queue_ready.wait(lock, [&] { return stopping || !queue.empty(); });
+      if (stopping) return;
+      const std::int64_t due = queue.front()->due_ns;
+      if (control::monotonicNowNs() < due) {
+        queue_ready.wait_for(lock, std::chrono::nanoseconds(due - control::monotonicNowNs()));
+        continue;
+      }
+      auto item = std::move(queue.front());
+      queue.pop_front();
+      lock.unlock();
+      send(*item);
+      lock.lock();
+    }
+  }
+
+  void send(const Item& item);
 
   // Cyclone's listener thread: q in names.joints' order, when every joint is there.
   void onJointState(const JointStateMsg& m) {
@@ -59,22 +105,51 @@ struct CameraLink::Impl {
   LinkCounters counters;
   std::atomic<long> joint_states_received{0};
   std::uint32_t frame_number = 0;
-  navigation::TrajectoryUpdate update;
+  std::int64_t delay_ns = 0;
+  Item item;  // the undelayed path's, reused
+  std::mutex queue_mutex;
+  std::condition_variable queue_ready;
+  std::deque<std::unique_ptr<Item>> queue;
+  bool stopping = false;
+  std::thread delayer;
   std::vector<geometry_msgs_msg_dds__Pose_> path, base_poses;
   std::vector<geometry_msgs_msg_dds__Point_> hands;
   Reader<JointStateMsg> joint_states;  // last: its callback uses the members above
 };
 
-CameraLink::CameraLink(int domain, LinkNames names)
-    : impl_(std::make_unique<Impl>(domain, std::move(names))) {}
+CameraLink::CameraLink(int domain, LinkNames names, double publish_delay_s)
+    : impl_(std::make_unique<Impl>(domain, std::move(names), publish_delay_s)) {}
 CameraLink::~CameraLink() = default;
 
 void CameraLink::publish(const core::ScanTrajectory& trajectory, const system::CapturedFrame& frame,
                          const Eigen::Isometry3d& base_from_camera) {
   Impl& d = *impl_;
-  navigation::TrajectoryUpdate& u = d.update;
-  navigation::fillTrajectoryUpdate(trajectory, base_from_camera, frame.robot_time_s, u);
-  const auto stamp = wire::stamp(frame.capture_realtime_ns);
+  const auto fill = [&](Impl::Item& item) {
+    navigation::fillTrajectoryUpdate(trajectory, base_from_camera, frame.robot_time_s, item.update);
+    item.stamp_ns = frame.capture_realtime_ns;
+    item.reason = static_cast<std::uint8_t>(trajectory.reason);
+    item.base_from_camera = base_from_camera;
+  };
+  if (d.delay_ns <= 0) {
+    fill(d.item);
+    d.send(d.item);
+    return;
+  }
+  auto item = std::make_unique<Impl::Item>();
+  fill(*item);
+  item->due_ns = control::monotonicNowNs() + d.delay_ns;
+  {
+    std::lock_guard lock(d.queue_mutex);
+    d.queue.push_back(std::move(item));
+  }
+  d.queue_ready.notify_all();
+}
+
+void CameraLink::Impl::send(const Item& item) {
+  Impl& d = *this;
+  const navigation::TrajectoryUpdate& u = item.update;
+  const Eigen::Isometry3d& base_from_camera = item.base_from_camera;
+  const auto stamp = wire::stamp(item.stamp_ns);
   char* base_frame = d.names.base_frame.data();
 
   ScanTrajectoryMsg m{};
@@ -84,7 +159,7 @@ void CameraLink::publish(const core::ScanTrajectory& trajectory, const system::C
   m.frame_valid = u.frame_valid;
   m.frame = wire::pose(u.frame_origin_m, u.frame_orientation);
   m.path_valid = u.path_valid;
-  m.invalid_reason = static_cast<std::uint8_t>(trajectory.reason);
+  m.invalid_reason = item.reason;
   d.path.clear();
   for (int i = 0; i < u.path_points; ++i) {
     const auto k = static_cast<std::size_t>(i);

@@ -18,7 +18,7 @@ using sonopath::test::TempDir;
 
 namespace {
 
-std::string g_binary, g_player;  // sonopath, k4a_driver_player
+std::string g_binary, g_player, g_netns_script;  // sonopath, k4a_driver_player, netns_link.sh
 
 // A domain no other test process uses at the same time: from the pid, within ROS 2's 0..232.
 int domainFor(int test) {
@@ -212,6 +212,28 @@ TEST(TwoNodes, ACrashedCameraNodeMeansWaitingThenScanningAgain) {
             << *scanning_again_s << " s (robot clock)\n";
 }
 
+// Two hosts of their own (network namespaces, tests/apps/netns_link.sh): 20 % of the robot host's incoming
+// UDP dropped, 50 ms held on the trajectory's path. Reliable delivery retransmits, a few trajectories are
+// superseded before they arrive (lost), the latency grows: the arm still reaches scanning, with no safety
+// fault and no message dropped as bad. The figures are printed (docs/deployment.md).
+TEST(TwoNodes, AcrossTwoHostsWithPacketLossAndDelay) {
+  ASSERT_FALSE(g_netns_script.empty()) << "the test needs netns_link.sh as its third argument";
+  TempDir dir;
+  const auto r = sonopath::test::runCommand("bash " + g_netns_script + " " + g_binary + " " +
+                                            dir.path().string() + " 20");
+  if (r.code == 77) GTEST_SKIP() << r.output;
+  ASSERT_NE(r.output.find("control=0 perceive=0"), std::string::npos) << r.output;
+  const auto c = jsonOf(dir.path() / "control" / "control_summary.json");
+  expectSafe(c);
+  EXPECT_TRUE(c["scanning_reached"].get<bool>()) << c.dump(1);
+  const auto& link = c["link"]["trajectories"];
+  EXPECT_GT(link["accepted"].get<long>(), 100);
+  EXPECT_EQ(link["dropped"].get<long>(), 0);
+  std::cout << "20 % loss, 50 ms delay: accepted " << link["accepted"] << ", lost " << link["lost"]
+            << ", frame → reference " << c["frame_to_reference_ms"].dump() << ", stale events "
+            << c["stale_reference_events"] << '\n';
+}
+
 // Bad input: a node without its peer is a status, not a hang (the control node waits; its summary says no
 // camera matched), and a bad domain is a usage error.
 TEST(TwoNodes, AMissingPeerIsAStatusNotAHang) {
@@ -236,5 +258,6 @@ int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   if (argc > 1) g_binary = argv[1];
   if (argc > 2) g_player = argv[2];
+  if (argc > 3) g_netns_script = argv[3];
   return RUN_ALL_TESTS();
 }

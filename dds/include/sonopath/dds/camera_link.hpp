@@ -18,8 +18,10 @@ namespace sonopath::dds {
 
 class CameraLink : public system::TrajectorySink {
  public:
-  // Throws std::runtime_error when DDS cannot start (no network interface, a bad domain).
-  CameraLink(int domain, LinkNames names);
+  // Throws std::runtime_error when DDS cannot start (no network interface, a bad domain). A
+  // `publish_delay_s` > 0 holds every trajectory that long before it is written (a test's injected delay:
+  // this kernel has no netem).
+  CameraLink(int domain, LinkNames names, double publish_delay_s = 0.0);
   ~CameraLink() override;
   CameraLink(const CameraLink&) = delete;
   CameraLink& operator=(const CameraLink&) = delete;
