@@ -1,16 +1,10 @@
 #include "live_command.hpp"
 
-#include <signal.h>
-#include <unistd.h>
-
-#include <atomic>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 
 #include "cli.hpp"
 #include "live_setup.hpp"
@@ -21,11 +15,9 @@
 #include "sonopath/live/recording_source.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/perception/trajectory_json.hpp"
-#include "sonopath/sim/clinic_camera.hpp"
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/live_world.hpp"
 #include "sonopath/system/camera_rate_perception.hpp"
-#include "sonopath/system/kinematic_backend.hpp"
 #include "sonopath/system/log_files.hpp"
 #include "sonopath/system/system_config.hpp"
 #include "timeline_plot.hpp"
@@ -38,7 +30,7 @@ namespace {
 
 struct LiveCommandOptions {
   std::string source, scenario, bodies, out, calibration;
-  std::string camera_blackout, perception_stall, skeleton_loss;
+  FaultOptions faults;
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
   bool no_realtime = false;
@@ -59,50 +51,31 @@ int runLiveCommand(const LiveCommandOptions& c) {
     recording = openSourceRecording(c.source, c.bodies);
   }
   if (c.seed) o.seed = *c.seed;
-  addFaults(c.camera_blackout, "--camera-blackout", live::FaultKind::kCameraBlackout, o.faults);
-  addFaults(c.perception_stall, "--perception-stall", live::FaultKind::kPerceptionStall, o.faults);
-  addFaults(c.skeleton_loss, "--skeleton-loss", live::FaultKind::kSkeletonLoss, o.faults);
+  o.faults = c.faults.schedule();
   o.realtime = !c.no_realtime;
   o.on_realtime_warning = [](const std::string& w) { std::cerr << "sonopath: warning: " << w << '\n'; };
   const auto config = system::SystemConfig::fromConfig(c.config.load());
   const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
 
-  // The parts: the cycle between perception's buffer and the arm, then the camera and the arm.
-  auto buffer = std::make_unique<system::TrajectoryBuffer>();
-  auto cycle = std::make_unique<system::ControlCycle>(model, config.control, config.navigation, *buffer);
+  // The robot's half, then the camera: the simulator's world renders itself; a recording is replayed while
+  // the stand-in arm follows.
   live::LiveParts parts;
-  parts.model = &model;
-  parts.cycle = cycle.get();
-  std::unique_ptr<sim::LiveWorld> world;
-  std::unique_ptr<system::KinematicBackend> arm;
+  const RobotHalf robot =
+      buildRobotHalf(config, model, scenario, c.calibration.empty() ? defaultCalibration() : c.calibration,
+                     c.duration_s, o, parts);
   std::unique_ptr<live::RecordingSource> replay;
   if (scenario) {
-    sim::LiveWorldOptions w;
-    w.scenario = *scenario;
-    w.seed = o.seed;
-    w.world = config.simulation;
-    w.calibration_path = c.calibration.empty() ? defaultCalibration() : c.calibration;
-    world = std::make_unique<sim::LiveWorld>(model, w);
-    parts.source = &world->source();
-    parts.backend = &world->backend();
-    parts.truth = &world->backend();
+    parts.source = &robot.world->source();
     parts.arm_in_view = true;
-    parts.perception = sim::virtualCameraPerception(config, w.joint_noise_m);
-    parts.control_rate_hz = world->controlRateHz();
+    parts.perception = sim::virtualCameraPerception(config, sim::LiveWorldOptions{}.joint_noise_m);
     parts.source_name = "sim:" + scenario->name;
-    parts.backend_name = "sim";
-    o.duration_s = c.duration_s.value_or(scenario->duration_s);
-    o.scenario = scenario->name;
   } else {
     const Eigen::Isometry3d placement = simulatorCameraPlacement(model, *recording, o.seed);
-    arm = std::make_unique<system::KinematicBackend>(model, readyPose(), *cycle);
     replay = std::make_unique<live::RecordingSource>(
-        std::move(recording), [a = arm.get()] { return a->timeS(); }, placement);
+        std::move(recording), [a = robot.arm.get()] { return a->timeS(); }, placement);
     parts.source = replay.get();
-    parts.backend = arm.get();
     parts.perception = system::cameraRatePerception(config);
     parts.source_name = c.source;
-    parts.backend_name = "kinematic";
     o.duration_s = c.duration_s.value_or(replay->lengthS() + 1.0);
   }
 
@@ -153,12 +126,7 @@ Command liveCommand(CLI::App& root) {
   addDurationOption(*app, c->duration_s, "seconds to run (default: the scenario's, or the recording's)");
   addSeedOption(*app, "--seed", c->seed, "the simulated world's seed (default: the scenario's)");
   app->add_flag("--no-realtime", c->no_realtime, "ask for no SCHED_FIFO, mlockall or core of its own");
-  app->add_option("--camera-blackout", c->camera_blackout, "no frames in these windows")
-      ->type_name("S:D[,S:D]");
-  app->add_option("--perception-stall", c->perception_stall, "perception blocked in these windows")
-      ->type_name("S:D[,S:D]");
-  app->add_option("--skeleton-loss", c->skeleton_loss, "frames without skeletons in these windows")
-      ->type_name("S:D[,S:D]");
+  c->faults.addTo(*app);
   app->add_option("--calibration", c->calibration, "with --source sim: the virtual Kinect's calibration")
       ->check(CLI::ExistingFile);
   c->config.addTo(*app);

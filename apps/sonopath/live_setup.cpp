@@ -42,11 +42,61 @@ InterruptHandler::~InterruptHandler() {
   sigaction(SIGTERM, &old_term_, nullptr);
 }
 
+namespace {
+
 void addFaults(const std::string& text, const std::string& option, live::FaultKind kind,
                live::FaultSchedule& out) {
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');)
     out.windows.push_back(live::parseFaultWindow(kind, item, option));
+}
+
+}  // namespace
+
+void FaultOptions::addTo(CLI::App& app) {
+  app.add_option("--camera-blackout", camera_blackout, "no frames in these windows")->type_name("S:D[,S:D]");
+  app.add_option("--perception-stall", perception_stall, "perception blocked in these windows")
+      ->type_name("S:D[,S:D]");
+  app.add_option("--skeleton-loss", skeleton_loss, "frames without skeletons in these windows")
+      ->type_name("S:D[,S:D]");
+}
+
+live::FaultSchedule FaultOptions::schedule() const {
+  live::FaultSchedule s;
+  addFaults(camera_blackout, "--camera-blackout", live::FaultKind::kCameraBlackout, s);
+  addFaults(perception_stall, "--perception-stall", live::FaultKind::kPerceptionStall, s);
+  addFaults(skeleton_loss, "--skeleton-loss", live::FaultKind::kSkeletonLoss, s);
+  return s;
+}
+
+RobotHalf buildRobotHalf(const system::SystemConfig& config, const control::RobotModel& model,
+                         const std::optional<sim::ClosedLoopScenario>& scenario,
+                         const std::string& calibration, const std::optional<double>& duration_s,
+                         live::LiveOptions& o, live::LiveParts& parts) {
+  RobotHalf h;
+  h.buffer = std::make_unique<system::TrajectoryBuffer>();
+  h.cycle = std::make_unique<system::ControlCycle>(model, config.control, config.navigation, *h.buffer);
+  parts.model = &model;
+  parts.cycle = h.cycle.get();
+  if (scenario) {
+    sim::LiveWorldOptions w;
+    w.scenario = *scenario;
+    w.seed = o.seed;
+    w.world = config.simulation;
+    w.calibration_path = calibration;
+    h.world = std::make_unique<sim::LiveWorld>(model, w);
+    parts.backend = &h.world->backend();
+    parts.truth = &h.world->backend();
+    parts.control_rate_hz = h.world->controlRateHz();
+    parts.backend_name = "sim";
+    o.duration_s = duration_s.value_or(scenario->duration_s);
+    o.scenario = scenario->name;
+  } else {
+    h.arm = std::make_unique<system::KinematicBackend>(model, readyPose(), *h.cycle);
+    parts.backend = h.arm.get();
+    parts.backend_name = "kinematic";
+  }
+  return h;
 }
 
 core::JointVector readyPose() {

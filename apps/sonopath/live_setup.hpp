@@ -12,10 +12,16 @@
 #include <optional>
 #include <string>
 
+#include "cli.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/core/joint_vector.hpp"
 #include "sonopath/live/fault_schedule.hpp"
+#include "sonopath/live/live_runner.hpp"
 #include "sonopath/perception/recording.hpp"
+#include "sonopath/sim/closed_loop_scenario.hpp"
+#include "sonopath/sim/live_world.hpp"
+#include "sonopath/system/kinematic_backend.hpp"
+#include "sonopath/system/system_config.hpp"
 
 namespace sonopath::apps {
 
@@ -34,9 +40,27 @@ class InterruptHandler {
   struct sigaction old_int_ = {}, old_term_ = {};  // restored on exit
 };
 
-// "S:D[,S:D…]" for one fault option; throws UsageError naming `option`.
-void addFaults(const std::string& text, const std::string& option, live::FaultKind kind,
-               live::FaultSchedule& out);
+// The fault windows of a wall-clock run, "S:D[,S:D…]" each.
+struct FaultOptions {
+  std::string camera_blackout, perception_stall, skeleton_loss;
+  void addTo(CLI::App& app);
+  live::FaultSchedule schedule() const;  // throws UsageError naming the option
+};
+
+// The robot's half of a run, owned by its command: the cycle between perception's buffer and the arm, and the
+// arm — the MuJoCo Panda with `scenario`'s people (its world also renders frames), or the stand-in.
+struct RobotHalf {
+  std::unique_ptr<system::TrajectoryBuffer> buffer;
+  std::unique_ptr<system::ControlCycle> cycle;
+  std::unique_ptr<sim::LiveWorld> world;          // with a scenario
+  std::unique_ptr<system::KinematicBackend> arm;  // without
+};
+// Builds it and fills `parts`' robot side; with a scenario, `o`'s scenario and `duration_s` (its length,
+// unless `duration_s` is given).
+RobotHalf buildRobotHalf(const system::SystemConfig& config, const control::RobotModel& model,
+                         const std::optional<sim::ClosedLoopScenario>& scenario,
+                         const std::string& calibration, const std::optional<double>& duration_s,
+                         live::LiveOptions& o, live::LiveParts& parts);
 
 // The Panda's ready pose: the stand-in arm starts there when replaying a recording.
 core::JointVector readyPose();

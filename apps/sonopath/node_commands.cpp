@@ -59,7 +59,7 @@ void sayUnauthenticated(const char* node) {
 
 struct PerceiveOptions {
   std::string source, bodies, out, calibration, recording_config, driver_namespace;
-  std::string camera_blackout, perception_stall, skeleton_loss;
+  FaultOptions faults;
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
   int domain = 0;
@@ -104,9 +104,7 @@ int runPerceive(const PerceiveOptions& c) {
   const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
   live::LiveOptions o;
   if (c.seed) o.seed = *c.seed;
-  addFaults(c.camera_blackout, "--camera-blackout", live::FaultKind::kCameraBlackout, o.faults);
-  addFaults(c.perception_stall, "--perception-stall", live::FaultKind::kPerceptionStall, o.faults);
-  addFaults(c.skeleton_loss, "--skeleton-loss", live::FaultKind::kSkeletonLoss, o.faults);
+  o.faults = c.faults.schedule();
 
   auto link = std::make_unique<dds::CameraLink>(c.domain, linkNames(config, model), 1e-3 * c.inject_delay_ms);
   sayUnauthenticated("perceive");
@@ -131,7 +129,7 @@ int runPerceive(const PerceiveOptions& c) {
     parts.perception = sim::virtualCameraPerception(config, w.joint_noise_m);
     parts.arm_in_view = true;
     parts.robot_states = &link->robotStates();
-    // The newest robot time the world told: the fault windows' clock (the frames carry their own).
+    // The fault windows' clock here: seconds since this node started (the frames carry the robot's).
     parts.robot_time_s = [start_ns] {
       return static_cast<double>(control::monotonicNowNs() - start_ns) * 1e-9;
     };
@@ -224,42 +222,23 @@ int runControl(const ControlOptions& c) {
   o.realtime = !c.no_realtime;
   o.on_realtime_warning = [](const std::string& w) { std::cerr << "sonopath: warning: " << w << '\n'; };
 
-  auto buffer = std::make_unique<system::TrajectoryBuffer>();
-  auto cycle = std::make_unique<system::ControlCycle>(model, config.control, config.navigation, *buffer);
   live::LiveParts parts;
-  parts.model = &model;
-  parts.cycle = cycle.get();
-  std::unique_ptr<sim::LiveWorld> world;
-  std::unique_ptr<system::KinematicBackend> arm;
-  if (c.backend == "sim") {
-    sim::LiveWorldOptions w;
-    w.scenario = sim::closedLoopScenarioByName(c.scenario);
-    w.seed = o.seed;
-    w.world = config.simulation;
-    w.calibration_path = defaultCalibration();
-    world = std::make_unique<sim::LiveWorld>(model, w);
-    parts.backend = &world->backend();
-    parts.truth = &world->backend();
-    parts.control_rate_hz = world->controlRateHz();
-    parts.backend_name = "sim";
-    o.duration_s = c.duration_s.value_or(w.scenario.duration_s);
-    o.scenario = w.scenario.name;
-  } else {
-    arm = std::make_unique<system::KinematicBackend>(model, readyPose(), *cycle);
-    parts.backend = arm.get();
-    parts.backend_name = "kinematic";
-    o.duration_s = c.duration_s.value_or(3600.0);
-  }
+  const RobotHalf robot = buildRobotHalf(
+      config, model,
+      c.backend == "sim" ? std::optional(sim::closedLoopScenarioByName(c.scenario)) : std::nullopt,
+      defaultCalibration(), c.duration_s, o, parts);
+  if (!robot.world) o.duration_s = c.duration_s.value_or(3600.0);
   dds::RobotLinkOptions link_options;
   link_options.clock_offset_s = c.clock_offset_s;
   control::RobotBackend* backend = parts.backend;
   auto link = std::make_unique<dds::RobotLink>(
-      c.domain, linkNames(config, model), *buffer, [backend] { return backend->timeS(); }, link_options);
+      c.domain, linkNames(config, model), *robot.buffer, [backend] { return backend->timeS(); },
+      link_options);
   parts.state_publisher = link.get();
   parts.source_name = "dds:" + std::to_string(c.domain);
   sayUnauthenticated("control");
   std::unique_ptr<WorldPublisher> world_out;
-  if (world) world_out = std::make_unique<WorldPublisher>(c.domain, world->backend().snapshots());
+  if (robot.world) world_out = std::make_unique<WorldPublisher>(c.domain, robot.world->backend().snapshots());
 
   live::LiveRun run;
   {
@@ -310,12 +289,7 @@ Command perceiveCommand(CLI::App& root) {
   addDomainOption(*app, c->domain);
   addDurationOption(*app, c->duration_s, "seconds to run (default: the recording's length, or an hour)");
   addSeedOption(*app, "--seed", c->seed, "the simulated world's seed (default: 1)");
-  app->add_option("--camera-blackout", c->camera_blackout, "no frames in these windows")
-      ->type_name("S:D[,S:D]");
-  app->add_option("--perception-stall", c->perception_stall, "perception blocked in these windows")
-      ->type_name("S:D[,S:D]");
-  app->add_option("--skeleton-loss", c->skeleton_loss, "frames without skeletons in these windows")
-      ->type_name("S:D[,S:D]");
+  c->faults.addTo(*app);
   app->add_option("--calibration", c->calibration, "with --source sim: the virtual Kinect's calibration")
       ->check(CLI::ExistingFile);
   app->add_option("--inject-delay-ms", c->inject_delay_ms,

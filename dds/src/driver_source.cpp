@@ -113,22 +113,21 @@ struct DriverSource::Impl {
     release(stamp);
   }
 
-  // Under the lock: frames complete up to `newest`, and images whose markers are overdue, go to `frames`.
+  // Under the lock: frames go to `frames` in stamp order — each once complete, or once its markers are
+  // overdue
+  // (`newest` is the latest stamp seen); markers whose image never came are dropped when overdue.
   void release(std::int64_t newest) {
     const auto wait_ns = static_cast<std::int64_t>(options.markers_wait_s * 1e9);
-    for (auto it = pending.begin(); it != pending.end();) {
+    while (!pending.empty()) {
+      const auto it = pending.begin();
       const bool complete = it->second.image && it->second.markers;
-      const bool overdue = it->second.image && newest - it->first > wait_ns;
-      const bool stale = !it->second.image && newest - it->first > wait_ns;  // markers of a lost image
-      if (complete || overdue) {
+      const bool overdue = newest - it->first > wait_ns;
+      if (!complete && !overdue) break;  // a later frame waits for this one
+      if (it->second.image) {
         frames.push_back({it->first, std::move(it->second)});
         counts.frames += 1, counts.frames_without_bodies += !complete;
-        it = pending.erase(it);
-      } else if (stale) {
-        it = pending.erase(it);
-      } else {
-        ++it;
       }
+      pending.erase(it);
     }
     if (!frames.empty()) ready.notify_all();
   }

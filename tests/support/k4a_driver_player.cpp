@@ -32,10 +32,27 @@ int main(int argc, char** argv) {
   dds::Writer<visualization_msgs_msg_dds__MarkerArray_> markers(
       participant.get(), "rt/body_tracking_data", &visualization_msgs_msg_dds__MarkerArray__desc,
       dds::Qos::kDefault);
-  std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));  // discovery
+  // Discovery: every topic matched by a reader (the camera node), or the delay if none comes.
+  std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
+  for (int i = 0; i < 1000 && (info.matched() == 0 || image.matched() == 0 || markers.matched() == 0); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const auto c = recording->depthIntrinsics();
   const auto d = c.opencvDistortion();
   char model[] = "rational_polynomial", frame_id[] = "depth_camera_link", encoding[] = "16UC1", empty[] = "";
+  // The calibration once ahead (as a driver already running has sent it): no first image arrives before it.
+  const auto cameraInfo = [&](const builtin_interfaces_msg_dds__Time_& stamp, std::vector<double>& dv) {
+    sensor_msgs_msg_dds__CameraInfo_ ci{};
+    ci.header = {stamp, frame_id};
+    ci.width = static_cast<std::uint32_t>(c.width()), ci.height = static_cast<std::uint32_t>(c.height());
+    ci.distortion_model = model;
+    ci.d = {8, 8, dv.data(), false};
+    const double k[9] = {c.fx(), 0, c.cx(), 0, c.fy(), c.cy(), 0, 0, 1};
+    std::copy(k, k + 9, ci.k);
+    return ci;
+  };
+  std::vector<double> dv(d.begin(), d.end());
+  info.write(cameraInfo({0, 0}, dv));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const std::int64_t start_rt = control::realtimeNowNs(), start_mono = control::monotonicNowNs();
   std::int64_t first_usec = 0;
   for (int i = 0; i < recording->frameCount(); ++i) {
@@ -46,15 +63,7 @@ int main(int argc, char** argv) {
     const std::int64_t stamp_ns = start_rt + offset_ns;
     const builtin_interfaces_msg_dds__Time_ stamp{static_cast<std::int32_t>(stamp_ns / 1'000'000'000),
                                                   static_cast<std::uint32_t>(stamp_ns % 1'000'000'000)};
-    sensor_msgs_msg_dds__CameraInfo_ ci{};
-    ci.header = {stamp, frame_id};
-    ci.width = static_cast<std::uint32_t>(c.width()), ci.height = static_cast<std::uint32_t>(c.height());
-    ci.distortion_model = model;
-    std::vector<double> dv(d.begin(), d.end());
-    ci.d = {8, 8, dv.data(), false};
-    const double k[9] = {c.fx(), 0, c.cx(), 0, c.fy(), c.cy(), 0, 0, 1};
-    std::copy(k, k + 9, ci.k);
-    info.write(ci);
+    info.write(cameraInfo(stamp, dv));
 
     sensor_msgs_msg_dds__Image_ im{};
     im.header = {stamp, frame_id};
