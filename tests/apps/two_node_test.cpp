@@ -235,7 +235,7 @@ TEST(TwoNodes, AcrossTwoHostsWithPacketLossAndDelay) {
 }
 
 // Bad input: a node without its peer is a status, not a hang (the control node waits; its summary says no
-// camera matched), and a bad domain is a usage error.
+// camera matched), Ctrl-C ends it with its summary written, and a bad domain is a usage error.
 TEST(TwoNodes, AMissingPeerIsAStatusNotAHang) {
   TempDir dir;
   const auto out = dir.path() / "control";
@@ -247,6 +247,14 @@ TEST(TwoNodes, AMissingPeerIsAStatusNotAHang) {
   EXPECT_EQ(c["link"]["cameras_matched"].get<int>(), 0);
   EXPECT_EQ(c["link"]["trajectories"]["received"].get<long>(), 0);
   EXPECT_FALSE(c["scanning_reached"].get<bool>());
+  // Ctrl-C: the arm to rest, the summary written, exit 0.
+  const auto stopped = dir.path() / "stopped";
+  const auto i =
+      sonopath::test::runCommand("(" + g_binary + " control --no-realtime --backend kinematic --duration 60" +
+                                 " --domain " + std::to_string(domainFor(3)) + " --out " + stopped.string() +
+                                 " & c=$!; sleep 3; kill -INT $c; wait $c; echo exit=$?)");
+  ASSERT_NE(i.output.find("exit=0"), std::string::npos) << i.output;
+  EXPECT_TRUE(jsonOf(stopped / "control_summary.json")["interrupted"].get<bool>());
   const auto bad = sonopath::test::runBinary(
       g_binary, "control --backend kinematic --domain 999 --out " + (dir.path() / "x").string());
   EXPECT_EQ(bad.code, 2) << bad.output;

@@ -4,17 +4,21 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <thread>
 
+#include "sensor_msgs.h"
 #include "sonopath/control/periodic_clock.hpp"
 #include "sonopath/core/probe_pose.hpp"
 #include "sonopath/dds/camera_link.hpp"
+#include "sonopath/dds/driver_source.hpp"
 #include "sonopath/dds/endpoint.hpp"
 #include "sonopath/dds/robot_link.hpp"
 #include "sonopath_msgs.h"
+#include "visualization_msgs.h"
 
 using namespace sonopath;
 
@@ -172,4 +176,89 @@ TEST(Link, EveryBadMessageIsDroppedWithItsReason) {
   ASSERT_NE(last, nullptr);
   EXPECT_TRUE(last->frame_origin_m.allFinite());
   EXPECT_EQ(last->path_points, 10);
+}
+
+// The driver's topics: an image of another encoding or size is counted and dropped; a good image and its
+// markers make one frame with the skeleton where the markers put it.
+TEST(Link, TheDriverSourceTakesWhatItCanReadAndCountsTheRest) {
+  const int domain = domainFor(3);
+  const dds::Entity participant = dds::createParticipant(domain);
+  dds::Writer<sensor_msgs_msg_dds__CameraInfo_> info(
+      participant.get(), "rt/depth/camera_info", &sensor_msgs_msg_dds__CameraInfo__desc, dds::Qos::kDefault);
+  dds::Writer<sensor_msgs_msg_dds__Image_> image(participant.get(), "rt/depth/image_raw",
+                                                 &sensor_msgs_msg_dds__Image__desc, dds::Qos::kDefault);
+  dds::Writer<visualization_msgs_msg_dds__MarkerArray_> markers(
+      participant.get(), "rt/body_tracking_data", &visualization_msgs_msg_dds__MarkerArray__desc,
+      dds::Qos::kDefault);
+  char model[] = "rational_polynomial", frame[] = "depth_camera_link", mono16[] = "16UC1", mono8[] = "8UC1",
+       empty[] = "";
+  std::vector<double> d = {0.5, -0.1, 1e-4, -2e-4, 0.01, 0.8, -0.05, 0.02};
+  std::atomic<bool> constructed{false};
+  std::thread announcer([&] {  // camera_info until the source has it, as the driver sends it with each image
+    while (!constructed.load()) {
+      sensor_msgs_msg_dds__CameraInfo_ ci{};
+      ci.header.frame_id = frame;
+      ci.width = 320, ci.height = 288;
+      ci.distortion_model = model;
+      ci.d = {8, 8, d.data(), false};
+      const double k[9] = {252.3, 0, 163.0, 0, 252.4, 167.5, 0, 0, 1};
+      std::copy(k, k + 9, ci.k);
+      info.write(ci);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  dds::DriverSourceOptions options;
+  options.wait_for_driver_s = 5.0;
+  dds::DriverSource source(domain, options);
+  constructed.store(true);
+  announcer.join();
+  EXPECT_EQ(source.recordingConfig().depth_mode, perception::DepthMode::kNfov2x2Binned);
+  EXPECT_DOUBLE_EQ(source.depthIntrinsics().fx(), 252.3);
+  EXPECT_DOUBLE_EQ(source.depthIntrinsics().opencvDistortion()[5], 0.8);  // k4
+  ASSERT_TRUE(within(5.0, [&] { return image.matched() == 1 && markers.matched() == 1; }));
+
+  std::vector<std::uint16_t> pixels(320 * 288, 900);
+  const auto send = [&](char* encoding, std::uint32_t width, std::uint32_t height, std::int32_t sec) {
+    sensor_msgs_msg_dds__Image_ im{};
+    im.header.stamp = {sec, 0};
+    im.header.frame_id = frame;
+    im.width = width, im.height = height, im.step = 2 * width;
+    im.encoding = encoding;
+    const auto bytes = 2 * width * height;
+    im.data = {bytes, bytes, reinterpret_cast<std::uint8_t*>(pixels.data()), false};
+    ASSERT_TRUE(image.write(im));
+  };
+  send(mono8, 320, 288, 100);   // another encoding
+  send(mono16, 160, 144, 101);  // another size than the camera_info's
+  send(mono16, 320, 288, 102);
+  visualization_msgs_msg_dds__Marker_ m{};
+  m.header.stamp = {102, 0};
+  m.header.frame_id = frame;
+  m.ns = empty, m.text = empty, m.mesh_resource = empty;
+  m.id = 3 * 100 + static_cast<int>(perception::JointId::kNeck);
+  m.pose.position = {0.1, -0.05, 0.9};
+  m.pose.orientation.w = 1;
+  visualization_msgs_msg_dds__MarkerArray_ array{};
+  array.markers = {1, 1, &m, false};
+  ASSERT_TRUE(markers.write(array));
+
+  std::atomic<bool> stop{false}, done{false};
+  std::thread timeout([&] {  // next() waits for a frame: give up after 5 s
+    within(5.0, [&] { return done.load(); });
+    stop.store(true);
+  });
+  system::CapturedFrame f;
+  const bool got = source.next(f, stop);
+  done.store(true);
+  timeout.join();
+  ASSERT_TRUE(got);
+  EXPECT_EQ(f.frame.depth_mm.cols, 320);
+  EXPECT_EQ(f.frame.depth_mm.at<std::uint16_t>(10, 10), 900);
+  EXPECT_EQ(f.capture_realtime_ns, 102'000'000'000);
+  ASSERT_EQ(f.frame.bodies.size(), 1u);
+  EXPECT_EQ(f.frame.bodies[0].id, 3);
+  EXPECT_LT((f.frame.bodies[0].joint(perception::JointId::kNeck) - Eigen::Vector3d(0.1, -0.05, 0.9)).norm(),
+            1e-12);
+  EXPECT_EQ(source.counts().rejected_images, 2);
+  EXPECT_EQ(source.counts().frames, 1);
 }
