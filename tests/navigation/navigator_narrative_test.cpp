@@ -57,10 +57,11 @@ std::vector<Case> cases() {
   full.head_angle_rad = [](double t) {
     return 40.0 * std::numbers::pi / 180.0 * navigation::minimumJerkPhase(t - 68.0, 1.5).phi;
   };
-  c.push_back({"experiment_timeline",
-               full,
-               {M::kWaiting, M::kRecovery, M::kScanning, M::kRecovery, M::kScanning, M::kRecovery, M::kScanning,
-                M::kHumanGuided, M::kRecovery, M::kScanning, M::kHumanGuided, M::kRecovery, M::kScanning}});
+  c.push_back(
+      {"experiment_timeline",
+       full,
+       {M::kWaiting, M::kRecovery, M::kScanning, M::kRecovery, M::kScanning, M::kRecovery, M::kScanning,
+        M::kHumanGuided, M::kRecovery, M::kScanning, M::kHumanGuided, M::kRecovery, M::kScanning}});
 
   // A hand approaches the probe while scanning: guided once it is within 0.159 m (a_h ≥ 0.8), and back when
   // it withdraws without having moved the probe.
@@ -71,7 +72,8 @@ std::vector<Case> cases() {
     const double d = t < 20.0 ? 0.5 - 0.08 * (t - 15.0) : 0.1 + 0.08 * (t - 20.0);  // 0.5 → 0.1 → 0.5 m
     return ClinicWorld::pathPoint({}, t, 0.0) + Eigen::Vector3d(-d, 0, 0);
   };
-  c.push_back({"hand_approaches", hand, {M::kWaiting, M::kRecovery, M::kScanning, M::kHumanGuided, M::kScanning}});
+  c.push_back(
+      {"hand_approaches", hand, {M::kWaiting, M::kRecovery, M::kScanning, M::kHumanGuided, M::kScanning}});
 
   // The patient dodges: 10 cm back in 0.25 s, faster than the camera (30 Hz, 50 ms latency) lets the
   // reference follow. Contact is lost, recovery toward the moved trajectory, scanning again.
