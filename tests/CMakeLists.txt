@@ -132,6 +132,7 @@ sonopath_warnings(two_node_tests)
 # A recording played as the Azure Kinect ROS 2 driver's topics, for `perceive --source ros2`.
 add_executable(k4a_driver_player support/k4a_driver_player.cpp)
 target_link_libraries(k4a_driver_player PRIVATE sonopath::dds sonopath::perception)
+target_include_directories(k4a_driver_player PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 sonopath_warnings(k4a_driver_player)
 add_test(NAME TwoNodes COMMAND two_node_tests $<TARGET_FILE:sonopath> $<TARGET_FILE:k4a_driver_player>
   ${CMAKE_CURRENT_SOURCE_DIR}/apps/netns_link.sh)

@@ -10,6 +10,7 @@
 #include <limits>
 #include <thread>
 
+#include "driver_writers.hpp"
 #include "sensor_msgs.h"
 #include "sonopath/control/periodic_clock.hpp"
 #include "sonopath/core/probe_pose.hpp"
@@ -182,14 +183,10 @@ TEST(Link, EveryBadMessageIsDroppedWithItsReason) {
 // markers make one frame with the skeleton where the markers put it.
 TEST(Link, TheDriverSourceTakesWhatItCanReadAndCountsTheRest) {
   const int domain = domainFor(3);
-  const dds::Entity participant = dds::createParticipant(domain);
-  dds::Writer<sensor_msgs_msg_dds__CameraInfo_> info(
-      participant.get(), "rt/depth/camera_info", &sensor_msgs_msg_dds__CameraInfo__desc, dds::Qos::kDefault);
-  dds::Writer<sensor_msgs_msg_dds__Image_> image(participant.get(), "rt/depth/image_raw",
-                                                 &sensor_msgs_msg_dds__Image__desc, dds::Qos::kDefault);
-  dds::Writer<visualization_msgs_msg_dds__MarkerArray_> markers(
-      participant.get(), "rt/body_tracking_data", &visualization_msgs_msg_dds__MarkerArray__desc,
-      dds::Qos::kDefault);
+  test::DriverWriters driver(domain);
+  auto& info = driver.info;
+  auto& image = driver.image;
+  auto& markers = driver.markers;
   char model[] = "rational_polynomial", frame[] = "depth_camera_link", mono16[] = "16UC1", mono8[] = "8UC1",
        empty[] = "";
   std::vector<double> d = {0.5, -0.1, 1e-4, -2e-4, 0.01, 0.8, -0.05, 0.02};

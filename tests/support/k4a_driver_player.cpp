@@ -10,9 +10,8 @@
 #include <thread>
 #include <vector>
 
-#include "sensor_msgs.h"
+#include "driver_writers.hpp"
 #include "sonopath/control/periodic_clock.hpp"
-#include "sonopath/dds/endpoint.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "visualization_msgs.h"
 
@@ -24,17 +23,13 @@ int main(int argc, char** argv) {
   const int domain = std::stoi(argv[2]);
   const double delay_s = argc > 3 ? std::stod(argv[3]) : 1.0;
   const double slowdown = argc > 4 ? std::stod(argv[4]) : 1.0;
-  const auto participant = dds::createParticipant(domain);
-  dds::Writer<sensor_msgs_msg_dds__CameraInfo_> info(
-      participant.get(), "rt/depth/camera_info", &sensor_msgs_msg_dds__CameraInfo__desc, dds::Qos::kDefault);
-  dds::Writer<sensor_msgs_msg_dds__Image_> image(participant.get(), "rt/depth/image_raw",
-                                                 &sensor_msgs_msg_dds__Image__desc, dds::Qos::kDefault);
-  dds::Writer<visualization_msgs_msg_dds__MarkerArray_> markers(
-      participant.get(), "rt/body_tracking_data", &visualization_msgs_msg_dds__MarkerArray__desc,
-      dds::Qos::kDefault);
+  test::DriverWriters driver(domain);
+  auto& info = driver.info;
+  auto& image = driver.image;
+  auto& markers = driver.markers;
   // Discovery: every topic matched by a reader (the camera node), or the delay if none comes.
   std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
-  for (int i = 0; i < 1000 && (info.matched() == 0 || image.matched() == 0 || markers.matched() == 0); ++i)
+  for (int i = 0; i < 1000 && !driver.matched(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const auto c = recording->depthIntrinsics();
   const auto d = c.opencvDistortion();
