@@ -1,5 +1,4 @@
 sonopath_module(live
-  src/fault_schedule.cpp
   src/live_controller.cpp
   src/live_report.cpp
   src/live_runner.cpp

@@ -12,7 +12,6 @@ sonopath_module(sim
   src/recording_scenario.cpp
   src/scan_world.cpp
   src/scene_snapshot.cpp
-  src/sensor_faults.cpp
   src/sim_robot_backend.cpp
   src/live_world.cpp
   src/synthetic_recording.cpp

@@ -5,10 +5,13 @@ sonopath_module(system
   src/control_cycle.cpp
   src/cycle_log.cpp
   src/data_dir.cpp
+  src/frame_log.cpp
+  src/frame_preparer.cpp
   src/kinematic_backend.cpp
   src/log_files.cpp
   src/probe_volume.cpp
   src/run_figures.cpp
+  src/sensor_faults.cpp
   src/simulation_params.cpp
   src/system_config.cpp
   src/trajectory_sink.cpp)

@@ -69,7 +69,7 @@ sonopath_test(perception_realtime_tests
 
 sonopath_test(sim_tests
   SOURCES sim/arm_mjcf_test.cpp sim/campaign_episode_test.cpp sim/campaign_report_test.cpp sim/clinic_scene_test.cpp
-    sim/closed_loop_report_test.cpp sim/closed_loop_scenario_test.cpp sim/scan_world_test.cpp sim/sensor_faults_test.cpp
+    sim/closed_loop_report_test.cpp sim/closed_loop_scenario_test.cpp sim/scan_world_test.cpp
     sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp sim/virtual_kinect_test.cpp
   LIBS sonopath::sim sonopath::control mujoco::mujoco
   LABELS unit)
@@ -196,7 +196,7 @@ sonopath_test(control_tests
   LABELS unit)
 sonopath_test(system_tests
   SOURCES control/arm_simulation.cpp system/control_cycle_test.cpp system/kinematic_backend_test.cpp
-    system/system_config_test.cpp
+    system/sensor_faults_test.cpp system/system_config_test.cpp
   LIBS sonopath::system urdfdom::urdfdom_model
   LABELS unit)
 target_include_directories(system_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/control)
@@ -219,7 +219,7 @@ if(TARGET control_realtime_tests)
 endif()
 
 sonopath_test(live_tests
-  SOURCES live/fault_schedule_test.cpp live/live_controller_test.cpp live/live_cycle_fixture.cpp
+  SOURCES live/live_controller_test.cpp live/live_cycle_fixture.cpp
     live/live_report_test.cpp
   LIBS sonopath::live sonopath_instrumentation
   LABELS unit)

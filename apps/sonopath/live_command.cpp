@@ -51,7 +51,7 @@ int runLiveCommand(const LiveCommandOptions& c) {
     recording = openSourceRecording(c.source, c.bodies);
   }
   if (c.seed) o.seed = *c.seed;
-  o.faults = c.faults.schedule();
+  o.faults = c.faults.faults();
   o.realtime = !c.no_realtime;
   o.on_realtime_warning = [](const std::string& w) { std::cerr << "sonopath: warning: " << w << '\n'; };
   const auto config = system::SystemConfig::fromConfig(c.config.load());

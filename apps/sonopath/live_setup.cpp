@@ -44,11 +44,9 @@ InterruptHandler::~InterruptHandler() {
 
 namespace {
 
-void addFaults(const std::string& text, const std::string& option, live::FaultKind kind,
-               live::FaultSchedule& out) {
+void addWindows(const std::string& text, const std::string& option, std::vector<core::Interval>& out) {
   std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');)
-    out.windows.push_back(live::parseFaultWindow(kind, item, option));
+  for (std::string item; std::getline(in, item, ',');) out.push_back(system::parseFaultWindow(item, option));
 }
 
 }  // namespace
@@ -61,12 +59,12 @@ void FaultOptions::addTo(CLI::App& app) {
       ->type_name("S:D[,S:D]");
 }
 
-live::FaultSchedule FaultOptions::schedule() const {
-  live::FaultSchedule s;
-  addFaults(camera_blackout, "--camera-blackout", live::FaultKind::kCameraBlackout, s);
-  addFaults(perception_stall, "--perception-stall", live::FaultKind::kPerceptionStall, s);
-  addFaults(skeleton_loss, "--skeleton-loss", live::FaultKind::kSkeletonLoss, s);
-  return s;
+system::SensorFaults FaultOptions::faults() const {
+  system::SensorFaults f;
+  addWindows(camera_blackout, "--camera-blackout", f.camera_blackouts);
+  addWindows(perception_stall, "--perception-stall", f.perception_stalls);
+  addWindows(skeleton_loss, "--skeleton-loss", f.skeleton_losses);
+  return f;
 }
 
 RobotHalf buildRobotHalf(const system::SystemConfig& config, const control::RobotModel& model,

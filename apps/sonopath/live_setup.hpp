@@ -15,12 +15,12 @@
 #include "cli.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/core/joint_vector.hpp"
-#include "sonopath/live/fault_schedule.hpp"
 #include "sonopath/live/live_runner.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/live_world.hpp"
 #include "sonopath/system/kinematic_backend.hpp"
+#include "sonopath/system/sensor_faults.hpp"
 #include "sonopath/system/system_config.hpp"
 
 namespace sonopath::apps {
@@ -44,7 +44,7 @@ class InterruptHandler {
 struct FaultOptions {
   std::string camera_blackout, perception_stall, skeleton_loss;
   void addTo(CLI::App& app);
-  live::FaultSchedule schedule() const;  // throws UsageError naming the option
+  system::SensorFaults faults() const;  // throws UsageError naming the option
 };
 
 // The robot's half of a run, owned by its command: the cycle between perception's buffer and the arm, and the

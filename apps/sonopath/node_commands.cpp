@@ -104,7 +104,7 @@ int runPerceive(const PerceiveOptions& c) {
   const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
   live::LiveOptions o;
   if (c.seed) o.seed = *c.seed;
-  o.faults = c.faults.schedule();
+  o.faults = c.faults.faults();
 
   auto link = std::make_unique<dds::CameraLink>(c.domain, linkNames(config, model), 1e-3 * c.inject_delay_ms);
   sayUnauthenticated("perceive");

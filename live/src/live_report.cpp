@@ -25,28 +25,29 @@ nlohmann::json quantiles(const std::vector<double>& v,
 
 }  // namespace
 
-FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& w) {
+FaultOutcome faultOutcome(const LiveRun& run, const system::FaultWindow& w) {
   FaultOutcome f;
   f.window = w;
   const system::CycleLog *start = nullptr, *hold = nullptr;
   for (const auto& r : run.cycles) {
     const auto& c = r.log;
-    if (c.t_s < w.start_s) continue;
+    if (c.t_s < w.when.start_s) continue;
     if (!start) {
       start = &c;
       f.scanning_at_start = c.mode == Mode::kScanning;
     }
-    if (c.t_s < w.end_s()) {
-      if (!f.waiting_after_s && c.mode == Mode::kWaiting) f.waiting_after_s = c.t_s - w.start_s, hold = &c;
+    if (c.t_s < w.when.end_s) {
+      if (!f.waiting_after_s && c.mode == Mode::kWaiting)
+        f.waiting_after_s = c.t_s - w.when.start_s, hold = &c;
       f.probe_motion_m = std::max(f.probe_motion_m, (c.x - start->x).norm());
       if (hold && c.mode == Mode::kWaiting) {
         f.hold_motion_m = std::max(f.hold_motion_m, (c.x - hold->x).norm());
         f.reference_motion_m = std::max(f.reference_motion_m, (c.x_d - hold->x_d).norm());
       }
     } else {
-      if (!f.reference_after_s && r.reference_available) f.reference_after_s = c.t_s - w.end_s();
+      if (!f.reference_after_s && r.reference_available) f.reference_after_s = c.t_s - w.when.end_s;
       if (c.mode == Mode::kScanning) {
-        f.scanning_after_s = c.t_s - w.end_s();
+        f.scanning_after_s = c.t_s - w.when.end_s;
         break;
       }
     }
@@ -123,11 +124,11 @@ nlohmann::json liveSummaryJson(const LiveRun& run, const std::vector<system::Cyc
   j.update(system::safetyJson(safety, limits));
 
   nlohmann::json faults = nlohmann::json::array();
-  for (const auto& w : o.faults.windows) {
+  for (const auto& w : o.faults.windows()) {
     const FaultOutcome f = faultOutcome(run, w);
-    faults.push_back({{"kind", faultName(w.kind)},
-                      {"start_s", w.start_s},
-                      {"end_s", w.end_s()},
+    faults.push_back({{"kind", w.kind},
+                      {"start_s", w.when.start_s},
+                      {"end_s", w.when.end_s},
                       {"scanning_at_start", f.scanning_at_start},
                       {"waiting_after_s", system::jsonOrNull(f.waiting_after_s)},
                       {"probe_motion_mm", 1e3 * f.probe_motion_m},

@@ -12,7 +12,7 @@
 #include "sonopath/control/periodic_clock.hpp"
 #include "sonopath/core/error.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
-#include "sonopath/system/probe_volume.hpp"
+#include "sonopath/system/frame_preparer.hpp"
 
 namespace sonopath::live {
 
@@ -50,16 +50,16 @@ double msSince(std::int64_t start_ns) {
   return static_cast<double>(control::monotonicNowNs() - start_ns) * 1e-6;
 }
 
-// The camera thread: every frame the source delivers, less those the fault windows black out, into the
-// latest-value buffer.
-void camera(Shared& shared, const LiveOptions& o, system::FrameSource& source) {
+// The camera thread: every frame the source delivers, less those a blackout hides, with its faults, into
+// the latest-value buffer.
+void camera(Shared& shared, system::FramePreparer& preparer, system::FrameSource& source) {
   system::CapturedFrame captured;
   while (source.next(captured, shared.stop)) {
-    if (o.faults.active(FaultKind::kCameraBlackout, captured.robot_time_s)) {
+    if (!preparer.cameraLive(captured.robot_time_s)) {
       shared.blacked_out.fetch_add(1);
       continue;
     }
-    if (o.faults.active(FaultKind::kSkeletonLoss, captured.robot_time_s)) captured.frame.bodies.clear();
+    preparer.corrupt(captured.frame, captured.robot_time_s);
     system::CapturedFrame& slot = shared.frames.writeSlot();
     std::swap(slot, captured);
     shared.captured.fetch_add(1);
@@ -74,11 +74,10 @@ struct PerceptionResults {
 };
 
 // `states`: the arm's newest state for the self-filter (nullptr: the arm is not in view).
-void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pipeline,
+void perceive(Shared& shared, const system::FramePreparer& preparer, perception::NeckPipeline& pipeline,
               const control::RobotModel& model, const std::function<double()>& robot_time_s,
               control::LatestValueBuffer<control::RobotState>* states, system::TrajectorySink& sink,
               const Eigen::Isometry3d& base_from_camera, PerceptionResults& out) {
-  const auto volume = system::probeVolume(model.description().tool, o.probe_filter_margin_m);
   perception::FrameResult result;  // reused: the pipeline refills its storage
   for (;;) {
     const std::uint32_t wake = shared.wake.load(std::memory_order_acquire);
@@ -92,13 +91,13 @@ void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pi
     const std::int64_t taken_ns = control::monotonicNowNs();
     // A stall: the thread sleeps through the window; frames meanwhile are dropped.
     // (The window is on the robot's clock: poll it, the robot may run behind the wall clock.)
-    const double stall_until = o.faults.activeUntil(FaultKind::kPerceptionStall, robot_time_s());
+    const double stall_until = preparer.deliveredAt(robot_time_s());
     while (robot_time_s() < stall_until && !shared.stop.load())
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     perception::RecordingFrame frame = f->frame;
     if (states)
       if (const control::RobotState* s = states->readLatest())
-        frame.robot = system::placeVolume(volume, base_from_camera.inverse() * model.tcpPose(s->q));
+        preparer.placeArm(frame, base_from_camera.inverse() * model.tcpPose(s->q));
     const std::int64_t start_ns = control::monotonicNowNs();
     pipeline.process(frame, result);
     const double perception_ms = msSince(start_ns);
@@ -107,10 +106,7 @@ void perceive(Shared& shared, const LiveOptions& o, perception::NeckPipeline& pi
     LiveFrame lf;
     lf.camera_ms = f->camera_ms;
     lf.waited_ms = static_cast<double>(taken_ns - f->capture_ns) * 1e-6;
-    lf.log.capture_s = f->robot_time_s;
-    lf.log.valid = result.trajectory.valid;
-    lf.log.reason = result.trajectory.reason;
-    lf.log.perception_ms = perception_ms;
+    lf.log = system::frameLog(result.trajectory, f->robot_time_s, perception_ms);
     out.frames.push_back(std::move(lf));
     out.trajectories.push_back(result.trajectory);
   }
@@ -144,6 +140,8 @@ LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<
       (!parts.backend && (!parts.sink || !parts.robot_time_s)))
     throw std::invalid_argument("runLive: a model and a source or a backend (with its cycle) are needed");
   if (!(o.duration_s > 0.0)) throw std::invalid_argument("runLive: the duration must be positive");
+  if (o.faults.touchRobotState())
+    throw std::invalid_argument("runLive: the robot's sensor faults are the simulator's alone");
   if (parts.source && parts.perception.traj_points > navigation::TrajectoryUpdate::kMaxPoints)
     throw ConfigError("perception.trajectory.points = " + std::to_string(parts.perception.traj_points) +
                       ": live mode hands at most " +
@@ -174,6 +172,7 @@ LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<
 
   // The camera PC's half: camera and perception threads.
   std::unique_ptr<perception::NeckPipeline> pipeline;
+  std::unique_ptr<system::FramePreparer> preparer;
   std::unique_ptr<system::BufferSink> buffer_sink;
   Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
   control::LatestValueBuffer<control::RobotState>* states = nullptr;
@@ -181,6 +180,8 @@ LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<
     base_from_camera = parts.source->baseFromCamera();
     pipeline = std::make_unique<perception::NeckPipeline>(parts.perception, parts.source->depthIntrinsics(),
                                                           parts.source->recordingConfig());
+    preparer = std::make_unique<system::FramePreparer>(o.faults, parts.source->depthIntrinsics(),
+                                                       model.description().tool, o.probe_filter_margin_m);
     if (!parts.sink) buffer_sink = std::make_unique<system::BufferSink>(parts.cycle->buffer());
     if (parts.arm_in_view) states = parts.robot_states ? parts.robot_states : &controller->robotStates();
   }
@@ -216,14 +217,15 @@ LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<
     perception_thread = worker(
         shared->perception_error,
         [&] {
-          perceive(*shared, o, *pipeline, model, robot_time_s, states, *sink, base_from_camera, perceived);
+          perceive(*shared, *preparer, *pipeline, model, robot_time_s, states, *sink, base_from_camera,
+                   perceived);
         },
         [&] {
           if (shared->perception_error) shared->abort.store(true);
           shared->requestStop();
         });
     camera_thread = worker(
-        shared->camera_error, [&] { camera(*shared, o, *parts.source); },
+        shared->camera_error, [&] { camera(*shared, *preparer, *parts.source); },
         [&] {
           if (shared->camera_error) shared->abort.store(true);
           shared->camera_done.store(true);

@@ -103,7 +103,7 @@ CampaignEpisode drawEpisode(std::uint64_t seed) {
     add("leaves");
   }
 
-  SensorFaults& f = e.faults;
+  system::SensorFaults& f = e.faults;
   if (d.chance(0.4)) {
     const double t = d.when();
     f.camera_blackouts.push_back({t, t + d.uniform(0.2, 2.0)});
@@ -154,6 +154,7 @@ CampaignEpisode drawEpisode(std::uint64_t seed) {
   for (const auto& m : s.moves) after(m.when.end_s);
   for (const auto& b : f.camera_blackouts) after(b.end_s);
   for (const auto& b : f.perception_stalls) after(b.end_s);
+  for (const auto& b : f.skeleton_losses) after(b.end_s);
   for (const auto& o : f.joint_outliers) after(o.at_s);
   for (const auto& w : f.walkers) after(w.when.end_s);
   for (const auto& g : f.wrench_glitches) after(g.at_s + 1e-3 * g.cycles);

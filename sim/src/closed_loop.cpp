@@ -22,7 +22,7 @@
 #include "sonopath/sim/virtual_kinect.hpp"
 #include "sonopath/system/camera_rate_perception.hpp"
 #include "sonopath/system/control_cycle.hpp"
-#include "sonopath/system/probe_volume.hpp"
+#include "sonopath/system/frame_preparer.hpp"
 
 namespace sonopath::sim {
 
@@ -134,20 +134,24 @@ std::optional<double> scanLineError(const ScanWorld& world, const TruthFrame& tr
   return polylineDistance(skin, line);
 }
 
-// A perception result into its frame's log, against the scene's frame at capture (none: patient absent).
+// A perception result into its frame's log (made at capture), against the scene's frame at capture (none:
+// patient absent).
 void logResult(system::FrameLog& fl, const perception::FrameResult& result,
                const std::optional<core::ScanFrame>& true_frame) {
   const auto& tr = result.trajectory;
-  fl.valid = tr.valid;
-  fl.reason = tr.reason;
-  fl.perception_ms = result.times.total_ms;
-  if (!std::isnan(tr.origin_sigma_m)) fl.origin_sigma_m = tr.origin_sigma_m;
-  if (!std::isnan(tr.azimuth_sigma_rad)) fl.azimuth_sigma_rad = tr.azimuth_sigma_rad;
-  fl.from_surface = tr.surface_fitted;
+  system::FrameLog logged = system::frameLog(tr, fl.capture_s, result.times.total_ms);
+  logged.surface_err_m = fl.surface_err_m;
   if (true_frame && !std::isnan(tr.origin_sigma_m)) {
-    fl.origin_err_m = (tr.frame.origin_m - true_frame->origin_m).norm();
-    if (tr.valid) fl.azimuth_err_rad = azimuthErrorRad(tr, *true_frame);
+    logged.origin_err_m = (tr.frame.origin_m - true_frame->origin_m).norm();
+    if (tr.valid) logged.azimuth_err_rad = azimuthErrorRad(tr, *true_frame);
   }
+  fl = logged;
+}
+
+// The faults as they strike the scene's patient.
+system::SensorFaults patientFaults(system::SensorFaults faults) {
+  faults.patient_body_id = ClinicScene::kPatientBodyId;
+  return faults;
 }
 
 // Pictures of the scene at the requested times, in order.
@@ -185,7 +189,7 @@ class LoopRun {
         cycle_(
             std::make_unique<system::ControlCycle>(model_, o.config.control, o.config.navigation, *buffer_)),
         worker_(pipeline_),
-        probe_volume_(system::probeVolume(model_.description().tool, o.probe_filter_margin_m)),
+        frames_(patientFaults(o.faults), intrinsics_, model_.description().tool, o.probe_filter_margin_m),
         rng_(o.seed ^ 0x9e3779b97f4a7c15ULL),
         fault_rng_(o.seed ^ 0x5851f42d4c957f2dULL),  // its own stream: no fault, no change
         snapshots_(world_.scene(), o.snapshot_times_s) {
@@ -203,7 +207,7 @@ class LoopRun {
   // Control cycle k at time t; false once the run may end (the task complete, see end_when_complete_after_s).
   bool step(long k, double t, ClosedLoopRun& run) {
     script_.at(t, world_, people_, disturbance_);
-    if (k % frame_every_ == 0 && !o_.faults.cameraDark(t)) capture(k, t, run);
+    if (k % frame_every_ == 0 && frames_.cameraLive(t)) capture(k, t, run);
     while (!in_flight_.empty() && in_flight_.front().first <= k) deliver(run);
 
     control::RobotState state = world_.robotState(t);
@@ -223,11 +227,10 @@ class LoopRun {
   void capture(long k, double t, ClosedLoopRun& run) {
     perception::RecordingFrame f =
         camera_.capture(world_, people_, rng_, static_cast<int>(run.frames.size()), t);
-    o_.faults.corrupt(f, t, previous_capture_s_, ClinicScene::kPatientBodyId, camera_.kinect().rays());
-    previous_capture_s_ = t;
-    f.robot = system::placeVolume(probe_volume_, camera_.cameraFromWorld() * world_.truth().tcp);
+    frames_.corrupt(f, t);
+    frames_.placeArm(f, camera_.cameraFromWorld() * world_.truth().tcp);
     worker_.submit(std::move(f));
-    const double due_s = o_.faults.deliveredAt(static_cast<double>(k + latency_cycles_) * dt_);
+    const double due_s = frames_.deliveredAt(static_cast<double>(k + latency_cycles_) * dt_);
     in_flight_.emplace_back(std::max(k + latency_cycles_, static_cast<long>(std::llround(due_s / dt_))), t);
 
     system::FrameLog fl;
@@ -265,13 +268,12 @@ class LoopRun {
   std::unique_ptr<system::TrajectoryBuffer> buffer_;
   std::unique_ptr<system::ControlCycle> cycle_;
   PerceptionWorker worker_;  // after the pipeline it runs: its thread ends before the pipeline goes
-  std::vector<perception::ExclusionCapsule> probe_volume_;
+  system::FramePreparer frames_;
   std::mt19937_64 rng_, fault_rng_;
   SnapshotSchedule snapshots_;
   double dt_ = 0.001;
   long frame_every_ = 1, latency_cycles_ = 0;
-  double previous_capture_s_ = -std::numeric_limits<double>::infinity();  // before the first capture
-  std::deque<std::pair<long, double>> in_flight_;                         // delivery cycle, capture time
+  std::deque<std::pair<long, double>> in_flight_;  // delivery cycle, capture time
   navigation::Mode mode_ = navigation::Mode::kWaiting;
   std::vector<std::optional<core::ScanFrame>> truth_frames_;  // per captured frame, camera coordinates
 };

@@ -33,7 +33,7 @@ live::LiveRun scripted(double waiting_s, double scanning_s, double speed) {
 
 TEST(LiveReport, FaultOutcomeMeasuresWaitHoldAndResume) {
   const auto run = scripted(2.4, 4.3, 0.002);
-  const live::FaultWindow w{live::FaultKind::kCameraBlackout, 2.0, 2.0};
+  const system::FaultWindow w{"camera_blackout", {2.0, 4.0}};
   const auto f = live::faultOutcome(run, w);
   EXPECT_TRUE(f.scanning_at_start);
   EXPECT_NEAR(f.waiting_after_s.value(), 0.4, 1e-9);
@@ -46,7 +46,7 @@ TEST(LiveReport, FaultOutcomeMeasuresWaitHoldAndResume) {
 
 TEST(LiveReport, FaultThatNeverResumesSaysSo) {
   const auto run = scripted(2.4, 99.0, 0.0);
-  const auto f = live::faultOutcome(run, {live::FaultKind::kPerceptionStall, 2.0, 1.0});
+  const auto f = live::faultOutcome(run, {"perception_stall", {2.0, 3.0}});
   EXPECT_FALSE(f.scanning_after_s.has_value());
   EXPECT_FALSE(f.reference_after_s.has_value());
   EXPECT_NEAR(f.waiting_after_s.value(), 0.4, 1e-9);
@@ -56,7 +56,7 @@ TEST(LiveReport, SummaryCountsDeadlinesStaleEventsAndLatency) {
   auto run = scripted(2.4, 4.3, 0.0);
   run.control_rate_hz = 1000.0;
   live::LiveOptions o;
-  o.faults.windows.push_back({live::FaultKind::kCameraBlackout, 2.0, 2.0});
+  o.faults.camera_blackouts.push_back({2.0, 4.0});
   const auto j = live::liveSummaryJson(run, live::cycleLogs(run), o, control::SafetyLimits{});
   EXPECT_EQ(j["missed_deadlines"].get<long>(), 6);  // 300 µs late once a second
   EXPECT_EQ(j["stale_reference_events"].get<long>(), 1);

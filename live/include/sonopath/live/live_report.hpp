@@ -15,7 +15,7 @@ namespace sonopath::live {
 
 // What happened around one fault window (times on the controller's clock, s).
 struct FaultOutcome {
-  FaultWindow window;
+  system::FaultWindow window;
   std::optional<double> waiting_after_s;    // from the window's start to the first cycle in waiting
   double probe_motion_m = 0.0;              // the largest distance of the TCP from where it was at the start
   double hold_motion_m = 0.0;               // … from where it was on entering waiting, while waiting
@@ -24,7 +24,7 @@ struct FaultOutcome {
   std::optional<double> scanning_after_s;   // from the window's end to the first scanning cycle
   bool scanning_at_start = false;           // the arm was scanning when the fault began
 };
-FaultOutcome faultOutcome(const LiveRun& run, const FaultWindow& window);
+FaultOutcome faultOutcome(const LiveRun& run, const system::FaultWindow& window);
 
 // `logs`: cycleLogs(run), which the caller writes too; `limits`: the controller's safety limits in the run;
 // `late_threshold_us`: a cycle that starts later than this after its deadline is a missed deadline.

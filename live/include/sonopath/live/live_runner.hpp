@@ -2,7 +2,7 @@
 // `sonopath live`: camera, perception and the 1 kHz control thread running concurrently in wall-clock time,
 // joined only by wait-free buffers and atomics (docs/live.md):
 //   camera      — the FrameSource's frames (the simulator's virtual Kinect, a recording released at its
-//                 timestamps), with the fault windows applied, into a latest-value buffer;
+//                 timestamps), with the sensor faults applied, into a latest-value buffer;
 //   perception  — takes the newest frame (older ones are dropped and counted), runs NeckPipeline with the
 //                 probe's self-filter from the newest robot state, publishes the TrajectoryUpdate;
 //   control     — the backend's 1 kHz loop (SCHED_FIFO, locked memory, one core when permitted) stepping
@@ -20,12 +20,12 @@
 #include "sonopath/control/robot_backend.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/core/scan_trajectory.hpp"
-#include "sonopath/live/fault_schedule.hpp"
 #include "sonopath/live/live_controller.hpp"
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/system/control_cycle.hpp"
 #include "sonopath/system/frame_log.hpp"
 #include "sonopath/system/frame_source.hpp"
+#include "sonopath/system/sensor_faults.hpp"
 #include "sonopath/system/state_publisher.hpp"
 #include "sonopath/system/trajectory_sink.hpp"
 #include "sonopath/system/truth_annotator.hpp"
@@ -59,7 +59,9 @@ struct LiveParts {
 struct LiveOptions {
   double duration_s = 0.0;  // on the robot's clock; > 0
   double probe_filter_margin_m = 0.005;
-  FaultSchedule faults;
+  // The camera's faults (blackouts, stalls, skeleton losses, joint outliers, walkers); those of the robot's
+  // sensors are the simulator's alone, and runLive refuses them.
+  system::SensorFaults faults;
   bool realtime = true;  // ask for SCHED_FIFO, mlockall and a core
   int realtime_priority = 80;
   // Called once, on the calling thread, as soon as the control thread knows what it was refused.

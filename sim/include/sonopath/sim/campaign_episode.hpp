@@ -10,14 +10,14 @@
 
 #include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_scenario.hpp"
-#include "sonopath/sim/sensor_faults.hpp"
+#include "sonopath/system/sensor_faults.hpp"
 
 namespace sonopath::sim {
 
 struct CampaignEpisode {
   std::uint64_t seed = 0;
   ClosedLoopScenario scenario;          // the people: motion, pushes, sneezes, dodges, grabs, leaving
-  SensorFaults faults;                  // the sensors and perception
+  system::SensorFaults faults;          // the sensors and perception
   bool patient_stays_reachable = true;  // false: the patient moves out of the arm's reach and stays there
   double events_end_s = 0;              // when the last event is over (a drift's growth included)
   std::vector<std::string> events;  // the families drawn, in a fixed order (e.g. "push", "camera_blackout")

@@ -20,10 +20,10 @@
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/scan_world.hpp"
-#include "sonopath/sim/sensor_faults.hpp"
 #include "sonopath/system/control_cycle.hpp"
 #include "sonopath/system/cycle_log.hpp"
 #include "sonopath/system/frame_log.hpp"
+#include "sonopath/system/sensor_faults.hpp"
 #include "sonopath/system/system_config.hpp"
 
 namespace sonopath::sim {
@@ -41,7 +41,7 @@ struct ClosedLoopOptions {
   double perception_latency_s = 0.05;    // capture → buffer, simulated
   double joint_noise_m = 0.007;          // body tracking, per axis 1σ
   double probe_filter_margin_m = 0.005;  // the self-filter's spheres exceed the probe's geoms by this
-  SensorFaults faults;                   // none by default
+  system::SensorFaults faults;           // none by default
   // The run ends at the first cycle after this time at which the task is complete (the campaign's
   // episodes: nothing is left to happen once the scan is done and every event is over). None: at duration_s.
   std::optional<double> end_when_complete_after_s;

@@ -9,22 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "sonopath/core/interval.hpp"
 #include "sonopath/sim/people_pose.hpp"
 #include "sonopath/sim/scan_world.hpp"
 
 namespace sonopath::sim {
 
-struct Interval {
-  double start_s = 0, end_s = 0;
-  bool contains(double t) const { return t >= start_s && t < end_s; }
-};
-
 struct HeadTurn {
-  Interval when;
+  core::Interval when;
   double yaw_rad = 0;  // + toward the patient's left (away from a probe on the right)
 };
 struct Tilt {
-  Interval when;
+  core::Interval when;
   double forward_rad = 0;
 };
 // A forward jerk of kDuration_s: neck 6°, trunk 1.5° (the neck's side moves ≈ 2 cm and back).
@@ -34,15 +30,15 @@ struct Sneeze {
   double end_s() const { return at_s + kDuration_s; }
 };
 struct Dodge {
-  Interval when;
+  core::Interval when;
   Eigen::Vector3d shift_m = Eigen::Vector3d::Zero();  // the whole patient: away in 0.25 s, back in 1.5 s
 };
 struct BodyMove {
-  Interval when;  // moves over the interval and stays
+  core::Interval when;  // moves over the interval and stays
   Eigen::Vector3d shift_m = Eigen::Vector3d::Zero();
 };
 struct Push {
-  Interval when;
+  core::Interval when;
   double peak_N = 0;  // the patient's hand pushes the probe back along its beam, a smooth bump, if the
                       // probe is at the neck when it begins (ClosedLoopScript)
 };

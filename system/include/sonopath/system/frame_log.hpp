@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "sonopath/core/invalid_reason.hpp"
+#include "sonopath/core/scan_trajectory.hpp"
 
 namespace sonopath::system {
 
@@ -20,5 +21,9 @@ struct FrameLog {
   // trajectories) the azimuth error (trajectory_evaluation.hpp).
   std::optional<double> origin_err_m, azimuth_err_rad;
 };
+
+// What perception made of the frame captured at `capture_s` (the controller's clock); the truth is the
+// simulator's to add.
+FrameLog frameLog(const core::ScanTrajectory& trajectory, double capture_s, double perception_ms);
 
 }  // namespace sonopath::system

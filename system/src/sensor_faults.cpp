@@ -1,12 +1,15 @@
-#include "sonopath/sim/sensor_faults.hpp"
+#include "sonopath/system/sensor_faults.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+
+#include "sonopath/core/error.hpp"
 
 #include "sonopath/perception/ray_table.hpp"
 
-namespace sonopath::sim {
+namespace sonopath::system {
 
 namespace {
 
@@ -21,7 +24,7 @@ double walkerX(const Walker& w, double t) {
 
 bool SensorFaults::cameraDark(double t) const {
   return std::any_of(camera_blackouts.begin(), camera_blackouts.end(),
-                     [t](const Interval& i) { return i.contains(t); });
+                     [t](const core::Interval& i) { return i.contains(t); });
 }
 
 double SensorFaults::deliveredAt(double due_s) const {
@@ -50,8 +53,11 @@ void SensorFaults::corrupt(control::RobotState& s, std::mt19937_64& rng) const {
   }
 }
 
-void SensorFaults::corrupt(perception::RecordingFrame& f, double t, double previous_s, int patient_body_id,
-                           const perception::RayTable& rays) const {
+void SensorFaults::corrupt(perception::RecordingFrame& f, double t, double previous_s,
+                           const perception::RayTable* rays) const {
+  if (std::any_of(skeleton_losses.begin(), skeleton_losses.end(),
+                  [t](const core::Interval& i) { return i.contains(t); }))
+    f.bodies.clear();
   for (auto& body : f.bodies) {
     if (body.id != patient_body_id) continue;
     for (const auto& o : joint_outliers)
@@ -74,11 +80,12 @@ void SensorFaults::corrupt(perception::RecordingFrame& f, double t, double previ
       break;
     }
     if (f.depth_mm.empty()) continue;
+    if (!rays) throw std::invalid_argument("SensorFaults: a walker's depth needs the camera's rays");
     // Its depth: an elliptic torso across the whole height of the view, in front of whatever is behind it.
-    for (int v = 0; v < rays.height(); ++v)
-      for (int u = 0; u < rays.width(); ++u) {
-        if (!rays.valid(u, v)) continue;
-        const double across = (rays.ray(u, v).x() * z - x) / kWalkerHalfWidth_m;
+    for (int v = 0; v < rays->height(); ++v)
+      for (int u = 0; u < rays->width(); ++u) {
+        if (!rays->valid(u, v)) continue;
+        const double across = (rays->ray(u, v).x() * z - x) / kWalkerHalfWidth_m;
         if (std::abs(across) >= 1.0) continue;
         const double depth_m = z - kWalkerHalfDepth_m * std::sqrt(1.0 - across * across);
         auto& d = f.depth_mm.at<std::uint16_t>(v, u);
@@ -88,4 +95,41 @@ void SensorFaults::corrupt(perception::RecordingFrame& f, double t, double previ
   }
 }
 
-}  // namespace sonopath::sim
+std::vector<FaultWindow> SensorFaults::windows() const {
+  std::vector<FaultWindow> out;
+  for (const auto& i : camera_blackouts) out.push_back({"camera_blackout", i});
+  for (const auto& i : perception_stalls) out.push_back({"perception_stall", i});
+  for (const auto& i : skeleton_losses) out.push_back({"skeleton_loss", i});
+  for (const auto& w : walkers) out.push_back({"walker", w.when});
+  for (const auto& d : bias_drifts) out.push_back({"bias_drift", d.when});
+  return out;
+}
+
+bool SensorFaults::touchRobotState() const {
+  return !wrench_glitches.empty() || !bias_drifts.empty() || joint_velocity_noise_rad_per_s > 0;
+}
+
+core::Interval parseFaultWindow(const std::string& text, const std::string& option) {
+  const auto fail = [&] {
+    throw UsageError(option + " '" + text +
+                     "': expected START:DURATION in seconds (START >= 0, DURATION > 0)");
+  };
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) fail();
+  const auto number = [&](const std::string& s) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      fail();
+    }
+    if (used != s.size() || !std::isfinite(v)) fail();
+    return v;
+  };
+  const double start_s = number(text.substr(0, colon)), duration_s = number(text.substr(colon + 1));
+  if (start_s < 0.0 || duration_s <= 0.0) fail();
+  return {start_s, start_s + duration_s};
+}
+
+}  // namespace sonopath::system
