@@ -44,12 +44,14 @@ class ScanCallback : public control::TorqueCallback {
 
   control::TorqueCommand operator()(const control::RobotState& state,
                                     const control::CycleTiming&) noexcept override {
-    const system::CycleOutput& out = cycle_.step(state);  // reads the newest trajectory, then steps
+    // Reads the newest trajectory, then steps; a stop is latched by the safety layer (its torques then hold
+    // the arm).
+    stopped_ = cycle_.step(state) != control::StopReason::kNone;
+    const system::CycleOutput& out = cycle_.output();
     if (out.navigation.mode == navigation::Mode::kScanning) {
       ++scanning_cycles_;
       force_sum_N_ += out.control.fz_probe_N;
     }
-    stopped_ = out.control.stopped;  // the safety layer latched a stop (its torques then hold the arm)
     control::TorqueCommand command;
     command.tau_Nm = out.control.tau_libfranka_Nm;  // the robot adds its own gravity torques
     command.finished = state.time_s >= duration_s_ || stopped_;

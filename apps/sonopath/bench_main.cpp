@@ -12,6 +12,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 
 #include "cli.hpp"
 #include "sonopath/control/controller_params.hpp"
@@ -48,7 +49,9 @@ int benchController(const BenchOptions& o) {
                                        navigation::NavigationParams::fromConfig(tree));
 
   // Warm up (caches, the approach into scanning), then time every step on its own.
-  for (int k = 0; k < 2000; ++k) cycle.step();
+  for (int k = 0; k < 2000; ++k)
+    if (cycle.step() != control::StopReason::kNone)
+      throw std::logic_error("bench: the scanning cycle stopped");
   std::vector<double> us(static_cast<std::size_t>(steps));
   long scanning = 0, stopped = 0;
   std::int64_t allocations = 0;
@@ -56,11 +59,11 @@ int benchController(const BenchOptions& o) {
     instrumentation::CountAllocations count;
     for (auto& t : us) {
       const auto start = std::chrono::steady_clock::now();
-      const auto& out = cycle.step();
+      const control::StopReason stop = cycle.step();
       const auto end = std::chrono::steady_clock::now();
       t = std::chrono::duration<double, std::micro>(end - start).count();
       scanning += cycle.scanning();
-      stopped += out.control.stopped;
+      stopped += stop != control::StopReason::kNone;
     }
     allocations = count.count();
   }

@@ -28,8 +28,7 @@ ImpedanceController::ImpedanceController(const ControllerParams& params, const J
 }
 
 void ImpedanceController::reset() noexcept {
-  out_.stopped = false;
-  out_.reason = StopReason::kNone;
+  stop_ = StopReason::kNone;
 }
 
 bool ImpedanceController::checkSafety(const RobotState& s) noexcept {
@@ -46,17 +45,13 @@ bool ImpedanceController::checkSafety(const RobotState& s) noexcept {
     r = StopReason::kJointVelocity;
   }
   if (r == StopReason::kNone) return true;
-  out_.stopped = true;
-  out_.reason = r;
+  stop_ = r;
   return false;
 }
 
-const ControlOutput& ImpedanceController::fail(const RobotState& s, const RobotTerms* terms,
-                                               StopReason reason) noexcept {
-  if (!out_.stopped) {
-    out_.stopped = true;
-    out_.reason = reason;
-  }
+StopReason ImpedanceController::fail(const RobotState& s, const RobotTerms* terms,
+                                     StopReason reason) noexcept {
+  if (!stopped()) stop_ = reason;
   out_.flags = 0;
   tank_.release();
   out_.tank_injected_W = out_.tank_dissipated_W = 0.0;
@@ -66,7 +61,7 @@ const ControlOutput& ImpedanceController::fail(const RobotState& s, const RobotT
     finish(s, terms, terms->gravity - p_.safety.stop_damping_Nms_per_rad * s.dq);
   else
     finish(s, nullptr, last_gravity_);
-  return out_;
+  return stop_;
 }
 
 void ImpedanceController::finish(const RobotState& s, const RobotTerms* terms,
@@ -152,12 +147,12 @@ bool ImpedanceController::boundJoints(const RobotState& s, const Jacobian& j,
   return bounded;
 }
 
-const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotTerms& terms,
-                                               const ImpedanceReference& ref) noexcept {
+StopReason ImpedanceController::step(const RobotState& s, const RobotTerms& terms,
+                                     const ImpedanceReference& ref) noexcept {
   if (!finite(s) || !finite(ref)) return fail(s, nullptr, StopReason::kNonFiniteInput);
   if (started_ && !(s.time_s > last_time_s_)) return fail(s, &terms, StopReason::kTimeNotIncreasing);
   out_.fz_probe_N = probePushForce(s.wrench_ext_base, terms.tcp_orientation);
-  if (out_.stopped || !checkSafety(s)) return fail(s, &terms, out_.reason);
+  if (stopped() || !checkSafety(s)) return fail(s, &terms, stop_);
   out_.flags = 0;
 
   const Jacobian& j = terms.jacobian;
@@ -223,7 +218,7 @@ const ControlOutput& ImpedanceController::step(const RobotState& s, const RobotT
   out_.tank_deficit_J = tank_.deficit_J();
   if (!u.allFinite()) return fail(s, &terms, StopReason::kNonFiniteOutput);
   finish(s, &terms, u);
-  return out_;
+  return StopReason::kNone;
 }
 
 }  // namespace sonopath::control

@@ -26,7 +26,7 @@ ScanningCycle::ScanningCycle(const control::RobotModel& model, const control::Co
   state_.q = home_;
 }
 
-const system::CycleOutput& ScanningCycle::step() noexcept {
+control::StopReason ScanningCycle::step() noexcept {
   ++cycles_;
   const double t = 1e-3 * static_cast<double>(cycles_);
   state_.time_s = t;

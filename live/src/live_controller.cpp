@@ -33,7 +33,8 @@ control::TorqueCommand LiveController::operator()(const control::RobotState& sta
   const std::int64_t read_end_ns = control::monotonicNowNs();
   // Winding down: the messages are left unread by navigation, so the reference goes stale.
   const bool take = fresh && !stop_at_s_;
-  const system::CycleOutput& out = cycle_.step(state, take ? newest : nullptr);
+  const control::StopReason stop = cycle_.step(state, take ? newest : nullptr);
+  const system::CycleOutput& out = cycle_.output();
 
   control::RobotState& published = states_.writeSlot();
   published = state;
@@ -45,11 +46,11 @@ control::TorqueCommand LiveController::operator()(const control::RobotState& sta
   st.progress_s = out.navigation.progress_s;
   st.progress_complete = out.navigation.progress_complete;
   st.trajectory_available = out.navigation.trajectory_available;
-  st.stopped = out.control.stopped;
-  st.stop_reason = out.control.reason;
+  st.stopped = stop != control::StopReason::kNone;
+  st.stop_reason = stop;
   status_.publish();
 
-  record_.log = system::cycleLog(state, out);
+  record_.log = system::cycleLog(state, out, stop);
   if (truth_) truth_->annotate(record_.log);
   record_.period_ns = static_cast<std::int64_t>(timing.period_s * 1e9);
   record_.lateness_ns = timing.lateness_ns;
@@ -69,7 +70,8 @@ control::TorqueCommand LiveController::operator()(const control::RobotState& sta
     else if (!rest_since_s_)
       rest_since_s_ = state.time_s;
     cmd.finished = (rest_since_s_ && state.time_s - *rest_since_s_ >= wind_down_.rest_hold_s) ||
-                   state.time_s - *stop_at_s_ >= wind_down_.wind_down_limit_s || out.control.stopped;
+                   state.time_s - *stop_at_s_ >= wind_down_.wind_down_limit_s ||
+                   stop != control::StopReason::kNone;
   }
   record_.compute_ns = control::monotonicNowNs() - entry_ns;
   if (!log_.push(record_)) ++dropped_;

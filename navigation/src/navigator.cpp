@@ -242,17 +242,10 @@ void Navigator::enterMode(Mode next, const NavigationInput& in, const core::Pose
   cycles_in_mode_ = 0;
 }
 
-const NavigationOutput& Navigator::step(const NavigationInput& in, const TrajectoryUpdate* update) noexcept {
-  if (!finite(in)) {
-    out_.status = NavigationStatus::kNotFinite;
-    return out_;
-  }
-  if (started_ && !(in.time_s > last_time_s_)) {
-    out_.status = NavigationStatus::kTimeNotIncreasing;
-    return out_;
-  }
+NavigationStatus Navigator::step(const NavigationInput& in, const TrajectoryUpdate* update) noexcept {
+  if (!finite(in)) return NavigationStatus::kNotFinite;
+  if (started_ && !(in.time_s > last_time_s_)) return NavigationStatus::kTimeNotIncreasing;
   const double t = in.time_s;
-  out_.status = NavigationStatus::kOk;
   out_.update_rejected = false;
   // ᴱf_z low-passed for a_f, as the robot's own wrench estimate is: a_f feeds back into the stiffness, and
   // through the tissue into ᴱf_z again, with a loop gain near 1 at 10 N; unfiltered, that loop rings.
@@ -333,7 +326,7 @@ const NavigationOutput& Navigator::step(const NavigationInput& in, const Traject
   out_.progress_s = progressAt(t);
   out_.progress_complete = out_.progress_s >= p_.task_duration_s;
   out_.tracking_error_m = (in.probe_position_m - d.position_m).norm();
-  return out_;
+  return NavigationStatus::kOk;
 }
 
 }  // namespace sonopath::navigation

@@ -23,6 +23,7 @@
 #include "sonopath/system/camera_rate_perception.hpp"
 #include "sonopath/system/control_cycle.hpp"
 #include "sonopath/system/frame_preparer.hpp"
+#include "sonopath/system/trajectory_sink.hpp"
 
 namespace sonopath::sim {
 
@@ -188,6 +189,7 @@ class LoopRun {
         buffer_(std::make_unique<system::TrajectoryBuffer>()),
         cycle_(
             std::make_unique<system::ControlCycle>(model_, o.config.control, o.config.navigation, *buffer_)),
+        sink_(*buffer_),
         worker_(pipeline_),
         frames_(patientFaults(o.faults), intrinsics_, model_.description().tool, o.probe_filter_margin_m),
         rng_(o.seed ^ 0x9e3779b97f4a7c15ULL),
@@ -212,9 +214,10 @@ class LoopRun {
 
     control::RobotState state = world_.robotState(t);
     o_.faults.corrupt(state, fault_rng_);
-    const auto& out = cycle_->step(state);
+    const control::StopReason stop = cycle_->step(state);
+    const system::CycleOutput& out = cycle_->output();
     mode_ = out.navigation.mode;
-    system::CycleLog c = system::cycleLog(state, out);
+    system::CycleLog c = system::cycleLog(state, out, stop);
     world_.step(out.control.tau_full_Nm, people_, disturbance_);
     addTruth(c, world_, disturbance_);
     run.cycles.push_back(c);
@@ -249,9 +252,9 @@ class LoopRun {
     const auto result = worker_.next();
     const auto index = static_cast<std::size_t>(result.trajectory.index);
     logResult(run.frames[index], result, truth_frames_[index]);
-    navigation::fillTrajectoryUpdate(result.trajectory, camera_.baseFromCamera(), in_flight_.front().second,
-                                     buffer_->writeSlot());
-    buffer_->publish();
+    system::CapturedFrame captured;  // as live's camera stamps it: the controller's clock at capture
+    captured.robot_time_s = in_flight_.front().second;
+    sink_.publish(result.trajectory, captured, camera_.baseFromCamera());
     in_flight_.pop_front();
   }
 
@@ -267,6 +270,7 @@ class LoopRun {
   TruthSettings truth_settings_;
   std::unique_ptr<system::TrajectoryBuffer> buffer_;
   std::unique_ptr<system::ControlCycle> cycle_;
+  system::BufferSink sink_;
   PerceptionWorker worker_;  // after the pipeline it runs: its thread ends before the pipeline goes
   system::FramePreparer frames_;
   std::mt19937_64 rng_, fault_rng_;

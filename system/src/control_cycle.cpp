@@ -32,38 +32,40 @@ ControlCycle::ControlCycle(const control::RobotModel& model, const control::Cont
       guard_(control.safety),
       perception_(perception) {}
 
-const CycleOutput& ControlCycle::step(const control::RobotState& s) noexcept {
+control::StopReason ControlCycle::step(const control::RobotState& s) noexcept {
   bool fresh = false;
   const navigation::TrajectoryUpdate* newest = perception_.readLatest(&fresh);
   return step(s, fresh ? newest : nullptr);
 }
 
-const CycleOutput& ControlCycle::step(const control::RobotState& raw,
-                                      const navigation::TrajectoryUpdate* update) noexcept {
+control::StopReason ControlCycle::step(const control::RobotState& raw,
+                                       const navigation::TrajectoryUpdate* update) noexcept {
   control::RobotState s = raw;
   const bool held =
       guard_.filter(raw.wrench_ext_base, s.wrench_ext_base) == control::WrenchGuard::Status::kHeld;
-  if (!(s.q.allFinite() && s.dq.allFinite())) {
-    out_.control = controller_.fail(s, nullptr, control::StopReason::kNonFiniteInput);
-    return out_;
-  }
-  if (!data_.compute(s.q, s.dq, out_.terms)) {
-    out_.control = controller_.fail(s, nullptr, control::StopReason::kModelFailure);
-    return out_;
-  }
+  if (!(s.q.allFinite() && s.dq.allFinite())) return fail(s, nullptr, control::StopReason::kNonFiniteInput);
+  if (!data_.compute(s.q, s.dq, out_.terms)) return fail(s, nullptr, control::StopReason::kModelFailure);
   navigation::NavigationInput in;
   in.time_s = s.time_s;
   in.probe_position_m = out_.terms.tcp_position_m;
   in.probe_orientation = out_.terms.tcp_orientation;
   in.q = s.q;
   in.fz_probe_N = control::probePushForce(s.wrench_ext_base, out_.terms.tcp_orientation);
-  out_.navigation = navigator_.step(in, update);
-  if (out_.navigation.status == navigation::NavigationStatus::kOk)
-    out_.control = controller_.step(s, out_.terms, impedanceReference(out_.navigation));
-  else
-    out_.control = controller_.fail(s, &out_.terms, stopReasonFor(out_.navigation.status));
+  const navigation::NavigationStatus navigated = navigator_.step(in, update);
+  out_.navigation = navigator_.output();
+  const control::StopReason stop = navigated == navigation::NavigationStatus::kOk
+                                       ? controller_.step(s, out_.terms, impedanceReference(out_.navigation))
+                                       : controller_.fail(s, &out_.terms, stopReasonFor(navigated));
+  out_.control = controller_.output();
   if (held) out_.control.flags |= control::kWrenchHeld;
-  return out_;
+  return stop;
+}
+
+control::StopReason ControlCycle::fail(const control::RobotState& s, const control::RobotTerms* terms,
+                                       control::StopReason reason) noexcept {
+  const control::StopReason stop = controller_.fail(s, terms, reason);
+  out_.control = controller_.output();
+  return stop;
 }
 
 }  // namespace sonopath::system

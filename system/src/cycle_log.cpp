@@ -2,7 +2,7 @@
 
 namespace sonopath::system {
 
-CycleLog cycleLog(const control::RobotState& state, const CycleOutput& out) {
+CycleLog cycleLog(const control::RobotState& state, const CycleOutput& out, control::StopReason stop) {
   CycleLog c;
   c.t_s = state.time_s;
   c.mode = out.navigation.mode;
@@ -20,8 +20,8 @@ CycleLog cycleLog(const control::RobotState& state, const CycleOutput& out) {
   c.q = state.q;
   c.t_p_s = out.navigation.progress_s;
   c.progress_complete = out.navigation.progress_complete;
-  c.stopped = out.control.stopped;
-  c.stop_reason = out.control.reason;
+  c.stopped = stop != control::StopReason::kNone;
+  c.stop_reason = stop;
   c.flags = out.control.flags;
   c.tank_J = out.control.tank_J;
   c.tank_injected_W = out.control.tank_injected_W;

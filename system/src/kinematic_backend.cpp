@@ -35,9 +35,8 @@ control::BackendResult KinematicBackend::control(control::TorqueCallback& callba
       state_.dq.setZero();
       return r;
     }
-    const auto& nav = cycle_.output().navigation;
-    if (nav.status == navigation::NavigationStatus::kOk && !cycle_.output().control.stopped)
-      follow(nav.desired);
+    if (cycle_.stopReason() == control::StopReason::kNone)
+      follow(cycle_.output().navigation.desired);
     else
       state_.dq.setZero();  // a stopped controller: the arm brakes where it is
     state_.time_s += period_s_;

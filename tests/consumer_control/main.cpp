@@ -38,11 +38,14 @@ int main(int argc, char** argv) {
     in.probe_position_m = terms.tcp_position_m;
     in.probe_orientation = terms.tcp_orientation;
     in.q = state.q;
-    const auto& nav = navigator.step(in, nullptr);
-    if (nav.status != navigation::NavigationStatus::kOk) return 1;
+    if (navigator.step(in, nullptr) != navigation::NavigationStatus::kOk) return 1;
+    const auto& nav = navigator.output();
     waiting = waiting && nav.mode == navigation::Mode::kWaiting;
-    const auto& out = controller.step(state, terms, {nav.desired, nav.q_dn, nav.stiffness_scale});
-    if (out.stopped || !out.tau_libfranka_Nm.allFinite()) return 1;
+    if (controller.step(state, terms, {nav.desired, nav.q_dn, nav.stiffness_scale}) !=
+        control::StopReason::kNone)
+      return 1;
+    const auto& out = controller.output();
+    if (!out.tau_libfranka_Nm.allFinite()) return 1;
     max_tau_Nm = std::max(max_tau_Nm, out.tau_libfranka_Nm.cwiseAbs().maxCoeff());
     max_drift_m = std::max(max_drift_m, (nav.desired.position_m - x0).norm());
     tau1_Nm = out.tau_libfranka_Nm[0];

@@ -45,15 +45,16 @@ TEST(ControlRealtime, NoHeapAllocationInOneHundredThousandCycles) {
       buffer->writeSlot() = *update;
       buffer->publish();
     }
-    const system::CycleOutput* out = nullptr;
+    control::StopReason stop{};
     {
       instrumentation::CountAllocations count;
       Eigen::internal::set_is_malloc_allowed(false);
-      out = &cycle->step(s);
+      stop = cycle->step(s);
       Eigen::internal::set_is_malloc_allowed(true);
       allocations += count.count();
     }
-    ASSERT_FALSE(out->control.stopped) << control::stopReasonName(out->control.reason) << " at " << t;
+    ASSERT_EQ(stop, control::StopReason::kNone) << control::stopReasonName(stop) << " at " << t;
+    const system::CycleOutput* out = &cycle->output();
     saw_mode[static_cast<int>(out->navigation.mode)] = true;
     arm.step(out->control.tau_full_Nm, core::Vector6d::Zero(), 1e-3);
   }
@@ -85,15 +86,16 @@ TEST(ControlRealtime, NoHeapAllocationWhileAJointIsHeldAtItsBound) {
     control::RobotState s = arm.state();
     s.time_s = k * 1e-3;
     const control::RobotTerms terms = arm.terms();
-    const control::ControlOutput* out = nullptr;
+    control::StopReason stop{};
     {
       instrumentation::CountAllocations count;
       Eigen::internal::set_is_malloc_allowed(false);
-      out = &ctrl.step(s, terms, ref);
+      stop = ctrl.step(s, terms, ref);
       Eigen::internal::set_is_malloc_allowed(true);
       allocations += count.count();
     }
-    ASSERT_FALSE(out->stopped) << control::stopReasonName(out->reason) << " at " << s.time_s;
+    ASSERT_EQ(stop, control::StopReason::kNone) << control::stopReasonName(stop) << " at " << s.time_s;
+    const control::ControlOutput* out = &ctrl.output();
     bounded += (out->flags & control::kJointBounded) != 0;
     arm.step(out->tau_full_Nm, core::Vector6d::Zero(), 1e-3);
   }

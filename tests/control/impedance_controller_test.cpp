@@ -71,8 +71,9 @@ TEST(ImpedanceController, ClosedLoopIsTheUnifiedImpedanceModel) {
     control::RobotState s = arm.state();
     s.wrench_ext_base = f_e;
     s.time_s = t;
-    const auto& out = ctrl.step(s, arm.terms(), r);
-    ASSERT_FALSE(out.stopped) << control::stopReasonName(out.reason);
+    const StopReason stop = ctrl.step(s, arm.terms(), r);
+    ASSERT_EQ(stop, StopReason::kNone) << control::stopReasonName(stop);
+    const auto& out = ctrl.output();
     ASSERT_EQ(out.flags, 0) << t;  // no limit touched: the law acts unaltered
     // ẍ = J q̈ + J̇ q̇ with q̈ from eq_dyn under this torque.
     const JointVector qdd = arm.acceleration(out.tau_full_Nm, f_e);
@@ -106,8 +107,9 @@ TEST(ImpedanceController, NullSpaceMotionDoesNotMoveTheProbe) {
   for (int k = 0; k < 3000; ++k) {
     control::RobotState s = arm.state();
     s.time_s = k * kDt;
-    const auto& out = ctrl.step(s, arm.terms(), holding(t0, q_dn));
-    ASSERT_FALSE(out.stopped);
+    const StopReason stop = ctrl.step(s, arm.terms(), holding(t0, q_dn));
+    ASSERT_EQ(stop, StopReason::kNone);
+    const auto& out = ctrl.output();
     arm.step(out.tau_full_Nm, core::Vector6d::Zero(), kDt);
   }
   RecordProperty("null_space_joint_motion_rad", ::testing::PrintToString((arm.state().q - home()).norm()));
@@ -135,9 +137,10 @@ TEST(ImpedanceController, SelfMotionIsPushedOutOfTheJointLimitBuffer) {
       s.time_s = k * kDt;
       control::ImpedanceReference r = holding(t0, s.q);
       r.stiffness_scale = 0.5;
-      const auto& out = ctrl.step(s, arm.terms(), r);
-      EXPECT_FALSE(out.stopped) << control::stopReasonName(out.reason);
-      if (out.stopped) break;
+      const StopReason stop = ctrl.step(s, arm.terms(), r);
+      EXPECT_EQ(stop, StopReason::kNone) << control::stopReasonName(stop);
+      const auto& out = ctrl.output();
+      if (stop != StopReason::kNone) break;
       arm.step(out.tau_full_Nm, core::Vector6d::Zero(), kDt);
     }
     const double tip_m = (arm.terms().tcp_position_m - t0.tcp_position_m).norm();
@@ -189,10 +192,11 @@ BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_
     control::RobotState s = arm.state();
     s.time_s = t;
     const control::RobotTerms terms = arm.terms();
-    const auto& out = ctrl.step(s, terms, ref);
-    if (out.stopped) {
+    const StopReason stop = ctrl.step(s, terms, ref);
+    const auto& out = ctrl.output();
+    if (stop != StopReason::kNone) {
       r.stopped = true;
-      r.reason = out.reason;
+      r.reason = stop;
       break;
     }
     r.bounded_cycles += (out.flags & control::kJointBounded) != 0;
@@ -242,8 +246,9 @@ TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
     control::RobotState s = arm.state();
     s.time_s = k * kDt;
     s.wrench_ext_base = f_e;
-    const auto& out = ctrl.step(s, arm.terms(), r);
-    ASSERT_FALSE(out.stopped) << control::stopReasonName(out.reason) << " at " << s.time_s;
+    const StopReason stop = ctrl.step(s, arm.terms(), r);
+    ASSERT_EQ(stop, StopReason::kNone) << control::stopReasonName(stop) << " at " << s.time_s;
+    const auto& out = ctrl.output();
     EXPECT_TRUE(out.stiffness.isZero());
     peak_speed = std::max(peak_speed, (arm.terms().jacobian * s.dq).head<3>().norm());
     arm.step(out.tau_full_Nm, f_e, kDt);
@@ -271,8 +276,9 @@ TEST(ImpedanceController, AStiffnessJumpOnAStretchedSpringIsWhatTheTankCanPay) {
       r.stiffness_scale = k < 10 ? 0.0 : 1.0;
       control::RobotState s = arm.state();
       s.time_s = k * kDt;
-      const auto& out = ctrl.step(s, arm.terms(), r);
-      ASSERT_FALSE(out.stopped) << control::stopReasonName(out.reason);
+      const StopReason stop = ctrl.step(s, arm.terms(), r);
+      ASSERT_EQ(stop, StopReason::kNone) << control::stopReasonName(stop);
+      const auto& out = ctrl.output();
       if (k == 10) {
         first_k = out.stiffness[0];
         EXPECT_EQ((out.flags & control::kTankLimited) != 0, enabled);
@@ -310,14 +316,17 @@ TEST(ImpedanceController, WrenchSignConventions) {
   testsupport::ArmSimulation arm(model(), home());
   control::RobotState s = arm.state();
   s.wrench_ext_base.head<3>() = -10.0 * (arm.terms().tcp_orientation * Eigen::Vector3d::UnitZ());
-  EXPECT_NEAR(ctrl.step(s, arm.terms(), holding(arm.terms(), home())).fz_probe_N, 10.0, 1e-9);
+  ASSERT_EQ(ctrl.step(s, arm.terms(), holding(arm.terms(), home())), StopReason::kNone);
+  EXPECT_NEAR(ctrl.output().fz_probe_N, 10.0, 1e-9);
   // A known wrench yields the matching torques: Jᵀ f_e enters the law with the sign of eq_controller.
   const control::RobotTerms t = arm.terms();
   control::ImpedanceReference r = holding(t, home());
   control::ImpedanceController a({}, model().limits()), b({}, model().limits());
   control::RobotState s0 = arm.state(), s1 = arm.state();
   s1.wrench_ext_base << 0, 0, -5.0, 0, 0, 0;
-  const JointVector u0 = a.step(s0, t, r).tau_full_Nm, u1 = b.step(s1, t, r).tau_full_Nm;
+  ASSERT_EQ(a.step(s0, t, r), StopReason::kNone);
+  ASSERT_EQ(b.step(s1, t, r), StopReason::kNone);
+  const JointVector u0 = a.output().tau_full_Nm, u1 = b.output().tau_full_Nm;
   const control::ControllerParams p;
   const JointVector expected = -t.jacobian.transpose() * s1.wrench_ext_base +
                                t.mass * (control::dampedPseudoInverse(t.jacobian, 0.05, 0.05).matrix *
@@ -347,22 +356,21 @@ TEST_P(Safety, EachStopReasonFromACraftedInput) {
   testsupport::ArmSimulation arm(model(), home());
   control::RobotState s = arm.state();
   control::ImpedanceReference r = holding(arm.terms(), home());
-  ASSERT_FALSE(ctrl.step(s, arm.terms(), r).stopped);
+  ASSERT_EQ(ctrl.step(s, arm.terms(), r), StopReason::kNone);
   s.time_s += kDt;
   c.craft(s, r);
-  const auto& out = ctrl.step(s, arm.terms(), r);
-  EXPECT_TRUE(out.stopped);
-  EXPECT_EQ(out.reason, c.expected) << control::stopReasonName(out.reason);
-  EXPECT_TRUE(out.tau_full_Nm.allFinite());
+  const StopReason stop = ctrl.step(s, arm.terms(), r);
+  EXPECT_EQ(stop, c.expected) << control::stopReasonName(stop);
+  EXPECT_TRUE(ctrl.output().tau_full_Nm.allFinite());
   // Latched: a good input does not restart the robot, only reset() does.
   control::RobotState good = arm.state();
   good.time_s = s.time_s + kDt;
   if (!std::isfinite(good.time_s)) good.time_s = 1.0;
-  EXPECT_TRUE(ctrl.step(good, arm.terms(), holding(arm.terms(), home())).stopped);
-  EXPECT_EQ(ctrl.output().reason, c.expected);
+  EXPECT_EQ(ctrl.step(good, arm.terms(), holding(arm.terms(), home())), c.expected);  // latched
+  EXPECT_EQ(ctrl.stopReason(), c.expected);
   ctrl.reset();
   good.time_s += kDt;
-  EXPECT_FALSE(ctrl.step(good, arm.terms(), holding(arm.terms(), home())).stopped);
+  EXPECT_EQ(ctrl.step(good, arm.terms(), holding(arm.terms(), home())), StopReason::kNone);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -396,14 +404,16 @@ TEST(ImpedanceController, LimitsAreFlaggedNeverSilent) {
   testsupport::ArmSimulation arm(model(), home());
   control::RobotState s = arm.state();
   control::ImpedanceReference r = holding(arm.terms(), home());
-  ASSERT_EQ(ctrl.step(s, arm.terms(), r).flags, 0);
+  ASSERT_EQ(ctrl.step(s, arm.terms(), r), StopReason::kNone);
+  ASSERT_EQ(ctrl.output().flags, 0);
   // x_d 50 cm away: the spring asks for more than the rate limit allows in 1 ms, then more than tau_max.
   r.desired.position_m.z() -= 0.5;
   JointVector last = ctrl.output().tau_full_Nm;
   bool saw_torque_limit = false;
   for (int k = 1; k < 200; ++k) {
     s.time_s = k * kDt;
-    const auto& out = ctrl.step(s, arm.terms(), r);
+    ASSERT_EQ(ctrl.step(s, arm.terms(), r), StopReason::kNone) << k;
+    const auto& out = ctrl.output();
     if (k < 10) {
       EXPECT_NE(out.flags & control::kTorqueRateLimited, 0) << k;
     }

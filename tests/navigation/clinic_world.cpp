@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace sonopath::testsupport {
 
@@ -131,7 +132,10 @@ std::vector<CycleRecord> ClinicWorld::run(const ClinicScript& s) {
     in.probe_orientation = q;
     for (int j = 0; j < core::kJoints; ++j) in.q[j] = 0.2 * std::sin(0.7 * t + j);
     in.fz_probe_N = fz;
-    const auto& out = nav_.step(in, update < 0 ? nullptr : &deliveries_[static_cast<std::size_t>(update)]);
+    if (nav_.step(in, update < 0 ? nullptr : &deliveries_[static_cast<std::size_t>(update)]) !=
+        navigation::NavigationStatus::kOk)
+      throw std::logic_error("ClinicWorld: navigation refused its input at t = " + std::to_string(t));
+    const auto& out = nav_.output();
     records.push_back({t, in, update, out, x, fz});
   }
   return records;

@@ -38,10 +38,14 @@ TEST(NavigatorRealtime, NoHeapAllocationInOneHundredThousandCycles) {
   replay.reserve(records.size());
   {
     instrumentation::CountAllocations count;
-    for (const auto& r : records)
-      replay.push_back(
-          nav->step(r.in, r.update < 0 ? nullptr : &updates[static_cast<std::size_t>(r.update)]));
+    long refused = 0;
+    for (const auto& r : records) {
+      refused += nav->step(r.in, r.update < 0 ? nullptr : &updates[static_cast<std::size_t>(r.update)]) !=
+                 navigation::NavigationStatus::kOk;
+      replay.push_back(nav->output());
+    }
     EXPECT_EQ(count.count(), 0);
+    EXPECT_EQ(refused, 0);
   }
   // The replay is the recording, cycle for cycle (deterministic), and it went through all four modes.
   bool seen[4] = {};

@@ -22,6 +22,13 @@ namespace {
 
 constexpr double kDt = 1e-3;
 
+// One cycle that navigation must accept; its output.
+const navigation::NavigationOutput& advance(Navigator& nav, const NavigationInput& in,
+                                            const TrajectoryUpdate* u) {
+  EXPECT_EQ(nav.step(in, u), navigation::NavigationStatus::kOk) << "at " << in.time_s;
+  return nav.output();
+}
+
 // A neck at rest: scan frame 0.6 m in front of the robot, a straight trajectory along its x-axis.
 std::unique_ptr<TrajectoryUpdate> neckUpdate(double capture_s) {
   auto u = std::make_unique<TrajectoryUpdate>();
@@ -64,8 +71,7 @@ NavigationInput at(double t, const Eigen::Vector3d& x,
 TEST(Navigator, StartsWaitingWhereTheProbeIs) {
   Navigator nav({});
   const Eigen::Vector3d x(0.3, 0.1, 0.5);
-  const auto& out = nav.step(at(1.0, x, Eigen::Quaterniond::Identity(), 5.0), nullptr);
-  EXPECT_EQ(out.status, navigation::NavigationStatus::kOk);
+  const auto& out = advance(nav, at(1.0, x, Eigen::Quaterniond::Identity(), 5.0), nullptr);
   EXPECT_EQ(out.mode, Mode::kWaiting);
   EXPECT_FALSE(out.trajectory_available);
   EXPECT_LT((out.desired.position_m - x).norm(), 1e-12);
@@ -85,15 +91,16 @@ TEST(Navigator, RecoveryIsAMinimumJerkMoveWithSlerp) {
   const Eigen::Quaterniond qi(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
   const Eigen::Quaterniond qf = u->frame_orientation * u->path_orientation[0];
   const double angle = core::orientationError(qf, qi).norm();
-  nav.step(at(0.0, xi, qi), nullptr);
+  advance(nav, at(0.0, xi, qi), nullptr);
   double t = kDt;
-  const auto& first = nav.step(at(t, xi, qi), u.get());  // the probe stays where it is: recovery throughout
+  const auto& first =
+      advance(nav, at(t, xi, qi), u.get());  // the probe stays where it is: recovery throughout
   ASSERT_EQ(first.mode, Mode::kRecovery);
   const double ti = t;
   EXPECT_LT((first.desired.position_m - xi).norm(), 1e-9);  // starts at x_i …
   EXPECT_LT(core::orientationError(first.desired.orientation, qi).norm(), 1e-9);
   for (; t < ti + 9.0; t += kDt) {
-    const auto& out = nav.step(at(t, xi, qi), republish(*u, t));
+    const auto& out = advance(nav, at(t, xi, qi), republish(*u, t));
     ASSERT_EQ(out.mode, Mode::kRecovery) << t;
     const auto phase = navigation::minimumJerkPhase(t - ti, 8.0);
     // To 0.1 µm: the switch's blend picks up the O(h) error of differencing across the profile's jerk step.
@@ -118,20 +125,21 @@ TEST(Navigator, WaitingHoldsTheReferenceWhereItWas) {
   auto u = neckUpdate(0.0);
   const Eigen::Vector3d x0(0.25, 0.05, 0.4);
   const Eigen::Vector3d lag(0.01, 0.0, -0.02);  // the probe behind its reference
-  nav.step(at(0.0, x0), u.get());
+  advance(nav, at(0.0, x0), u.get());
   double t = kDt;
   for (; t < 3.0; t += kDt)
-    ASSERT_EQ(nav.step(at(t, nav.output().desired.position_m + lag), republish(*u, t)).mode, Mode::kRecovery);
+    ASSERT_EQ(advance(nav, at(t, nav.output().desired.position_m + lag), republish(*u, t)).mode,
+              Mode::kRecovery);
   // The camera stops: stale 0.5 s after the last capture.
   Eigen::Vector3d before = nav.output().desired.position_m;
   for (; nav.output().mode != Mode::kWaiting && t < 4.0; t += kDt) {
     before = nav.output().desired.position_m;
-    nav.step(at(t, before + lag), nullptr);
+    advance(nav, at(t, before + lag), nullptr);
   }
   ASSERT_EQ(nav.output().mode, Mode::kWaiting);
   const Eigen::Vector3d entered = nav.output().desired.position_m;
   EXPECT_LT((entered - before).norm(), 1e-4);  // continuous
-  for (const double end = t + 2.0; t < end; t += kDt) nav.step(at(t, entered + lag), nullptr);
+  for (const double end = t + 2.0; t < end; t += kDt) advance(nav, at(t, entered + lag), nullptr);
   const auto& held = nav.output().desired;
   EXPECT_LT((held.position_m - entered).norm(), 2e-3);          // the approach's speed faded …
   EXPECT_GT((held.position_m - (entered + lag)).norm(), 0.02);  // … not the lag taken
@@ -148,23 +156,23 @@ TEST(Navigator, WaitingLongWithdrawsThenParksWhereItStarted) {
     auto u = neckUpdate(0.0);
     const Eigen::Vector3d start(0.25, 0.05, 0.4);
     const Eigen::Quaterniond q_start(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
-    nav.step(at(0.0, start, q_start), u.get());
+    advance(nav, at(0.0, start, q_start), u.get());
     double t = kDt;
     // Recovery to the path with an ideal arm (x = x_d), then the camera stops: waiting, pressing with fz_N.
     for (; t < 9.0; t += kDt) {
       const auto& d = nav.output().desired;
-      nav.step(at(t, d.position_m, d.orientation), republish(*u, t));
+      advance(nav, at(t, d.position_m, d.orientation), republish(*u, t));
     }
     for (; nav.output().mode != Mode::kWaiting; t += kDt) {
       const auto& d = nav.output().desired;
-      nav.step(at(t, d.position_m, d.orientation, fz_N), nullptr);
+      advance(nav, at(t, d.position_m, d.orientation, fz_N), nullptr);
     }
     const double entered_s = t;
     const core::Pose held{nav.output().desired.position_m, nav.output().desired.orientation};
     std::vector<std::pair<double, core::Pose>> samples;
     double max_acc = 0.0;
     for (; t < entered_s + 20.0; t += kDt) {
-      const auto& out = nav.step(at(t, held.position_m, held.orientation, fz_N), nullptr);
+      const auto& out = advance(nav, at(t, held.position_m, held.orientation, fz_N), nullptr);
       EXPECT_EQ(out.mode, Mode::kWaiting);
       max_acc = std::max(max_acc, out.desired.acceleration.head<3>().norm());
       if (std::abs(t - entered_s - 2.9) < 0.5 * kDt || std::abs(t - entered_s - 9.9) < 0.5 * kDt ||
@@ -198,25 +206,25 @@ TEST(Navigator, RecoveryRestartsFromTheProbeWhenRetriggered) {
   Navigator nav({});
   auto u = neckUpdate(0.0);
   const Eigen::Vector3d x0(0.25, 0.05, 0.4), x1(0.3, -0.1, 0.45);
-  nav.step(at(0.0, x0), u.get());
+  advance(nav, at(0.0, x0), u.get());
   double t = kDt;
-  for (; t < 3.0; t += kDt) ASSERT_EQ(nav.step(at(t, x0), republish(*u, t)).mode, Mode::kRecovery);
+  for (; t < 3.0; t += kDt) ASSERT_EQ(advance(nav, at(t, x0), republish(*u, t)).mode, Mode::kRecovery);
   // The doctor takes the probe for 1 s and leaves it at x1.
   u->capture_time_s = t;
   u->hands = 1;
   u->hands_m[0] = x0;
-  ASSERT_EQ(nav.step(at(t, x0), u.get()).mode, Mode::kHumanGuided);
+  ASSERT_EQ(advance(nav, at(t, x0), u.get()).mode, Mode::kHumanGuided);
   for (t += kDt; t < 4.0; t += kDt) {
     const Eigen::Vector3d x = x0 + std::min(1.0, (t - 3.0) / 0.8) * (x1 - x0);  // carried by the hand
     u->hands_m[0] = x;
-    ASSERT_EQ(nav.step(at(t, x), republish(*u, t)).mode, Mode::kHumanGuided) << t;
+    ASSERT_EQ(advance(nav, at(t, x), republish(*u, t)).mode, Mode::kHumanGuided) << t;
   }
   u->capture_time_s = t;
   u->hands = 0;
-  ASSERT_EQ(nav.step(at(t, x1), u.get()).mode, Mode::kRecovery);
+  ASSERT_EQ(advance(nav, at(t, x1), u.get()).mode, Mode::kRecovery);
   const double t_retrigger = t;
   for (t += kDt; t < t_retrigger + 8.0 - 1e-9; t += kDt) {
-    const auto& out = nav.step(at(t, x1), republish(*u, t));
+    const auto& out = advance(nav, at(t, x1), republish(*u, t));
     ASSERT_EQ(out.mode, Mode::kRecovery) << t;
     if (t > t_retrigger + 0.5) {  // after the switch's blend: the profile from x1
       const double phi = navigation::minimumJerkPhase(t - t_retrigger, 8.0).phi;
@@ -232,7 +240,7 @@ TEST(Navigator, StiffnessFollowsEqUpdate) {
   u->hands = 2;
   u->hands_m[0] = x + Eigen::Vector3d(0.0, 0.3, 0.0);
   u->hands_m[1] = x + Eigen::Vector3d(0.17, 0.0, 0.0);  // the nearer one counts
-  const auto& out = nav.step(at(0.0, x, Eigen::Quaterniond::Identity(), 10.0), u.get());
+  const auto& out = advance(nav, at(0.0, x, Eigen::Quaterniond::Identity(), 10.0), u.get());
   EXPECT_NEAR(out.a_h, navigation::basis(0.17 / 0.2), 1e-12);
   EXPECT_NEAR(out.a_f, 1.0 - navigation::basis(10.0 / 12.5), 1e-12);
   EXPECT_NEAR(out.stiffness_scale, (1.0 - out.a_h) * (1.0 - out.a_f), 1e-15);
@@ -244,16 +252,16 @@ TEST(Navigator, NullSpaceTargetPerMode) {
   Navigator nav({});
   auto u = neckUpdate(0.0);
   const Eigen::Vector3d far(0.25, 0.05, 0.4);
-  nav.step(at(0.0, far), nullptr);  // waiting: held from entry
-  EXPECT_EQ(nav.step(at(0.5, far), nullptr).q_dn, at(0.0, far).q);
+  advance(nav, at(0.0, far), nullptr);  // waiting: held from entry
+  EXPECT_EQ(advance(nav, at(0.5, far), nullptr).q_dn, at(0.0, far).q);
   u->capture_time_s = 1.0;
-  const auto& entry = nav.step(at(1.0, far), u.get());  // recovery
+  const auto& entry = advance(nav, at(1.0, far), u.get());  // recovery
   ASSERT_EQ(entry.mode, Mode::kRecovery);
   EXPECT_EQ(entry.q_dn, at(1.0, far).q);
   double t = 1.0;
   for (int cycle = 1; cycle <= 250; ++cycle) {
     t += kDt;
-    const auto& out = nav.step(at(t, far), republish(*u, t));
+    const auto& out = advance(nav, at(t, far), republish(*u, t));
     const double updated_at = 1.0 + kDt * (cycle / 100 * 100);
     EXPECT_LT((out.q_dn - at(updated_at, far).q).norm(), 1e-9) << cycle;
   }
@@ -262,7 +270,7 @@ TEST(Navigator, NullSpaceTargetPerMode) {
   u->hands_m[0] = far;
   for (int cycle = 0; cycle < 600; ++cycle) {
     t += kDt;
-    const auto& out = nav.step(at(t, far), cycle == 0 ? u.get() : republish(*u, t));
+    const auto& out = advance(nav, at(t, far), cycle == 0 ? u.get() : republish(*u, t));
     ASSERT_EQ(out.mode, Mode::kHumanGuided);
     EXPECT_EQ(out.q_dn, at(t, far).q);
     if (cycle > 500) {
@@ -274,23 +282,23 @@ TEST(Navigator, NullSpaceTargetPerMode) {
 TEST(Navigator, BadInputChangesNothing) {
   Navigator nav({});
   const Eigen::Vector3d x(0.3, 0.1, 0.5);
-  const auto before = nav.step(at(1.0, x), nullptr);
+  const auto before = advance(nav, at(1.0, x), nullptr);
   auto nan_input = at(1.001, x);
   nan_input.fz_probe_N = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(nav.step(nan_input, nullptr).status, navigation::NavigationStatus::kNotFinite);
-  EXPECT_EQ(nav.step(at(1.0, x), nullptr).status, navigation::NavigationStatus::kTimeNotIncreasing);
+  EXPECT_EQ(nav.step(nan_input, nullptr), navigation::NavigationStatus::kNotFinite);
+  EXPECT_EQ(nav.step(at(1.0, x), nullptr), navigation::NavigationStatus::kTimeNotIncreasing);
   EXPECT_LT((nav.output().desired.position_m - before.desired.position_m).norm(), 1e-15);
 
   auto u = neckUpdate(1.002);
   u->path_position_m[7].x() = std::numeric_limits<double>::infinity();
-  const auto& out = nav.step(at(1.002, x), u.get());
-  EXPECT_EQ(out.status, navigation::NavigationStatus::kOk);
+  ASSERT_EQ(nav.step(at(1.002, x), u.get()), navigation::NavigationStatus::kOk);
+  const auto& out = nav.output();
   EXPECT_TRUE(out.update_rejected);
   EXPECT_FALSE(out.trajectory_available);
 
   auto good = neckUpdate(2.0), older = neckUpdate(1.5);
-  EXPECT_TRUE(nav.step(at(2.0, x), good.get()).trajectory_available);
-  EXPECT_TRUE(nav.step(at(2.001, x), older.get()).update_rejected);
+  EXPECT_TRUE(advance(nav, at(2.0, x), good.get()).trajectory_available);
+  EXPECT_TRUE(advance(nav, at(2.001, x), older.get()).update_rejected);
 }
 
 // While scanning, the scan frame's motion and the progress along the path are fed forward in ẋ_d.
@@ -310,8 +318,8 @@ TEST(Navigator, FeedForwardOfAMovingNeck) {
     }
     // The probe sits 2 cm above x_d(t_p), in contact with 10 N: scanning.
     const Eigen::Vector3d on_path = origin0 + v * t + u->frame_orientation * u->path_position_m[0];
-    const auto& out =
-        nav.step(at(t, on_path + Eigen::Vector3d(-0.02, 0, 0), Eigen::Quaterniond::Identity(), 10.0), fresh);
+    const auto& out = advance(
+        nav, at(t, on_path + Eigen::Vector3d(-0.02, 0, 0), Eigen::Quaterniond::Identity(), 10.0), fresh);
     if (t > 5.0) {
       ASSERT_EQ(out.mode, Mode::kScanning);
       const Eigen::Vector3d along = u->frame_orientation * Eigen::Vector3d(0.06 / 30.0, 0, 0);
@@ -334,7 +342,8 @@ TEST(Navigator, LargePerceptionJumpsAreAbsorbedAtBoundedRates) {
   const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
   double t = 0.0;
   for (; t < 3.0; t += kDt) {  // the probe sits on the path: scanning
-    x = nav.step(at(t, x, q0, 10.0), republish(*u, t)).desired.position_m;  // the probe tracks x_d exactly
+    x = advance(nav, at(t, x, q0, 10.0), republish(*u, t))
+            .desired.position_m;  // the probe tracks x_d exactly
   }
   ASSERT_EQ(nav.output().mode, Mode::kScanning);
   for (int i = 0; i < 100; ++i) {
@@ -344,8 +353,9 @@ TEST(Navigator, LargePerceptionJumpsAreAbsorbedAtBoundedRates) {
   }
   double v_max = 0.0, w_max = 0.0;
   for (const double end = t + 3.0; t < end; t += kDt) {
-    const auto& out = nav.step(at(t, nav.output().desired.position_m, nav.output().desired.orientation, 10.0),
-                               republish(*u, t));
+    const auto& out =
+        advance(nav, at(t, nav.output().desired.position_m, nav.output().desired.orientation, 10.0),
+                republish(*u, t));
     ASSERT_EQ(out.mode, Mode::kScanning) << t;
     v_max = std::max(v_max, out.desired.velocity.head<3>().norm());
     w_max = std::max(w_max, out.desired.velocity.tail<3>().norm());
@@ -372,11 +382,11 @@ TEST(Navigator, AJumpBeingFadedKeepsItsRatesThroughTheEndOfTheTask) {
   Eigen::Vector3d x = pathPoint(*u, 0);
   const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
   double t = 0.0;
-  for (; t < 3.0; t += kDt) x = nav.step(at(t, x, q0, kFirm_N), republish(*u, t)).desired.position_m;
+  for (; t < 3.0; t += kDt) x = advance(nav, at(t, x, q0, kFirm_N), republish(*u, t)).desired.position_m;
   ASSERT_EQ(nav.output().mode, Mode::kScanning);
   while (nav.output().progress_s < p.task_duration_s - 0.5) {
-    nav.step(at(t, nav.output().desired.position_m, nav.output().desired.orientation, kFirm_N),
-             republish(*u, t));
+    advance(nav, at(t, nav.output().desired.position_m, nav.output().desired.orientation, kFirm_N),
+            republish(*u, t));
     t += kDt;
   }
   for (int i = 0; i < 100; ++i)
@@ -384,8 +394,9 @@ TEST(Navigator, AJumpBeingFadedKeepsItsRatesThroughTheEndOfTheTask) {
         Eigen::AngleAxisd(35.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()) * u->path_orientation[i];
   double w_max = 0.0;
   for (const double end = t + 5.0; t < end; t += kDt) {
-    const auto& out = nav.step(
-        at(t, nav.output().desired.position_m, nav.output().desired.orientation, kFirm_N), republish(*u, t));
+    const auto& out =
+        advance(nav, at(t, nav.output().desired.position_m, nav.output().desired.orientation, kFirm_N),
+                republish(*u, t));
     ASSERT_EQ(out.mode, Mode::kScanning) << t;
     w_max = std::max(w_max, out.desired.velocity.tail<3>().norm());
   }
@@ -411,7 +422,7 @@ TEST(Navigator, TheEndOfTheTaskAddsNoTurnRate) {
   Eigen::Quaterniond q = u->frame_orientation * u->path_orientation[0];
   double w_scanning = 0.0, w_after = 0.0;
   for (double t = 0.0; t < 40.0; t += kDt) {
-    const auto& out = nav.step(at(t, x, q, 15.0), republish(*u, t));  // firm contact: scanning to the end
+    const auto& out = advance(nav, at(t, x, q, 15.0), republish(*u, t));  // firm contact: scanning to the end
     x = out.desired.position_m, q = out.desired.orientation;
     const double w = out.desired.velocity.tail<3>().norm();
     if (out.progress_complete)
@@ -434,17 +445,17 @@ TEST(Navigator, PathSmoothingAttenuatesAnOutlierFrame) {
   const Eigen::Vector3d x = pathPoint(*u, 0);
   const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
   double t = 0.0;
-  for (; t < 3.0; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
+  for (; t < 3.0; t += kDt) advance(nav, at(t, x, q0, 10.0), republish(*u, t));
   ASSERT_EQ(nav.output().mode, Mode::kScanning);
   auto outlier = std::make_unique<TrajectoryUpdate>(*u);
   outlier->capture_time_s = t;
   for (int i = 0; i < 100; ++i) outlier->path_position_m[i] += Eigen::Vector3d(0.0, 0.0, 0.02);
   const Eigen::Vector3d before = nav.output().desired.position_m;
-  nav.step(at(t, x, q0, 10.0), outlier.get());
+  advance(nav, at(t, x, q0, 10.0), outlier.get());
   u->capture_time_s = t;
   double moved = 0.0;
   for (const double end = t + 1.0; t < end; t += kDt) {
-    nav.step(at(t, x, q0, 10.0), republish(*u, t));
+    advance(nav, at(t, x, q0, 10.0), republish(*u, t));
     moved = std::max(moved, (nav.output().desired.position_m - before).norm());
   }
   EXPECT_LT(moved,
@@ -466,17 +477,17 @@ TEST(Navigator, PrescanKeepsThePatientsFirstPathUntilAGap) {
       return (u->frame_orientation.inverse() * (nav.output().desired.position_m - u->frame_origin_m)).z();
     };
     double t = 0.0;
-    for (; t < 3.0; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
+    for (; t < 3.0; t += kDt) advance(nav, at(t, x, q0, 10.0), republish(*u, t));
     ASSERT_EQ(nav.output().mode, Mode::kScanning);
     EXPECT_NEAR(depthInFrame(), 0.0, 1e-3);
     // Perception now sees the path 2 cm further along z.
     for (int i = 0; i < 100; ++i) u->path_position_m[i].z() += 0.02;
-    for (const double end = t + 3.0; t < end; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
+    for (const double end = t + 3.0; t < end; t += kDt) advance(nav, at(t, x, q0, 10.0), republish(*u, t));
     const bool prescan = source == navigation::TrajectorySource::kPrescan;
     EXPECT_NEAR(depthInFrame(), prescan ? 0.0 : 0.02, 2e-3) << (prescan ? "prescan" : "per_frame");
     // A second without scan frames, then the same updates: the pre-scan path is taken anew.
     t += 1.0;
-    for (const double end = t + 3.0; t < end; t += kDt) nav.step(at(t, x, q0, 10.0), republish(*u, t));
+    for (const double end = t + 3.0; t < end; t += kDt) advance(nav, at(t, x, q0, 10.0), republish(*u, t));
     EXPECT_NEAR(depthInFrame(), 0.02, 2e-3) << (prescan ? "prescan" : "per_frame");
   }
 }

@@ -65,8 +65,9 @@ TEST(ControlCycle, PerceptionDrivesTheModesThroughTheBuffer) {
     if (t >= 1.0 && t < 6.0 && k % 33 == 0) publish(t);
     control::RobotState s = arm.state();
     s.time_s = t;
-    const auto& out = cycle->step(s);
-    ASSERT_FALSE(out.control.stopped) << control::stopReasonName(out.control.reason) << " at " << t;
+    const control::StopReason stop = cycle->step(s);
+    ASSERT_EQ(stop, control::StopReason::kNone) << control::stopReasonName(stop) << " at " << t;
+    const auto& out = cycle->output();
     if (k == 999) mode_at_1s = out.navigation.mode;
     if (k == 4999) mode_at_5s = out.navigation.mode;
     if (k == 7999) mode_at_8s = out.navigation.mode;
@@ -96,14 +97,14 @@ TEST(ControlCycle, SensorGlitchesAreBridgedACollisionStops) {
     if (k == 100 || k == 101) s.wrench_ext_base[0] = 80.0;
     if (k >= 200 && k < 203) s.wrench_ext_base[2] = nan;
     if (k >= 300) s.wrench_ext_base[1] = 40.0;
-    const auto& out = cycle->step(s);
+    const control::StopReason stop = cycle->step(s);
+    const auto& out = cycle->output();
     held += (out.control.flags & control::kWrenchHeld) != 0;
     if (k < 303) {
-      ASSERT_FALSE(out.control.stopped) << k << ": " << control::stopReasonName(out.control.reason);
+      ASSERT_EQ(stop, control::StopReason::kNone) << k << ": " << control::stopReasonName(stop);
       ASSERT_TRUE(out.control.tau_full_Nm.allFinite()) << k;
     } else {
-      ASSERT_TRUE(out.control.stopped) << k;
-      EXPECT_EQ(out.control.reason, control::StopReason::kExternalForce);
+      EXPECT_EQ(stop, control::StopReason::kExternalForce) << k;
     }
     arm.step(out.control.tau_full_Nm, core::Vector6d::Zero(), kDt);
   }

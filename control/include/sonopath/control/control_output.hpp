@@ -57,8 +57,6 @@ inline constexpr std::uint8_t kJointBounded = 1 << 5;  // a joint was held at it
 struct ControlOutput {
   core::JointVector tau_full_Nm = core::JointVector::Zero();       // u of eq_controller, gravity included
   core::JointVector tau_libfranka_Nm = core::JointVector::Zero();  // u − g(q): the robot adds gravity itself
-  bool stopped = false;  // latched until ImpedanceController::reset()
-  StopReason reason = StopReason::kNone;
   std::uint8_t flags = 0;
   // For logs and plots.
   core::Vector6d error = core::Vector6d::Zero();      // x̃: position, rotation vector

@@ -24,15 +24,20 @@ class ImpedanceController {
  public:
   ImpedanceController(const ControllerParams& params, const JointLimits& limits) noexcept;
 
-  // One cycle: the robot's state, its model terms at that state, and the reference for this cycle.
-  const ControlOutput& step(const RobotState& state, const RobotTerms& terms,
-                            const ImpedanceReference& reference) noexcept;
-  // A cycle that cannot compute the law (bad input, model failure): stop with `reason`. `terms` may be null.
-  const ControlOutput& fail(const RobotState& state, const RobotTerms* terms, StopReason reason) noexcept;
+  // One cycle: the robot's state, its model terms at that state, and the reference for this cycle. Returns
+  // the cycle's status, the one place it is reported: kNone while the law runs, else the stop latched (the
+  // output's torques then bring the arm to rest) until reset().
+  [[nodiscard]] StopReason step(const RobotState& state, const RobotTerms& terms,
+                                const ImpedanceReference& reference) noexcept;
+  // A cycle that cannot compute the law (bad input, model failure): stop with `reason` (an earlier stop
+  // stays the one reported). `terms` may be null.
+  StopReason fail(const RobotState& state, const RobotTerms* terms, StopReason reason) noexcept;
   // Leave a latched stop (an operator's decision, never automatic).
   void reset() noexcept;
 
   const ControlOutput& output() const noexcept { return out_; }
+  StopReason stopReason() const noexcept { return stop_; }
+  bool stopped() const noexcept { return stop_ != StopReason::kNone; }
   const ControllerParams& params() const noexcept { return p_; }
 
  private:
@@ -49,6 +54,7 @@ class ImpedanceController {
   ControllerParams p_;
   JointLimits limits_;
   ControlOutput out_;
+  StopReason stop_ = StopReason::kNone;
   EnergyTank tank_;
   core::JointVector last_q_dn_ = core::JointVector::Zero();   // the null-space target the tank last paid for
   core::JointVector last_tau_d_ = core::JointVector::Zero();  // the last command, libfranka's convention

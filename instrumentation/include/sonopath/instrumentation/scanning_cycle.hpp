@@ -18,7 +18,8 @@ class ScanningCycle {
   ScanningCycle(const control::RobotModel& model, const control::ControllerParams& control,
                 const navigation::NavigationParams& navigation);
 
-  const system::CycleOutput& step() noexcept;  // one 1 ms cycle
+  [[nodiscard]] control::StopReason step() noexcept;  // one 1 ms cycle, its status
+  const system::CycleOutput& output() const noexcept { return cycle_->output(); }
   bool scanning() const noexcept { return cycle_->output().navigation.mode == navigation::Mode::kScanning; }
 
  private:

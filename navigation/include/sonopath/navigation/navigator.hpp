@@ -41,7 +41,6 @@ enum class NavigationStatus : std::uint8_t {
 };
 
 struct NavigationOutput {
-  NavigationStatus status = NavigationStatus::kOk;
   Mode mode = Mode::kWaiting;
   core::PoseReference desired;   // x_d
   double stiffness_scale = 1.0;  // (1 − a_h)(1 − a_f): K_d = scale·K_g, K_dn = scale·K_gn
@@ -61,7 +60,8 @@ class Navigator {
   explicit Navigator(const NavigationParams& params) noexcept;
 
   // One control cycle. `update` is the newest perception message when it is new this cycle, else nullptr.
-  const NavigationOutput& step(const NavigationInput& in, const TrajectoryUpdate* update) noexcept;
+  // Returns the cycle's status, the one place it is reported; unless kOk, output() is the previous cycle's.
+  [[nodiscard]] NavigationStatus step(const NavigationInput& in, const TrajectoryUpdate* update) noexcept;
   const NavigationOutput& output() const noexcept { return out_; }
   const NavigationParams& params() const noexcept { return p_; }
 

@@ -29,20 +29,26 @@ class ControlCycle {
   ControlCycle(const control::RobotModel& model, const control::ControllerParams& control,
                const navigation::NavigationParams& nav, TrajectoryBuffer& perception);
 
-  // Reads the newest message from the buffer, then steps.
-  const CycleOutput& step(const control::RobotState& state) noexcept;
+  // Reads the newest message from the buffer, then steps. Returns the cycle's status, the one place it is
+  // reported: kNone while the law runs, else the stop the safety layer latched (output()'s torques then
+  // bring the arm to rest) until resetStop(); navigation refusing its input is a stop too.
+  [[nodiscard]] control::StopReason step(const control::RobotState& state) noexcept;
   // For a caller that read the buffer itself (live mode times the read): `fresh_update` is the newest
   // message when it is new this cycle, else nullptr.
-  const CycleOutput& step(const control::RobotState& state,
-                          const navigation::TrajectoryUpdate* fresh_update) noexcept;
+  [[nodiscard]] control::StopReason step(const control::RobotState& state,
+                                         const navigation::TrajectoryUpdate* fresh_update) noexcept;
   TrajectoryBuffer& buffer() noexcept { return perception_; }
   void resetStop() noexcept {
     controller_.reset();
     guard_.reset();
   }
   const CycleOutput& output() const noexcept { return out_; }
+  control::StopReason stopReason() const noexcept { return controller_.stopReason(); }
 
  private:
+  control::StopReason fail(const control::RobotState& state, const control::RobotTerms* terms,
+                           control::StopReason reason) noexcept;
+
   control::RobotModelData data_;
   navigation::Navigator navigator_;
   control::ImpedanceController controller_;

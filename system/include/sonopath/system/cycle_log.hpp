@@ -39,6 +39,6 @@ struct CycleLog {
 };
 
 // The log line of one control cycle; t_s is the state's time. The truth stays at its defaults.
-CycleLog cycleLog(const control::RobotState& state, const CycleOutput& out);
+CycleLog cycleLog(const control::RobotState& state, const CycleOutput& out, control::StopReason stop);
 
 }  // namespace sonopath::system
