@@ -9,6 +9,7 @@
 
 #include <random>
 
+#include "sonopath/instrumentation/neck_cylinder_sac.hpp"
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/scan_line_fit.hpp"
@@ -124,7 +125,7 @@ void BM_NeckCylinderFast(benchmark::State& state) {
 void BM_NeckCylinderSac(benchmark::State& state) {
   const auto& f = frame();
   for (auto _ : state)
-    benchmark::DoNotOptimize(perception::fitNeckCylinderSac(*f.neck, f.crop.frame, f.config));
+    benchmark::DoNotOptimize(instrumentation::fitNeckCylinderSac(*f.neck, f.crop.frame, f.config));
 }
 
 // One frame through NeckPipeline::process, from the depth image and skeleton to the trajectory; the

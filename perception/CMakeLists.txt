@@ -39,6 +39,4 @@ target_include_directories(sonopath_perception SYSTEM PRIVATE ${SONOPATH_FFMPEG_
 # Boost.Graph inside CGAL trips GCC 12's -Wmaybe-uninitialized in its own templates.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(src/surface_slicer.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-  # PCL's registration headers (Eigen's Umeyama on float maps) trip its -Warray-bounds.
-  set_source_files_properties(src/head_tracker.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 endif()

@@ -58,7 +58,8 @@ sonopath_test(perception_tests
     perception/trajectory_json_test.cpp
     support/k4a_mkv_writer.cpp
     support/recording_fixture.cpp
-  LIBS sonopath::perception opencv_imgcodecs opencv_calib3d ${SONOPATH_FFMPEG_LINK_LIBRARIES}
+  LIBS sonopath::perception sonopath_perception_reference opencv_imgcodecs opencv_calib3d
+    ${SONOPATH_FFMPEG_LINK_LIBRARIES}
   LABELS unit)
 target_include_directories(perception_tests SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
 # The fast path's real-time rule: malloc interposed, so a binary of its own.

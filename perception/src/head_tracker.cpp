@@ -1,15 +1,12 @@
 #include "sonopath/perception/head_tracker.hpp"
 
-#include <pcl/features/normal_3d.h>
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/registration/icp.h>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
+#include "head_thinning.hpp"
 #include "sonopath/core/so3.hpp"
 
 namespace sonopath::perception {
@@ -21,11 +18,7 @@ using core::skew;
 // The grid's cells are capped so that its table can be reserved up front; a cloud larger than this many
 // cells across gets coarser ones.
 constexpr std::size_t kMaxCells = std::size_t{1} << 16;
-// Normals from the head's points within this radius, up to this many of them: noisy normals bias
-// point-to-plane ICP toward no motion (errors in the regressors), most about the axis a round head turns on,
-// so they come from every point of the crop, not the thinned reference.
-constexpr double kNormalRadiusM = 0.015;
-constexpr std::size_t kNormalPoints = 20000;
+constexpr std::size_t kNormalPoints = 20000;  // normals from at most this many of the head's points
 // A reference point needs this many neighbours for its normal; one whose neighbours' centroid lies further
 // off than this share of the radius is on an edge, one seen at a larger angle than this cosine's from its
 // normal grazes the view.
@@ -36,7 +29,10 @@ constexpr double kConvergedRad = 1e-5, kConvergedM = 1e-5;
 // The head's last motion is extrapolated over at most this many times its own duration.
 constexpr double kMaxExtrapolation = 2.0;
 
-// Every ⌈n / max⌉-th finite point of the cloud, into `out` (within its capacity).
+}  // namespace
+
+namespace detail {
+
 void thin(const Cloud& cloud, std::size_t max_points, std::vector<Eigen::Vector3d>& out) {
   out.clear();
   const std::size_t stride = std::max<std::size_t>(1, (cloud.size() + max_points - 1) / max_points);
@@ -46,7 +42,10 @@ void thin(const Cloud& cloud, std::size_t max_points, std::vector<Eigen::Vector3
   }
 }
 
-}  // namespace
+}  // namespace detail
+
+using detail::kHeadNormalRadius_m;
+using detail::thin;
 
 void placeHeadCrop(const Body& patient, const PerceptionConfig& c, CylinderCrop& crop) {
   const Eigen::Vector3d head = patient.joint(JointId::kHead), spine = head - patient.joint(JointId::kNeck);
@@ -152,7 +151,7 @@ void HeadTracker::takeReference(const Cloud& head) {
   thin(head, static_cast<std::size_t>(config_.head_reference_points), reference_.points);
   reference_.build(config_.head_correspondence_m);
   thin(head, kNormalPoints, normal_.points);
-  normal_.build(kNormalRadiusM);
+  normal_.build(kHeadNormalRadius_m);
   ref_normals_.clear();
   ref_usable_.clear();
   for (const auto& p : reference_.points) {
@@ -314,78 +313,6 @@ std::optional<HeadRotation> HeadTracker::track(const Cloud& head, std::int64_t t
   out.to_reference = base_ * reg->rotation;
   out.covariance_rad2 = cov + floor2 * Eigen::Matrix3d::Identity();
   return out;
-}
-
-std::optional<HeadRegistration> registerHeadIcp(const Cloud& moving, const Cloud& fixed,
-                                                const PerceptionConfig& c, const HeadRegistration& guess) {
-  using PointN = pcl::PointNormal;
-  const auto withNormals = [&](const Cloud& cloud, int max_points) {
-    std::vector<Eigen::Vector3d> thinned;
-    thinned.reserve(static_cast<std::size_t>(max_points));
-    thin(cloud, static_cast<std::size_t>(max_points), thinned);
-    auto xyz = std::make_shared<Cloud>();
-    for (const auto& p : thinned) xyz->emplace_back(p.x(), p.y(), p.z());
-    // As HeadTracker's: each thinned point's normal from all the cloud's points within the radius.
-    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
-    ne.setInputCloud(xyz);
-    ne.setSearchSurface(std::make_shared<Cloud>(cloud));
-    ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-    ne.setRadiusSearch(kNormalRadiusM);
-    ne.setViewPoint(0, 0, 0);
-    pcl::PointCloud<pcl::Normal> normals;
-    ne.compute(normals);
-    auto out = std::make_shared<pcl::PointCloud<PointN>>();
-    for (std::size_t i = 0; i < xyz->size(); ++i) {
-      if (!std::isfinite(normals[i].normal_x)) continue;
-      PointN p;
-      p.getVector3fMap() = (*xyz)[i].getVector3fMap();
-      p.getNormalVector3fMap() = normals[i].getNormalVector3fMap();
-      out->push_back(p);
-    }
-    return out;
-  };
-  const auto source = withNormals(moving, c.head_moving_points);
-  const auto target = withNormals(fixed, c.head_reference_points);
-  if (static_cast<int>(source->size()) < c.head_min_points ||
-      static_cast<int>(target->size()) < c.head_min_points)
-    return std::nullopt;
-  pcl::IterativeClosestPointWithNormals<PointN, PointN> icp;
-  icp.setInputSource(source);
-  icp.setInputTarget(target);
-  icp.setMaxCorrespondenceDistance(c.head_correspondence_m);
-  icp.setMaximumIterations(10 * c.head_iterations);
-  icp.setTransformationEpsilon(1e-12);
-  icp.setEuclideanFitnessEpsilon(1e-12);
-  Eigen::Matrix4f start = Eigen::Matrix4f::Identity();
-  start.topLeftCorner<3, 3>() = guess.rotation.cast<float>();
-  start.topRightCorner<3, 1>() = guess.translation_m.cast<float>();
-  pcl::PointCloud<PointN> aligned;
-  icp.align(aligned, start);
-  if (!icp.hasConverged()) return std::nullopt;
-  const Eigen::Matrix4d t = icp.getFinalTransformation().cast<double>();
-  HeadRegistration r;
-  r.rotation = t.topLeftCorner<3, 3>();
-  r.translation_m = t.topRightCorner<3, 1>();
-  // The same statistics as HeadTracker's, from PCL's nearest neighbours.
-  pcl::KdTreeFLANN<PointN> tree;
-  tree.setInputCloud(target);
-  std::vector<int> index(1);
-  std::vector<float> d2(1);
-  double sum2 = 0;
-  for (const auto& p : *source) {
-    PointN q = p;
-    q.getVector3fMap() = (r.rotation * p.getVector3fMap().cast<double>() + r.translation_m).cast<float>();
-    if (tree.nearestKSearch(q, 1, index, d2) < 1 || d2[0] > c.head_correspondence_m * c.head_correspondence_m)
-      continue;
-    const PointN& m = (*target)[static_cast<std::size_t>(index[0])];
-    const double e =
-        m.getNormalVector3fMap().cast<double>().dot((q.getVector3fMap() - m.getVector3fMap()).cast<double>());
-    sum2 += e * e;
-    ++r.matched;
-  }
-  if (r.matched == 0) return std::nullopt;
-  r.rms_m = std::sqrt(sum2 / r.matched);
-  return r;
 }
 
 }  // namespace sonopath::perception

@@ -1,15 +1,54 @@
 #include "sonopath/perception/neck_cylinder.hpp"
 
-#include <pcl/features/normal_3d.h>
-#include <pcl/segmentation/sac_segmentation.h>
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "neck_cylinder_checks.hpp"
 #include "sonopath/core/angles.hpp"
 
 namespace sonopath::perception {
+
+namespace detail {
+
+Eigen::Vector3d onAxis(const Eigen::Vector3d& p, const Eigen::Vector3d& axis, const Eigen::Vector3d& q) {
+  return p + (q - p).dot(axis) * axis;
+}
+
+std::optional<Eigen::Vector3d> inRange(const pcl::PointXYZ& p, const core::ScanFrame& guess,
+                                       const PerceptionConfig& c) {
+  const Eigen::Vector3d l = guess.toLocal(p.getVector3fMap().cast<double>());
+  if (!l.allFinite() || l.x() < c.cylinder_x_min_m || l.x() > c.cylinder_x_max_m) return std::nullopt;
+  return l;
+}
+
+std::optional<NeckCylinder> checked(const NeckCylinder& c, const core::ScanFrame& guess,
+                                    const PerceptionConfig& config, CylinderMiss* miss) {
+  CylinderMiss m = CylinderMiss::kNone;
+  if (!(c.radius_m >= config.cylinder_radius_min_m && c.radius_m <= config.cylinder_radius_max_m))
+    m = CylinderMiss::kRadius;
+  else if (core::angleBetween(c.axis, guess.rotation.col(0)) > config.cylinder_max_tilt_rad)
+    m = CylinderMiss::kTilt;
+  else if (!(c.rms_m <= config.cylinder_max_rms_m))
+    m = CylinderMiss::kPoorFit;
+  if (miss) *miss = m;
+  if (m != CylinderMiss::kNone) return std::nullopt;
+  return c;
+}
+
+void addModelUncertainty(NeckCylinder& c, const PerceptionConfig& config) {
+  const double floor_m = config.cylinder_point_floor_m, floor_rad = config.cylinder_axis_floor_rad;
+  c.point_covariance_m2 += floor_m * floor_m * Eigen::Matrix2d::Identity();
+  c.axis_covariance_rad2 += floor_rad * floor_rad * Eigen::Matrix2d::Identity();
+}
+
+}  // namespace detail
+
+using detail::addModelUncertainty;
+using detail::checked;
+using detail::inRange;
+using detail::onAxis;
 
 namespace {
 
@@ -34,11 +73,6 @@ core::ScanFrame aligned(const core::ScanFrame& f, const Eigen::Vector3d& point, 
   return a;
 }
 
-// The point on the line (p, axis) nearest q.
-Eigen::Vector3d onAxis(const Eigen::Vector3d& p, const Eigen::Vector3d& axis, const Eigen::Vector3d& q) {
-  return p + (q - p).dot(axis) * axis;
-}
-
 // The distance between the segments p0–p1 and q0–q1: the closest pair, each parameter clamped in turn.
 double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
                        const Eigen::Vector3d& q1) {
@@ -49,37 +83,6 @@ double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, con
   double t = c > 0 ? std::clamp((b * s + e) / c, 0.0, 1.0) : 0.0;
   s = a > 0 ? std::clamp((b * t - d) / a, 0.0, 1.0) : 0.0;
   return (p0 + s * u - (q0 + t * v)).norm();
-}
-
-// The crop's point in the guess frame's coordinates, if it lies in the fit's range along the axis.
-std::optional<Eigen::Vector3d> inRange(const pcl::PointXYZ& p, const core::ScanFrame& guess,
-                                       const PerceptionConfig& c) {
-  const Eigen::Vector3d l = guess.toLocal(p.getVector3fMap().cast<double>());
-  if (!l.allFinite() || l.x() < c.cylinder_x_min_m || l.x() > c.cylinder_x_max_m) return std::nullopt;
-  return l;
-}
-
-// A fit that does not describe a neck is no measurement: its radius, its tilt from the skeleton's axis and
-// its residual decide.
-std::optional<NeckCylinder> checked(const NeckCylinder& c, const core::ScanFrame& guess,
-                                    const PerceptionConfig& config, CylinderMiss* miss) {
-  CylinderMiss m = CylinderMiss::kNone;
-  if (!(c.radius_m >= config.cylinder_radius_min_m && c.radius_m <= config.cylinder_radius_max_m))
-    m = CylinderMiss::kRadius;
-  else if (core::angleBetween(c.axis, guess.rotation.col(0)) > config.cylinder_max_tilt_rad)
-    m = CylinderMiss::kTilt;
-  else if (!(c.rms_m <= config.cylinder_max_rms_m))
-    m = CylinderMiss::kPoorFit;
-  if (miss) *miss = m;
-  if (m != CylinderMiss::kNone) return std::nullopt;
-  return c;
-}
-
-// The floors: a neck is not exactly a cylinder, which the residuals do not show as noise.
-void addModelUncertainty(NeckCylinder& c, const PerceptionConfig& config) {
-  const double floor_m = config.cylinder_point_floor_m, floor_rad = config.cylinder_axis_floor_rad;
-  c.point_covariance_m2 += floor_m * floor_m * Eigen::Matrix2d::Identity();
-  c.axis_covariance_rad2 += floor_rad * floor_rad * Eigen::Matrix2d::Identity();
 }
 
 // A point's radial residual from the ellipse |S q| = r, over |∂|S q|/∂q|: its distance to first order
@@ -315,60 +318,6 @@ bool CylinderFit::solve() {
   // Covariance: the weighted residual variance over the information.
   covariance_ = rms_m_ * rms_m_ * normal.inverse();
   return params_.allFinite() && params_(6) > 0;
-}
-
-std::optional<NeckCylinder> fitNeckCylinderSac(const Cloud& neck, const core::ScanFrame& guess,
-                                               const PerceptionConfig& config, CylinderMiss* miss) {
-  const auto fail = [&](CylinderMiss m) -> std::optional<NeckCylinder> {
-    if (miss) *miss = m;
-    return std::nullopt;
-  };
-  auto points = std::make_shared<Cloud>();
-  for (const auto& p : neck)
-    if (inRange(p, guess, config)) points->push_back(p);
-  if (static_cast<int>(points->size()) < config.cylinder_min_points) return fail(CylinderMiss::kTooFewPoints);
-
-  auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimate;
-  estimate.setInputCloud(points);
-  estimate.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-  estimate.setKSearch(config.normal_neighbours);
-  estimate.compute(*normals);
-
-  pcl::SACSegmentationFromNormals<pcl::PointXYZ, pcl::Normal> sac;
-  sac.setOptimizeCoefficients(true);
-  sac.setModelType(pcl::SACMODEL_CYLINDER);
-  sac.setMethodType(pcl::SAC_RANSAC);
-  sac.setNormalDistanceWeight(0.1);
-  sac.setMaxIterations(2000);
-  sac.setDistanceThreshold(0.004);
-  sac.setRadiusLimits(config.cylinder_radius_min_m, config.cylinder_radius_max_m);
-  sac.setInputCloud(points);
-  sac.setInputNormals(normals);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  sac.segment(inliers, coefficients);
-  if (coefficients.values.size() != 7 ||
-      static_cast<int>(inliers.indices.size()) < config.cylinder_min_points)
-    return fail(CylinderMiss::kNoConvergence);
-
-  const auto& v = coefficients.values;
-  NeckCylinder c;
-  c.axis = Eigen::Vector3d(v[3], v[4], v[5]).normalized();
-  if (c.axis.dot(guess.rotation.col(0)) < 0) c.axis = -c.axis;
-  c.point_m = onAxis(Eigen::Vector3d(v[0], v[1], v[2]), c.axis, guess.origin_m);
-  c.radius_m = v[6];
-  c.points = static_cast<int>(inliers.indices.size());
-  double sum2 = 0;
-  for (const int i : inliers.indices) {
-    const Eigen::Vector3d p = (*points)[static_cast<std::size_t>(i)].getVector3fMap().cast<double>();
-    const double d = (p - onAxis(c.point_m, c.axis, p)).norm() - c.radius_m;
-    sum2 += d * d;
-  }
-  c.rms_m = std::sqrt(sum2 / c.points);
-  // RANSAC gives no covariance of its own.
-  addModelUncertainty(c, config);
-  return checked(c, guess, config, miss);
 }
 
 }  // namespace sonopath::perception

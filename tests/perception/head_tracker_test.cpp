@@ -10,6 +10,7 @@
 #include <optional>
 #include <random>
 
+#include "sonopath/instrumentation/head_icp.hpp"
 #include "sonopath/perception/head_tracker.hpp"
 
 using namespace sonopath;
@@ -117,7 +118,7 @@ TEST(HeadTracker, AgreesWithPclIcp) {
   // this round head's vertical axis; PCL's has no robust weights and no boundary rule).
   const Cloud overlap = visibleHead(6 * kDeg, shift_m, 0.001, 2, 0.0);
   const auto own = tracker.registerToReference(overlap, {});
-  const auto pcl = perception::registerHeadIcp(overlap, reference, config);
+  const auto pcl = instrumentation::registerHeadIcp(overlap, reference, config);
   ASSERT_TRUE(own);
   ASSERT_TRUE(pcl);
   EXPECT_NEAR(turnDeg(own->rotation), 6.0, 0.3);

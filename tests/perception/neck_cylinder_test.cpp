@@ -7,6 +7,7 @@
 #include <random>
 
 #include "sonopath/core/random_vector.hpp"
+#include "sonopath/instrumentation/neck_cylinder_sac.hpp"
 #include "sonopath/perception/neck_cylinder.hpp"
 
 using namespace sonopath;
@@ -102,7 +103,7 @@ TEST(NeckCylinder, FastFitAgreesWithPclSacOnACircularNeck) {
   const auto guess = guessFor(neck);
   CylinderFit fit(config());
   const auto fast = fit.fit(cloud, guess);
-  const auto sac = perception::fitNeckCylinderSac(cloud, guess, config());
+  const auto sac = instrumentation::fitNeckCylinderSac(cloud, guess, config());
   ASSERT_TRUE(fast);
   ASSERT_TRUE(sac);
   EXPECT_LT(offAxisMm(neck, fast->point_m), 1.0);

@@ -7,7 +7,7 @@
 // estimate, which learns it against the skeleton (scan_frame_estimator.hpp). Two registrations of the same
 // model, tested against each other: HeadTracker's own (a uniform grid for the correspondences, Gauss–Newton
 // with robust weights; allocation-free once reserved, what every frame runs) and registerHeadIcp, PCL's
-// IterativeClosestPointWithNormals (the reference).
+// IterativeClosestPointWithNormals (the reference, tests/support/head_icp.hpp, not in the library).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -106,12 +106,5 @@ class HeadTracker {
   std::int64_t last_usec_ = 0;
   int misses_ = 0;
 };
-
-// The reference: PCL's IterativeClosestPointWithNormals (point-to-plane) of `moving` onto `fixed`, thinned
-// as HeadTracker thins them, each point's normal from its cloud's points within the same radius, started
-// from `guess`.
-std::optional<HeadRegistration> registerHeadIcp(const Cloud& moving, const Cloud& fixed,
-                                                const PerceptionConfig& config,
-                                                const HeadRegistration& guess = {});
 
 }  // namespace sonopath::perception
