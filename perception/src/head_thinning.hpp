@@ -1,6 +1,6 @@
 #pragma once
-// What HeadTracker and PCL's ICP reference (tests/support/head_icp.hpp) share: how the head's points are
-// thinned and the radius their normals come from.
+// What HeadTracker and PCL's ICP reference (instrumentation/include/sonopath/instrumentation/head_icp.hpp)
+// share: how the head's points are thinned and the radius their normals come from.
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -99,7 +99,7 @@ TEST(Navigator, RecoveryIsAMinimumJerkMoveWithSlerp) {
   const double ti = t;
   EXPECT_LT((first.desired.position_m - xi).norm(), 1e-9);  // starts at x_i …
   EXPECT_LT(core::orientationError(first.desired.orientation, qi).norm(), 1e-9);
-  for (; t < ti + 9.0; t += kDt) {
+  for (t += kDt; t < ti + 9.0; t += kDt) {
     const auto& out = advance(nav, at(t, xi, qi), republish(*u, t));
     ASSERT_EQ(out.mode, Mode::kRecovery) << t;
     const auto phase = navigation::minimumJerkPhase(t - ti, 8.0);
@@ -454,7 +454,7 @@ TEST(Navigator, PathSmoothingAttenuatesAnOutlierFrame) {
   advance(nav, at(t, x, q0, 10.0), outlier.get());
   u->capture_time_s = t;
   double moved = 0.0;
-  for (const double end = t + 1.0; t < end; t += kDt) {
+  for (const double end = t + 1.0; (t += kDt) < end;) {
     advance(nav, at(t, x, q0, 10.0), republish(*u, t));
     moved = std::max(moved, (nav.output().desired.position_m - before).norm());
   }

@@ -7,7 +7,8 @@
 // estimate, which learns it against the skeleton (scan_frame_estimator.hpp). Two registrations of the same
 // model, tested against each other: HeadTracker's own (a uniform grid for the correspondences, Gauss–Newton
 // with robust weights; allocation-free once reserved, what every frame runs) and registerHeadIcp, PCL's
-// IterativeClosestPointWithNormals (the reference, tests/support/head_icp.hpp, not in the library).
+// IterativeClosestPointWithNormals (the reference,
+// instrumentation/include/sonopath/instrumentation/head_icp.hpp, not in the library).
 
 #include <Eigen/Core>
 #include <cstdint>

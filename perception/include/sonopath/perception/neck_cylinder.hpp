@@ -3,15 +3,15 @@
 // neck's axis to about a millimetre and a degree, where the skeleton's NECK and HEAD jitter by a centimetre.
 // Two fits of the same model, tested against each other: CylinderFit, a robust Levenberg–Marquardt
 // least-squares fit of an elliptic cylinder started from the skeleton's frame (what every frame runs,
-// ≈ 0.1 ms), and fitNeckCylinderSac (tests/support/neck_cylinder_sac.hpp, not in the library), PCL's
-// SACSegmentationFromNormals with SACMODEL_CYLINDER (RANSAC on points and normals, a circular cylinder; the
-// reference the fast fit is tested and benchmarked against, ≈ 10 ms). Both fix the axis's direction and its
-// position across the camera's view; its depth only up to an offset: the camera sees the near half of the
-// neck, and an ellipse fitted to a noisy arc comes out larger and deeper (the short-arc bias of geometric
-// fits; its covariance does not show it): on a synthetic 60 × 50 mm neck with 1 mm of depth noise 0.3 mm deep
-// with 175° of arc in view, 4–9 mm with 130°; on recorded look_away frames 5–14 mm, drifting as the head
-// turns. The frame estimate therefore learns that offset against the skeleton and takes from the fit how the
-// neck moves in depth (scan_frame_estimator.hpp).
+// ≈ 0.1 ms), and fitNeckCylinderSac (instrumentation/include/sonopath/instrumentation/neck_cylinder_sac.hpp,
+// not in the library), PCL's SACSegmentationFromNormals with SACMODEL_CYLINDER (RANSAC on points and normals,
+// a circular cylinder; the reference the fast fit is tested and benchmarked against, ≈ 10 ms). Both fix the
+// axis's direction and its position across the camera's view; its depth only up to an offset: the camera sees
+// the near half of the neck, and an ellipse fitted to a noisy arc comes out larger and deeper (the short-arc
+// bias of geometric fits; its covariance does not show it): on a synthetic 60 × 50 mm neck with 1 mm of depth
+// noise 0.3 mm deep with 175° of arc in view, 4–9 mm with 130°; on recorded look_away frames 5–14 mm,
+// drifting as the head turns. The frame estimate therefore learns that offset against the skeleton and takes
+// from the fit how the neck moves in depth (scan_frame_estimator.hpp).
 
 #include <Eigen/Core>
 #include <optional>
