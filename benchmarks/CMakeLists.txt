@@ -5,6 +5,8 @@ target_link_libraries(perception_benchmark PRIVATE sonopath::perception sonopath
   benchmark::benchmark)
 target_compile_definitions(perception_benchmark PRIVATE
   SONOPATH_CALIBRATION_FILE="${PROJECT_SOURCE_DIR}/data/calibration/azure-kinect-calibration-001514394512.json")
+# Stage by stage: the stages behind NeckPipeline are private to perception.
+target_include_directories(perception_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/perception/src)
 sonopath_warnings(perception_benchmark)
 
 add_executable(control_benchmark control_benchmark.cpp)

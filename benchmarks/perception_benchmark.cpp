@@ -9,12 +9,16 @@
 
 #include <random>
 
+#include "mls_smoother.hpp"
+#include "neck_cylinder.hpp"
+#include "scan_frame_estimator.hpp"
+#include "scan_line_fit.hpp"
 #include "sonopath/instrumentation/neck_cylinder_sac.hpp"
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
-#include "sonopath/perception/scan_line_fit.hpp"
-#include "sonopath/perception/trajectory_builder.hpp"
 #include "sonopath/sim/virtual_kinect.hpp"
+#include "surface_slicer.hpp"
+#include "trajectory_builder.hpp"
 
 using namespace sonopath;
 

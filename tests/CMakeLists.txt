@@ -62,6 +62,8 @@ sonopath_test(perception_tests
     ${SONOPATH_FFMPEG_LINK_LIBRARIES}
   LABELS unit)
 target_include_directories(perception_tests SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
+# The stages behind NeckPipeline are private to perception; their unit tests reach them here.
+target_include_directories(perception_tests PRIVATE ${PROJECT_SOURCE_DIR}/perception/src)
 # The fast path's real-time rule: malloc interposed, so a binary of its own.
 sonopath_test(perception_realtime_tests
   SOURCES perception/neck_pipeline_realtime_test.cpp

@@ -1,4 +1,4 @@
-#include "sonopath/perception/head_tracker.hpp"
+#include "head_tracker.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>

@@ -1,4 +1,4 @@
-#include "sonopath/perception/neck_cylinder.hpp"
+#include "neck_cylinder.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>

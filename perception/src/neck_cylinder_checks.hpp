@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "sonopath/perception/neck_cylinder.hpp"
+#include "neck_cylinder.hpp"
 
 namespace sonopath::perception::detail {
 

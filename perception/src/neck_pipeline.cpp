@@ -3,6 +3,17 @@
 #include <chrono>
 #include <limits>
 
+#include "head_tracker.hpp"
+#include "mls_smoother.hpp"
+#include "neck_cylinder.hpp"
+#include "patient_selector.hpp"
+#include "scan_frame_anchor.hpp"
+#include "scan_frame_estimator.hpp"
+#include "scan_line_fit.hpp"
+#include "sonopath/perception/ray_table.hpp"
+#include "surface_slicer.hpp"
+#include "trajectory_builder.hpp"
+
 namespace sonopath::perception {
 
 namespace {
@@ -26,8 +37,64 @@ class Stopwatch {
 
 }  // namespace
 
+struct NeckPipeline::Impl {
+  enum class Pass { kLive, kEstimate, kGiven };
+
+  Impl(const PerceptionConfig& config, const CameraIntrinsics& intrinsics, const RecordingConfig& recording);
+  void run(const RecordingFrame& frame, Pass pass, const std::optional<FrameEstimate>& given,
+           FrameResult& out);
+  void prepare(FrameResult& out) const;  // room for the largest frame, so that process() allocates nothing
+  void crop(const RecordingFrame& frame, const core::ScanFrame& scan_frame, FrameResult& out) const;
+  std::vector<std::optional<FrameEstimate>> smoothedEstimates() const;
+
+  PerceptionConfig config_;
+  CameraIntrinsics intrinsics_;
+  RayTable rays_;
+  RecordingConfig recording_;
+  ScanFrameEstimator estimator_;
+  ScanFrameAnchor anchor_;
+  MlsSmoother mls_;
+  ScanLineFit fast_;
+  CylinderFit cylinder_;
+  HeadTracker head_;
+  CylinderCrop head_crop_;
+  Cloud head_points_;
+  std::vector<bool> estimated_;  // offline: per estimate() call, whether it gave an estimate
+  std::vector<std::optional<FrameEstimate>> smoothed_;  // offline: per estimate() call, smoothed
+  BuiltTrajectory built_;                               // this frame's trajectory, either method
+  std::size_t max_points_;                              // a depth image's worth
+};
+
 NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsics& intrinsics,
                            const RecordingConfig& recording)
+    : impl_(std::make_unique<Impl>(config, intrinsics, recording)) {}
+NeckPipeline::~NeckPipeline() = default;
+NeckPipeline::NeckPipeline(NeckPipeline&&) noexcept = default;
+NeckPipeline& NeckPipeline::operator=(NeckPipeline&&) noexcept = default;
+
+const PerceptionConfig& NeckPipeline::config() const {
+  return impl_->config_;
+}
+
+void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
+  impl_->run(frame, Impl::Pass::kLive, std::nullopt, r);
+}
+
+void NeckPipeline::estimate(const RecordingFrame& frame, FrameResult& r) {
+  impl_->estimator_.keepHistory(true);
+  impl_->run(frame, Impl::Pass::kEstimate, std::nullopt, r);
+}
+
+void NeckPipeline::smoothEstimates() {
+  impl_->smoothed_ = impl_->smoothedEstimates();
+}
+
+void NeckPipeline::processSmoothed(const RecordingFrame& frame, std::size_t index, FrameResult& r) {
+  impl_->run(frame, Impl::Pass::kGiven, impl_->smoothed_.at(index), r);
+}
+
+NeckPipeline::Impl::Impl(const PerceptionConfig& config, const CameraIntrinsics& intrinsics,
+                         const RecordingConfig& recording)
     : config_(config),
       intrinsics_(intrinsics),
       rays_(intrinsics),
@@ -50,7 +117,7 @@ NeckPipeline::NeckPipeline(const PerceptionConfig& config, const CameraIntrinsic
   head_crop_.robot.reserve(kReservedCapsules);
 }
 
-void NeckPipeline::prepare(FrameResult& r) const {
+void NeckPipeline::Impl::prepare(FrameResult& r) const {
   auto& t = r.trajectory;
   const auto n = static_cast<std::size_t>(config_.traj_points);
   const std::size_t hands = kReservedBodies * kHandJoints.size();
@@ -66,21 +133,7 @@ void NeckPipeline::prepare(FrameResult& r) const {
   if (config_.method == PerceptionMethod::kFast) r.neck_raw->reserve(max_points_);
 }
 
-void NeckPipeline::process(const RecordingFrame& frame, FrameResult& r) {
-  run(frame, Pass::kLive, std::nullopt, r);
-}
-
-void NeckPipeline::estimate(const RecordingFrame& frame, FrameResult& r) {
-  estimator_.keepHistory(true);
-  run(frame, Pass::kEstimate, std::nullopt, r);
-}
-
-void NeckPipeline::process(const RecordingFrame& frame, const std::optional<FrameEstimate>& estimate,
-                           FrameResult& r) {
-  run(frame, Pass::kGiven, estimate, r);
-}
-
-std::vector<std::optional<FrameEstimate>> NeckPipeline::smoothedEstimates() const {
+std::vector<std::optional<FrameEstimate>> NeckPipeline::Impl::smoothedEstimates() const {
   const auto smoothed = estimator_.smoothed();
   std::vector<std::optional<FrameEstimate>> out;
   auto next = smoothed.begin();
@@ -88,8 +141,8 @@ std::vector<std::optional<FrameEstimate>> NeckPipeline::smoothedEstimates() cons
   return out;
 }
 
-void NeckPipeline::crop(const RecordingFrame& frame, const core::ScanFrame& scan_frame,
-                        FrameResult& r) const {
+void NeckPipeline::Impl::crop(const RecordingFrame& frame, const core::ScanFrame& scan_frame,
+                              FrameResult& r) const {
   auto& crop = r.crop;
   crop.frame = scan_frame;
   crop.radius_m = config_.crop_radius_m;
@@ -105,8 +158,8 @@ void NeckPipeline::crop(const RecordingFrame& frame, const core::ScanFrame& scan
   r.cropped = true;
 }
 
-void NeckPipeline::run(const RecordingFrame& frame, Pass pass, const std::optional<FrameEstimate>& given,
-                       FrameResult& r) {
+void NeckPipeline::Impl::run(const RecordingFrame& frame, Pass pass,
+                             const std::optional<FrameEstimate>& given, FrameResult& r) {
   Stopwatch total, watch;
   prepare(r);
   auto& t = r.trajectory;
@@ -122,8 +175,6 @@ void NeckPipeline::run(const RecordingFrame& frame, Pass pass, const std::option
   r.cropped = false;
   r.neck_raw->clear();
   r.neck_smoothed.reset();
-  r.slice.polylines_m.clear();
-  r.slice.triangles = 0;
   r.fit_rms_m = 0;
   r.times = {};
   built_.clear();
@@ -219,10 +270,10 @@ void NeckPipeline::run(const RecordingFrame& frame, Pass pass, const std::option
   if (r.fit_rms_m > config_.max_fit_rms_m)
     return finish(core::InvalidReason::kPoorFit, {.value = r.fit_rms_m, .limit = config_.max_fit_rms_m});
 
-  r.slice = sliceSurface(*r.neck_smoothed, scan_frame);
+  const SurfaceSlice slice = sliceSurface(*r.neck_smoothed, scan_frame);
   r.times.surface_ms = watch.lapMs();
 
-  built_ = buildTrajectory(r.slice, *r.neck_smoothed, scan_frame, config_);
+  built_ = buildTrajectory(slice, *r.neck_smoothed, scan_frame, config_);
   r.times.trajectory_ms = watch.lapMs();
   finishBuilt();
 }

@@ -9,7 +9,6 @@ void processRecording(const Recording& recording, NeckPipeline& pipeline, FrameS
   const bool smooth = smoothing == FrameSmoothing::kWholeRecording;
   const int total = smooth ? 2 * n : n;
   FrameResult r;
-  std::vector<std::optional<FrameEstimate>> estimates;
   // Offline, each frame's times are both passes' (the head, the skeleton's frame and the neck's cylinder
   // run in the first only).
   std::vector<StageTimes> estimate_times;
@@ -19,12 +18,12 @@ void processRecording(const Recording& recording, NeckPipeline& pipeline, FrameS
       estimate_times.push_back(r.times);
       if (progress) progress(i + 1, total);
     }
-    estimates = pipeline.smoothedEstimates();
+    pipeline.smoothEstimates();
   }
   for (int i = 0; i < n; ++i) {
     const RecordingFrame frame = recording.frame(i);
     if (smooth) {
-      pipeline.process(frame, estimates[static_cast<std::size_t>(i)], r);
+      pipeline.processSmoothed(frame, static_cast<std::size_t>(i), r);
       const StageTimes& first = estimate_times[static_cast<std::size_t>(i)];
       r.times.head_ms += first.head_ms;
       r.times.frame_ms += first.frame_ms;

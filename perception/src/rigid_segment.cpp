@@ -1,4 +1,4 @@
-#include "sonopath/perception/rigid_segment.hpp"
+#include "rigid_segment.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>

@@ -1,5 +1,5 @@
 // The only CGAL translation unit (compile cost ~1 minute, >2 GB): keep CGAL out of every other file.
-#include "sonopath/perception/surface_slicer.hpp"
+#include "surface_slicer.hpp"
 
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

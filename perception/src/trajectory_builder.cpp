@@ -1,4 +1,4 @@
-#include "sonopath/perception/trajectory_builder.hpp"
+#include "trajectory_builder.hpp"
 
 #include <pcl/kdtree/kdtree_flann.h>
 

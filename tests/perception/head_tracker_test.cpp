@@ -10,8 +10,8 @@
 #include <optional>
 #include <random>
 
+#include "head_tracker.hpp"
 #include "sonopath/instrumentation/head_icp.hpp"
-#include "sonopath/perception/head_tracker.hpp"
 
 using namespace sonopath;
 using perception::Cloud;

@@ -1,4 +1,4 @@
-#include "sonopath/perception/mls_smoother.hpp"
+#include "mls_smoother.hpp"
 
 #include <gtest/gtest.h>
 

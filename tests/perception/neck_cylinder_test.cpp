@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
+#include "neck_cylinder.hpp"
 #include "sonopath/core/random_vector.hpp"
 #include "sonopath/instrumentation/neck_cylinder_sac.hpp"
-#include "sonopath/perception/neck_cylinder.hpp"
 
 using namespace sonopath;
 using perception::Cloud;

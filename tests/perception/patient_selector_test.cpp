@@ -1,4 +1,4 @@
-#include "sonopath/perception/patient_selector.hpp"
+#include "patient_selector.hpp"
 
 #include <gtest/gtest.h>
 

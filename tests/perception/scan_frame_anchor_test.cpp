@@ -1,4 +1,4 @@
-#include "sonopath/perception/scan_frame_anchor.hpp"
+#include "scan_frame_anchor.hpp"
 
 #include <gtest/gtest.h>
 

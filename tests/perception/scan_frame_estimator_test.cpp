@@ -1,4 +1,4 @@
-#include "sonopath/perception/scan_frame_estimator.hpp"
+#include "scan_frame_estimator.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sonopath/perception/scan_line_fit.hpp"
+#include "scan_line_fit.hpp"
 
 #include <gtest/gtest.h>
 

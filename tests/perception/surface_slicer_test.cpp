@@ -1,10 +1,10 @@
-#include "sonopath/perception/surface_slicer.hpp"
+#include "surface_slicer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "sonopath/perception/trajectory_builder.hpp"
+#include "trajectory_builder.hpp"
 
 using namespace sonopath;
 using namespace sonopath::perception;

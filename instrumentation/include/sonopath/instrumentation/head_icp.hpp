@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "sonopath/perception/head_tracker.hpp"
+#include "head_tracker.hpp"
 
 namespace sonopath::instrumentation {
 

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "sonopath/perception/neck_cylinder.hpp"
+#include "neck_cylinder.hpp"
 
 namespace sonopath::instrumentation {
 

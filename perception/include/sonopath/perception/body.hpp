@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "sonopath/perception/joint_id.hpp"
@@ -16,6 +17,12 @@ struct Body {
 
   const Eigen::Vector3d& joint(JointId j) const { return joints_m[static_cast<std::size_t>(j)]; }
   Eigen::Vector3d& joint(JointId j) { return joints_m[static_cast<std::size_t>(j)]; }
+};
+
+// Who is who among a frame's bodies: the patient perception scans, everyone else.
+struct BodyRoles {
+  std::optional<std::size_t> patient;  // index into the frame's bodies
+  std::vector<std::size_t> others;
 };
 
 // The skeletons of one capture, as the body-tracking offline processor writes them.

@@ -8,25 +8,22 @@
 // recording are smoothed first (estimate(), smoothedEstimates(), then process() with the smoothed estimate:
 // recording_processor.hpp runs the two passes).
 
+#include <functional>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "sonopath/core/scan_trajectory.hpp"
+#include "sonopath/perception/body.hpp"
 #include "sonopath/perception/camera_intrinsics.hpp"
 #include "sonopath/perception/cylinder_crop.hpp"
-#include "sonopath/perception/head_tracker.hpp"
-#include "sonopath/perception/mls_smoother.hpp"
-#include "sonopath/perception/neck_cylinder.hpp"
-#include "sonopath/perception/patient_selector.hpp"
 #include "sonopath/perception/perception_config.hpp"
-#include "sonopath/perception/ray_table.hpp"
 #include "sonopath/perception/recording.hpp"
-#include "sonopath/perception/scan_frame_anchor.hpp"
-#include "sonopath/perception/scan_frame_estimator.hpp"
-#include "sonopath/perception/scan_line_fit.hpp"
-#include "sonopath/perception/surface_slicer.hpp"
-#include "sonopath/perception/trajectory_builder.hpp"
 
 namespace sonopath::perception {
+
+class Recording;
+enum class FrameSmoothing;
 
 // Wall time per stage, milliseconds.
 struct StageTimes {
@@ -42,15 +39,20 @@ struct FrameResult {
   bool cropped = false;  // crop holds this frame's segmentation
   Cloud::Ptr neck_raw;
   NormalCloud::Ptr neck_smoothed;  // reference method only
-  SurfaceSlice slice;
   double fit_rms_m = 0;
   StageTimes times;
 };
 
+// The perception module's facade: its stages (patient choice, head tracker, frame estimate, crop, cylinder,
+// MLS, slicer, scan-line fit, trajectory) are private to it.
 class NeckPipeline {
  public:
   NeckPipeline(const PerceptionConfig& config, const CameraIntrinsics& intrinsics,
                const RecordingConfig& recording);
+  ~NeckPipeline();
+  NeckPipeline(NeckPipeline&&) noexcept;
+  NeckPipeline& operator=(NeckPipeline&&) noexcept;
+
   // One frame into `out`, reusing its storage. With the fast method a frame allocates nothing once `out` has
   // been through one process() (the allocation-counting tests); the crop of a point-cloud recording may
   // outgrow the room reserved for a depth image's worth of points.
@@ -60,38 +62,24 @@ class NeckPipeline {
     process(frame, r);
     return r;
   }
-  // Offline, first pass: the frame's estimate alone (patient, skeleton, crop, cylinder), kept for
-  // smoothedEstimates(); `out` holds the crop and the causal frame, no trajectory.
-  void estimate(const RecordingFrame& frame, FrameResult& out);
-  // One per estimate() call, smoothed over all of them; nullopt where that frame had no estimate (no
-  // patient, degenerate skeleton).
-  std::vector<std::optional<FrameEstimate>> smoothedEstimates() const;
-  // Second pass: the frame with its smoothed estimate (nullopt: none) instead of the filter's.
-  void process(const RecordingFrame& frame, const std::optional<FrameEstimate>& estimate, FrameResult& out);
-  const PerceptionConfig& config() const { return config_; }
+  const PerceptionConfig& config() const;
 
  private:
-  enum class Pass { kLive, kEstimate, kGiven };
-  void run(const RecordingFrame& frame, Pass pass, const std::optional<FrameEstimate>& given,
-           FrameResult& out);
-  void prepare(FrameResult& out) const;  // room for the largest frame, so that process() allocates nothing
-  void crop(const RecordingFrame& frame, const core::ScanFrame& scan_frame, FrameResult& out) const;
+  // The offline passes (recording_processor.hpp runs them). First: the frame's estimate alone (patient,
+  // skeleton, crop, cylinder), kept; `out` holds the crop and the causal frame, no trajectory.
+  void estimate(const RecordingFrame& frame, FrameResult& out);
+  // The kept estimates smoothed over all of them (a frame without one — no patient, a degenerate skeleton
+  // — stays without).
+  void smoothEstimates();
+  // Second pass: the frame of the `index`-th estimate() call with its smoothed estimate instead of the
+  // filter's.
+  void processSmoothed(const RecordingFrame& frame, std::size_t index, FrameResult& out);
+  friend void processRecording(const Recording& recording, NeckPipeline& pipeline, FrameSmoothing smoothing,
+                               const std::function<void(const RecordingFrame&, FrameResult&)>& each,
+                               const std::function<void(int done, int total)>& progress);
 
-  PerceptionConfig config_;
-  CameraIntrinsics intrinsics_;
-  RayTable rays_;
-  RecordingConfig recording_;
-  ScanFrameEstimator estimator_;
-  ScanFrameAnchor anchor_;
-  MlsSmoother mls_;
-  ScanLineFit fast_;
-  CylinderFit cylinder_;
-  HeadTracker head_;
-  CylinderCrop head_crop_;
-  Cloud head_points_;
-  std::vector<bool> estimated_;  // offline: per estimate() call, whether it gave an estimate
-  BuiltTrajectory built_;        // this frame's trajectory, either method
-  std::size_t max_points_;       // a depth image's worth
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace sonopath::perception

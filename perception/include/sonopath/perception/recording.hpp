@@ -20,6 +20,7 @@
 namespace sonopath::perception {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using NormalCloud = pcl::PointCloud<pcl::PointNormal>;  // points with surface normals
 
 struct RecordingFrame {
   int index = 0;

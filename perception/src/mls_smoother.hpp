@@ -9,8 +9,6 @@
 
 namespace sonopath::perception {
 
-using NormalCloud = pcl::PointCloud<pcl::PointNormal>;
-
 struct MlsResult {
   NormalCloud::Ptr cloud;       // smoothed points with (unoriented) unit normals
   double residual_rms_m = 0.0;  // RMS distance the projection moved the points: how well the surface fits

@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "mls_smoother.hpp"
 #include "sonopath/core/scan_frame.hpp"
-#include "sonopath/perception/mls_smoother.hpp"
 
 namespace sonopath::perception {
 

@@ -28,7 +28,7 @@
 #include "sonopath/core/scan_frame.hpp"
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/perception/recording.hpp"
-#include "sonopath/perception/trajectory_builder.hpp"
+#include "trajectory_builder.hpp"
 
 namespace sonopath::perception {
 

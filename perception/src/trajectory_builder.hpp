@@ -6,12 +6,12 @@
 #include <limits>
 #include <vector>
 
+#include "mls_smoother.hpp"
 #include "sonopath/core/invalid_reason.hpp"
 #include "sonopath/core/probe_pose.hpp"
 #include "sonopath/core/scan_frame.hpp"
-#include "sonopath/perception/mls_smoother.hpp"
 #include "sonopath/perception/perception_config.hpp"
-#include "sonopath/perception/surface_slicer.hpp"
+#include "surface_slicer.hpp"
 
 namespace sonopath::perception {
 

@@ -21,13 +21,13 @@
 #include <optional>
 #include <vector>
 
+#include "head_tracker.hpp"
+#include "neck_cylinder.hpp"
+#include "rigid_segment.hpp"
 #include "sonopath/core/scan_frame.hpp"
 #include "sonopath/perception/body.hpp"
-#include "sonopath/perception/head_tracker.hpp"
-#include "sonopath/perception/neck_cylinder.hpp"
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/perception/recording_config.hpp"
-#include "sonopath/perception/rigid_segment.hpp"
 
 namespace sonopath::perception {
 

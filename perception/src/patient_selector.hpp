@@ -9,11 +9,6 @@
 
 namespace sonopath::perception {
 
-struct BodyRoles {
-  std::optional<std::size_t> patient;  // index into the frame's bodies
-  std::vector<std::size_t> others;
-};
-
 // With a configured body id, that body (or none when it is absent). Otherwise the body whose NECK is nearest
 // the scan region, or nearest the optical axis when no region is configured.
 // Fills `roles`, reusing its storage.
