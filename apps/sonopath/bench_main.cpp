@@ -43,10 +43,9 @@ using nlohmann::json;
 
 int benchController(const BenchOptions& o) {
   const long steps = o.steps;
-  const auto tree = o.config.load();
-  const auto model = control::RobotModel::fromConfig(tree, dataDir());
-  instrumentation::ScanningCycle cycle(model, control::ControllerParams::fromConfig(tree),
-                                       navigation::NavigationParams::fromConfig(tree));
+  const auto config = o.config.system();
+  const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
+  instrumentation::ScanningCycle cycle(model, config.control, config.navigation);
 
   // Warm up (caches, the approach into scanning), then time every step on its own.
   for (int k = 0; k < 2000; ++k)
@@ -180,8 +179,7 @@ json agreement(const MethodRun& reference, const MethodRun& fast) {
 
 int benchPerception(const BenchOptions& o) {
   const std::string& path = o.recording;
-  const auto tree = o.config.load();
-  auto reference_config = perception::PerceptionConfig::fromConfig(tree);
+  auto reference_config = o.config.system().perception;
   reference_config.method = perception::PerceptionMethod::kReference;
   // Every stage on every frame: a frame estimate not yet trusted would skip the surface's stages, so the
   // bench lifts the uncertainty limits (its accuracy figures then include frames a live system would not

@@ -31,6 +31,10 @@ core::ConfigTree ConfigOptions::load() const {
   return system::loadSystemConfig(dataDir(), file.empty() ? std::nullopt : std::optional(file), sets);
 }
 
+system::SystemConfig ConfigOptions::system() const {
+  return system::SystemConfig::fromConfig(load());
+}
+
 CLI::Validator finiteIn(double lo, double hi) {
   std::ostringstream range;
   range << "[" << lo << ", " << hi << "]";

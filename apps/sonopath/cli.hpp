@@ -13,6 +13,7 @@
 
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/core/error.hpp"
+#include "sonopath/system/system_config.hpp"
 
 namespace sonopath::apps {
 
@@ -30,6 +31,8 @@ struct ConfigOptions {
 
   void addTo(CLI::App& app);
   core::ConfigTree load() const;  // every key checked against the schema; throws ConfigError
+  // The same, read once into its typed sections: what a command passes down.
+  system::SystemConfig system() const;
 };
 
 // A number in [lo, hi]; unlike CLI::Range, NaN is refused.

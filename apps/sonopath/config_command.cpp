@@ -71,8 +71,8 @@ Command configCommand(CLI::App& root) {
               return 0;
             }
             const auto tree = o->load();
-            (void)system::SystemConfig::fromConfig(tree);
-            (void)control::RobotModel::fromConfig(tree, dataDir());
+            (void)control::RobotModel::fromRobotConfig(system::SystemConfig::fromConfig(tree).robot,
+                                                       dataDir());
             dump(tree);
             return 0;
           }};

@@ -54,7 +54,7 @@ int runLiveCommand(const LiveCommandOptions& c) {
   o.faults = c.faults.faults();
   o.realtime = !c.no_realtime;
   o.on_realtime_warning = [](const std::string& w) { std::cerr << "sonopath: warning: " << w << '\n'; };
-  const auto config = system::SystemConfig::fromConfig(c.config.load());
+  const auto config = c.config.system();
   const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
 
   // The robot's half, then the camera: the simulator's world renders itself; a recording is replayed while

@@ -105,7 +105,7 @@ struct ProcessOptions {
 int process(const ProcessOptions& o) {
   checkOutputDirectory(o.out);
   const auto tree = o.config.load();
-  const auto config = perception::PerceptionConfig::fromConfig(tree);
+  const auto config = system::SystemConfig::fromConfig(tree).perception;
 
   const auto bodies = o.bodies.empty() ? std::nullopt : std::optional(o.bodies);
   const auto recording = perception::openRecording(o.recording, bodies);

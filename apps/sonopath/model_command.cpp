@@ -57,8 +57,7 @@ struct ModelOptions {
 };
 
 int printModel(const ModelOptions& o) {
-  const auto tree = o.config.load();
-  const auto model = control::RobotModel::fromConfig(tree, dataDir());
+  const auto model = control::RobotModel::fromRobotConfig(o.config.system().robot, dataDir());
   const core::JointVector q = jointVector(o.q, "--q");
   const core::JointVector dq = o.dq.empty() ? core::JointVector::Zero() : jointVector(o.dq, "--dq");
 

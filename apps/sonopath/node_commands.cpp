@@ -100,7 +100,7 @@ nlohmann::json perceiveSummary(const live::LiveRun& run, const dds::CameraLink& 
 
 int runPerceive(const PerceiveOptions& c) {
   checkOutputDirectory(c.out);
-  const auto config = system::SystemConfig::fromConfig(c.config.load());
+  const auto config = c.config.system();
   const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
   live::LiveOptions o;
   if (c.seed) o.seed = *c.seed;
@@ -215,7 +215,7 @@ int runControl(const ControlOptions& c) {
   checkOutputDirectory(c.out);
   if (c.backend == "sim" && c.scenario.empty()) throw UsageError("--backend sim needs --scenario NAME");
   if (c.backend == "kinematic" && !c.scenario.empty()) throw UsageError("--scenario needs --backend sim");
-  const auto config = system::SystemConfig::fromConfig(c.config.load());
+  const auto config = c.config.system();
   const auto model = control::RobotModel::fromRobotConfig(config.robot, dataDir());
   live::LiveOptions o;
   if (c.seed) o.seed = *c.seed;

@@ -29,7 +29,7 @@ void LoopOptions::addTo(CLI::App& app) {
 sim::ClosedLoopOptions LoopOptions::closedLoop() const {
   sim::ClosedLoopOptions o;
   o.data_dir = dataDir();
-  o.config = system::SystemConfig::fromConfig(config.load());
+  o.config = config.system();
   o.calibration_path = calibration.empty() ? defaultCalibration() : calibration;
   return o;
 }

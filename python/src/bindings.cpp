@@ -50,9 +50,9 @@ Eigen::Matrix4d homogeneous(const Eigen::Isometry3d& t) {
   return t.matrix();
 }
 
-// The system config as the CLI loads it, each override as `--set key=value` would give it.
-core::ConfigTree loadConfig(const std::string& data_dir, const std::optional<std::string>& config,
-                            const std::map<std::string, py::object>& overrides) {
+// The system config as the CLI loads it, each override as `--set key=value` would give it, read once.
+system::SystemConfig loadConfig(const std::string& data_dir, const std::optional<std::string>& config,
+                                const std::map<std::string, py::object>& overrides) {
   std::vector<std::string> assignments;
   for (const auto& [key, value] : overrides) {
     // Python's spelling of a bool is not YAML's; everything else (numbers, strings, lists) reads as written.
@@ -60,7 +60,7 @@ core::ConfigTree loadConfig(const std::string& data_dir, const std::optional<std
                                                               : py::str(value).cast<std::string>();
     assignments.push_back(key + "=" + text);
   }
-  return system::loadSystemConfig(data_dir, config, assignments);
+  return system::SystemConfig::fromConfig(system::loadSystemConfig(data_dir, config, assignments));
 }
 
 // One frame of a recording, its arrays copied out.
@@ -143,8 +143,8 @@ class PyPipeline {
  public:
   PyPipeline(const PyRecording& recording, const std::string& data_dir,
              const std::optional<std::string>& config, const std::map<std::string, py::object>& overrides)
-      : pipeline_(perception::PerceptionConfig::fromConfig(loadConfig(data_dir, config, overrides)),
-                  recording.recording().depthIntrinsics(), recording.recording().config()) {}
+      : pipeline_(loadConfig(data_dir, config, overrides).perception, recording.recording().depthIntrinsics(),
+                  recording.recording().config()) {}
 
   // Causal: each frame as a live system sees it, from the frames before it.
   py::dict process(const PyFrame& frame) {
@@ -173,7 +173,7 @@ class PyRobotModel {
  public:
   PyRobotModel(const std::string& data_dir, const std::optional<std::string>& config,
                const std::map<std::string, py::object>& overrides)
-      : model_(control::RobotModel::fromConfig(loadConfig(data_dir, config, overrides), data_dir)),
+      : model_(control::RobotModel::fromRobotConfig(loadConfig(data_dir, config, overrides).robot, data_dir)),
         data_(model_) {}
 
   // M(q), g(q), J(q), C(q, q̇)q̇ and the probe's pose; q and dq: 7 finite numbers each.
