@@ -17,6 +17,16 @@ target_link_libraries(sonopath_dds_messages PUBLIC CycloneDDS::ddsc)
 list(FILTER generated INCLUDE REGEX "\\.h$")
 set(SONOPATH_DDS_MESSAGE_HEADERS ${generated} PARENT_SCOPE)
 
-sonopath_module(dds src/camera_link.cpp src/driver_source.cpp src/endpoint.cpp src/link_counters.cpp src/robot_link.cpp)
+sonopath_module(dds src/camera_link.cpp src/domain.cpp src/driver_source.cpp src/endpoint.cpp src/link_counters.cpp
+  src/robot_link.cpp)
+# DDS Security's three plugins (libdds_security_{auth,ac,crypto}.so): Debian keeps them out of the loader's
+# path, so the participant names them by their full path.
+find_path(SONOPATH_DDS_SECURITY_PLUGIN_DIR libdds_security_auth.so
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}
+  DOC "where Cyclone DDS's security plugins are")
+if(NOT SONOPATH_DDS_SECURITY_PLUGIN_DIR)
+  message(FATAL_ERROR "Cyclone DDS's security plugins (libdds_security_auth.so) not found: scripts/install-deps.sh")
+endif()
+target_compile_definitions(sonopath_dds PRIVATE SONOPATH_DDS_SECURITY_PLUGIN_DIR="${SONOPATH_DDS_SECURITY_PLUGIN_DIR}")
 target_link_libraries(sonopath_dds PUBLIC sonopath::system sonopath::dds_messages CycloneDDS::ddsc
   nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@ sonopath_module(system
   src/frame_log.cpp
   src/frame_preparer.cpp
   src/kinematic_backend.cpp
+  src/link_params.cpp
   src/log_files.cpp
   src/probe_volume.cpp
   src/run_figures.cpp

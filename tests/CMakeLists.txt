@@ -124,7 +124,7 @@ add_test(NAME LiveFaults COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_
 set_tests_properties(LiveCli LiveFaults PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 
 # The link's two ends in one process over loopback DDS: conversions, clocks, every bad message dropped.
-sonopath_test(dds_tests SOURCES dds/link_test.cpp LIBS sonopath::dds LABELS unit)
+sonopath_test(dds_tests SOURCES dds/link_test.cpp dds/security_test.cpp LIBS sonopath::dds LABELS unit)
 
 # The two-machine deployment as two processes over loopback DDS (docs/deployment.md): wall-clock runs with five
 # busy threads between them, so each test has the machine to itself.
@@ -137,8 +137,12 @@ add_executable(k4a_driver_player support/k4a_driver_player.cpp)
 target_link_libraries(k4a_driver_player PRIVATE sonopath::dds sonopath::perception)
 target_include_directories(k4a_driver_player PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 sonopath_warnings(k4a_driver_player)
+# A third process on the link's domain that tries to steer the arm and read its joint states.
+add_executable(dds_rogue support/dds_rogue.cpp)
+target_link_libraries(dds_rogue PRIVATE sonopath::dds nlohmann_json::nlohmann_json)
+sonopath_warnings(dds_rogue)
 add_test(NAME TwoNodes COMMAND two_node_tests $<TARGET_FILE:sonopath> $<TARGET_FILE:k4a_driver_player>
-  ${CMAKE_CURRENT_SOURCE_DIR}/apps/netns_link.sh)
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/netns_link.sh $<TARGET_FILE:dds_rogue>)
 set_tests_properties(TwoNodes PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 
 # The paper's experiment in the closed loop, once (≈ 4–6 min): the four tests share one run, so CTest runs them

@@ -1,10 +1,12 @@
 #include "node_commands.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <thread>
 
 #include "live_setup.hpp"
 #include "sonopath/control/periodic_clock.hpp"
@@ -50,9 +52,47 @@ void addDomainOption(CLI::App& app, int& domain) {
       ->default_val(0);
 }
 
-void sayUnauthenticated(const char* node) {
-  std::cerr << "sonopath " << node
-            << ": note: the link is not authenticated: anyone on this domain can publish on its topics\n";
+void addSecurityOption(CLI::App& app, std::string& keystore) {
+  app.add_option("--security", keystore,
+                 "DDS Security: the SROS2-layout keystore (scripts/make-keystore.sh); overrides "
+                 "link.security_keystore")
+      ->type_name("DIR");
+}
+
+// The domain the node joins: under DDS Security with its enclave of the keystore (the option's, else the
+// config's), or open, which it says once. A keystore that is not valid ends the node (ConfigError, exit 2):
+// never an open link instead.
+dds::Domain nodeDomain(const char* node, int id, const std::string& keystore_option,
+                       const system::LinkParams& link, const std::string& enclave) {
+  const std::string keystore = keystore_option.empty() ? link.security_keystore : keystore_option;
+  if (keystore.empty()) {
+    std::cerr << "sonopath " << node
+              << ": note: the DDS link is not authenticated or encrypted (no --security): "
+              << "anyone on domain " << id << " can publish on its topics and read them\n";
+    return {id};
+  }
+  dds::Domain d(id, dds::Enclave::open(keystore, enclave));
+  std::cerr << "sonopath " << node << ": DDS Security on domain " << id << " as enclave " << enclave << " ("
+            << d.security->dir().string() << ")\n";
+  return d;
+}
+
+// A replay waits (up to 10 s) for a control node to match before its first frame: a message
+// published before the match completes (DDS Security's handshake takes a while) would never arrive. A live
+// camera does not wait; its frames are current whenever the controller comes.
+void waitForController(const dds::CameraLink& link, int domain) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (link.matchedControllers() == 0 && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (link.matchedControllers() == 0)
+    std::cerr << "sonopath perceive: no control node on domain " << domain
+              << " after 10 s; replaying anyway\n";
+}
+
+// The summary's word on how the link was secured.
+nlohmann::json securityJson(const dds::Domain& d) {
+  if (!d.security) return {{"enabled", false}};
+  return {{"enabled", true}, {"enclave", d.security->name()}, {"dir", d.security->dir().string()}};
 }
 
 // ---- perceive -----------------------------------------------------------------------------------------
@@ -63,6 +103,7 @@ struct PerceiveOptions {
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
   int domain = 0;
+  std::string security;
   double inject_delay_ms = 0.0;
   ConfigOptions config;
 };
@@ -106,14 +147,16 @@ int runPerceive(const PerceiveOptions& c) {
   if (c.seed) o.seed = *c.seed;
   o.faults = c.faults.faults();
 
-  auto link = std::make_unique<dds::CameraLink>(c.domain, linkNames(config, model), 1e-3 * c.inject_delay_ms);
-  sayUnauthenticated("perceive");
+  const dds::Domain domain =
+      nodeDomain("perceive", c.domain, c.security, config.link, config.link.camera_enclave);
+  auto link = std::make_unique<dds::CameraLink>(domain, linkNames(config, model), 1e-3 * c.inject_delay_ms);
   live::LiveParts parts;
   parts.model = &model;
   parts.sink = link.get();
   std::unique_ptr<control::LatestValueBuffer<sim::WorldSnapshot>> snapshots;
   std::unique_ptr<WorldSubscriber> world;
   std::unique_ptr<system::FrameSource> source;
+  if (c.source != "sim" && c.source != "ros2") waitForController(*link, c.domain);
   const std::int64_t start_ns = control::monotonicNowNs();
   if (c.source == "sim") {
     if (!c.bodies.empty()) throw UsageError("--bodies is for a recording source, not --source sim");
@@ -124,7 +167,7 @@ int runPerceive(const PerceiveOptions& c) {
     w.calibration_path = c.calibration.empty() ? defaultCalibration() : c.calibration;
     snapshots = std::make_unique<control::LatestValueBuffer<sim::WorldSnapshot>>();
     auto camera = std::make_unique<sim::SimCameraSource>(model, w, *snapshots);
-    world = std::make_unique<WorldSubscriber>(c.domain, *snapshots);
+    world = std::make_unique<WorldSubscriber>(domain, *snapshots);
     source = std::move(camera);
     parts.perception = sim::virtualCameraPerception(config, w.joint_noise_m);
     parts.arm_in_view = true;
@@ -148,7 +191,7 @@ int runPerceive(const PerceiveOptions& c) {
       return static_cast<double>(control::monotonicNowNs() - start_ns) * 1e-9;
     };
     d.robot_time_s = clock;
-    auto driver = std::make_unique<dds::DriverSource>(c.domain, d);
+    auto driver = std::make_unique<dds::DriverSource>(domain, d);
     if (!d.recording.base_from_camera) {
       const sim::ScanWorld placement(model.description(), sim::PatientShape{}, system::SimulationParams{},
                                      o.seed);
@@ -189,8 +232,9 @@ int runPerceive(const PerceiveOptions& c) {
   for (const auto& f : run.frames) frames.push_back(f.log);
   system::writeFrameCsv((fs::path(c.out) / "frames.csv").string(), frames);
   perception::writeTrajectoryJson((fs::path(c.out) / "trajectory.json").string(), run.trajectories);
-  const nlohmann::json j = perceiveSummary(run, *link, world ? world->received() : 0,
-                                           dynamic_cast<const dds::DriverSource*>(source.get()));
+  nlohmann::json j = perceiveSummary(run, *link, world ? world->received() : 0,
+                                     dynamic_cast<const dds::DriverSource*>(source.get()));
+  j["link"]["security"] = securityJson(domain);
   writeText(fs::path(c.out) / "perceive_summary.json", j.dump(2));
   std::cout << "perceive " << run.source << ": " << run.frames.size() << " frames processed, "
             << j["frames"]["valid"] << " valid; " << j["link"]["trajectories"]["published"]
@@ -207,6 +251,7 @@ struct ControlOptions {
   std::optional<std::uint64_t> seed;
   double clock_offset_s = 0.0;
   int domain = 0;
+  std::string security;
   bool no_realtime = false;
   ConfigOptions config;
 };
@@ -228,17 +273,17 @@ int runControl(const ControlOptions& c) {
       c.backend == "sim" ? std::optional(sim::closedLoopScenarioByName(c.scenario)) : std::nullopt,
       defaultCalibration(), c.duration_s, o, parts);
   if (!robot.world) o.duration_s = c.duration_s.value_or(3600.0);
+  const dds::Domain domain =
+      nodeDomain("control", c.domain, c.security, config.link, config.link.control_enclave);
   dds::RobotLinkOptions link_options;
   link_options.clock_offset_s = c.clock_offset_s;
   control::RobotBackend* backend = parts.backend;
   auto link = std::make_unique<dds::RobotLink>(
-      c.domain, linkNames(config, model), *robot.buffer, [backend] { return backend->timeS(); },
-      link_options);
+      domain, linkNames(config, model), *robot.buffer, [backend] { return backend->timeS(); }, link_options);
   parts.state_publisher = link.get();
   parts.source_name = "dds:" + std::to_string(c.domain);
-  sayUnauthenticated("control");
   std::unique_ptr<WorldPublisher> world_out;
-  if (robot.world) world_out = std::make_unique<WorldPublisher>(c.domain, robot.world->backend().snapshots());
+  if (robot.world) world_out = std::make_unique<WorldPublisher>(domain, robot.world->backend().snapshots());
 
   live::LiveRun run;
   {
@@ -252,7 +297,8 @@ int runControl(const ControlOptions& c) {
   nlohmann::json j = live::liveSummaryJson(run, cycles, o, config.control.safety);
   j["link"] = {{"trajectories", link->counters().json()},
                {"cameras_matched", link->matchedCameras()},
-               {"clock_offset_s", c.clock_offset_s}};
+               {"clock_offset_s", c.clock_offset_s},
+               {"security", securityJson(domain)}};
   writeText(fs::path(c.out) / "control_summary.json", j.dump(2));
   if (!cycles.empty())
     drawTimeline((fs::path(c.out) / "timeline.png").string(), cycles, config.control.max_stiffness[0],
@@ -287,6 +333,7 @@ Command perceiveCommand(CLI::App& root) {
       ->check(CLI::ExistingFile);
   app->add_option("--out", c->out, "the output directory")->required()->type_name("DIR");
   addDomainOption(*app, c->domain);
+  addSecurityOption(*app, c->security);
   addDurationOption(*app, c->duration_s, "seconds to run (default: the recording's length, or an hour)");
   addSeedOption(*app, "--seed", c->seed, "the simulated world's seed (default: 1)");
   c->faults.addTo(*app);
@@ -312,6 +359,7 @@ Command controlCommand(CLI::App& root) {
       ->check(CLI::IsMember(sim::closedLoopScenarioNames()));
   app->add_option("--out", c->out, "the output directory")->required()->type_name("DIR");
   addDomainOption(*app, c->domain);
+  addSecurityOption(*app, c->security);
   addDurationOption(*app, c->duration_s, "seconds to run (default: the scenario's, or an hour)");
   addSeedOption(*app, "--seed", c->seed, "the simulated world's seed (default: 1)");
   app->add_option("--clock-offset", c->clock_offset_s,

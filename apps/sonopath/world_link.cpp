@@ -21,7 +21,7 @@ std::int64_t nanoseconds(const builtin_interfaces_msg_dds__Time_& t) {
 }  // namespace
 
 struct WorldPublisher::Impl {
-  Impl(int domain, control::LatestValueBuffer<sim::WorldSnapshot>& s)
+  Impl(const dds::Domain& domain, control::LatestValueBuffer<sim::WorldSnapshot>& s)
       : snapshots(s),
         participant(dds::createParticipant(domain)),
         writer(participant.get(), dds::kWorldTopic, &sonopath_msgs_msg_dds__WorldSnapshot__desc,
@@ -62,12 +62,13 @@ struct WorldPublisher::Impl {
   std::thread thread;  // last: it uses the members above
 };
 
-WorldPublisher::WorldPublisher(int domain, control::LatestValueBuffer<sim::WorldSnapshot>& snapshots)
+WorldPublisher::WorldPublisher(const dds::Domain& domain,
+                               control::LatestValueBuffer<sim::WorldSnapshot>& snapshots)
     : impl_(std::make_unique<Impl>(domain, snapshots)) {}
 WorldPublisher::~WorldPublisher() = default;
 
 struct WorldSubscriber::Impl {
-  Impl(int domain, control::LatestValueBuffer<sim::WorldSnapshot>& s)
+  Impl(const dds::Domain& domain, control::LatestValueBuffer<sim::WorldSnapshot>& s)
       : snapshots(s),
         participant(dds::createParticipant(domain)),
         reader(participant.get(), dds::kWorldTopic, &sonopath_msgs_msg_dds__WorldSnapshot__desc,
@@ -93,7 +94,8 @@ struct WorldSubscriber::Impl {
   dds::Reader<WorldMsg> reader;  // last: its callback uses the members above
 };
 
-WorldSubscriber::WorldSubscriber(int domain, control::LatestValueBuffer<sim::WorldSnapshot>& snapshots)
+WorldSubscriber::WorldSubscriber(const dds::Domain& domain,
+                                 control::LatestValueBuffer<sim::WorldSnapshot>& snapshots)
     : impl_(std::make_unique<Impl>(domain, snapshots)) {}
 WorldSubscriber::~WorldSubscriber() = default;
 long WorldSubscriber::received() const noexcept {

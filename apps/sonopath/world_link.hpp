@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "sonopath/control/latest_value_buffer.hpp"
+#include "sonopath/dds/domain.hpp"
 #include "sonopath/sim/sim_robot_backend.hpp"
 
 namespace sonopath::apps {
@@ -15,7 +16,7 @@ namespace sonopath::apps {
 class WorldPublisher {
  public:
   // Publishes the newest of `snapshots` (its one consumer) 100 times a second on its own thread.
-  WorldPublisher(int domain, control::LatestValueBuffer<sim::WorldSnapshot>& snapshots);
+  WorldPublisher(const dds::Domain& domain, control::LatestValueBuffer<sim::WorldSnapshot>& snapshots);
   ~WorldPublisher();  // stops the thread
 
  private:
@@ -26,7 +27,7 @@ class WorldPublisher {
 class WorldSubscriber {
  public:
   // Fills `snapshots` (its one producer) from what arrives.
-  WorldSubscriber(int domain, control::LatestValueBuffer<sim::WorldSnapshot>& snapshots);
+  WorldSubscriber(const dds::Domain& domain, control::LatestValueBuffer<sim::WorldSnapshot>& snapshots);
   ~WorldSubscriber();
   long received() const noexcept;
 

@@ -175,3 +175,9 @@ simulation:
     offset_m: 0.08                      # from the flange along the probe (≥ 0)
     rot_stiffness_Nm_per_rad: 5.0       # the hand holds the probe's attitude too (≥ 0)
     rot_damping_Nms_per_rad: 0.3        # (≥ 0)
+
+# The two-machine link over DDS (sonopath perceive / control, docs/deployment.md).
+link:
+  security_keystore:                    # DDS Security: an SROS2-layout keystore (scripts/make-keystore.sh); empty: an open link
+  camera_enclave: /sonopath/camera      # perceive's enclave in the keystore
+  control_enclave: /sonopath/control    # control's enclave in the keystore

@@ -32,7 +32,7 @@ struct CameraLink::Impl {
     Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
   };
 
-  Impl(int domain, LinkNames n, double delay_s)
+  Impl(const Domain& domain, LinkNames n, double delay_s)
       : names(std::move(n)),
         delay_ns(static_cast<std::int64_t>(delay_s * 1e9)),
         participant(createParticipant(domain)),
@@ -117,7 +117,7 @@ struct CameraLink::Impl {
   Reader<JointStateMsg> joint_states;  // last: its callback uses the members above
 };
 
-CameraLink::CameraLink(int domain, LinkNames names, double publish_delay_s)
+CameraLink::CameraLink(const Domain& domain, LinkNames names, double publish_delay_s)
     : impl_(std::make_unique<Impl>(domain, std::move(names), publish_delay_s)) {}
 CameraLink::~CameraLink() = default;
 

@@ -43,7 +43,7 @@ struct DriverSource::Impl {
     bool image = false, markers = false;
   };
 
-  explicit Impl(int domain, const DriverSourceOptions& o)
+  explicit Impl(const Domain& domain, const DriverSourceOptions& o)
       : options(o),
         participant(createParticipant(domain)),
         info(participant.get(), (o.topic_prefix + "depth/camera_info").c_str(),
@@ -149,14 +149,14 @@ struct DriverSource::Impl {
   Reader<MarkersMsg> markers;
 };
 
-DriverSource::DriverSource(int domain, const DriverSourceOptions& options)
+DriverSource::DriverSource(const Domain& domain, const DriverSourceOptions& options)
     : impl_(std::make_unique<Impl>(domain, options)) {
   std::unique_lock lock(impl_->mutex);
   if (!impl_->ready.wait_for(lock, std::chrono::duration<double>(options.wait_for_driver_s),
                              [&] { return impl_->intrinsics.has_value(); }))
     throw InputError(options.topic_prefix +
                      "depth/camera_info: no rational_polynomial camera_info on domain " +
-                     std::to_string(domain) + " within " + std::to_string(options.wait_for_driver_s) +
+                     std::to_string(domain.id) + " within " + std::to_string(options.wait_for_driver_s) +
                      " s (is the Azure Kinect driver running?)");
 }
 

@@ -1,6 +1,9 @@
 #include "sonopath/dds/endpoint.hpp"
 
+#include <filesystem>
 #include <stdexcept>
+
+#include "sonopath/core/error.hpp"
 
 namespace sonopath::dds {
 
@@ -33,6 +36,36 @@ dds_qos_t* makeQos(Qos profile) {
   return q;
 }
 
+// The DDS Security properties of the OMG specification, as Cyclone reads them from the participant's QoS.
+void setSecurity(dds_qos_t* q, const Enclave& e) {
+  const auto plugin = [](const char* name) {
+    return (std::filesystem::path(SONOPATH_DDS_SECURITY_PLUGIN_DIR) / (std::string("lib") + name + ".so"))
+        .string();
+  };
+  const auto uri = [](const std::filesystem::path& p) {
+    return "file:" + std::filesystem::absolute(p).string();
+  };
+  for (const char* name : {"dds_security_auth", "dds_security_ac", "dds_security_crypto"})
+    if (!std::filesystem::exists(plugin(name)))
+      throw ConfigError("dds: the DDS Security plugin " + plugin(name) +
+                        " is missing (Debian's libddsc0debian ships it; scripts/install-deps.sh)");
+  dds_qset_prop(q, "dds.sec.auth.library.path", plugin("dds_security_auth").c_str());
+  dds_qset_prop(q, "dds.sec.auth.library.init", "init_authentication");
+  dds_qset_prop(q, "dds.sec.auth.library.finalize", "finalize_authentication");
+  dds_qset_prop(q, "dds.sec.auth.identity_ca", uri(e.identityCa()).c_str());
+  dds_qset_prop(q, "dds.sec.auth.identity_certificate", uri(e.certificate()).c_str());
+  dds_qset_prop(q, "dds.sec.auth.private_key", uri(e.privateKey()).c_str());
+  dds_qset_prop(q, "dds.sec.access.library.path", plugin("dds_security_ac").c_str());
+  dds_qset_prop(q, "dds.sec.access.library.init", "init_access_control");
+  dds_qset_prop(q, "dds.sec.access.library.finalize", "finalize_access_control");
+  dds_qset_prop(q, "dds.sec.access.permissions_ca", uri(e.permissionsCa()).c_str());
+  dds_qset_prop(q, "dds.sec.access.governance", uri(e.governance()).c_str());
+  dds_qset_prop(q, "dds.sec.access.permissions", uri(e.permissions()).c_str());
+  dds_qset_prop(q, "dds.sec.crypto.library.path", plugin("dds_security_crypto").c_str());
+  dds_qset_prop(q, "dds.sec.crypto.library.init", "init_crypto");
+  dds_qset_prop(q, "dds.sec.crypto.library.finalize", "finalize_crypto");
+}
+
 }  // namespace
 
 dds_entity_t check(dds_entity_t rc, const std::string& what) {
@@ -40,15 +73,22 @@ dds_entity_t check(dds_entity_t rc, const std::string& what) {
   return rc;
 }
 
-Entity createParticipant(int domain) {
-  if (domain < 0 || domain > 232)
-    throw std::invalid_argument("dds: domain " + std::to_string(domain) + " is not 0..232");
+Entity createParticipant(const Domain& domain) {
+  if (domain.id < 0 || domain.id > 232)
+    throw std::invalid_argument("dds: domain " + std::to_string(domain.id) + " is not 0..232");
   dds_qos_t* q = dds_create_qos();
-  static const char kUserData[] = "enclave=/;";  // what rmw_cyclonedds announces
-  dds_qset_userdata(q, kUserData, sizeof kUserData - 1);
-  const dds_entity_t p = dds_create_participant(static_cast<dds_domainid_t>(domain), q, nullptr);
+  // What rmw_cyclonedds announces: the enclave the participant runs in.
+  const std::string user_data = "enclave=" + (domain.security ? domain.security->name() : "/") + ";";
+  dds_qset_userdata(q, user_data.data(), user_data.size());
+  if (domain.security) setSecurity(q, *domain.security);
+  const dds_entity_t p = dds_create_participant(static_cast<dds_domainid_t>(domain.id), q, nullptr);
   dds_delete_qos(q);
-  return Entity(check(p, "participant on domain " + std::to_string(domain)));
+  if (p < 0 && domain.security)
+    throw InputError("dds: DDS Security refused enclave " + domain.security->name() + " (" +
+                     domain.security->dir().string() + "): " + dds_strretcode(p) +
+                     "; check that cert.pem is signed by identity_ca.cert.pem and matches key.pem, that "
+                     "both signed documents are signed by permissions_ca.cert.pem, and their validity dates");
+  return Entity(check(p, "participant on domain " + std::to_string(domain.id)));
 }
 
 dds_entity_t createTopic(dds_entity_t participant, const char* name, const dds_topic_descriptor_t* type) {

@@ -42,7 +42,7 @@ std::optional<DropReason> check(const ScanTrajectoryMsg& m, const std::string& b
 }  // namespace
 
 struct RobotLink::Impl {
-  Impl(int domain, LinkNames n, system::TrajectoryBuffer& b, std::function<double()> clock,
+  Impl(const Domain& domain, LinkNames n, system::TrajectoryBuffer& b, std::function<double()> clock,
        const RobotLinkOptions& o)
       : names(std::move(n)),
         options(o),
@@ -108,7 +108,7 @@ struct RobotLink::Impl {
   Reader<ScanTrajectoryMsg> trajectories;  // last: its callback uses the members above
 };
 
-RobotLink::RobotLink(int domain, LinkNames names, system::TrajectoryBuffer& buffer,
+RobotLink::RobotLink(const Domain& domain, LinkNames names, system::TrajectoryBuffer& buffer,
                      std::function<double()> robot_time_s, const RobotLinkOptions& options)
     : impl_(std::make_unique<Impl>(domain, std::move(names), buffer, std::move(robot_time_s), options)) {}
 RobotLink::~RobotLink() = default;

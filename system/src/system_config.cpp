@@ -9,6 +9,7 @@ const core::ConfigSchema& systemConfigSchema() {
     s += control::ControllerParams::configSchema();
     s += perception::PerceptionConfig::configSchema();
     s += SimulationParams::configSchema();
+    s += LinkParams::configSchema();
     return s;
   }();
   return schema;
@@ -42,6 +43,7 @@ SystemConfig SystemConfig::fromConfig(const core::ConfigTree& tree) {
           control::ControllerParams::fromConfig(tree),
           perception::PerceptionConfig::fromConfig(tree),
           SimulationParams::fromConfig(tree),
+          LinkParams::fromConfig(tree),
           tree.has("perception.method")};
 }
 

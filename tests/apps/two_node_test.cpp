@@ -18,7 +18,8 @@ using sonopath::test::TempDir;
 
 namespace {
 
-std::string g_binary, g_player, g_netns_script;  // sonopath, k4a_driver_player, netns_link.sh
+std::string g_binary, g_player, g_netns_script,
+    g_rogue;  // sonopath, k4a_driver_player, netns_link.sh, dds_rogue
 
 // A domain no other test process uses at the same time: from the pid, within ROS 2's 0..232.
 int domainFor(int test) {
@@ -64,20 +65,36 @@ sonopath::test::CommandResult twoNodes(const std::string& control_args, const st
                                     "sleep 1; kill -INT $p; wait $p; echo control=$rc perceive=$?)");
 }
 
-}  // namespace
+// A keystore for the two nodes (and `extra` enclaves) on `domain`, made by scripts/make-keystore.sh.
+void makeKeystore(const fs::path& dir, int domain, const std::string& extra = "") {
+  const auto r = sonopath::test::runCommand(std::string(sonopath::test::kMakeKeystore) + " " + dir.string() +
+                                            " --domain " + std::to_string(domain) + extra);
+  ASSERT_EQ(r.code, 0) << r.output;
+}
+
+struct SplitRun {
+  nlohmann::json control, perceive;
+  std::string output;
+};
 
 // The simulator split in two: the control node steps the MuJoCo Panda and publishes the world; the camera
-// node renders it, runs perception and publishes each trajectory. The arm must reach scanning and hold it.
-TEST(TwoNodes, SimulatorScansAcrossTheLink) {
-  TempDir dir;
-  const std::string d = " --domain " + std::to_string(domainFor(1));
-  const auto control = dir.path() / "control", perceive = dir.path() / "perceive";
+// node renders it, runs perception and publishes each trajectory. `security`: the nodes' shared arguments
+// for the link (a domain, a keystore).
+SplitRun simulatorSplit(const fs::path& dir, const std::string& link) {
+  const auto control = dir / "control", perceive = dir / "perceive";
   const auto r =
-      twoNodes("--backend sim --scenario approach_only --duration 20" + d + " --out " + control.string(),
-               "--source sim" + d + " --out " + perceive.string());
-  ASSERT_NE(r.output.find("control=0 perceive=0"), std::string::npos) << r.output;
-  const auto c = jsonOf(control / "control_summary.json");
-  const auto p = jsonOf(perceive / "perceive_summary.json");
+      twoNodes("--backend sim --scenario approach_only --duration 20" + link + " --out " + control.string(),
+               "--source sim" + link + " --out " + perceive.string());
+  EXPECT_NE(r.output.find("control=0 perceive=0"), std::string::npos) << r.output;
+  if (!fs::exists(control / "control_summary.json") || !fs::exists(perceive / "perceive_summary.json"))
+    return {};
+  return {jsonOf(control / "control_summary.json"), jsonOf(perceive / "perceive_summary.json"), r.output};
+}
+
+void expectScannedAcrossTheLink(const SplitRun& run) {
+  const auto& c = run.control;
+  const auto& p = run.perceive;
+  ASSERT_FALSE(c.is_null());
   expectSafe(c);
   EXPECT_TRUE(c["scanning_reached"].get<bool>()) << c.dump(1);
   const auto& link = c["link"]["trajectories"];
@@ -89,7 +106,118 @@ TEST(TwoNodes, SimulatorScansAcrossTheLink) {
   EXPECT_LE(link["received"].get<long>(), p["link"]["trajectories"]["published"].get<long>());
   EXPECT_GT(p["link"]["joint_states_received"].get<long>(), 100);  // the self-filter's input
   EXPECT_GT(p["link"]["world_snapshots_received"].get<long>(), 100);
-  std::cout << "frame → reference across the link: " << c["frame_to_reference_ms"].dump() << '\n';
+}
+
+}  // namespace
+
+// The arm must reach scanning and hold it across the link, open and under DDS Security alike: the same
+// scenario and seed give the same figures (within the noise of two wall-clock runs), and an open node says
+// once that its link is unauthenticated.
+TEST(TwoNodes, SimulatorScansAcrossTheLinkOpenAndSecured) {
+  TempDir dir;
+  const int domain = domainFor(1);
+  const std::string d = " --domain " + std::to_string(domain);
+  makeKeystore(dir.path() / "keystore", domain);
+  const SplitRun open = simulatorSplit(dir.path() / "open", d);
+  const SplitRun secured =
+      simulatorSplit(dir.path() / "secured", d + " --security " + (dir.path() / "keystore").string());
+  expectScannedAcrossTheLink(open);
+  expectScannedAcrossTheLink(secured);
+  ASSERT_FALSE(open.control.is_null() || secured.control.is_null());
+  EXPECT_FALSE(open.control["link"]["security"]["enabled"].get<bool>());
+  EXPECT_TRUE(secured.control["link"]["security"]["enabled"].get<bool>());
+  EXPECT_EQ(secured.perceive["link"]["security"]["enclave"], "/sonopath/camera");
+  const auto notes = [](const std::string& out) {
+    std::size_t n = 0;
+    for (auto at = out.find("not authenticated"); at != std::string::npos;
+         at = out.find("not authenticated", at + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_EQ(notes(open.output), 2u) << open.output;  // once per node
+  EXPECT_EQ(notes(secured.output), 0u) << secured.output;
+  // Scanning came at the same time (the approach is the controller's, not the link's) and the controller
+  // took as many trajectories.
+  EXPECT_NEAR(secured.control["first_scanning_s"].get<double>(),
+              open.control["first_scanning_s"].get<double>(), 1.0);
+  const double accepted_ratio = secured.control["link"]["trajectories"]["accepted"].get<double>() /
+                                open.control["link"]["trajectories"]["accepted"].get<double>();
+  EXPECT_GT(accepted_ratio, 0.8);
+  EXPECT_LT(accepted_ratio, 1.25);
+  std::cout << "frame → reference across the link, open: " << open.control["frame_to_reference_ms"].dump()
+            << "\n                            secured: " << secured.control["frame_to_reference_ms"].dump()
+            << "\nsecured / open accepted trajectories: " << accepted_ratio << '\n';
+}
+
+// Only the camera node may steer the arm (DDS Security, docs/deployment.md). While the control node runs
+// secured, four rogues on its domain try for 2 s each to publish trajectories and read joint states: one
+// without credentials, one with a certificate from another CA, one with a valid certificate whose
+// permissions lack those topics, one with a valid certificate and permissions another CA signed. None is
+// matched and the controller receives nothing from them; then the camera node's replay (its keystore given
+// by the config's link.security_keystore) arrives in full. A control node given no valid keystore refuses to
+// start.
+TEST(TwoNodes, OnlyTheCameraEnclaveSteersTheArm) {
+  ASSERT_FALSE(g_rogue.empty()) << "the test needs dds_rogue as its fourth argument";
+  TempDir dir;
+  const int domain = domainFor(6);
+  const auto ours = dir.path() / "keystore", theirs = dir.path() / "theirs", forged = dir.path() / "forged";
+  makeKeystore(ours, domain, " --enclave /sonopath/observer=observer --enclave /sonopath/rogue=camera");
+  makeKeystore(theirs, domain, " --enclave /sonopath/rogue=camera");
+  const auto forged_enclave = forged / "enclaves/sonopath/rogue";
+  fs::create_directories(forged_enclave);
+  for (const char* f : {"cert.pem", "key.pem", "identity_ca.cert.pem"})
+    fs::copy_file(ours / "enclaves/sonopath/rogue" / f, forged_enclave / f);
+  for (const char* f : {"permissions.p7s", "permissions_ca.cert.pem", "governance.p7s"})
+    fs::copy_file(theirs / "enclaves/sonopath/rogue" / f, forged_enclave / f);
+
+  const std::string d = " --domain " + std::to_string(domain), security = " --security " + ours.string();
+  const std::string sample = std::string(sonopath::test::kDataDir) + "/samples/restless";
+  const auto control = dir.path() / "control", perceive = dir.path() / "perceive";
+  const std::string rogue = g_rogue + " " + std::to_string(domain) + " 2";
+  const auto out = [&](const char* name) { return (dir.path() / name).string(); };
+  const auto r = sonopath::test::runCommand(
+      "(" + g_binary + " control --no-realtime --backend kinematic --duration 18" + d + security + " --out " +
+      control.string() + " & c=$!; sleep 1; " + rogue + " > " + out("plain.json") + "; " + rogue + " " +
+      theirs.string() + " /sonopath/rogue > " + out("theirs.json") + "; " + rogue + " " + ours.string() +
+      " /sonopath/observer > " + out("observer.json") + "; " + rogue + " " + forged.string() +
+      " /sonopath/rogue > " + out("forged.json") + "; " + g_binary + " perceive --source " + sample + d +
+      " --set link.security_keystore=" + ours.string() + " --out " + perceive.string() +
+      "; p=$?; wait $c; echo control=$? perceive=$p)");
+  ASSERT_NE(r.output.find("control=0 perceive=0"), std::string::npos) << r.output;
+
+  for (const char* name : {"plain.json", "theirs.json", "forged.json"}) {
+    const auto j = jsonOf(dir.path() / name);
+    SCOPED_TRACE(std::string(name) + ": " + j.dump());
+    EXPECT_EQ(j["participant"], "created");  // locally each is a valid participant of its own
+    EXPECT_GT(j["written"].get<long>(), 50);
+    EXPECT_EQ(j["writer_matched"].get<long>(), 0);
+    EXPECT_EQ(j["reader_matched"].get<long>(), 0);
+    EXPECT_EQ(j["joint_states"].get<long>(), 0);
+  }
+  const auto observer = jsonOf(dir.path() / "observer.json");
+  EXPECT_EQ(observer["participant"], "created") << observer.dump();
+  EXPECT_EQ(observer["writer"], "refused") << observer.dump();
+  EXPECT_EQ(observer["reader"], "refused") << observer.dump();
+
+  const auto c = jsonOf(control / "control_summary.json");
+  const auto p = jsonOf(perceive / "perceive_summary.json");
+  expectSafe(c);
+  const auto& link = c["link"]["trajectories"];
+  // Every message the controller received was the camera node's, and it took them all.
+  EXPECT_EQ(link["received"].get<long>(), p["link"]["trajectories"]["published"].get<long>()) << link.dump();
+  EXPECT_EQ(link["accepted"].get<long>(), link["received"].get<long>());
+  EXPECT_EQ(p["link"]["trajectories"]["published"].get<long>(), p["frames"]["processed"].get<long>());
+  EXPECT_GT(p["link"]["joint_states_received"].get<long>(), 100);
+
+  // No valid keystore: exit 2 naming the file, nothing written, never an open link.
+  fs::remove(ours / "enclaves/sonopath/control/permissions.p7s");
+  const auto refused =
+      sonopath::test::runBinary(g_binary, "control --no-realtime --backend kinematic --duration 2" + d +
+                                              security + " --out " + out("refused"));
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("enclaves/sonopath/control/permissions.p7s"), std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(fs::exists(out("refused")));
 }
 
 // A recording split in two: the camera node replays it, the stand-in arm follows. No message lost, so the
@@ -267,5 +395,6 @@ int main(int argc, char** argv) {
   if (argc > 1) g_binary = argv[1];
   if (argc > 2) g_player = argv[2];
   if (argc > 3) g_netns_script = argv[3];
+  if (argc > 4) g_rogue = argv[4];
   return RUN_ALL_TESTS();
 }

@@ -10,6 +10,7 @@
 #include "sonopath/control/latest_value_buffer.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/control/robot_state.hpp"
+#include "sonopath/dds/domain.hpp"
 #include "sonopath/dds/link_counters.hpp"
 #include "sonopath/dds/link_names.hpp"
 #include "sonopath/system/trajectory_sink.hpp"
@@ -21,7 +22,7 @@ class CameraLink : public system::TrajectorySink {
   // Throws std::runtime_error when DDS cannot start (no network interface, a bad domain). A
   // `publish_delay_s` > 0 holds every trajectory that long before it is written (a test's injected delay:
   // this kernel has no netem).
-  CameraLink(int domain, LinkNames names, double publish_delay_s = 0.0);
+  CameraLink(const Domain& domain, LinkNames names, double publish_delay_s = 0.0);
   ~CameraLink() override;
   CameraLink(const CameraLink&) = delete;
   CameraLink& operator=(const CameraLink&) = delete;

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "sonopath/dds/domain.hpp"
 #include "sonopath/perception/recording_config.hpp"
 #include "sonopath/system/frame_source.hpp"
 
@@ -36,7 +37,7 @@ struct DriverCounts {
 class DriverSource : public system::FrameSource {
  public:
   // Waits for the driver's camera_info; throws InputError naming the topic and domain when it does not come.
-  DriverSource(int domain, const DriverSourceOptions& options);
+  DriverSource(const Domain& domain, const DriverSourceOptions& options);
   ~DriverSource() override;
   DriverSource(const DriverSource&) = delete;
   DriverSource& operator=(const DriverSource&) = delete;

@@ -9,6 +9,8 @@
 #include <functional>
 #include <string>
 
+#include "sonopath/dds/domain.hpp"
+
 namespace sonopath::dds {
 
 // An entity, deleted with its owner (dds_delete also deletes its children).
@@ -46,8 +48,10 @@ dds_entity_t createWriter(dds_entity_t participant, dds_entity_t topic, Qos qos)
 dds_entity_t createReader(dds_entity_t participant, dds_entity_t topic, Qos qos,
                           dds_on_data_available_fn on_data, void* arg);
 
-// A participant on `domain` with ROS 2's participant user data (enclave "/").
-Entity createParticipant(int domain);
+// A participant on `domain` with ROS 2's participant user data (its enclave: "/" when open). Under DDS
+// Security, Cyclone's three plugins (authentication, access control, cryptography) with the enclave's files;
+// throws InputError naming the enclave when they refuse its identity or permissions.
+Entity createParticipant(const Domain& domain);
 
 template <typename Msg>
 class Writer {

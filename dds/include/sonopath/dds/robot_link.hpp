@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 
+#include "sonopath/dds/domain.hpp"
 #include "sonopath/dds/link_counters.hpp"
 #include "sonopath/dds/link_names.hpp"
 #include "sonopath/system/control_cycle.hpp"
@@ -28,7 +29,7 @@ struct RobotLinkOptions {
 class RobotLink : public system::StatePublisher {
  public:
   // `robot_time_s`: the backend's clock, any thread. Throws std::runtime_error when DDS cannot start.
-  RobotLink(int domain, LinkNames names, system::TrajectoryBuffer& buffer,
+  RobotLink(const Domain& domain, LinkNames names, system::TrajectoryBuffer& buffer,
             std::function<double()> robot_time_s, const RobotLinkOptions& options = {});
   ~RobotLink() override;
   RobotLink(const RobotLink&) = delete;

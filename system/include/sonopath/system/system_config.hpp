@@ -12,6 +12,7 @@
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/perception/perception_config.hpp"
+#include "sonopath/system/link_params.hpp"
 #include "sonopath/system/simulation_params.hpp"
 
 namespace sonopath::system {
@@ -37,6 +38,7 @@ struct SystemConfig {
   control::ControllerParams control;
   perception::PerceptionConfig perception;
   SimulationParams simulation;
+  LinkParams link;
   bool perception_method_given = false;  // perception.method was set: camera-rate runs keep it
 
   static SystemConfig fromConfig(const core::ConfigTree& tree);  // throws ConfigError for the first fault
