@@ -28,5 +28,8 @@ if(NOT SONOPATH_DDS_SECURITY_PLUGIN_DIR)
   message(FATAL_ERROR "Cyclone DDS's security plugins (libdds_security_auth.so) not found: scripts/install-deps.sh")
 endif()
 target_compile_definitions(sonopath_dds PRIVATE SONOPATH_DDS_SECURITY_PLUGIN_DIR="${SONOPATH_DDS_SECURITY_PLUGIN_DIR}")
+# The keystore's files are checked with OpenSSL before the plugins see them, so that an error names its file.
+find_package(OpenSSL REQUIRED)
+target_link_libraries(sonopath_dds PRIVATE OpenSSL::Crypto)
 target_link_libraries(sonopath_dds PUBLIC sonopath::system sonopath::dds_messages CycloneDDS::ddsc
   nlohmann_json::nlohmann_json)

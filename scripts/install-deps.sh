@@ -16,7 +16,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python bindings and their tests
   libcli11-dev                     # the command line (apps/sonopath)
   cyclonedds-dev cyclonedds-tools  # the two-machine link over DDS (dds/), its C API and idlc
-  libddsc0debian openssl           # DDS Security's plugins; scripts/make-keystore.sh
+  libddsc0debian openssl libssl-dev  # DDS Security's plugins; scripts/make-keystore.sh; the keystore's checks
   nftables iproute2                # the link tests: network namespaces with packet loss
 )
 

@@ -16,7 +16,7 @@
 # what a ROS 2 node announces) or driver (publishes the Azure Kinect ROS 2 driver's topics).
 #
 # Usage: scripts/make-keystore.sh DIR [--domain N] [--days N] [--enclave NAME=ROLE]... [--renew NAME=ROLE]
-#   --domain N   the DDS domain the permissions grant (default 0; ROS_DOMAIN_ID)
+#   --domain N   the DDS domain the permissions grant (default 0, or with --renew the keystore's; ROS_DOMAIN_ID)
 #   --days N     how long certificates and permissions are valid (default 365)
 #   --renew      in an existing keystore, a new key, certificate and permissions for one enclave, signed by
 #                the same CAs (key rotation); the other enclaves are left as they are
@@ -27,7 +27,7 @@ die() { echo "make-keystore.sh: $*" >&2; exit 2; }
 [[ $# -ge 1 ]] || die "usage: scripts/make-keystore.sh DIR [--domain N] [--days N] [--enclave NAME=ROLE]... [--renew NAME=ROLE]"
 dir=$1
 shift
-domain=0
+domain=""
 days=365
 enclaves=("/sonopath/camera=camera" "/sonopath/control=control")
 renew=""
@@ -40,6 +40,11 @@ while [[ $# -gt 0 ]]; do
     *) die "unknown option '$1'" ;;
   esac
 done
+# A renewal keeps the keystore's domain unless told otherwise.
+if [[ -z $domain && -n $renew && -f $dir/enclaves/governance.xml ]]; then
+  domain=$(sed -n 's:.*<id>\([0-9]*\)</id>.*:\1:p' "$dir/enclaves/governance.xml" | head -n 1)
+fi
+domain=${domain:-0}
 [[ $domain =~ ^[0-9]+$ && $domain -le 232 ]] || die "--domain '$domain': expected 0 to 232"
 [[ $days =~ ^[0-9]+$ && $days -ge 1 ]] || die "--days '$days': expected a whole number of days"
 command -v openssl >/dev/null || die "openssl is not installed (scripts/install-deps.sh)"

@@ -141,8 +141,11 @@ sonopath_warnings(k4a_driver_player)
 add_executable(dds_rogue support/dds_rogue.cpp)
 target_link_libraries(dds_rogue PRIVATE sonopath::dds nlohmann_json::nlohmann_json)
 sonopath_warnings(dds_rogue)
+# What a packet capture on the loopback sees (the encryption test; needs CAP_NET_RAW).
+add_executable(loopback_sniffer support/loopback_sniffer.cpp)
+sonopath_warnings(loopback_sniffer)
 add_test(NAME TwoNodes COMMAND two_node_tests $<TARGET_FILE:sonopath> $<TARGET_FILE:k4a_driver_player>
-  ${CMAKE_CURRENT_SOURCE_DIR}/apps/netns_link.sh $<TARGET_FILE:dds_rogue>)
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/netns_link.sh $<TARGET_FILE:dds_rogue> $<TARGET_FILE:loopback_sniffer>)
 set_tests_properties(TwoNodes PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 
 # The paper's experiment in the closed loop, once (≈ 4–6 min): the four tests share one run, so CTest runs them

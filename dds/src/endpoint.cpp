@@ -87,7 +87,8 @@ Entity createParticipant(const Domain& domain) {
     throw InputError("dds: DDS Security refused enclave " + domain.security->name() + " (" +
                      domain.security->dir().string() + "): " + dds_strretcode(p) +
                      "; check that cert.pem is signed by identity_ca.cert.pem and matches key.pem, that "
-                     "both signed documents are signed by permissions_ca.cert.pem, and their validity dates");
+                     "both signed documents are signed by permissions_ca.cert.pem, that they grant domain " +
+                     std::to_string(domain.id) + ", and their validity dates");
   return Entity(check(p, "participant on domain " + std::to_string(domain.id)));
 }
 

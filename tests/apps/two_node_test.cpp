@@ -18,8 +18,8 @@ using sonopath::test::TempDir;
 
 namespace {
 
-std::string g_binary, g_player, g_netns_script,
-    g_rogue;  // sonopath, k4a_driver_player, netns_link.sh, dds_rogue
+// sonopath, k4a_driver_player, netns_link.sh, dds_rogue, loopback_sniffer
+std::string g_binary, g_player, g_netns_script, g_rogue, g_sniffer;
 
 // A domain no other test process uses at the same time: from the pid, within ROS 2's 0..232.
 int domainFor(int test) {
@@ -220,6 +220,40 @@ TEST(TwoNodes, OnlyTheCameraEnclaveSteersTheArm) {
   EXPECT_FALSE(fs::exists(out("refused")));
 }
 
+// Encryption on the wire: a packet capture on the loopback sees the talker's trajectory frame (x =
+// 0.4817263549 m, dds_rogue's marker) in the clear on an open link, and nowhere once the link is secured,
+// while the control node receives the same messages.
+TEST(TwoNodes, TheSecuredLinkCarriesNoPlaintextPose) {
+  ASSERT_FALSE(g_rogue.empty() || g_sniffer.empty()) << "the test needs dds_rogue and loopback_sniffer";
+  TempDir dir;
+  const int domain = domainFor(7);
+  const auto ks = dir.path() / "keystore";
+  makeKeystore(ks, domain);
+  const auto run = [&](const std::string& name, const std::string& security, const std::string& talker) {
+    const auto control = dir.path() / (name + "-control");
+    const auto sniff = dir.path() / (name + "-sniff.json"), talk = dir.path() / (name + "-talk.json");
+    const auto r = sonopath::test::runCommand(
+        "(" + g_sniffer + " 6 0.4817263549 > " + sniff.string() + " & s=$!; sleep 0.5; " + g_binary +
+        " control --no-realtime --backend kinematic --duration 5 --domain " + std::to_string(domain) +
+        security + " --out " + control.string() + " & c=$!; sleep 1; " + g_rogue + " " +
+        std::to_string(domain) + " 2" + talker + " > " + talk.string() +
+        "; wait $c; rc=$?; wait $s; echo control=$rc sniffer=$?)");
+    EXPECT_NE(r.output.find("control=0 sniffer=0"), std::string::npos) << r.output;
+    const auto lines = sonopath::test::readText(sniff);
+    const auto j = nlohmann::json::parse(lines.substr(lines.rfind('{')));
+    const auto t = jsonOf(talk);
+    const auto c = jsonOf(control / "control_summary.json");
+    EXPECT_EQ(t["writer_matched"].get<long>(), 1) << t.dump();
+    EXPECT_GT(c["link"]["trajectories"]["received"].get<long>(), 20) << c["link"].dump();
+    EXPECT_GT(j["frames"].get<long>(), 100) << j.dump();
+    std::cout << name << ": " << j.dump() << "; control received " << c["link"]["trajectories"]["received"]
+              << '\n';
+    return j["found"].get<long>();
+  };
+  EXPECT_GT(run("open", "", ""), 20);  // the capture does see what is sent in the clear
+  EXPECT_EQ(run("secured", " --security " + ks.string(), " " + ks.string() + " /sonopath/camera"), 0);
+}
+
 // A recording split in two: the camera node replays it, the stand-in arm follows. No message lost, so the
 // controller took every trajectory the camera node published, and those are process --causal's.
 TEST(TwoNodes, ReplayGivesWhatProcessGives) {
@@ -396,5 +430,6 @@ int main(int argc, char** argv) {
   if (argc > 2) g_player = argv[2];
   if (argc > 3) g_netns_script = argv[3];
   if (argc > 4) g_rogue = argv[4];
+  if (argc > 5) g_sniffer = argv[5];
   return RUN_ALL_TESTS();
 }

@@ -8,6 +8,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "sensor_msgs.h"
 #include "sonopath/core/error.hpp"
@@ -69,22 +71,64 @@ TEST_F(Security, PermissionsWithoutTheTopicRefuseTheWriter) {
                std::runtime_error);
 }
 
+// Each way an enclave can be wrong is a ConfigError naming the file and what is wrong with it, before DDS
+// Security sees it; the plugins' own refusal (here: permissions for another domain) is an InputError.
 TEST_F(Security, AKeystoreThatIsNotOneIsAnErrorNamingTheFile) {
   EXPECT_THROW((void)dds::Enclave::open(root_ / "nowhere", "/sonopath/control"), ConfigError);
-  try {
-    (void)dds::Enclave::open(ours(), "/sonopath/nobody");
-    ADD_FAILURE() << "opened an enclave that is not there";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("enclaves/sonopath/nobody/identity_ca.cert.pem"), std::string::npos)
-        << e.what();
-  }
-  // A certificate its identity CA did not sign: DDS Security refuses the participant, no open link instead.
-  const fs::path bad = root_ / "bad";
-  fs::create_directories(bad / "enclaves/sonopath");
-  fs::copy(ours() / "enclaves/sonopath/control", bad / "enclaves/sonopath/control");
-  fs::copy_file(theirs() / "public/identity_ca.cert.pem",
-                bad / "enclaves/sonopath/control/identity_ca.cert.pem", fs::copy_options::overwrite_existing);
+  // A copy of the control node's enclave with `change` applied: the error must name `file` and say `why`.
+  int copies = 0;
+  const auto expectRefused = [&](const char* file, const std::string& why, const auto& change) {
+    const fs::path ks = root_ / ("bad" + std::to_string(++copies));
+    const fs::path enclave = ks / "enclaves/sonopath/control";
+    fs::create_directories(enclave.parent_path());
+    fs::copy(ours() / "enclaves/sonopath/control", enclave);
+    change(enclave);
+    try {
+      (void)dds::Enclave::open(ks, "/sonopath/control");
+      ADD_FAILURE() << "opened an enclave with " << why;
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find((enclave / file).string()), std::string::npos) << what;
+      EXPECT_NE(what.find(why), std::string::npos) << what;
+    }
+  };
+  const auto run = [](const std::string& cmd) {
+    ASSERT_EQ(std::system((cmd + " > /dev/null 2>&1").c_str()), 0) << cmd;
+  };
+  expectRefused("permissions.p7s", "missing", [](const fs::path& e) { fs::remove(e / "permissions.p7s"); });
+  expectRefused("cert.pem", "not signed by identity_ca.cert.pem", [&](const fs::path& e) {
+    fs::copy_file(theirs() / "public/identity_ca.cert.pem", e / "identity_ca.cert.pem",
+                  fs::copy_options::overwrite_existing);
+  });
+  expectRefused("key.pem", "not the key of cert.pem", [&](const fs::path& e) {
+    fs::copy_file(ours() / "enclaves/sonopath/camera/key.pem", e / "key.pem",
+                  fs::copy_options::overwrite_existing);
+  });
+  expectRefused("cert.pem", "expired", [&](const fs::path& e) {
+    // The same key and name, certified by the same CA until yesterday.
+    const std::string ca = (ours() / "public/identity_ca.cert.pem").string(),
+                      ca_key = (ours() / "private/identity_ca.key.pem").string(), d = e.string();
+    run("printf '[req]\\ndistinguished_name = dn\\nprompt = no\\n[dn]\\nCN = /sonopath/control\\n' > " + d +
+        "/req.cnf && openssl req -new -key " + d + "/key.pem -config " + d + "/req.cnf -out " + d +
+        "/cert.csr && openssl x509 -req -days -1 -in " + d + "/cert.csr -CA " + ca + " -CAkey " + ca_key +
+        " -set_serial 7 -out " + d + "/cert.pem");
+  });
+  expectRefused("permissions.p7s", "does not verify", [](const fs::path& e) {
+    // One granted topic renamed, the signature left as it was.
+    std::ifstream in(e / "permissions.p7s");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto at = text.find("rt/joint_states");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 15, "rt/joint_statez");
+    std::ofstream(e / "permissions.p7s") << text;
+  });
+  expectRefused("governance.p7s", "does not verify", [&](const fs::path& e) {
+    fs::copy_file(theirs() / "enclaves/governance.p7s", e / "governance.p7s",
+                  fs::copy_options::overwrite_existing);
+  });
+  // Valid files, but permissions for another domain: the plugins refuse the participant, no open link
+  // instead.
   EXPECT_THROW(
-      (void)dds::createParticipant(dds::Domain(kDomain + 1, dds::Enclave::open(bad, "/sonopath/control"))),
+      (void)dds::createParticipant(dds::Domain(kDomain + 1, dds::Enclave::open(ours(), "/sonopath/control"))),
       InputError);
 }

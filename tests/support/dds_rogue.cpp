@@ -1,5 +1,6 @@
-// A third process on the link's domain, for the security tests: it tries to publish trajectories and read
-// joint states for a while and prints, as one JSON line, how far it got.
+// A third process on the link's domain, for the security tests: it tries to publish trajectories (their
+// frame at x = 0.4817263549 m) and read joint states for a while and prints, as one JSON line, how far it
+// got. With the camera node's own enclave it is a legitimate talker.
 //   dds_rogue DOMAIN SECONDS [KEYSTORE ENCLAVE]   (without a keystore: a plain, unauthenticated participant)
 #include <chrono>
 #include <cstdio>
@@ -16,6 +17,8 @@
 #include "sonopath_msgs.h"
 
 using namespace sonopath;
+
+constexpr double kMarker_m = 0.4817263549;
 
 int main(int argc, char** argv) {
   if (argc != 3 && argc != 5) {
@@ -52,13 +55,14 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       out["reader_error"] = e.what();
     }
-    // A well-formed trajectory every 20 ms: were it delivered, the control node would accept it.
+    // A well-formed trajectory every 20 ms: were it delivered, the control node would accept it. Its frame
+    // lies at x = kMarker_m, a value the encryption test looks for on the wire.
     geometry_msgs_msg_dds__Pose_ path[2] = {{{0.5, 0, 0.3}, {0, 0, 0, 1}}, {{0.51, 0, 0.3}, {0, 0, 0, 1}}};
     char base[] = "panda_link0";
     sonopath_msgs_msg_dds__ScanTrajectory_ m{};
     m.header.frame_id = base;
     m.frame_valid = m.path_valid = true;
-    m.frame = {{0.5, 0, 0.3}, {0, 0, 0, 1}};
+    m.frame = {{kMarker_m, 0, 0.3}, {0, 0, 0, 1}};
     m.path._buffer = path;
     m.path._length = m.path._maximum = 2;
     long written = 0;
