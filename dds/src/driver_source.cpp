@@ -114,8 +114,7 @@ struct DriverSource::Impl {
   }
 
   // Under the lock: frames go to `frames` in stamp order — each once complete, or once its markers are
-  // overdue
-  // (`newest` is the latest stamp seen); markers whose image never came are dropped when overdue.
+  // overdue (`newest` is the latest stamp seen); markers whose image never came are dropped when overdue.
   void release(std::int64_t newest) {
     const auto wait_ns = static_cast<std::int64_t>(options.markers_wait_s * 1e9);
     while (!pending.empty()) {

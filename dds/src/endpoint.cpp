@@ -38,32 +38,34 @@ dds_qos_t* makeQos(Qos profile) {
 
 // The DDS Security properties of the OMG specification, as Cyclone reads them from the participant's QoS.
 void setSecurity(dds_qos_t* q, const Enclave& e) {
-  const auto plugin = [](const char* name) {
-    return (std::filesystem::path(SONOPATH_DDS_SECURITY_PLUGIN_DIR) / (std::string("lib") + name + ".so"))
-        .string();
+  // Each plugin: its property prefix, its library and its entry points.
+  struct Plugin {
+    const char *prefix, *library, *init, *finalize;
   };
-  const auto uri = [](const std::filesystem::path& p) {
-    return "file:" + std::filesystem::absolute(p).string();
-  };
-  for (const char* name : {"dds_security_auth", "dds_security_ac", "dds_security_crypto"})
-    if (!std::filesystem::exists(plugin(name)))
-      throw ConfigError("dds: the DDS Security plugin " + plugin(name) +
+  for (const Plugin& p :
+       {Plugin{"dds.sec.auth.", "dds_security_auth", "init_authentication", "finalize_authentication"},
+        Plugin{"dds.sec.access.", "dds_security_ac", "init_access_control", "finalize_access_control"},
+        Plugin{"dds.sec.crypto.", "dds_security_crypto", "init_crypto", "finalize_crypto"}}) {
+    const std::string path =
+        (std::filesystem::path(SONOPATH_DDS_SECURITY_PLUGIN_DIR) / (std::string("lib") + p.library + ".so"))
+            .string();
+    if (!std::filesystem::exists(path))
+      throw ConfigError("dds: the DDS Security plugin " + path +
                         " is missing (Debian's libddsc0debian ships it; scripts/install-deps.sh)");
-  dds_qset_prop(q, "dds.sec.auth.library.path", plugin("dds_security_auth").c_str());
-  dds_qset_prop(q, "dds.sec.auth.library.init", "init_authentication");
-  dds_qset_prop(q, "dds.sec.auth.library.finalize", "finalize_authentication");
-  dds_qset_prop(q, "dds.sec.auth.identity_ca", uri(e.identityCa()).c_str());
-  dds_qset_prop(q, "dds.sec.auth.identity_certificate", uri(e.certificate()).c_str());
-  dds_qset_prop(q, "dds.sec.auth.private_key", uri(e.privateKey()).c_str());
-  dds_qset_prop(q, "dds.sec.access.library.path", plugin("dds_security_ac").c_str());
-  dds_qset_prop(q, "dds.sec.access.library.init", "init_access_control");
-  dds_qset_prop(q, "dds.sec.access.library.finalize", "finalize_access_control");
-  dds_qset_prop(q, "dds.sec.access.permissions_ca", uri(e.permissionsCa()).c_str());
-  dds_qset_prop(q, "dds.sec.access.governance", uri(e.governance()).c_str());
-  dds_qset_prop(q, "dds.sec.access.permissions", uri(e.permissions()).c_str());
-  dds_qset_prop(q, "dds.sec.crypto.library.path", plugin("dds_security_crypto").c_str());
-  dds_qset_prop(q, "dds.sec.crypto.library.init", "init_crypto");
-  dds_qset_prop(q, "dds.sec.crypto.library.finalize", "finalize_crypto");
+    const std::string prefix = p.prefix;
+    dds_qset_prop(q, (prefix + "library.path").c_str(), path.c_str());
+    dds_qset_prop(q, (prefix + "library.init").c_str(), p.init);
+    dds_qset_prop(q, (prefix + "library.finalize").c_str(), p.finalize);
+  }
+  const auto file = [&](const char* name, const std::filesystem::path& path) {
+    dds_qset_prop(q, name, ("file:" + std::filesystem::absolute(path).string()).c_str());
+  };
+  file("dds.sec.auth.identity_ca", e.identityCa());
+  file("dds.sec.auth.identity_certificate", e.certificate());
+  file("dds.sec.auth.private_key", e.privateKey());
+  file("dds.sec.access.permissions_ca", e.permissionsCa());
+  file("dds.sec.access.governance", e.governance());
+  file("dds.sec.access.permissions", e.permissions());
 }
 
 }  // namespace

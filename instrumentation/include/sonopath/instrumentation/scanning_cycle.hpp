@@ -19,7 +19,6 @@ class ScanningCycle {
                 const navigation::NavigationParams& navigation);
 
   [[nodiscard]] control::StopReason step() noexcept;  // one 1 ms cycle, its status
-  const system::CycleOutput& output() const noexcept { return cycle_->output(); }
   bool scanning() const noexcept { return cycle_->output().navigation.mode == navigation::Mode::kScanning; }
 
  private:

@@ -28,7 +28,6 @@ class FramePreparer {
   void placeArm(perception::RecordingFrame& frame, const Eigen::Isometry3d& camera_from_tcp) const;
   // When a result due at `due_s` may reach the controller (a stall holds it to the stall's end).
   double deliveredAt(double due_s) const { return faults_.deliveredAt(due_s); }
-  const SensorFaults& faults() const noexcept { return faults_; }
 
  private:
   SensorFaults faults_;
