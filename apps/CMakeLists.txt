@@ -7,7 +7,7 @@ add_executable(sonopath sonopath/main.cpp sonopath/campaign_command.cpp sonopath
   sonopath/cli.cpp sonopath/config_command.cpp sonopath/export_command.cpp sonopath/figures.cpp sonopath/live_command.cpp
   sonopath/live_setup.cpp sonopath/model_command.cpp sonopath/mpi_session.cpp sonopath/node_commands.cpp sonopath/world_link.cpp sonopath/progress_bar.cpp sonopath/simulate_command.cpp
   sonopath/snapshot_montage.cpp sonopath/timeline_plot.cpp)
-target_link_libraries(sonopath PRIVATE sonopath::perception sonopath::sim sonopath::control sonopath::live sonopath::dds
+target_link_libraries(sonopath PRIVATE sonopath::perception_io sonopath::sim sonopath::experiment sonopath::control sonopath::live sonopath::dds
   opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json MPI::MPI_C)
 target_link_libraries(sonopath PRIVATE PkgConfig::plplot)
 # The C API only: mpi.h would otherwise pull in the deprecated C++ bindings, which MPI::MPI_C does not link.
@@ -20,7 +20,7 @@ sonopath_warnings(sonopath)
 # Not in a sanitizer build, whose runtime owns malloc.
 if(NOT SONOPATH_SANITIZE)
   add_executable(sonopath-bench sonopath/bench_main.cpp sonopath/cli.cpp)
-  target_link_libraries(sonopath-bench PRIVATE sonopath::perception sonopath::sim sonopath::control sonopath_instrumentation
+  target_link_libraries(sonopath-bench PRIVATE sonopath::perception_io sonopath::sim sonopath::experiment sonopath::control sonopath_instrumentation
     sonopath_allocation_counter nlohmann_json::nlohmann_json)
   target_compile_definitions(sonopath-bench PRIVATE SONOPATH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   sonopath_warnings(sonopath-bench)

@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 # Speed is measured here, never asserted in unit tests (shared, noisy machines).
 add_executable(perception_benchmark perception_benchmark.cpp)
-target_link_libraries(perception_benchmark PRIVATE sonopath::perception sonopath::sim sonopath_perception_reference
+target_link_libraries(perception_benchmark PRIVATE sonopath::perception_io sonopath::sim sonopath_perception_reference
   benchmark::benchmark)
 target_compile_definitions(perception_benchmark PRIVATE
   SONOPATH_CALIBRATION_FILE="${PROJECT_SOURCE_DIR}/data/calibration/azure-kinect-calibration-001514394512.json")

@@ -16,6 +16,7 @@
 #include "sonopath/instrumentation/neck_cylinder_sac.hpp"
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/perception_io/calibration_json.hpp"
 #include "sonopath/sim/virtual_kinect.hpp"
 #include "surface_slicer.hpp"
 #include "trajectory_builder.hpp"
@@ -36,7 +37,7 @@ struct Frame {
 
   Frame() {
     const auto mode = perception::DepthMode::kNfovUnbinned;
-    intrinsics = perception::DeviceCalibration::fromFile(SONOPATH_CALIBRATION_FILE).depthIntrinsics(mode);
+    intrinsics = perception::readCalibrationJson(SONOPATH_CALIBRATION_FILE).depthIntrinsics(mode);
     sim::ClinicScene scene;
     const Eigen::Vector3d neck_w = scene.restNeck();
     const sim::VirtualKinect camera(intrinsics, mode,

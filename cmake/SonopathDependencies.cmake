@@ -14,7 +14,7 @@ find_package(CycloneDDS 0.10 REQUIRED)
 # MuJoCo's renderer offscreen without a display (sim/scene_snapshot.cpp); Debian's libosmesa6-dev.
 find_library(SONOPATH_OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(SONOPATH_OSMESA_INCLUDE GL/osmesa.h REQUIRED)
-# k4arecorder .mkv files (perception/src/mkv_recording.cpp): FFmpeg's demuxer, Debian's libavformat-dev.
+# k4arecorder .mkv files (perception_io/src/mkv_recording.cpp): FFmpeg's demuxer, Debian's libavformat-dev.
 # Plain library paths, not pkg-config imported targets: the static libraries' export must not name them.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SONOPATH_FFMPEG REQUIRED libavformat libavcodec libavutil)

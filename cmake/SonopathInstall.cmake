@@ -5,7 +5,7 @@ include(CMakePackageConfigHelpers)
 set(SONOPATH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sonopath)
 # One export set per component (sonopathConfig.cmake finds each one's dependencies only when it is asked for);
 # PCL's wrapper target goes with perception.
-set(SONOPATH_COMPONENTS core perception navigation control system live dds sim)
+set(SONOPATH_COMPONENTS core perception perception_io navigation control system live dds sim experiment)
 foreach(module IN LISTS SONOPATH_COMPONENTS)
   set(targets sonopath_${module})
   if(module STREQUAL "perception")

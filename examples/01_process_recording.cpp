@@ -17,7 +17,8 @@
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/perception/recording_processor.hpp"
-#include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/perception_io/open_recording.hpp"
+#include "sonopath/perception_io/trajectory_json.hpp"
 
 using namespace sonopath;
 

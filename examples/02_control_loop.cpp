@@ -24,9 +24,9 @@
 #include "sonopath/navigation/trajectory_update.hpp"
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/perception_io/calibration_json.hpp"
 #include "sonopath/sim/arm_mjcf.hpp"
 #include "sonopath/sim/clinic_camera.hpp"
-#include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/sim_robot_backend.hpp"
 #include "sonopath/system/control_cycle.hpp"
 #include "sonopath/system/probe_volume.hpp"
@@ -94,9 +94,9 @@ int main(int argc, char** argv) try {
   sim::ScanWorld camera_world(model.description(), sim::PatientShape{}, world_params, seed);
   const core::JointVector q0 = sim::scanStartPose(model, world);
   sim::SimRobotBackend robot(world, sim::closedLoopScenarioByName("approach_only"), model, q0);
-  const auto intrinsics = perception::DeviceCalibration::fromFile(
-                              share + "/calibration/azure-kinect-calibration-001514394512.json")
-                              .depthIntrinsics(perception::DepthMode::kNfovUnbinned);
+  const auto intrinsics =
+      perception::readCalibrationJson(share + "/calibration/azure-kinect-calibration-001514394512.json")
+          .depthIntrinsics(perception::DepthMode::kNfovUnbinned);
   const double joint_noise_m = 0.007;
   sim::ClinicCamera camera(world, intrinsics, perception::DepthMode::kNfovUnbinned, joint_noise_m);
   perception::NeckPipeline pipeline(sim::virtualCameraPerception(config, joint_noise_m), intrinsics,

@@ -8,7 +8,7 @@ find_package(sonopath REQUIRED)
 find_package(Threads REQUIRED)
 
 add_executable(01_process_recording 01_process_recording.cpp)
-target_link_libraries(01_process_recording PRIVATE sonopath::perception)
+target_link_libraries(01_process_recording PRIVATE sonopath::perception_io)
 
 add_executable(02_control_loop 02_control_loop.cpp)
 target_link_libraries(02_control_loop PRIVATE sonopath::sim sonopath::control Threads::Threads)

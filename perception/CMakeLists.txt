@@ -1,5 +1,4 @@
 sonopath_module(perception
-  src/body_tracking_json.cpp
   src/camera_intrinsics.cpp
   src/colour_mode.cpp
   src/colour_registration.cpp
@@ -7,19 +6,13 @@ sonopath_module(perception
   src/depth_mode.cpp
   src/depth_points.cpp
   src/device_calibration.cpp
-  src/cloud_header.cpp
-  src/directory_recording.cpp
   src/head_tracker.cpp
-  src/input_file.cpp
-  src/output_file.cpp
   src/neck_cylinder.cpp
-  src/mkv_recording.cpp
   src/mls_smoother.cpp
   src/neck_pipeline.cpp
   src/patient_selector.cpp
   src/perception_config.cpp
   src/ray_table.cpp
-  src/recording.cpp
   src/recording_config.cpp
   src/recording_processor.cpp
   src/rigid_segment.cpp
@@ -28,14 +21,11 @@ sonopath_module(perception
   src/scan_line_fit.cpp
   src/surface_slicer.cpp
   src/trajectory_builder.cpp
-  src/trajectory_json.cpp
 )
 target_include_directories(sonopath_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(sonopath_perception
   PUBLIC sonopath::core Eigen3::Eigen sonopath_pcl opencv_core
-  PUBLIC nlohmann_json::nlohmann_json  # trajectory_json.hpp hands out json values
-  PRIVATE opencv_imgcodecs opencv_imgproc CGAL::CGAL ${SONOPATH_FFMPEG_LINK_LIBRARIES})
-target_include_directories(sonopath_perception SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
+  PRIVATE CGAL::CGAL)
 # Boost.Graph inside CGAL trips GCC 12's -Wmaybe-uninitialized in its own templates.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(src/surface_slicer.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -4,7 +4,7 @@
 pybind11_add_module(sonopath_python MODULE NO_EXTRAS src/bindings.cpp)  # no LTO: a quicker link
 set_target_properties(sonopath_python PROPERTIES OUTPUT_NAME _sonopath
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/sonopath)
-target_link_libraries(sonopath_python PRIVATE sonopath::system opencv_imgcodecs opencv_imgproc)
+target_link_libraries(sonopath_python PRIVATE sonopath::system sonopath::perception_io opencv_imgcodecs opencv_imgproc)
 # Where the module finds default.yaml, the calibration and the robot when no installed share/ sits beside it.
 target_compile_definitions(sonopath_python PRIVATE SONOPATH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 sonopath_warnings(sonopath_python)

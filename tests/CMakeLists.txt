@@ -36,17 +36,11 @@ set_tests_properties(ModuleGraph PROPERTIES LABELS unit)
 
 sonopath_test(perception_tests
   SOURCES
-    perception/body_tracking_json_test.cpp
     perception/camera_intrinsics_test.cpp
     perception/colour_registration_test.cpp
-    perception/corrupted_input_test.cpp
     perception/cylinder_crop_test.cpp
-    perception/device_calibration_test.cpp
-    perception/directory_recording_test.cpp
     perception/head_tracker_test.cpp
-    perception/mkv_recording_test.cpp
     perception/mls_smoother_test.cpp
-    perception/output_file_test.cpp
     perception/neck_cylinder_test.cpp
     perception/patient_selector_test.cpp
     perception/perception_config_test.cpp
@@ -55,39 +49,54 @@ sonopath_test(perception_tests
     perception/scan_frame_estimator_test.cpp
     perception/scan_line_fit_test.cpp
     perception/surface_slicer_test.cpp
-    perception/trajectory_json_test.cpp
-    support/k4a_mkv_writer.cpp
     support/recording_fixture.cpp
-  LIBS sonopath::perception sonopath_perception_reference opencv_imgcodecs opencv_calib3d
-    ${SONOPATH_FFMPEG_LINK_LIBRARIES}
+  LIBS sonopath::perception sonopath::perception_io sonopath_perception_reference opencv_imgcodecs opencv_calib3d
   LABELS unit)
-target_include_directories(perception_tests SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
 # The stages behind NeckPipeline are private to perception; their unit tests reach them here.
 target_include_directories(perception_tests PRIVATE ${PROJECT_SOURCE_DIR}/perception/src)
+# The readers and writers: every container and file format, and what each does with a corrupted input.
+sonopath_test(perception_io_tests
+  SOURCES
+    perception_io/body_tracking_json_test.cpp
+    perception_io/corrupted_input_test.cpp
+    perception_io/device_calibration_test.cpp
+    perception_io/directory_recording_test.cpp
+    perception_io/mkv_recording_test.cpp
+    perception_io/output_file_test.cpp
+    perception_io/trajectory_json_test.cpp
+    support/k4a_mkv_writer.cpp
+    support/recording_fixture.cpp
+  LIBS sonopath::perception_io opencv_imgcodecs ${SONOPATH_FFMPEG_LINK_LIBRARIES}
+  LABELS unit)
+target_include_directories(perception_io_tests SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
 # The fast path's real-time rule: malloc interposed, so a binary of its own.
 sonopath_test(perception_realtime_tests
   SOURCES perception/neck_pipeline_realtime_test.cpp
-  LIBS sonopath::perception sonopath::sim sonopath_allocation_counter
+  LIBS sonopath::perception sonopath::perception_io sonopath::sim sonopath_allocation_counter
   LABELS unit realtime)
 
 sonopath_test(sim_tests
-  SOURCES sim/arm_mjcf_test.cpp sim/campaign_episode_test.cpp sim/campaign_report_test.cpp sim/clinic_scene_test.cpp
-    sim/closed_loop_report_test.cpp sim/closed_loop_scenario_test.cpp sim/scan_world_test.cpp
-    sim/tissue_model_test.cpp sim/trajectory_evaluation_test.cpp sim/virtual_kinect_test.cpp
+  SOURCES sim/arm_mjcf_test.cpp sim/clinic_scene_test.cpp sim/closed_loop_scenario_test.cpp sim/scan_world_test.cpp
+    sim/tissue_model_test.cpp sim/virtual_kinect_test.cpp
   LIBS sonopath::sim sonopath::control mujoco::mujoco
+  LABELS unit)
+sonopath_test(experiment_tests
+  SOURCES experiment/campaign_episode_test.cpp experiment/campaign_report_test.cpp
+    experiment/closed_loop_report_test.cpp experiment/trajectory_evaluation_test.cpp
+  LIBS sonopath::experiment
   LABELS unit)
 
 # The slowest tests: COST makes CTest start them first so that -j keeps both cores busy.
 add_executable(acceptance_tests acceptance/synthetic_accuracy_test.cpp)
 target_include_directories(acceptance_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(acceptance_tests PRIVATE sonopath::sim sonopath::perception GTest::gtest GTest::gtest_main)
+target_link_libraries(acceptance_tests PRIVATE sonopath::experiment GTest::gtest GTest::gtest_main)
 sonopath_warnings(acceptance_tests)
 gtest_discover_tests(acceptance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS acceptance COST 1000 TIMEOUT 900)
 
 # The CLI as a user runs it: exit codes, messages, outputs. The binary reaches the test as an argument.
 add_executable(cli_tests apps/cli_test.cpp support/recording_fixture.cpp support/run_command.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(cli_tests PRIVATE sonopath::perception opencv_imgcodecs nlohmann_json::nlohmann_json GTest::gtest)
+target_link_libraries(cli_tests PRIVATE sonopath::perception_io opencv_imgcodecs nlohmann_json::nlohmann_json GTest::gtest)
 target_compile_definitions(cli_tests PRIVATE SONOPATH_VERSION="${PROJECT_VERSION}")
 sonopath_warnings(cli_tests)
 # The closed loop under ASan (≈ 170 s) is the longest CLI test: registered on its own with a high COST, so that
@@ -108,7 +117,7 @@ add_executable(bad_input_tests apps/bad_input_test.cpp support/k4a_mkv_writer.cp
   support/run_command.cpp)
 target_include_directories(bad_input_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_include_directories(bad_input_tests SYSTEM PRIVATE ${SONOPATH_FFMPEG_INCLUDE_DIRS})
-target_link_libraries(bad_input_tests PRIVATE sonopath::perception opencv_imgcodecs ZLIB::ZLIB nlohmann_json::nlohmann_json
+target_link_libraries(bad_input_tests PRIVATE sonopath::perception_io opencv_imgcodecs ZLIB::ZLIB nlohmann_json::nlohmann_json
   ${SONOPATH_FFMPEG_LINK_LIBRARIES} GTest::gtest)
 sonopath_warnings(bad_input_tests)
 gtest_discover_tests(bad_input_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
@@ -117,7 +126,7 @@ gtest_discover_tests(bad_input_tests EXTRA_ARGS $<TARGET_FILE:sonopath> DISCOVER
 # (PROCESSORS 2 of `make test`'s -j 2). The fault tests share one run, so they are one CTest test.
 add_executable(live_cli_tests apps/live_test.cpp support/recording_fixture.cpp support/run_command.cpp)
 target_include_directories(live_cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(live_cli_tests PRIVATE sonopath::perception nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest)
+target_link_libraries(live_cli_tests PRIVATE sonopath::perception_io nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest)
 sonopath_warnings(live_cli_tests)
 add_test(NAME LiveCli COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_filter=Live.*)
 add_test(NAME LiveFaults COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_filter=LiveFaults.*)
@@ -130,11 +139,11 @@ sonopath_test(dds_tests SOURCES dds/link_test.cpp dds/security_test.cpp LIBS son
 # busy threads between them, so each test has the machine to itself.
 add_executable(two_node_tests apps/two_node_test.cpp support/recording_fixture.cpp support/run_command.cpp)
 target_include_directories(two_node_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(two_node_tests PRIVATE sonopath::perception nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest)
+target_link_libraries(two_node_tests PRIVATE sonopath::perception_io nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest)
 sonopath_warnings(two_node_tests)
 # A recording played as the Azure Kinect ROS 2 driver's topics, for `perceive --source ros2`.
 add_executable(k4a_driver_player support/k4a_driver_player.cpp)
-target_link_libraries(k4a_driver_player PRIVATE sonopath::dds sonopath::perception)
+target_link_libraries(k4a_driver_player PRIVATE sonopath::dds sonopath::perception_io)
 target_include_directories(k4a_driver_player PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 sonopath_warnings(k4a_driver_player)
 # A third process on the link's domain that tries to steer the arm and read its joint states.
@@ -153,7 +162,7 @@ set_tests_properties(TwoNodes PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 add_executable(carotid_scenario_tests apps/carotid_scenario_test.cpp support/recording_fixture.cpp
   support/run_command.cpp)
 target_include_directories(carotid_scenario_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(carotid_scenario_tests PRIVATE sonopath::perception nlohmann_json::nlohmann_json opencv_imgcodecs
+target_link_libraries(carotid_scenario_tests PRIVATE sonopath::perception_io nlohmann_json::nlohmann_json opencv_imgcodecs
   GTest::gtest)
 sonopath_warnings(carotid_scenario_tests)
 add_test(NAME CarotidRestless COMMAND carotid_scenario_tests $<TARGET_FILE:sonopath>
@@ -164,7 +173,7 @@ set_tests_properties(CarotidRestless PROPERTIES LABELS scenario COST 5000 TIMEOU
 find_package(MPI REQUIRED COMPONENTS C)
 add_executable(campaign_tests apps/campaign_test.cpp support/recording_fixture.cpp support/run_command.cpp)
 target_include_directories(campaign_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(campaign_tests PRIVATE sonopath::perception nlohmann_json::nlohmann_json opencv_imgcodecs
+target_link_libraries(campaign_tests PRIVATE sonopath::perception_io nlohmann_json::nlohmann_json opencv_imgcodecs
   GTest::gtest)
 sonopath_warnings(campaign_tests)
 add_test(NAME CampaignMpi COMMAND campaign_tests $<TARGET_FILE:sonopath> ${MPIEXEC_EXECUTABLE}

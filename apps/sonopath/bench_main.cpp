@@ -20,12 +20,13 @@
 #include "sonopath/core/angles.hpp"
 #include "sonopath/core/error.hpp"
 #include "sonopath/core/quantile.hpp"
+#include "sonopath/experiment/closed_loop_report.hpp"
+#include "sonopath/experiment/trajectory_evaluation.hpp"
 #include "sonopath/instrumentation/allocation_counter.hpp"
 #include "sonopath/instrumentation/scanning_cycle.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
-#include "sonopath/sim/closed_loop_report.hpp"
-#include "sonopath/sim/trajectory_evaluation.hpp"
+#include "sonopath/perception_io/open_recording.hpp"
 
 namespace sonopath::apps {
 
@@ -132,7 +133,7 @@ struct MethodRun {
         std::count_if(trajectories.begin(), trajectories.end(), [](auto& t) { return t.valid; });
     json j = {{"total_ms", spreadMs(total)}, {"stages_ms", stages}, {"valid_frames", valid}};
     if (truth) {
-      const auto report = sim::evaluateTrajectories(trajectories, *truth);
+      const auto report = experiment::evaluateTrajectories(trajectories, *truth);
       j["rms_mm"] = report.skin_rms_mm;
       j["normal_median_deg"] = report.normal_error_deg.median;
       j["normal_p95_deg"] = report.normal_error_deg.p95;

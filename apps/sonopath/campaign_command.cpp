@@ -19,7 +19,7 @@
 #include "progress_bar.hpp"
 #include "simulate_command.hpp"
 #include "sonopath/control/controller_params.hpp"
-#include "sonopath/sim/campaign_report.hpp"
+#include "sonopath/experiment/campaign_report.hpp"
 
 namespace fs = std::filesystem;
 
@@ -31,13 +31,13 @@ constexpr long kMaxEpisodes = 100000;
 constexpr long kMaxJobs = 256;
 
 // This process's episodes (index ≡ rank mod size) on `jobs` threads; outcomes in index order.
-std::vector<sim::EpisodeOutcome> runEpisodes(const sim::ClosedLoopOptions& base, std::uint64_t seed,
-                                             int episodes, double duration_s, int jobs,
-                                             const MpiSession& mpi) {
+std::vector<experiment::EpisodeOutcome> runEpisodes(const experiment::ClosedLoopOptions& base,
+                                                    std::uint64_t seed, int episodes, double duration_s,
+                                                    int jobs, const MpiSession& mpi) {
   std::vector<int> mine;
   for (int i = mpi.rank(); i < episodes; i += mpi.size()) mine.push_back(i);
   const auto& control = base.config.control;
-  std::vector<sim::EpisodeOutcome> outcomes(mine.size());
+  std::vector<experiment::EpisodeOutcome> outcomes(mine.size());
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
   std::mutex error_mutex;
@@ -46,9 +46,9 @@ std::vector<sim::EpisodeOutcome> runEpisodes(const sim::ClosedLoopOptions& base,
   const auto work = [&] {
     for (std::size_t k = next++; k < mine.size(); k = next++) {
       try {
-        const auto episode = sim::drawEpisode(sim::episodeSeed(seed, mine[k]));
-        const auto run = sim::runClosedLoop(sim::episodeOptions(base, episode, duration_s));
-        outcomes[k] = sim::episodeOutcome(mine[k], episode, run, control.safety);
+        const auto episode = experiment::drawEpisode(experiment::episodeSeed(seed, mine[k]));
+        const auto run = experiment::runClosedLoop(experiment::episodeOptions(base, episode, duration_s));
+        outcomes[k] = experiment::episodeOutcome(mine[k], episode, run, control.safety);
         ++done;
       } catch (...) {
         const std::lock_guard lock(error_mutex);
@@ -85,13 +85,13 @@ int campaign(const CampaignOptions& c) {
   const MpiSession mpi;
   const int episodes = c.episodes, jobs = c.jobs;
   const std::uint64_t seed = c.seed;
-  const double duration_s = c.duration_s.value_or(sim::kEpisodeDuration_s);
+  const double duration_s = c.duration_s.value_or(experiment::kEpisodeDuration_s);
   const std::string& out = c.out;
   checkOutputDirectory(out);  // on every rank: a rank that left alone would wait for it in gather()
-  const sim::ClosedLoopOptions base = c.loop.closedLoop();
+  const experiment::ClosedLoopOptions base = c.loop.closedLoop();
 
   const auto start = std::chrono::steady_clock::now();
-  std::vector<sim::EpisodeOutcome> outcomes;
+  std::vector<experiment::EpisodeOutcome> outcomes;
   try {
     outcomes = runEpisodes(base, seed, episodes, duration_s, jobs, mpi);
   } catch (const std::exception& e) {
@@ -101,19 +101,20 @@ int campaign(const CampaignOptions& c) {
   }
   // One line per outcome; rank 0 collects every rank's.
   std::string mine;
-  for (const auto& o : outcomes) mine += sim::toJson(o) + '\n';
+  for (const auto& o : outcomes) mine += experiment::toJson(o) + '\n';
   const auto texts = mpi.gather(mine);
   if (mpi.rank() != 0) return 0;
-  std::vector<sim::EpisodeOutcome> all;
+  std::vector<experiment::EpisodeOutcome> all;
   for (const auto& text : texts) {
     std::istringstream lines(text);
-    for (std::string line; std::getline(lines, line);) all.push_back(sim::episodeOutcomeFromJson(line));
+    for (std::string line; std::getline(lines, line);)
+      all.push_back(experiment::episodeOutcomeFromJson(line));
   }
-  sim::CampaignTiming timing;
+  experiment::CampaignTiming timing;
   timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   timing.ranks = mpi.size();
   timing.threads = jobs;
-  const nlohmann::json j = sim::campaignJson(all, seed, duration_s, timing);
+  const nlohmann::json j = experiment::campaignJson(all, seed, duration_s, timing);
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
 
   createOutputDirectory(out);
@@ -148,7 +149,7 @@ Command campaignCommand(CLI::App& root) {
   addSeedOption(*app, "--seed", c->seed, "the campaign's seed: every episode's follows from it");
   addDurationOption(*app, c->duration_s,
                     "each episode's length in seconds (default: " +
-                        std::to_string(static_cast<int>(sim::kEpisodeDuration_s)) + ")");
+                        std::to_string(static_cast<int>(experiment::kEpisodeDuration_s)) + ")");
   app->add_option("--jobs", c->jobs, "threads per process")
       ->check(CLI::Range(1L, kMaxJobs))
       ->capture_default_str();

@@ -14,7 +14,7 @@ namespace sonopath::apps {
 
 namespace {
 
-void plot(const std::string& file, const std::vector<sim::EpisodeOutcome>& outcomes, double duration_s,
+void plot(const std::string& file, const std::vector<experiment::EpisodeOutcome>& outcomes, double duration_s,
           const std::string& title) {
   if (outcomes.empty()) throw std::invalid_argument("campaign picture: no episodes to draw");
   const auto n = static_cast<double>(outcomes.size());
@@ -59,7 +59,7 @@ void plot(const std::string& file, const std::vector<sim::EpisodeOutcome>& outco
 
 }  // namespace
 
-void drawCampaign(const std::string& path, const std::vector<sim::EpisodeOutcome>& outcomes,
+void drawCampaign(const std::string& path, const std::vector<experiment::EpisodeOutcome>& outcomes,
                   double duration_s, const std::string& title) {
   writePlplotPicture(path, [&](const std::string& f) { plot(f, outcomes, duration_s, title); });
 }

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "sonopath/sim/campaign_report.hpp"
+#include "sonopath/experiment/campaign_report.hpp"
 
 namespace sonopath::apps {
 
-void drawCampaign(const std::string& path, const std::vector<sim::EpisodeOutcome>& outcomes,
+void drawCampaign(const std::string& path, const std::vector<experiment::EpisodeOutcome>& outcomes,
                   double duration_s, const std::string& title);
 
 }  // namespace sonopath::apps

@@ -10,7 +10,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "sonopath/perception/output_file.hpp"
+#include "sonopath/perception_io/output_file.hpp"
 #include "sonopath/system/data_dir.hpp"
 #include "sonopath/system/system_config.hpp"
 

@@ -12,7 +12,8 @@
 #include "sonopath/core/error.hpp"
 #include "sonopath/perception/colour_registration.hpp"
 #include "sonopath/perception/depth_points.hpp"
-#include "sonopath/perception/output_file.hpp"
+#include "sonopath/perception_io/open_recording.hpp"
+#include "sonopath/perception_io/output_file.hpp"
 
 namespace fs = std::filesystem;
 

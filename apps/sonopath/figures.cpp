@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "sonopath/perception/depth_points.hpp"
-#include "sonopath/perception/output_file.hpp"
+#include "sonopath/perception_io/output_file.hpp"
 
 namespace sonopath::apps {
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sonopath/core/error.hpp"
+#include "sonopath/perception_io/open_recording.hpp"
 #include "sonopath/sim/clinic_camera.hpp"
 #include "sonopath/sim/scan_world.hpp"
 

@@ -28,14 +28,15 @@
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/core/error.hpp"
 #include "sonopath/core/quantile.hpp"
+#include "sonopath/experiment/trajectory_evaluation.hpp"
 #include "sonopath/perception/depth_mode.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/recording_processor.hpp"
-#include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/perception_io/open_recording.hpp"
+#include "sonopath/perception_io/trajectory_json.hpp"
 #include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/recording_scenario.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
-#include "sonopath/sim/trajectory_evaluation.hpp"
 
 namespace fs = std::filesystem;
 using namespace sonopath;
@@ -223,7 +224,7 @@ Command evaluateCommand(CLI::App& root) {
       ->check(CLI::ExistingFile);
   return {app, [=] {
             const auto est = perception::readTrajectoryJson((fs::path(*dir) / "trajectory.json").string());
-            const auto report = sim::evaluateTrajectories(est, sim::GroundTruth::fromFile(*truth));
+            const auto report = experiment::evaluateTrajectories(est, sim::GroundTruth::fromFile(*truth));
             std::cout << report.toText();
             writeText(fs::path(*dir) / "evaluation.json", report.toJson());
             return 0;

@@ -18,9 +18,9 @@
 #include "sonopath/live/live_report.hpp"
 #include "sonopath/live/live_runner.hpp"
 #include "sonopath/live/recording_source.hpp"
-#include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/perception_io/recording_yaml.hpp"
+#include "sonopath/perception_io/trajectory_json.hpp"
 #include "sonopath/sim/clinic_camera.hpp"
-#include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/live_world.hpp"
 #include "sonopath/system/camera_rate_perception.hpp"
@@ -185,7 +185,7 @@ int runPerceive(const PerceiveOptions& c) {
     // The Azure Kinect ROS 2 driver's topics; the scene's facts (artery side, patient, extrinsics) from
     // --recording-config, else the artery on the right and the camera where the simulator's stands.
     dds::DriverSourceOptions d;
-    if (!c.recording_config.empty()) d.recording = perception::RecordingConfig::fromFile(c.recording_config);
+    if (!c.recording_config.empty()) d.recording = perception::readRecordingYaml(c.recording_config);
     d.topic_prefix = "rt/" + c.driver_namespace;
     const auto clock = [start_ns] {
       return static_cast<double>(control::monotonicNowNs() - start_ns) * 1e-9;

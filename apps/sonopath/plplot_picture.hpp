@@ -1,6 +1,6 @@
 #pragma once
-// A PLplot picture written as every output file is (perception/output_file.hpp: a temporary name, renamed at
-// the end). `draw(file)` opens its own plstream on `file` and closes it. PLplot exits the process when it
+// A PLplot picture written as every output file is (perception_io/output_file.hpp: a temporary name, renamed
+// at the end). `draw(file)` opens its own plstream on `file` and closes it. PLplot exits the process when it
 // cannot open its file, so the folder is checked first; it reports no error of its own, so the file's
 // existence is its success.
 
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "sonopath/core/error.hpp"
-#include "sonopath/perception/output_file.hpp"
+#include "sonopath/perception_io/output_file.hpp"
 
 namespace sonopath::apps {
 

@@ -10,9 +10,9 @@
 #include "progress_bar.hpp"
 #include "snapshot_montage.hpp"
 #include "sonopath/control/controller_params.hpp"
-#include "sonopath/sim/campaign_episode.hpp"
-#include "sonopath/sim/closed_loop.hpp"
-#include "sonopath/sim/closed_loop_report.hpp"
+#include "sonopath/experiment/campaign_episode.hpp"
+#include "sonopath/experiment/closed_loop.hpp"
+#include "sonopath/experiment/closed_loop_report.hpp"
 #include "sonopath/system/log_files.hpp"
 #include "timeline_plot.hpp"
 
@@ -26,8 +26,8 @@ void LoopOptions::addTo(CLI::App& app) {
       ->check(CLI::ExistingFile);
 }
 
-sim::ClosedLoopOptions LoopOptions::closedLoop() const {
-  sim::ClosedLoopOptions o;
+experiment::ClosedLoopOptions LoopOptions::closedLoop() const {
+  experiment::ClosedLoopOptions o;
   o.data_dir = dataDir();
   o.config = config.system();
   o.calibration_path = calibration.empty() ? defaultCalibration() : calibration;
@@ -46,11 +46,11 @@ struct SimulateOptions {
 int simulate(const SimulateOptions& s) {
   if (s.episode_seed && s.seed) throw UsageError("--seed: an episode's seed is its --episode-seed");
   checkOutputDirectory(s.out);
-  sim::ClosedLoopOptions o = s.loop.closedLoop();
+  experiment::ClosedLoopOptions o = s.loop.closedLoop();
   if (s.duration_s) o.duration_s = *s.duration_s;
   if (s.episode_seed) {
-    const double duration_s = o.duration_s > 0.0 ? o.duration_s : sim::kEpisodeDuration_s;
-    o = sim::episodeOptions(o, sim::drawEpisode(*s.episode_seed), duration_s);
+    const double duration_s = o.duration_s > 0.0 ? o.duration_s : experiment::kEpisodeDuration_s;
+    o = experiment::episodeOptions(o, experiment::drawEpisode(*s.episode_seed), duration_s);
   } else {
     o.scenario = sim::closedLoopScenarioByName(s.scenario);
   }
@@ -62,17 +62,17 @@ int simulate(const SimulateOptions& s) {
   const auto& control = o.config.control;
   const std::string& out = s.out;
 
-  sim::ClosedLoopRun run;
+  experiment::ClosedLoopRun run;
   {
     ProgressBar bar("simulate " + o.scenario.name);
-    run = sim::runClosedLoop(o, [&](double t, double total) {
+    run = experiment::runClosedLoop(o, [&](double t, double total) {
       bar.update(static_cast<int>(t * 10), static_cast<int>(total * 10));
     });
   }
   createOutputDirectory(out);
   system::writeCycleCsv((fs::path(out) / "log.csv").string(), run.cycles);
   system::writeFrameCsv((fs::path(out) / "frames.csv").string(), run.frames);
-  const nlohmann::json j = sim::summaryJson(run, o, control);
+  const nlohmann::json j = experiment::summaryJson(run, o, control);
   writeText(fs::path(out) / "summary.json", j.dump(2));
   drawTimeline((fs::path(out) / "timeline.png").string(), run.cycles, control.max_stiffness[0],
                o.scenario.name);

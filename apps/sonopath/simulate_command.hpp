@@ -1,10 +1,10 @@
 #pragma once
 // `sonopath simulate (--scenario NAME | --episode-seed S) --out DIR [...]`: the closed loop in MuJoCo
-// (sim/closed_loop.hpp); writes log.csv, frames.csv, summary.json, timeline.png and snapshots.png.
+// (experiment/closed_loop.hpp); writes log.csv, frames.csv, summary.json, timeline.png and snapshots.png.
 // --episode-seed replays one fault-campaign episode exactly (campaign_command.hpp).
 
 #include "cli.hpp"
-#include "sonopath/sim/closed_loop.hpp"
+#include "sonopath/experiment/closed_loop.hpp"
 
 namespace sonopath::apps {
 
@@ -17,7 +17,7 @@ struct LoopOptions {
   std::string calibration;  // empty: the bundled one
 
   void addTo(CLI::App& app);
-  sim::ClosedLoopOptions closedLoop() const;
+  experiment::ClosedLoopOptions closedLoop() const;
 };
 
 }  // namespace sonopath::apps

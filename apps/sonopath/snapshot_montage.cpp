@@ -4,11 +4,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sonopath/perception/output_file.hpp"
+#include "sonopath/perception_io/output_file.hpp"
 
 namespace sonopath::apps {
 
-void drawSnapshots(const std::string& path, const std::vector<sim::Snapshot>& snapshots) {
+void drawSnapshots(const std::string& path, const std::vector<experiment::Snapshot>& snapshots) {
   if (snapshots.empty()) return;
   const int columns = snapshots.size() > 4 ? 3 : static_cast<int>(snapshots.size());
   const int rows = (static_cast<int>(snapshots.size()) + columns - 1) / columns;

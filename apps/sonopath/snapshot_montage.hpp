@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "sonopath/sim/closed_loop.hpp"
+#include "sonopath/experiment/closed_loop.hpp"
 
 namespace sonopath::apps {
 
 // Nothing is written when there are no snapshots (a run shorter than the scenario's first).
-void drawSnapshots(const std::string& path, const std::vector<sim::Snapshot>& snapshots);
+void drawSnapshots(const std::string& path, const std::vector<experiment::Snapshot>& snapshots);
 
 }  // namespace sonopath::apps

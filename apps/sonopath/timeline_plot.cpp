@@ -9,7 +9,7 @@
 
 #include "mode_colours.hpp"
 #include "plplot_picture.hpp"
-#include "sonopath/sim/closed_loop_report.hpp"
+#include "sonopath/experiment/closed_loop_report.hpp"
 #include "sonopath/system/run_figures.hpp"
 
 namespace sonopath::apps {

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/system/cycle_log.hpp"
 
 namespace sonopath::apps {

@@ -125,6 +125,177 @@ std::thread worker(std::exception_ptr& error, Body body, Exit on_exit) {
   });
 }
 
+// The robot PC's half: the backend's 1 kHz thread, the logger draining its ring and the state publisher.
+// The ring is sized for the whole run plus a wind-down, so that a slow logger never makes it refuse a record.
+class RobotHalf {
+ public:
+  RobotHalf(const LiveParts& parts, const LiveOptions& o, Shared& shared, const std::atomic<int>& interrupts,
+            LiveRun& run)
+      : parts_(parts),
+        options_(o),
+        shared_(shared),
+        run_(run),
+        ring_(16384),
+        controller_(*parts.cycle, ring_, o.duration_s, interrupts, shared.abort, parts.truth) {
+    run_.cycles.reserve(static_cast<std::size_t>((o.duration_s + 4.0) * run_.control_rate_hz));
+  }
+
+  control::LatestValueBuffer<control::RobotState>& robotStates() { return controller_.robotStates(); }
+
+  void startHelpers() {
+    logger_ = worker(
+        logger_error_,
+        [this] {
+          setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);  // below everything else
+          LiveCycleRecord r;
+          for (;;) {
+            const bool done = shared_.control_done.load();
+            while (ring_.pop(r)) run_.cycles.push_back(r);
+            if (done) return;
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+          }
+        },
+        [] {});
+    if (parts_.state_publisher)
+      publisher_ = worker(
+          publisher_error_,
+          [this] {
+            parts_.state_publisher->run(controller_.robotStates(), controller_.status(),
+                                        shared_.control_done);
+          },
+          [this] {
+            if (publisher_error_) shared_.abort.store(true);
+          });
+  }
+
+  // The control thread, until the backend returns; the real-time warning is reported from the caller's.
+  void control() {
+    std::thread control_thread = worker(
+        control_error_,
+        [this] {
+          run_.realtime =
+              options_.realtime
+                  ? control::makeCurrentThreadRealtime(options_.realtime_priority, -1, !kSanitized)
+                  : control::RealtimeGrant{false, false, false, -1, "real-time not requested"};
+          shared_.realtime_known.store(true, std::memory_order_release);
+          result_ = parts_.backend->control(controller_);
+        },
+        [this] { shared_.control_done.store(true); });
+    while (!shared_.realtime_known.load(std::memory_order_acquire) && !shared_.control_done.load())
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (shared_.realtime_known.load(std::memory_order_acquire) && !run_.realtime.warning.empty() &&
+        options_.realtime && options_.on_realtime_warning)
+      options_.on_realtime_warning(run_.realtime.warning);
+    control_thread.join();
+  }
+
+  void joinHelpers() {
+    if (logger_.joinable()) logger_.join();
+    if (publisher_.joinable()) publisher_.join();
+  }
+
+  void rethrow() const {
+    if (control_error_) std::rethrow_exception(control_error_);
+    if (logger_error_) std::rethrow_exception(logger_error_);
+    if (publisher_error_) std::rethrow_exception(publisher_error_);
+  }
+  void checkBackend() const {
+    if (result_.status == control::BackendStatus::kCommunicationError)
+      throw std::runtime_error("live: the robot backend failed: " + result_.message);
+  }
+
+  void report() const {
+    run_.log_dropped = controller_.droppedRecords();
+    run_.interrupted = controller_.interrupted();
+    run_.stop_requested_at_s = controller_.stopRequestedAtS();
+    run_.robot_clock_zero_realtime_s = controller_.robotClockZeroRealtimeS();
+    run_.robot_clock_zero_realtime_at_end_s = controller_.robotClockZeroRealtimeAtEndS();
+  }
+
+ private:
+  const LiveParts& parts_;
+  const LiveOptions& options_;
+  Shared& shared_;
+  LiveRun& run_;
+  control::SpscRing<LiveCycleRecord> ring_;
+  LiveController controller_;
+  std::exception_ptr control_error_, logger_error_, publisher_error_;
+  control::BackendResult result_;
+  std::thread logger_, publisher_;
+};
+
+// The camera PC's half: the camera and perception threads, and what perception publishes into.
+class CameraHalf {
+ public:
+  // `states`: the arm's newest state for the self-filter (nullptr: the arm is not in view).
+  CameraHalf(const LiveParts& parts, const LiveOptions& o, Shared& shared,
+             std::function<double()> robot_time_s, control::LatestValueBuffer<control::RobotState>* states)
+      : parts_(parts),
+        shared_(shared),
+        robot_time_s_(std::move(robot_time_s)),
+        states_(states),
+        base_from_camera_(parts.source->baseFromCamera()),
+        pipeline_(parts.perception, parts.source->depthIntrinsics(), parts.source->recordingConfig()),
+        preparer_(o.faults, parts.source->depthIntrinsics(), parts.model->description().tool,
+                  o.probe_filter_margin_m) {
+    if (!parts.sink) buffer_sink_ = std::make_unique<system::BufferSink>(parts.cycle->buffer());
+    sink_ = parts.sink ? parts.sink : buffer_sink_.get();
+  }
+
+  void start() {
+    perception_ = worker(
+        shared_.perception_error,
+        [this] {
+          perceive(shared_, preparer_, pipeline_, *parts_.model, robot_time_s_, states_, *sink_,
+                   base_from_camera_, perceived_);
+        },
+        [this] {
+          if (shared_.perception_error) shared_.abort.store(true);
+          shared_.requestStop();
+        });
+    camera_ = worker(
+        shared_.camera_error, [this] { camera(shared_, preparer_, *parts_.source); },
+        [this] {
+          if (shared_.camera_error) shared_.abort.store(true);
+          shared_.camera_done.store(true);
+          shared_.wakePerception();
+        });
+  }
+
+  void join() {
+    if (camera_.joinable()) camera_.join();
+    if (perception_.joinable()) perception_.join();
+  }
+
+  PerceptionResults& results() { return perceived_; }
+
+ private:
+  const LiveParts& parts_;
+  Shared& shared_;
+  std::function<double()> robot_time_s_;
+  control::LatestValueBuffer<control::RobotState>* states_;
+  Eigen::Isometry3d base_from_camera_;
+  perception::NeckPipeline pipeline_;
+  system::FramePreparer preparer_;
+  std::unique_ptr<system::BufferSink> buffer_sink_;
+  system::TrajectorySink* sink_ = nullptr;
+  PerceptionResults perceived_;
+  std::thread perception_, camera_;
+};
+
+void checkParts(const LiveParts& parts, const LiveOptions& o) {
+  if (!parts.model || (!parts.source && !parts.backend) || (parts.backend && !parts.cycle) ||
+      (!parts.backend && (!parts.sink || !parts.robot_time_s)))
+    throw std::invalid_argument("runLive: a model and a source or a backend (with its cycle) are needed");
+  if (!(o.duration_s > 0.0)) throw std::invalid_argument("runLive: the duration must be positive");
+  if (o.faults.touchRobotState())
+    throw std::invalid_argument("runLive: the robot's sensor faults are the simulator's alone");
+  if (parts.source && parts.perception.traj_points > navigation::TrajectoryUpdate::kMaxPoints)
+    throw ConfigError("perception.trajectory.points = " + std::to_string(parts.perception.traj_points) +
+                      ": live mode hands at most " +
+                      std::to_string(navigation::TrajectoryUpdate::kMaxPoints) + " poses to the controller");
+}
+
 }  // namespace
 
 std::vector<system::CycleLog> cycleLogs(const LiveRun& run) {
@@ -136,153 +307,55 @@ std::vector<system::CycleLog> cycleLogs(const LiveRun& run) {
 
 LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<int>& interrupts) {
   const auto wall_start = std::chrono::steady_clock::now();
-  if (!parts.model || (!parts.source && !parts.backend) || (parts.backend && !parts.cycle) ||
-      (!parts.backend && (!parts.sink || !parts.robot_time_s)))
-    throw std::invalid_argument("runLive: a model and a source or a backend (with its cycle) are needed");
-  if (!(o.duration_s > 0.0)) throw std::invalid_argument("runLive: the duration must be positive");
-  if (o.faults.touchRobotState())
-    throw std::invalid_argument("runLive: the robot's sensor faults are the simulator's alone");
-  if (parts.source && parts.perception.traj_points > navigation::TrajectoryUpdate::kMaxPoints)
-    throw ConfigError("perception.trajectory.points = " + std::to_string(parts.perception.traj_points) +
-                      ": live mode hands at most " +
-                      std::to_string(navigation::TrajectoryUpdate::kMaxPoints) + " poses to the controller");
-  const control::RobotModel& model = *parts.model;
-  const double duration_s = o.duration_s;
+  checkParts(parts, o);
   auto shared = std::make_unique<Shared>();
   LiveRun run;
   run.backend = parts.backend_name;
   run.source = parts.source_name;
   run.control_rate_hz = parts.control_rate_hz;
 
-  // The robot PC's half: the backend's 1 kHz thread and the logger. The ring is sized for the whole run plus
-  // a wind-down, so that a slow logger never makes it refuse a record.
-  std::unique_ptr<control::SpscRing<LiveCycleRecord>> ring;
-  std::unique_ptr<LiveController> controller;
-  std::exception_ptr control_error, logger_error, publisher_error;
-  control::BackendResult result;
-  std::thread logger, control_thread, publisher;
-  if (parts.backend) {
-    ring = std::make_unique<control::SpscRing<LiveCycleRecord>>(16384);
-    controller = std::make_unique<LiveController>(*parts.cycle, *ring, duration_s, interrupts, shared->abort,
-                                                  parts.truth);
-    run.cycles.reserve(static_cast<std::size_t>((duration_s + 4.0) * run.control_rate_hz));
-  }
-  const std::function<double()> robot_time_s =
-      parts.robot_time_s ? parts.robot_time_s : [backend = parts.backend] { return backend->timeS(); };
-
-  // The camera PC's half: camera and perception threads.
-  std::unique_ptr<perception::NeckPipeline> pipeline;
-  std::unique_ptr<system::FramePreparer> preparer;
-  std::unique_ptr<system::BufferSink> buffer_sink;
-  Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
-  control::LatestValueBuffer<control::RobotState>* states = nullptr;
+  std::unique_ptr<RobotHalf> robot;
+  if (parts.backend) robot = std::make_unique<RobotHalf>(parts, o, *shared, interrupts, run);
+  std::unique_ptr<CameraHalf> camera;
   if (parts.source) {
-    base_from_camera = parts.source->baseFromCamera();
-    pipeline = std::make_unique<perception::NeckPipeline>(parts.perception, parts.source->depthIntrinsics(),
-                                                          parts.source->recordingConfig());
-    preparer = std::make_unique<system::FramePreparer>(o.faults, parts.source->depthIntrinsics(),
-                                                       model.description().tool, o.probe_filter_margin_m);
-    if (!parts.sink) buffer_sink = std::make_unique<system::BufferSink>(parts.cycle->buffer());
-    if (parts.arm_in_view) states = parts.robot_states ? parts.robot_states : &controller->robotStates();
+    control::LatestValueBuffer<control::RobotState>* states = nullptr;
+    if (parts.arm_in_view)
+      states = parts.robot_states ? parts.robot_states : robot ? &robot->robotStates() : nullptr;
+    camera = std::make_unique<CameraHalf>(
+        parts, o, *shared,
+        parts.robot_time_s ? parts.robot_time_s : [backend = parts.backend] { return backend->timeS(); },
+        states);
   }
-  system::TrajectorySink* sink = parts.sink ? parts.sink : buffer_sink.get();
-  PerceptionResults perceived;
-  std::thread perception_thread, camera_thread;
 
-  if (controller) {
-    logger = worker(
-        logger_error,
-        [&] {
-          setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);  // below everything else
-          LiveCycleRecord r;
-          for (;;) {
-            const bool done = shared->control_done.load();
-            while (ring->pop(r)) run.cycles.push_back(r);
-            if (done) return;
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
-          }
-        },
-        [] {});
-  }
-  if (controller && parts.state_publisher)
-    publisher = worker(
-        publisher_error,
-        [&] {
-          parts.state_publisher->run(controller->robotStates(), controller->status(), shared->control_done);
-        },
-        [&] {
-          if (publisher_error) shared->abort.store(true);
-        });
-  if (parts.source) {
-    perception_thread = worker(
-        shared->perception_error,
-        [&] {
-          perceive(*shared, *preparer, *pipeline, model, robot_time_s, states, *sink, base_from_camera,
-                   perceived);
-        },
-        [&] {
-          if (shared->perception_error) shared->abort.store(true);
-          shared->requestStop();
-        });
-    camera_thread = worker(
-        shared->camera_error, [&] { camera(*shared, *preparer, *parts.source); },
-        [&] {
-          if (shared->camera_error) shared->abort.store(true);
-          shared->camera_done.store(true);
-          shared->wakePerception();
-        });
-  }
-  if (controller) {
-    control_thread = worker(
-        control_error,
-        [&] {
-          run.realtime = o.realtime
-                             ? control::makeCurrentThreadRealtime(o.realtime_priority, -1, !kSanitized)
-                             : control::RealtimeGrant{false, false, false, -1, "real-time not requested"};
-          shared->realtime_known.store(true, std::memory_order_release);
-          result = parts.backend->control(*controller);
-        },
-        [&] { shared->control_done.store(true); });
-    while (!shared->realtime_known.load(std::memory_order_acquire) && !shared->control_done.load())
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    if (shared->realtime_known.load(std::memory_order_acquire) && !run.realtime.warning.empty() &&
-        o.realtime && o.on_realtime_warning)
-      o.on_realtime_warning(run.realtime.warning);
-    control_thread.join();
+  if (robot) robot->startHelpers();
+  if (camera) camera->start();
+  if (robot) {
+    robot->control();
   } else {
     // The camera PC alone: until the duration in wall time, an interrupt, a failed worker or the last frame.
-    const auto end = wall_start + std::chrono::duration<double>(duration_s);
+    const auto end = wall_start + std::chrono::duration<double>(o.duration_s);
     while (std::chrono::steady_clock::now() < end && interrupts.load() == 0 && !shared->abort.load() &&
            !(shared->camera_done.load() && shared->stop.load()))
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     run.interrupted = interrupts.load() > 0;
   }
   shared->requestStop();
-  if (camera_thread.joinable()) camera_thread.join();
-  if (perception_thread.joinable()) perception_thread.join();
-  if (logger.joinable()) logger.join();
-  if (publisher.joinable()) publisher.join();
+  if (camera) camera->join();
+  if (robot) robot->joinHelpers();
 
-  if (control_error) std::rethrow_exception(control_error);
-  if (logger_error) std::rethrow_exception(logger_error);
-  if (publisher_error) std::rethrow_exception(publisher_error);
+  if (robot) robot->rethrow();
   if (shared->camera_error) std::rethrow_exception(shared->camera_error);
   if (shared->perception_error) std::rethrow_exception(shared->perception_error);
-  if (result.status == control::BackendStatus::kCommunicationError)
-    throw std::runtime_error("live: the robot backend failed: " + result.message);
+  if (robot) robot->checkBackend();
 
-  run.frames = std::move(perceived.frames);
-  run.trajectories = std::move(perceived.trajectories);
+  if (camera) {
+    run.frames = std::move(camera->results().frames);
+    run.trajectories = std::move(camera->results().trajectories);
+  }
   run.frames_captured = shared->captured.load();
   run.frames_dropped = run.frames_captured - static_cast<long>(run.frames.size());  // incl. unread at the end
   run.frames_blacked_out = shared->blacked_out.load();
-  if (controller) {
-    run.log_dropped = controller->droppedRecords();
-    run.interrupted = controller->interrupted();
-    run.stop_requested_at_s = controller->stopRequestedAtS();
-    run.robot_clock_zero_realtime_s = controller->robotClockZeroRealtimeS();
-    run.robot_clock_zero_realtime_at_end_s = controller->robotClockZeroRealtimeAtEndS();
-  }
+  if (robot) robot->report();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return run;
 }

@@ -1,5 +1,7 @@
 #include "sonopath/sim/clinic_camera.hpp"
 
+#include "sonopath/system/camera_rate_perception.hpp"
+
 #include <cmath>
 
 #include "sonopath/core/random_vector.hpp"
@@ -45,6 +47,13 @@ perception::RecordingFrame ClinicCamera::capture(const ScanWorld& world, const P
   if (people.patient_present) f.bodies.push_back(jitter(world.scene().patientJoints(camera_from_world_)));
   if (people.doctor_present) f.bodies.push_back(jitter(world.scene().doctorJoints(camera_from_world_)));
   return f;
+}
+
+perception::PerceptionConfig virtualCameraPerception(const system::SystemConfig& config,
+                                                     double joint_noise_m) {
+  auto c = system::cameraRatePerception(config);
+  c.joint_noise_m = joint_noise_m;
+  return c;
 }
 
 }  // namespace sonopath::sim

@@ -6,9 +6,9 @@
 #include "sonopath/core/angles.hpp"
 #include "sonopath/core/error.hpp"
 #include "sonopath/core/probe_pose.hpp"
-#include "sonopath/perception/input_file.hpp"
-#include "sonopath/perception/output_file.hpp"
-#include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/perception_io/input_file.hpp"
+#include "sonopath/perception_io/output_file.hpp"
+#include "sonopath/perception_io/trajectory_json.hpp"
 
 namespace sonopath::sim {
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/perception_io/calibration_json.hpp"
 
 namespace sonopath::sim {
 
@@ -12,8 +13,7 @@ SimCameraSource::SimCameraSource(const control::RobotModel& model, const LiveWor
       replica_(std::make_unique<ScanWorld>(model.description(), PatientShape{}, o.world, o.seed)),
       clock_(static_cast<std::int64_t>(std::llround(1e9 / o.camera_rate_hz))),
       rng_(o.seed ^ 0x9e3779b97f4a7c15ULL) {
-  const auto intrinsics =
-      perception::DeviceCalibration::fromFile(o.calibration_path).depthIntrinsics(o.depth_mode);
+  const auto intrinsics = perception::readCalibrationJson(o.calibration_path).depthIntrinsics(o.depth_mode);
   camera_ = std::make_unique<ClinicCamera>(*replica_, intrinsics, o.depth_mode, o.joint_noise_m);
 }
 

@@ -7,8 +7,10 @@
 
 #include "sonopath/core/error.hpp"
 #include "sonopath/core/random_vector.hpp"
-#include "sonopath/perception/body_tracking_json.hpp"
 #include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/perception_io/body_tracking_json.hpp"
+#include "sonopath/perception_io/calibration_json.hpp"
+#include "sonopath/perception_io/recording_yaml.hpp"
 #include "sonopath/sim/ground_truth.hpp"
 #include "sonopath/sim/recording_scenario.hpp"
 
@@ -18,7 +20,7 @@ namespace sonopath::sim {
 
 SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<void(int, int)>& progress) {
   const RecordingScenario scenario = recordingScenarioByName(o.scenario);
-  const auto calibration = perception::DeviceCalibration::fromFile(o.calibration_path);
+  const auto calibration = perception::readCalibrationJson(o.calibration_path);
   perception::RecordingConfig rec;
   rec.artery_side = o.side;
   rec.depth_mode = o.depth_mode;
@@ -33,7 +35,7 @@ SynthSummary writeSyntheticRecording(const SynthOptions& o, const std::function<
   fs::create_directories(fs::path(o.out_dir) / "depth");
   fs::copy_file(o.calibration_path, fs::path(o.out_dir) / "calibration.json",
                 fs::copy_options::overwrite_existing);
-  rec.writeFile((fs::path(o.out_dir) / "recording.yaml").string());
+  perception::writeRecordingYaml((fs::path(o.out_dir) / "recording.yaml").string(), rec);
 
   int frames = static_cast<int>(std::floor(scenario.duration_s * scenario.fps + 1e-9));
   if (o.max_frames > 0) frames = std::min(frames, o.max_frames);

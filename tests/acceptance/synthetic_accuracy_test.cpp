@@ -14,10 +14,11 @@
 #include <pcl/io/pcd_io.h>
 
 #include "sonopath/core/angles.hpp"
+#include "sonopath/experiment/trajectory_evaluation.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
 #include "sonopath/perception/recording_processor.hpp"
+#include "sonopath/perception_io/open_recording.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
-#include "sonopath/sim/trajectory_evaluation.hpp"
 #include "test_paths.hpp"
 
 using namespace sonopath;
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct PipelineRun {
-  sim::EvaluationReport report;
+  experiment::EvaluationReport report;
   std::vector<core::ScanTrajectory> trajectories;
   sim::GroundTruth truth;
 };
@@ -75,7 +76,7 @@ Runs runScenario(const std::string& scenario, std::uint64_t seed, bool configure
   for (auto [run, method] : {std::pair{&runs.reference, "reference"}, std::pair{&runs.fast, "fast"}}) {
     run->trajectories = processRecording(dir, configured_patient, method);
     run->truth = sim::GroundTruth::fromFile((dir / "ground_truth.json").string());
-    run->report = sim::evaluateTrajectories(run->trajectories, run->truth);
+    run->report = experiment::evaluateTrajectories(run->trajectories, run->truth);
     std::cout << scenario << " (seed " << seed << ", " << method << "): " << run->report.toText();
   }
   fs::remove_all(dir);
@@ -84,7 +85,7 @@ Runs runScenario(const std::string& scenario, std::uint64_t seed, bool configure
 
 // The accuracy figures, on every valid frame. The fast path bridges the strip a hand or the probe
 // hides, so a frame the truth calls hidden may be valid there (and is then held to the same figures).
-void expectAccurate(const sim::EvaluationReport& r, bool bridges = false) {
+void expectAccurate(const experiment::EvaluationReport& r, bool bridges = false) {
   // The fast path may be valid where the truth calls the line hidden; never off the truth.
   EXPECT_EQ(r.false_valid_frames - (bridges ? r.hidden_valid_frames : 0), 0) << r.toText();
   EXPECT_LE(r.skin_rms_mm, 1.5) << r.toText();
@@ -95,7 +96,7 @@ void expectAccurate(const sim::EvaluationReport& r, bool bridges = false) {
 }
 
 // Most frames whose trajectory is in view give one (a few settle or sit at the edge of the view).
-void expectMostlyValid(const sim::EvaluationReport& r, double share = 0.8) {
+void expectMostlyValid(const experiment::EvaluationReport& r, double share = 0.8) {
   EXPECT_GE(r.valid_visible_frames, share * r.truth_visible_frames) << r.toText();
 }
 
@@ -196,7 +197,7 @@ TEST(SyntheticAccuracy, AQuickHeadTurnGivesNoWrongFrame) {
   for (const std::uint64_t seed : {4, 7}) {
     const fs::path dir = synthesize("look_away", seed, 12, 0.010);
     const auto truth = sim::GroundTruth::fromFile((dir / "ground_truth.json").string());
-    const auto offline = sim::evaluateTrajectories(processRecording(dir), truth);
+    const auto offline = experiment::evaluateTrajectories(processRecording(dir), truth);
     std::cout << "look_away (seed " << seed << ", offline): " << offline.toText();
     EXPECT_GE(offline.valid_frames, 11) << offline.toText();
     EXPECT_EQ(offline.false_valid_frames, 0) << offline.toText();
@@ -204,7 +205,7 @@ TEST(SyntheticAccuracy, AQuickHeadTurnGivesNoWrongFrame) {
     EXPECT_LE(offline.x_axis_error_deg.median, 1.5) << offline.toText();
     EXPECT_LE(offline.azimuth_error_deg.max, 5.0) << offline.toText();
     EXPECT_LE(offline.skin_rms_mm, 1.5) << offline.toText();
-    const auto causal = sim::evaluateTrajectories(
+    const auto causal = experiment::evaluateTrajectories(
         processRecording(dir, true, "reference", perception::FrameSmoothing::kCausal), truth);
     std::cout << "look_away (seed " << seed << ", causal): " << causal.toText();
     EXPECT_EQ(causal.false_valid_frames, 0) << causal.toText();

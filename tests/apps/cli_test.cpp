@@ -18,7 +18,7 @@
 
 #include "recording_fixture.hpp"
 #include "run_command.hpp"
-#include "sonopath/perception/body_tracking_json.hpp"
+#include "sonopath/perception_io/body_tracking_json.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;

@@ -5,11 +5,12 @@
 
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/perception_io/calibration_json.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;
   const std::string share = argv[1];  // <prefix>/share/sonopath
-  const auto intr = sonopath::perception::DeviceCalibration::fromFile(
+  const auto intr = sonopath::perception::readCalibrationJson(
                         share + "/calibration/azure-kinect-calibration-001514394512.json")
                         .depthIntrinsics(sonopath::perception::DepthMode::kNfovUnbinned);
   std::printf("consumer: fx %.3f fy %.3f cx %.3f cy %.3f\n", intr.fx(), intr.fy(), intr.cx(), intr.cy());

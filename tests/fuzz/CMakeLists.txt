@@ -5,7 +5,7 @@ function(sonopath_fuzzer name file)
   add_executable(fuzz_${name} recording_fuzzer.cpp)
   target_compile_definitions(fuzz_${name} PRIVATE SONOPATH_FUZZ_FILE="${file}"
     SONOPATH_FUZZ_TEMPLATE="${SONOPATH_FUZZ_TEMPLATE}")
-  target_link_libraries(fuzz_${name} PRIVATE sonopath::perception)
+  target_link_libraries(fuzz_${name} PRIVATE sonopath::perception_io)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   sonopath_warnings(fuzz_${name})

@@ -15,7 +15,8 @@
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/core/error.hpp"
 #include "sonopath/perception/recording.hpp"
-#include "sonopath/perception/trajectory_json.hpp"
+#include "sonopath/perception_io/open_recording.hpp"
+#include "sonopath/perception_io/trajectory_json.hpp"
 
 namespace fs = std::filesystem;
 

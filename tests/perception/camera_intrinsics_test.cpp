@@ -6,13 +6,14 @@
 
 #include "sonopath/perception/device_calibration.hpp"
 #include "sonopath/perception/ray_table.hpp"
+#include "sonopath/perception_io/calibration_json.hpp"
 #include "test_paths.hpp"
 
 using namespace sonopath::perception;
 
 namespace {
 DeviceCalibration realCalibration() {
-  return DeviceCalibration::fromFile(sonopath::test::kCalibrationFile);
+  return readCalibrationJson(sonopath::test::kCalibrationFile);
 }
 }  // namespace
 

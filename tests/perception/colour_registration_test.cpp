@@ -6,6 +6,7 @@
 
 #include "sonopath/core/error.hpp"
 #include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/perception_io/calibration_json.hpp"
 #include "test_paths.hpp"
 
 using sonopath::InputError;
@@ -15,7 +16,7 @@ namespace {
 
 const CameraIntrinsics& depthCamera() {
   static const auto intr =
-      DeviceCalibration::fromFile(sonopath::test::kCalibrationFile).depthIntrinsics(DepthMode::kNfovUnbinned);
+      readCalibrationJson(sonopath::test::kCalibrationFile).depthIntrinsics(DepthMode::kNfovUnbinned);
   return intr;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/perception_io/calibration_json.hpp"
 #include "test_paths.hpp"
 
 using namespace sonopath::perception;
@@ -48,7 +49,7 @@ TEST(CylinderCrop, ContainsIsTheCylinderMinusTheExclusions) {
 
 TEST(CylinderCrop, ImageBoundsHoldEveryProjectedPointOfTheCylinder) {
   const auto intr =
-      DeviceCalibration::fromFile(sonopath::test::kCalibrationFile).depthIntrinsics(DepthMode::kNfovUnbinned);
+      readCalibrationJson(sonopath::test::kCalibrationFile).depthIntrinsics(DepthMode::kNfovUnbinned);
   const auto c = uprightCrop();
   const cv::Rect box = c.imageBounds(intr);
   ASSERT_GT(box.area(), 0);
@@ -64,7 +65,7 @@ TEST(CylinderCrop, ImageBoundsHoldEveryProjectedPointOfTheCylinder) {
 
 TEST(CylinderCrop, FromDepthKeepsOnlyPointsInsideAndMatchesTheCloudPath) {
   const auto intr =
-      DeviceCalibration::fromFile(sonopath::test::kCalibrationFile).depthIntrinsics(DepthMode::kNfovUnbinned);
+      readCalibrationJson(sonopath::test::kCalibrationFile).depthIntrinsics(DepthMode::kNfovUnbinned);
   const RayTable rays(intr);
   const auto c = uprightCrop();
   // A flat wall at 0.92 m crosses the cylinder.

@@ -10,6 +10,7 @@
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/instrumentation/allocation_counter.hpp"
 #include "sonopath/perception/neck_pipeline.hpp"
+#include "sonopath/perception_io/open_recording.hpp"
 #include "sonopath/sim/synthetic_recording.hpp"
 #include "test_paths.hpp"
 

@@ -5,6 +5,7 @@
 
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/perception/device_calibration.hpp"
+#include "sonopath/perception_io/calibration_json.hpp"
 #include "sonopath/sim/scan_world.hpp"
 #include "test_paths.hpp"
 
@@ -13,7 +14,7 @@ using namespace sonopath;
 namespace {
 struct Rig {
   sim::ClinicScene scene;
-  perception::CameraIntrinsics intr = perception::DeviceCalibration::fromFile(test::kCalibrationFile)
+  perception::CameraIntrinsics intr = perception::readCalibrationJson(test::kCalibrationFile)
                                           .depthIntrinsics(perception::DepthMode::kNfovUnbinned);
   sim::VirtualKinect cam{
       intr, perception::DepthMode::kNfovUnbinned,
@@ -95,7 +96,7 @@ TEST(VirtualKinect, TiledRenderEqualsMjRayOverAllGeoms) {
   core::JointVector q;
   q << 0.3, 0.2, 0.0, -1.8, 0.0, 2.0, 0.8;
   world.reset(q, sim::PeoplePose{});
-  const auto intr = perception::DeviceCalibration::fromFile(test::kCalibrationFile)
+  const auto intr = perception::readCalibrationJson(test::kCalibrationFile)
                         .depthIntrinsics(perception::DepthMode::kNfov2x2Binned);
   const sim::VirtualKinect cam(
       intr, perception::DepthMode::kNfov2x2Binned,

@@ -13,6 +13,7 @@
 #include "driver_writers.hpp"
 #include "sonopath/control/periodic_clock.hpp"
 #include "sonopath/perception/recording.hpp"
+#include "sonopath/perception_io/open_recording.hpp"
 #include "visualization_msgs.h"
 
 using namespace sonopath;

@@ -5,7 +5,7 @@
 #include <random>
 #include <sstream>
 
-#include "sonopath/perception/body_tracking_json.hpp"
+#include "sonopath/perception_io/body_tracking_json.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;

@@ -1,5 +1,6 @@
 #pragma once
-// The factory calibration k4arecorder stores in every recording (calibration.json attachment).
+// A device's factory calibration: its cameras' intrinsics and extrinsics (read by perception_io's
+// calibration_json.hpp).
 
 #include <Eigen/Core>
 #include <optional>
@@ -28,10 +29,6 @@ struct DeviceCalibration {
   }
   // Throws InputError when the calibration has no colour camera.
   CameraIntrinsics colourIntrinsics(ColourResolution resolution) const;
-
-  // Throw InputError naming the source and the field.
-  static DeviceCalibration fromFile(const std::string& path);
-  static DeviceCalibration fromJson(const std::string& text, const std::string& source_name);
 };
 
 }  // namespace sonopath::perception

@@ -1,5 +1,6 @@
 #pragma once
-// A recorded session, whatever its container: frames of depth (or point clouds) with their skeletons.
+// A recorded session, whatever its container or source: frames of depth (or point clouds) with their
+// skeletons. The containers on disk are perception_io's (open_recording.hpp).
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -56,12 +57,5 @@ class Recording {
 
   CameraIntrinsics depthIntrinsics() const { return calibration().depthIntrinsics(config().depth_mode); }
 };
-
-// Opens a k4arecorder .mkv file or a directory recording (docs/formats.md). `bodies_json` is the body
-// tracking of the recording: frames are matched to it by device timestamp (MKV) or by order (directory,
-// where it replaces the directory's body_tracking.json); an MKV without it has no skeletons. Throws
-// InputError naming what is missing or wrong.
-std::unique_ptr<Recording> openRecording(const std::string& path,
-                                         const std::optional<std::string>& bodies_json = std::nullopt);
 
 }  // namespace sonopath::perception

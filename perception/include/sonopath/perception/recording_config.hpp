@@ -1,5 +1,6 @@
 #pragma once
-// recording.yaml: per-recording settings other tools write. Every key is optional.
+// A recording's settings (recording.yaml, read and written by perception_io's recording_yaml.hpp). In the
+// file every key is optional:
 //   depth_mode: NFOV_UNBINNED | NFOV_2X2BINNED | WFOV_2X2BINNED | WFOV_UNBINNED   (default NFOV_UNBINNED)
 //   artery_side: left | right                 (the patient's side to scan; default right)
 //   patient_body_id: N                        (default: chosen by the scene, see PatientSelector)
@@ -20,9 +21,6 @@ struct RecordingConfig {
   ArterySide artery_side = ArterySide::kRight;
   std::optional<int> patient_body_id;
   std::optional<Eigen::Isometry3d> base_from_camera;
-
-  static RecordingConfig fromFile(const std::string& path);  // throws InputError
-  void writeFile(const std::string& path) const;
 };
 
 std::string toString(ArterySide side);

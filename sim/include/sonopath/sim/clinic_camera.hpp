@@ -8,10 +8,12 @@
 #include <random>
 #include <vector>
 
+#include "sonopath/perception/perception_config.hpp"
 #include "sonopath/perception/recording.hpp"
 #include "sonopath/sim/people_pose.hpp"
 #include "sonopath/sim/scan_world.hpp"
 #include "sonopath/sim/virtual_kinect.hpp"
+#include "sonopath/system/system_config.hpp"
 
 namespace sonopath::sim {
 
@@ -36,5 +38,10 @@ class ClinicCamera {
   double joint_noise_m_;
   std::normal_distribution<double> gauss_{0.0, 1.0};  // one stream across captures
 };
+
+// The perception config facing the virtual Kinect: told its skeletons' joint noise, as one configures a
+// tracker's measured noise, so that the frame estimate's σ is the camera's (docs/simulation.md).
+perception::PerceptionConfig virtualCameraPerception(const system::SystemConfig& config,
+                                                     double joint_noise_m);
 
 }  // namespace sonopath::sim

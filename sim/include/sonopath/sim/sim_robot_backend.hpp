@@ -11,9 +11,9 @@
 #include "sonopath/control/latest_value_buffer.hpp"
 #include "sonopath/control/robot_backend.hpp"
 #include "sonopath/control/robot_model.hpp"
-#include "sonopath/sim/closed_loop.hpp"
 #include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/scan_world.hpp"
+#include "sonopath/sim/world_truth.hpp"
 #include "sonopath/system/truth_annotator.hpp"
 
 namespace sonopath::sim {
