@@ -6,6 +6,7 @@ sonopath_module(perception_io
   src/cloud_header.cpp
   src/directory_recording.cpp
   src/input_file.cpp
+  src/json_value.cpp
   src/mkv_recording.cpp
   src/open_recording.cpp
   src/output_file.cpp

@@ -61,6 +61,7 @@ sonopath_test(perception_io_tests
     perception_io/corrupted_input_test.cpp
     perception_io/device_calibration_test.cpp
     perception_io/directory_recording_test.cpp
+    perception_io/json_value_test.cpp
     perception_io/mkv_recording_test.cpp
     perception_io/output_file_test.cpp
     perception_io/trajectory_json_test.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -45,6 +46,18 @@ CLI::Validator finiteIn(double lo, double hi) {
         return "'" + text + "' is not a number in " + range;
       },
       "NUMBER in " + range.str());
+}
+
+CLI::Validator seedValue() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, v);
+        if (!text.empty() && error == std::errc() && stop == end) return "";
+        return "'" + text + "' is not a whole number in [0, 18446744073709551615]";
+      },
+      "SEED in [0, 2^64)");
 }
 
 CLI::Option* addDurationOption(CLI::App& app, std::optional<double>& duration_s,

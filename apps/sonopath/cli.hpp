@@ -37,12 +37,14 @@ struct ConfigOptions {
 
 // A number in [lo, hi]; unlike CLI::Range, NaN is refused.
 CLI::Validator finiteIn(double lo, double hi);
-// A seed (std::uint64_t, or std::optional of one): a whole number in [0, 2^64); unchecked, CLI11 would wrap
-// "-1" round to 2^64 − 1.
+// A whole number in [0, 2^64), in decimal digits; CLI11's own conversion wraps "-1" round to 2^64 − 1 and
+// saturates a longer number at 2^64 − 1 without a word.
+CLI::Validator seedValue();
+// A seed (std::uint64_t, or std::optional of one) checked by seedValue().
 template <class Seed>
 CLI::Option* addSeedOption(CLI::App& app, const std::string& name, Seed& seed,
                            const std::string& description) {
-  auto* option = app.add_option(name, seed, description)->check(CLI::NonNegativeNumber);
+  auto* option = app.add_option(name, seed, description)->check(seedValue());
   if constexpr (std::is_same_v<Seed, std::uint64_t>) option->capture_default_str();
   return option;
 }

@@ -129,9 +129,14 @@ void ConfigTree::applyOverride(const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw ConfigError("--set " + assignment + ": not of the form key=value");
   const auto parts = splitKey(assignment.substr(0, eq));
+  const std::string text = assignment.substr(eq + 1);
+  // An empty value would read as null, and null as "not given": the default, silently.
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw ConfigError("--set " + assignment +
+                      ": no value after '=' (a default is restored by leaving the --set out)");
   YAML::Node value;
   try {
-    value = YAML::Load(assignment.substr(eq + 1));
+    value = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError("override '" + assignment + "': value is not valid YAML: " + e.what());
   }
@@ -155,9 +160,10 @@ std::string ConfigTree::sourceOfAny(const std::vector<std::string>& keys) const 
     return key == above || (key.size() > above.size() && key.compare(0, above.size(), above) == 0 &&
                             key[above.size()] == '.');
   };
+  // An override's key may lie at, below or (a new section's key) above the key asked for.
   for (auto o = impl_->overrides.rbegin(); o != impl_->overrides.rend(); ++o)
     for (const auto& key : keys)
-      if (within(key, o->first)) return "--set " + o->second;
+      if (within(key, o->first) || within(o->first, key)) return "--set " + o->second;
   return source_;
 }
 

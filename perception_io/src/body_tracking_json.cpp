@@ -5,6 +5,7 @@
 
 #include "sonopath/core/error.hpp"
 #include "sonopath/perception_io/input_file.hpp"
+#include "sonopath/perception_io/json_value.hpp"
 #include "sonopath/perception_io/output_file.hpp"
 
 namespace sonopath::perception {
@@ -26,14 +27,9 @@ const json& field(const json& obj, const char* key, const std::string& path, con
   return *it;
 }
 
-std::int64_t integer(const json& v, const std::string& path, const std::string& where) {
-  if (!v.is_number_integer()) fail(path, where + " must be an integer");
-  return v.get<std::int64_t>();
-}
-
 Body parseBody(const json& jb, const std::string& path, const std::string& where) {
   Body body;
-  body.id = static_cast<int>(integer(field(jb, "body_id", path, where), path, where + ".body_id"));
+  body.id = jsonInt(field(jb, "body_id", path, where), path, where + ".body_id");
   const json& joints = field(jb, "joint_positions", path, where);
   if (!joints.is_array() || joints.size() != kJointCount)
     fail(path, where + ".joint_positions must hold " + std::to_string(kJointCount) + " joints, has " +
@@ -77,8 +73,9 @@ std::vector<BodyFrame> readBodyTrackingJson(const std::string& path) {
     const std::string where = "frames[" + std::to_string(i) + "]";
     const json& jf = frames[i];
     BodyFrame frame;
-    frame.frame_id = static_cast<int>(integer(field(jf, "frame_id", path, where), path, where + ".frame_id"));
-    frame.timestamp_usec = integer(field(jf, "timestamp_usec", path, where), path, where + ".timestamp_usec");
+    frame.frame_id = jsonInt(field(jf, "frame_id", path, where), path, where + ".frame_id");
+    frame.timestamp_usec =
+        jsonInteger(field(jf, "timestamp_usec", path, where), path, where + ".timestamp_usec");
     // A device clock from 0 (the camera's start) to 2⁵³ µs (285 years): time differences cannot overflow.
     constexpr std::int64_t kMaxUsec = std::int64_t{1} << 53;
     if (frame.timestamp_usec < 0 || frame.timestamp_usec > kMaxUsec)
@@ -87,7 +84,7 @@ std::vector<BodyFrame> readBodyTrackingJson(const std::string& path) {
     const json& bodies = field(jf, "bodies", path, where);
     if (!bodies.is_array()) fail(path, where + ".bodies must be an array");
     if (const auto nb = jf.find("num_bodies"); nb != jf.end()) {
-      if (integer(*nb, path, where + ".num_bodies") != static_cast<std::int64_t>(bodies.size()))
+      if (jsonInteger(*nb, path, where + ".num_bodies") != static_cast<std::int64_t>(bodies.size()))
         fail(path, where + ".num_bodies does not match the number of bodies");
     }
     for (std::size_t b = 0; b < bodies.size(); ++b)

@@ -6,6 +6,7 @@
 
 #include "sonopath/core/error.hpp"
 #include "sonopath/perception_io/input_file.hpp"
+#include "sonopath/perception_io/json_value.hpp"
 
 namespace sonopath::perception {
 
@@ -38,7 +39,8 @@ std::vector<double> numbers(const json& v, std::size_t count, const std::string&
 CameraCalibration parseCamera(const json& cam, const std::string& src, const std::string& where) {
   CameraCalibration c;
   const json& intr = need(cam, "Intrinsics", src, where);
-  const std::string model = need(intr, "ModelType", src, where + ".Intrinsics").get<std::string>();
+  const std::string model =
+      jsonString(need(intr, "ModelType", src, where + ".Intrinsics"), src, where + ".Intrinsics.ModelType");
   if (model != "CALIBRATION_LensDistortionModelBrownConrady")
     fail(src, where + ".Intrinsics.ModelType is '" + model + "', only Brown-Conrady is supported");
   const auto p = numbers(need(intr, "ModelParameters", src, where + ".Intrinsics"), 14, src,
@@ -72,8 +74,10 @@ CameraCalibration parseCamera(const json& cam, const std::string& src, const std
   if (!mr.is_number() || !(mr.get<double>() >= 0))
     fail(src, where + ".MetricRadius must be a non-negative number");
   r.metric_radius = mr.get<double>();
-  c.sensor_width = need(cam, "SensorWidth", src, where).get<int>();
-  c.sensor_height = need(cam, "SensorHeight", src, where).get<int>();
+  // The sensor's size in pixels (the Azure Kinect's are 1024 and 4096 wide): a bound that keeps every
+  // product of them within int.
+  c.sensor_width = jsonInt(need(cam, "SensorWidth", src, where), src, where + ".SensorWidth", 1, 65536);
+  c.sensor_height = jsonInt(need(cam, "SensorHeight", src, where), src, where + ".SensorHeight", 1, 65536);
   const json& rt = need(cam, "Rt", src, where);
   const auto rot = numbers(need(rt, "Rotation", src, where + ".Rt"), 9, src, where + ".Rt.Rotation");
   const auto tr = numbers(need(rt, "Translation", src, where + ".Rt"), 3, src, where + ".Rt.Translation");
@@ -99,7 +103,7 @@ DeviceCalibration parseCalibrationJson(const std::string& text, const std::strin
     bool have_depth = false;
     for (std::size_t i = 0; i < cams.size(); ++i) {
       const std::string where = "CalibrationInformation.Cameras[" + std::to_string(i) + "]";
-      const std::string loc = need(cams[i], "Location", src, where).get<std::string>();
+      const std::string loc = jsonString(need(cams[i], "Location", src, where), src, where + ".Location");
       if (loc == "CALIBRATION_CameraLocationD0") {
         out.depth = parseCamera(cams[i], src, where);
         have_depth = true;
@@ -109,7 +113,7 @@ DeviceCalibration parseCalibrationJson(const std::string& text, const std::strin
     }
     if (!have_depth) fail(src, "no depth camera (Location CALIBRATION_CameraLocationD0) in Cameras");
     if (const auto md = info.find("Metadata"); md != info.end() && md->contains("SerialId"))
-      out.serial = md->at("SerialId").get<std::string>();
+      out.serial = jsonString(md->at("SerialId"), src, "CalibrationInformation.Metadata.SerialId");
     return out;
   } catch (const json::exception& e) {
     fail(src, std::string("unexpected field type (") + e.what() + ")");

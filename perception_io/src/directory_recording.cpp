@@ -34,12 +34,17 @@ std::string lowerExtension(const fs::path& file) {
 
 std::vector<std::string> listFiles(const fs::path& dir, const std::vector<std::string>& extensions) {
   std::vector<std::string> out;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (!entry.is_regular_file()) continue;
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    std::error_code type_ec;  // a dangling link: not a frame, and no reason to stop listing
+    if (!it->is_regular_file(type_ec)) continue;
+    const auto& entry = *it;
     const auto ext = lowerExtension(entry.path());
     if (std::find(extensions.begin(), extensions.end(), ext) != extensions.end())
       out.push_back(entry.path().string());
   }
+  if (ec) throw InputError(dir.string() + ": cannot list the directory (" + ec.message() + ")");
   std::sort(out.begin(), out.end());
   return out;
 }

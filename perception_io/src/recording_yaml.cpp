@@ -20,7 +20,11 @@ RecordingConfig readRecordingYaml(const std::string& path) {
         "recording.yaml's keys");
     tree.checkKeysAgainst(keys);
     RecordingConfig c;
-    c.depth_mode = depthModeFromString(tree.getString("depth_mode", "NFOV_UNBINNED"));
+    try {
+      c.depth_mode = depthModeFromString(tree.getString("depth_mode", "NFOV_UNBINNED"));
+    } catch (const InputError& e) {
+      throw InputError(path + ": depth_mode: " + e.what());
+    }
     const auto side = tree.getString("artery_side", "right");
     if (side == "left")
       c.artery_side = ArterySide::kLeft;

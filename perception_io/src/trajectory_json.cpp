@@ -6,6 +6,7 @@
 
 #include "sonopath/core/error.hpp"
 #include "sonopath/perception_io/input_file.hpp"
+#include "sonopath/perception_io/json_value.hpp"
 #include "sonopath/perception_io/output_file.hpp"
 
 namespace sonopath::perception {
@@ -70,10 +71,11 @@ json trajectoryFrameToJson(const core::ScanTrajectory& f) {
 core::ScanTrajectory trajectoryFrameFromJson(const json& jf, const std::string& path) {
   try {
     core::ScanTrajectory f;
-    f.index = jf.at("index").get<int>();
-    f.timestamp_usec = jf.at("timestamp_usec").get<std::int64_t>();
-    f.valid = jf.at("valid").get<bool>();
-    f.reason = core::invalidReasonFromFile(jf.at("reason").get<std::string>());
+    f.index = jsonInt(jf.at("index"), path, "frames[].index");
+    const std::string where = "frames[index " + std::to_string(f.index) + "]";
+    f.timestamp_usec = jsonInteger(jf.at("timestamp_usec"), path, where + ".timestamp_usec");
+    f.valid = jsonBool(jf.at("valid"), path, where + ".valid");
+    f.reason = core::invalidReasonFromFile(jsonString(jf.at("reason"), path, where + ".reason"));
     if (f.valid && f.reason != core::InvalidReason::kNone)
       throw InputError(path + ": frame " + std::to_string(f.index) + ": valid, but with the reason '" +
                        jf.at("reason").get<std::string>() + "'");
@@ -88,7 +90,8 @@ core::ScanTrajectory trajectoryFrameFromJson(const json& jf, const std::string& 
     if (!rot.is_array() || rot.size() != 9)
       throw InputError(path + ": scan_frame.rotation must hold 9 numbers");
     for (int i = 0; i < 9; ++i)
-      f.frame.rotation(i / 3, i % 3) = rot[static_cast<std::size_t>(i)].get<double>();
+      f.frame.rotation(i / 3, i % 3) =
+          jsonNumber(rot[static_cast<std::size_t>(i)], path, where + ".scan_frame.rotation[]");
     f.frame.head_angle_rad = sf.value("head_angle_rad", 0.0);
     f.origin_sigma_m = optionalNumber(sf, "origin_sigma_m");
     f.azimuth_sigma_rad = optionalNumber(sf, "azimuth_sigma_rad");
@@ -101,8 +104,10 @@ core::ScanTrajectory trajectoryFrameFromJson(const json& jf, const std::string& 
       core::Pose pose;
       pose.position_m = toVec(p.at("position"), path, "poses[].position");
       const auto& q = p.at("quaternion");
-      pose.orientation = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(),
-                                            q.at(2).get<double>(), q.at(3).get<double>());
+      const auto component = [&](std::size_t k) {
+        return jsonNumber(q.at(k), path, where + ".poses[].quaternion");
+      };
+      pose.orientation = Eigen::Quaterniond(component(0), component(1), component(2), component(3));
       f.poses.push_back(pose);
     }
     if (f.normals.size() != f.skin_points_m.size() || f.poses.size() != f.skin_points_m.size())

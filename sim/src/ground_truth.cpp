@@ -7,6 +7,7 @@
 #include "sonopath/core/error.hpp"
 #include "sonopath/core/probe_pose.hpp"
 #include "sonopath/perception_io/input_file.hpp"
+#include "sonopath/perception_io/json_value.hpp"
 #include "sonopath/perception_io/output_file.hpp"
 #include "sonopath/perception_io/trajectory_json.hpp"
 
@@ -124,7 +125,7 @@ GroundTruth GroundTruth::fromFile(const std::string& path) {
     gt.settings.artery_angle_rad = s.at("artery_angle_rad").get<double>();
     gt.settings.x_start_m = s.at("x_start_m").get<double>();
     gt.settings.x_end_m = s.at("x_end_m").get<double>();
-    gt.settings.points = s.at("points").get<int>();
+    gt.settings.points = perception::jsonInt(s.at("points"), path, "settings.points", 2, 10000);
     gt.settings.depth_under_skin_m = s.at("depth_under_skin_m").get<double>();
     for (const auto& jf : doc.at("frames")) {
       TruthFrame f;

@@ -110,6 +110,14 @@ std::string withIntrinsic(const fs::path& file, int index, double value) {
   return j.dump(1);
 }
 
+// calibration.json with one field of the depth camera replaced.
+std::string withDepthCameraField(const fs::path& file, const std::string& key, const nlohmann::json& value) {
+  auto j = nlohmann::json::parse(readText(file));
+  for (auto& camera : j["CalibrationInformation"]["Cameras"])
+    if (camera["Location"] == "CALIBRATION_CameraLocationD0") camera[key] = value;
+  return j.dump(1);
+}
+
 // body_tracking.json with the first frame's timestamp replaced (as text: the value may not fit a double).
 std::string withFirstTimestamp(const fs::path& file, const std::string& value) {
   std::string text = readText(file);
@@ -160,6 +168,12 @@ std::vector<Case> cases() {
                           (d / "out").string();
                  },
                  "--duration"});
+  c.push_back({"command line", "simulate --seed past 2^64",
+               [](const fs::path& d) {
+                 return "simulate --scenario approach_only --seed 99999999999999999999 --out " +
+                        (d / "out").string();
+               },
+               "--seed"});
   c.push_back({"command line", "campaign --episodes 1e9",
                [](const fs::path& d) { return "campaign --episodes 1e9 --out " + (d / "out").string(); },
                "--episodes"});
@@ -197,6 +211,12 @@ std::vector<Case> cases() {
                "trajectory.points"});
   c.push_back({"configuration", "a value where a section belongs",
                [&](const fs::path& d) { return p(d) + " --set perception.mls=0.02"; }, "perception.mls"});
+  c.push_back({"configuration", "an empty --set value",
+               [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m="; },
+               "--set perception.mls.search_radius_m="});
+  c.push_back({"configuration", "an unknown section by --set",
+               [&](const fs::path& d) { return p(d) + " --set percepton.mls.search_radius_m=0.02"; },
+               "--set percepton.mls.search_radius_m=0.02"});
   c.push_back({"configuration", "--set without '='",
                [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m"; }, "--set"});
   c.push_back({"configuration", "--config is a directory",
@@ -227,6 +247,8 @@ std::vector<Case> cases() {
                "recording.yaml"});
   c.push_back({"recording", "a typo in recording.yaml's artery_side",
                processWithRecordingYaml("artery_side: rihgt\n"), "artery_side"});
+  c.push_back({"recording", "an unknown depth mode in recording.yaml",
+               processWithRecordingYaml("depth_mode: NFOV_4K\n"), "recording.yaml: depth_mode"});
   c.push_back({"recording", "a misspelt key in recording.yaml",
                processWithRecordingYaml("artery_sde: left\n"), "artery_sde"});
   c.push_back({"recording", "body_tracking.json cut short",
@@ -255,6 +277,22 @@ std::vector<Case> cases() {
                    return process(d, r);
                  },
                  "calibration.json"});
+  c.push_back({"recording", "calibration.json's SensorWidth of 1e20",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 const auto f = d / "rec" / "calibration.json";
+                 writeText(f, withDepthCameraField(f, "SensorWidth", 1e20));
+                 return process(d, r);
+               },
+               "SensorWidth"});
+  c.push_back({"recording", "calibration.json's Location a number",
+               [](const fs::path& d) {
+                 const std::string r = rec(d);
+                 const auto f = d / "rec" / "calibration.json";
+                 writeText(f, withDepthCameraField(f, "Location", 5));
+                 return process(d, r);
+               },
+               "Cameras[0].Location"});
   c.push_back({"recording", "the depth folder is a file",
                [](const fs::path& d) {
                  const std::string r = rec(d);

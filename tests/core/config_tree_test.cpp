@@ -171,3 +171,35 @@ TEST(ConfigTree, AnAliasBombIsRefused) {
     EXPECT_STREQ(e.what(), "bomb.yaml: more than 100000 values (aliases counted each time)");
   }
 }
+
+// `--set key=` would read as null, which every getter takes for "not given": the default, without a word.
+TEST(ConfigTree, AnEmptyOverrideValueIsRefused) {
+  auto t = ConfigTree::fromString("mls:\n  search_radius_m: 0.02\n", "default.yaml");
+  for (const char* assignment : {"mls.search_radius_m=", "mls.search_radius_m=  "}) {
+    try {
+      t.applyOverride(assignment);
+      FAIL() << assignment;
+    } catch (const ConfigError& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.find("--set "), 0u) << message;
+      EXPECT_NE(message.find(assignment), std::string::npos) << message;
+      EXPECT_NE(message.find(": no value after '='"), std::string::npos) << message;
+    }
+  }
+  EXPECT_DOUBLE_EQ(t.getDouble("mls.search_radius_m", 0), 0.02);  // untouched
+}
+
+// An override that creates a section the schema lacks is blamed on the override, not on the file.
+TEST(ConfigTree, AnUnknownSectionIsBlamedOnTheOverrideThatMadeIt) {
+  const auto schema = ConfigTree::fromString("mls:\n  search_radius_m: 0.02\n", "schema");
+  auto t = ConfigTree::fromString("mls:\n  search_radius_m: 0.02\n", "default.yaml");
+  t.applyOverride("mlss.search_radius_m=0.5");
+  try {
+    t.checkKeysAgainst(schema);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set mlss.search_radius_m=0.5: unknown key 'mlss'"),
+              std::string::npos)
+        << e.what();
+  }
+}
