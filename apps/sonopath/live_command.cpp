@@ -60,15 +60,15 @@ int runLiveCommand(const LiveCommandOptions& c) {
   // The robot's half, then the camera: the simulator's world renders itself; a recording is replayed while
   // the stand-in arm follows.
   live::LiveParts parts;
-  const RobotHalf robot =
-      buildRobotHalf(config, model, scenario, c.calibration.empty() ? defaultCalibration() : c.calibration,
-                     c.duration_s, o, parts);
+  const RobotHalf robot = buildRobotHalf(
+      config, model, scenario, c.calibration.empty() ? defaultCalibration() : c.calibration, o, parts);
   std::unique_ptr<live::RecordingSource> replay;
   if (scenario) {
     parts.source = &robot.world->source();
     parts.arm_in_view = true;
     parts.perception = sim::virtualCameraPerception(config, sim::LiveWorldOptions{}.joint_noise_m);
     parts.source_name = "sim:" + scenario->name;
+    o.duration_s = c.duration_s.value_or(scenario->duration_s);
   } else {
     const Eigen::Isometry3d placement = simulatorCameraPlacement(model, *recording, o.seed);
     replay = std::make_unique<live::RecordingSource>(

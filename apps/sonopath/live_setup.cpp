@@ -70,8 +70,7 @@ system::SensorFaults FaultOptions::faults() const {
 
 RobotHalf buildRobotHalf(const system::SystemConfig& config, const control::RobotModel& model,
                          const std::optional<sim::ClosedLoopScenario>& scenario,
-                         const std::string& calibration, const std::optional<double>& duration_s,
-                         live::LiveOptions& o, live::LiveParts& parts) {
+                         const std::string& calibration, live::LiveOptions& o, live::LiveParts& parts) {
   RobotHalf h;
   h.buffer = std::make_unique<system::TrajectoryBuffer>();
   h.cycle = std::make_unique<system::ControlCycle>(model, config.control, config.navigation, *h.buffer);
@@ -88,7 +87,6 @@ RobotHalf buildRobotHalf(const system::SystemConfig& config, const control::Robo
     parts.truth = &h.world->backend();
     parts.control_rate_hz = h.world->controlRateHz();
     parts.backend_name = "sim";
-    o.duration_s = duration_s.value_or(scenario->duration_s);
     o.scenario = scenario->name;
   } else {
     h.arm = std::make_unique<system::KinematicBackend>(model, readyPose(), *h.cycle);

@@ -55,12 +55,11 @@ struct RobotHalf {
   std::unique_ptr<sim::LiveWorld> world;          // with a scenario
   std::unique_ptr<system::KinematicBackend> arm;  // without
 };
-// Builds it and fills `parts`' robot side; with a scenario, `o`'s scenario and `duration_s` (its length,
-// unless `duration_s` is given).
+// Builds it and fills `parts`' robot side, and with a scenario `o`'s scenario name; the run's length is the
+// command's to choose.
 RobotHalf buildRobotHalf(const system::SystemConfig& config, const control::RobotModel& model,
                          const std::optional<sim::ClosedLoopScenario>& scenario,
-                         const std::string& calibration, const std::optional<double>& duration_s,
-                         live::LiveOptions& o, live::LiveParts& parts);
+                         const std::string& calibration, live::LiveOptions& o, live::LiveParts& parts);
 
 // The Panda's ready pose: the stand-in arm starts there when replaying a recording.
 core::JointVector readyPose();

@@ -268,11 +268,10 @@ int runControl(const ControlOptions& c) {
   o.on_realtime_warning = [](const std::string& w) { std::cerr << "sonopath: warning: " << w << '\n'; };
 
   live::LiveParts parts;
-  const RobotHalf robot = buildRobotHalf(
-      config, model,
-      c.backend == "sim" ? std::optional(sim::closedLoopScenarioByName(c.scenario)) : std::nullopt,
-      defaultCalibration(), c.duration_s, o, parts);
-  if (!robot.world) o.duration_s = c.duration_s.value_or(3600.0);
+  const auto scenario =
+      c.backend == "sim" ? std::optional(sim::closedLoopScenarioByName(c.scenario)) : std::nullopt;
+  const RobotHalf robot = buildRobotHalf(config, model, scenario, defaultCalibration(), o, parts);
+  o.duration_s = c.duration_s.value_or(scenario ? scenario->duration_s : 3600.0);
   const dds::Domain domain =
       nodeDomain("control", c.domain, c.security, config.link, config.link.control_enclave);
   dds::RobotLinkOptions link_options;
