@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sonopath/control/pseudo_inverse.hpp"
+#include "sonopath/core/error.hpp"
 #include "sonopath/core/so3.hpp"
 
 namespace sonopath::control {
@@ -22,8 +23,14 @@ bool finite(const ImpedanceReference& r) noexcept {
 
 }  // namespace
 
-ImpedanceController::ImpedanceController(const ControllerParams& params, const JointLimits& limits) noexcept
+ImpedanceController::ImpedanceController(const ControllerParams& params, const JointLimits& limits)
     : p_(params), limits_(limits), tank_(params.energy_tank) {
+  for (int i = 0; i < core::kJoints; ++i)
+    if (!(2.0 * p_.joint_limit_guard_rad < limits_.q_max[i] - limits_.q_min[i]))
+      throw ConfigError("control.joint_limit_guard_rad = " + std::to_string(p_.joint_limit_guard_rad) +
+                        " leaves joint " + std::to_string(i + 1) + " no range: its limits [" +
+                        std::to_string(limits_.q_min[i]) + ", " + std::to_string(limits_.q_max[i]) +
+                        "] rad must span more than twice the guard");
   out_.tank_J = tank_.energy_J();
 }
 

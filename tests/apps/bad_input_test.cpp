@@ -209,6 +209,12 @@ std::vector<Case> cases() {
   c.push_back({"configuration", "a size that would run away",
                [&](const fs::path& d) { return p(d) + " --set perception.trajectory.points=100000000"; },
                "trajectory.points"});
+  c.push_back({"configuration", "a joint-limit guard that leaves a joint no range",
+               [](const fs::path& d) {
+                 return "simulate --scenario approach_only --set control.joint_limit_guard_rad=1.6 --out " +
+                        (d / "out").string();
+               },
+               "control.joint_limit_guard_rad"});
   c.push_back({"configuration", "a value where a section belongs",
                [&](const fs::path& d) { return p(d) + " --set perception.mls=0.02"; }, "perception.mls"});
   c.push_back({"configuration", "an empty --set value",

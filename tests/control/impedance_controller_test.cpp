@@ -426,3 +426,25 @@ TEST(ImpedanceController, LimitsAreFlaggedNeverSilent) {
   }
   EXPECT_TRUE(saw_torque_limit);
 }
+
+// The joint bounds clamp each joint's acceleration between a lower and an upper bound that meet where the
+// guards on either side meet: a guard of half a joint's span or more would hand std::clamp lo > hi.
+TEST(ImpedanceController, AGuardThatLeavesAJointNoRangeIsRefused) {
+  const control::JointLimits& l = model().limits();
+  const JointVector span = l.q_max - l.q_min;
+  Eigen::Index narrowest = 0;
+  span.minCoeff(&narrowest);
+  control::ControllerParams p;
+  p.joint_limit_guard_rad = 0.5 * span[narrowest];
+  try {
+    control::ImpedanceController ctrl(p, l);
+    FAIL() << "a guard of " << p.joint_limit_guard_rad << " rad was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("control.joint_limit_guard_rad"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joint " + std::to_string(narrowest + 1) + " no range"),
+              std::string::npos)
+        << e.what();
+  }
+  p.joint_limit_guard_rad = 0.49 * span[narrowest];  // just inside: accepted
+  EXPECT_NO_THROW(control::ImpedanceController(p, l));
+}

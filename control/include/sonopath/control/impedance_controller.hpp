@@ -22,7 +22,9 @@ namespace sonopath::control {
 
 class ImpedanceController {
  public:
-  ImpedanceController(const ControllerParams& params, const JointLimits& limits) noexcept;
+  // Throws ConfigError when joint_limit_guard_rad leaves a joint no range (twice the guard must not exceed
+  // its limits' span: the joint bounds' lower acceleration bound would pass the upper).
+  ImpedanceController(const ControllerParams& params, const JointLimits& limits);
 
   // One cycle: the robot's state, its model terms at that state, and the reference for this cycle. Returns
   // the cycle's status, the one place it is reported: kNone while the law runs, else the stop latched (the
