@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -328,9 +331,14 @@ TEST(ImpedanceController, WrenchSignConventions) {
   ASSERT_EQ(b.step(s1, t, r), StopReason::kNone);
   const JointVector u0 = a.output().tau_full_Nm, u1 = b.output().tau_full_Nm;
   const control::ControllerParams p;
+  // J⁺ from Eigen's complete orthogonal decomposition, not the controller's own: home is far from a
+  // singularity (σ_min above the damping threshold), where the law's J⁺ is the Moore–Penrose inverse.
+  ASSERT_GT(Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(t.jacobian)).singularValues().minCoeff(),
+            p.singular_value_threshold);
+  const Eigen::Matrix<double, 7, 6> j_pinv =
+      Eigen::CompleteOrthogonalDecomposition<control::Jacobian>(t.jacobian).pseudoInverse();
   const JointVector expected = -t.jacobian.transpose() * s1.wrench_ext_base +
-                               t.mass * (control::dampedPseudoInverse(t.jacobian, 0.05, 0.05).matrix *
-                                         s1.wrench_ext_base.cwiseQuotient(p.desired_inertia));
+                               t.mass * (j_pinv * s1.wrench_ext_base.cwiseQuotient(p.desired_inertia));
   EXPECT_LT(((u1 - u0) - expected).norm(), 1e-9);
 }
 

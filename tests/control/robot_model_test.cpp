@@ -81,6 +81,43 @@ TEST_F(RobotModelTest, FlangeAtHomeAndMassMatchTheReference) {
   EXPECT_DOUBLE_EQ(model.limits().dq_max[6], 2.61);
 }
 
+// The flange by the Panda's modified (Craig) Denavit–Hartenberg table, written here from Franka's FCI
+// documentation (docs/sources.md) rather than read from the URDF the model parses: row i is a_{i−1},
+// d_i, α_{i−1}; T_i = RotX(α_{i−1}) TransX(a_{i−1}) RotZ(θ_i) TransZ(d_i); the flange is d = 0.107 past
+// joint 7.
+namespace {
+
+Eigen::Isometry3d flangeByDh(const JointVector& q) {
+  struct Row {
+    double a_m, d_m, alpha_rad;
+  };
+  static constexpr Row kDh[8] = {
+      {0.0, 0.333, 0.0},           {0.0, 0.0, -M_PI / 2}, {0.0, 0.316, M_PI / 2}, {0.0825, 0.0, M_PI / 2},
+      {-0.0825, 0.384, -M_PI / 2}, {0.0, 0.0, M_PI / 2},  {0.088, 0.0, M_PI / 2}, {0.0, 0.107, 0.0}};
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 8; ++i) {
+    const double theta = i < 7 ? q[i] : 0.0;
+    t = t * Eigen::AngleAxisd(kDh[i].alpha_rad, Eigen::Vector3d::UnitX()) *
+        Eigen::Translation3d(kDh[i].a_m, 0, 0) * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
+        Eigen::Translation3d(0, 0, kDh[i].d_m);
+  }
+  return t;
+}
+
+}  // namespace
+
+// At random poses over the whole range, not only at home: a misread joint axis, origin or sign in the URDF
+// shows as a pose error wherever that joint is away from zero.
+TEST_F(RobotModelTest, FlangeIsTheDhChainsAtRandomPoses) {
+  for (const auto& [q, dq] : samples(model, 50)) {
+    const Eigen::Isometry3d urdf = model.flangePose(q), dh = flangeByDh(q);
+    EXPECT_LT((urdf.translation() - dh.translation()).norm(), 1e-6) << q.transpose();
+    EXPECT_LT(Eigen::AngleAxisd(urdf.linear().transpose() * dh.linear()).angle(), 1e-6) << q.transpose();
+  }
+  // The table itself against the published home figure.
+  EXPECT_LT((flangeByDh(home()).translation() - Eigen::Vector3d(0.5545, 0.0, 0.6245)).norm(), 1e-4);
+}
+
 TEST_F(RobotModelTest, MassMatrixIsSymmetricPositiveDefinite) {
   for (const auto& [q, dq] : samples(model, 20)) {
     const auto t = at(q, dq);

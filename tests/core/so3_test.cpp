@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <random>
 
 using namespace sonopath::core;
 
@@ -29,4 +30,26 @@ TEST(So3, OrientationErrorIsInTheParentFrame) {
   const Eigen::Quaterniond a = quaternionFromRotationVector(e) * b;
   EXPECT_LT((orientationError(a, b) - e).norm(), 1e-12);
   EXPECT_LT(orientationError(b, b).norm(), 1e-15);
+}
+
+// Against Eigen's own AngleAxis over random axes and angles in [0, π): exp builds the rotation Eigen builds,
+// log recovers Eigen's axis times angle, and skew(v) w is v × w.
+TEST(So3, AgreesWithEigensAngleAxis) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(0.0, 0.999 * std::numbers::pi), c(-1.0, 1.0);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(c(rng), c(rng), c(rng)).normalized();
+    const double theta = angle(rng);
+    const Eigen::Matrix3d expected = Eigen::AngleAxisd(theta, axis).toRotationMatrix();
+    EXPECT_LT((quaternionFromRotationVector(theta * axis).toRotationMatrix() - expected).norm(), 1e-12);
+    const Eigen::AngleAxisd back{Eigen::Quaterniond(expected)};
+    EXPECT_LT((rotationVector(Eigen::Quaterniond(expected)) - back.angle() * back.axis()).norm(), 1e-9);
+    const Eigen::Vector3d w(c(rng), c(rng), c(rng));
+    EXPECT_LT((skew(axis) * w - axis.cross(w)).norm(), 1e-15);
+  }
+  // The error between two orientations is the rotation vector of a·b⁻¹, as AngleAxis reads it.
+  const Eigen::Quaterniond a(Eigen::AngleAxisd(1.1, Eigen::Vector3d(0, 1, 1).normalized()));
+  const Eigen::Quaterniond b(Eigen::AngleAxisd(-0.4, Eigen::Vector3d(1, 0, 2).normalized()));
+  const Eigen::AngleAxisd d(a * b.inverse());
+  EXPECT_LT((orientationError(a, b) - d.angle() * d.axis()).norm(), 1e-12);
 }

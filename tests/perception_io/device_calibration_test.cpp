@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "recording_fixture.hpp"
 #include "sonopath/core/error.hpp"
 #include "sonopath/perception_io/calibration_json.hpp"
@@ -23,8 +25,21 @@ TEST(DeviceCalibration, ReadsDepthAndColourCameras) {
 TEST(DeviceCalibration, AcceptsTheAttachmentsTrailingNul) {
   sonopath::test::TempDir dir;
   const auto file = dir.path() / "calibration.json";
-  sonopath::test::writeText(file, readText(sonopath::test::kCalibrationFile) + std::string(1, '\0'));
-  EXPECT_NO_THROW(readCalibrationJson(file.string()));
+  sonopath::test::writeText(file, readText(sonopath::test::kCalibrationFile) + std::string(2, '\0'));
+  // What the attachment reads as, field by field, against the file's own numbers parsed here.
+  const auto c = readCalibrationJson(file.string());
+  const auto doc = nlohmann::json::parse(readText(sonopath::test::kCalibrationFile));
+  const auto& depth = doc["CalibrationInformation"]["Cameras"][0];
+  ASSERT_EQ(depth["Location"], "CALIBRATION_CameraLocationD0");
+  const auto& p = depth["Intrinsics"]["ModelParameters"];
+  EXPECT_EQ(c.depth.intrinsics.cx, p[0].get<double>());
+  EXPECT_EQ(c.depth.intrinsics.fy, p[3].get<double>());
+  EXPECT_EQ(c.depth.intrinsics.k6, p[9].get<double>());
+  EXPECT_EQ(c.depth.intrinsics.p1, p[13].get<double>());  // the file stores p2 before p1
+  EXPECT_EQ(c.depth.sensor_width, depth["SensorWidth"].get<int>());
+  EXPECT_EQ(c.colour->rotation(0, 1),
+            doc["CalibrationInformation"]["Cameras"][1]["Rt"]["Rotation"][1].get<double>());
+  EXPECT_EQ(c.serial, "001514394512");
 }
 
 TEST(DeviceCalibration, BadFilesNameTheField) {

@@ -73,8 +73,35 @@ def test_robot_model_at_home():
     terms = model.compute(home, dq=np.zeros(7))
     assert terms["M"].shape == (7, 7) and terms["J"].shape == (6, 7) and terms["g"].shape == (7,)
     assert np.allclose(terms["M"], terms["M"].T) and np.all(np.linalg.eigvalsh(terms["M"]) > 0)
-    assert abs(terms["tcp"][0, 3] - 0.5545) < 1e-3  # the probe tip sits below the flange (0.5545, 0, 0.6245)
-    assert np.allclose(terms["coriolis"], 0.0)
+    # The Panda's DH chain puts the flange at (0.5545, 0, 0.6245) m at home, pointing down; the probe's tip
+    # is 0.15 m further along the flange's z (robot.tool.tcp_m).
+    tcp = terms["tcp"]
+    assert np.allclose(tcp[:3, 3], [0.5545, 0.0, 0.4745], atol=1e-4)
+    assert np.allclose(tcp[:3, 2], [0.0, 0.0, -1.0], atol=1e-9)
+    assert np.allclose(tcp[:3, :3] @ tcp[:3, :3].T, np.eye(3), atol=1e-12)
+
+
+def test_robot_models_coriolis_and_jacobian_obey_the_dynamics():
+    """Physics, not the code's own formulas: q̇ᵀ Ṁ q̇ = 2 q̇ᵀ C(q, q̇) q̇ (Ṁ − 2C is skew-symmetric), C(q, q̇) q̇
+    is quadratic in q̇, and J's linear rows are the derivative of the TCP's position."""
+    model = sonopath.RobotModel()
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        q = np.array([0.3, -0.4, 0.2, -1.8, 0.1, 1.6, 0.5]) + rng.uniform(-0.3, 0.3, 7)
+        dq = rng.uniform(-1.0, 1.0, 7)
+        c = model.compute(q, dq=dq)["coriolis"]
+        assert np.linalg.norm(c) > 1e-3  # not the trivial zero of q̇ = 0
+        h = 1e-6
+        m_dot = (model.compute(q + h * dq)["M"] - model.compute(q - h * dq)["M"]) / (2 * h)
+        assert abs(dq @ m_dot @ dq - 2 * dq @ c) < 1e-6 * max(1.0, abs(dq @ m_dot @ dq))
+        assert np.allclose(model.compute(q, dq=2 * dq)["coriolis"], 4 * c, atol=1e-9)
+        assert np.allclose(model.compute(q, dq=-dq)["coriolis"], c, atol=1e-9)
+        j = model.compute(q)["J"]
+        for i in range(7):
+            step = np.zeros(7)
+            step[i] = h
+            d = (model.compute(q + step)["tcp"][:3, 3] - model.compute(q - step)["tcp"][:3, 3]) / (2 * h)
+            assert np.allclose(j[:3, i], d, atol=1e-6)
 
 
 def test_sonopaths_errors_keep_their_names_and_messages(recording):
