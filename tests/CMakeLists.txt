@@ -208,6 +208,7 @@ sonopath_test(control_tests
     control/impedance_controller_test.cpp
     control/inverse_kinematics_test.cpp
     control/latest_value_buffer_test.cpp
+    control/periodic_clock_test.cpp
     control/pseudo_inverse_test.cpp
     control/robot_model_test.cpp
     control/spsc_ring_test.cpp

@@ -237,6 +237,24 @@ PYBIND11_MODULE(_sonopath, m) {
     }
   });
 
+  // The mapping above, reachable from Python for its tests: no public call throws a UsageError (the CLI's
+  // parsers do), nor an Error of a kind the translator does not list, yet a new binding may.
+  struct UnlistedError : Error {
+    using Error::Error;
+    const char* kind() const noexcept override { return "unlisted error"; }
+  };
+  m.def(
+      "_raise_error",
+      [](const std::string& kind, const std::string& message) {
+        if (kind == "input") throw InputError(message);
+        if (kind == "config") throw ConfigError(message);
+        if (kind == "usage") throw UsageError(message);
+        if (kind == "model") throw control::ModelError(message);
+        if (kind == "error") throw UnlistedError(message);
+        throw std::logic_error(message);  // anything else: an internal error, Python's RuntimeError
+      },
+      py::arg("kind"), py::arg("message"));
+
   py::class_<PyFrame>(m, "Frame", "One capture of a recording.")
       .def_readonly("index", &PyFrame::index)
       .def_readonly("timestamp_usec", &PyFrame::timestamp_usec, "device timestamp")

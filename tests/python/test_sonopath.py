@@ -114,6 +114,31 @@ def test_sonopaths_errors_keep_their_names_and_messages(recording):
     assert issubclass(sonopath.InputError, sonopath.Error) and issubclass(sonopath.Error, RuntimeError)
 
 
+def test_every_error_kind_maps_to_its_python_exception():
+    from sonopath import _sonopath
+
+    kinds = {"input": sonopath.InputError, "config": sonopath.ConfigError, "usage": sonopath.UsageError,
+             "model": sonopath.ConfigError, "error": sonopath.Error}
+    for kind, expected in kinds.items():
+        with pytest.raises(expected, match=f"the {kind} message") as caught:
+            _sonopath._raise_error(kind, f"the {kind} message")
+        assert isinstance(caught.value, sonopath.Error) and isinstance(caught.value, RuntimeError)
+    for kind in ("input", "config", "usage"):  # siblings: none is caught as another
+        for other in set(kinds.values()) - {kinds[kind], sonopath.Error}:
+            try:
+                _sonopath._raise_error(kind, "x")
+            except other:
+                pytest.fail(f"a {kind} error was caught as {other.__name__}")
+            except sonopath.Error:
+                pass
+    with pytest.raises(RuntimeError) as internal:  # not a sonopath.Error: an internal fault stays one
+        _sonopath._raise_error("internal", "a broken contract")
+    assert not isinstance(internal.value, sonopath.Error)
+    # A robot description that cannot be read is a control::ModelError, raised as the ConfigError it is.
+    with pytest.raises(sonopath.ConfigError, match="/no/such/robot.urdf"):
+        sonopath.RobotModel(overrides={"robot.urdf": "/no/such/robot.urdf"})
+
+
 def test_wrong_types_and_shapes_raise_not_crash(recording):
     with pytest.raises(TypeError):
         sonopath.open_recording(None)
