@@ -315,9 +315,9 @@ TEST(Cli, SynthProcessEvaluateEndToEnd) {
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   const auto summary = nlohmann::json::parse(sonopath::test::readText(fs::path(out) / "summary.json"));
   EXPECT_EQ(summary["frames"], 12);
-  // The middle ones (measured: 6): twelve frames of a NECK jittering by the config's 10 mm bring the origin's
-  // σ to 4.2 mm there, the ends' stay over the 5-mm limit.
-  EXPECT_GE(summary["valid_frames"].get<int>(), 3);
+  // A still patient seen for 12 frames: all but the frames at the ends, whose scan-frame estimate has the
+  // fewest neighbours to smooth with, pass the 5-mm origin limit (measured: 11, the last one out).
+  EXPECT_GE(summary["valid_frames"].get<int>(), 10);
   EXPECT_EQ(summary["smoothing"], "whole_recording");
   EXPECT_GT(summary["median_ms_per_frame"].get<double>(), 0.0);
   EXPECT_TRUE(summary["stage_median_ms"].contains("mls"));
@@ -327,7 +327,15 @@ TEST(Cli, SynthProcessEvaluateEndToEnd) {
   r = run("evaluate " + out + " --truth " + rec + "/ground_truth.json");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("skin to true surface"), std::string::npos);
-  EXPECT_TRUE(fs::exists(fs::path(out) / "evaluation.json"));
+  // Against the synthetic truth: no frame valid but wrong, the skin within the depth noise (σ ≈ 1–2 mm at
+  // 0.85 m, averaged over each fit's hundreds of points: measured 0.09 mm RMS), the scan frame within the
+  // false-valid limits (10 mm, 5°) by a wide margin.
+  const auto eval = nlohmann::json::parse(sonopath::test::readText(fs::path(out) / "evaluation.json"));
+  EXPECT_EQ(eval["valid_frames"], summary["valid_frames"]);
+  EXPECT_EQ(eval["false_valid_frames"], 0);
+  EXPECT_LT(eval["skin_rms_mm"].get<double>(), 0.3);
+  EXPECT_LT(eval["origin_error_mm"]["max"].get<double>(), 3.0);
+  EXPECT_LT(eval["azimuth_error_deg"]["max"].get<double>(), 3.5);
 }
 
 TEST(Cli, BundledSampleIsWhatTheDemoProcesses) {
@@ -502,7 +510,11 @@ TEST(Cli, BenchPerceptionComparesBothMethods) {
   }
   EXPECT_TRUE(j["reference"]["stages_ms"].contains("mls"));
   EXPECT_TRUE(j["fast"]["stages_ms"].contains("scan_line_fit"));
-  EXPECT_GT(j["speedup_median"].get<double>(), 0.0);
+  // The speed-up is what it says: the two medians' ratio in this run (its size is the benchmark's to report).
+  EXPECT_NEAR(
+      j["speedup_median"].get<double>(),
+      j["reference"]["total_ms"]["median"].get<double>() / j["fast"]["total_ms"]["median"].get<double>(),
+      1e-6 * j["speedup_median"].get<double>());
   EXPECT_EQ(j["allocations_per_frame"]["fast"].get<double>(), 0.0);
   EXPECT_GT(j["allocations_per_frame"]["reference"].get<double>(), 0.0);  // the count does count
   EXPECT_LE(j["fast_vs_reference"]["skin_mm"]["max"].get<double>(), 0.5);
