@@ -101,21 +101,17 @@ std::string pngAnnouncing(std::uint32_t width, std::uint32_t height) {
   return {png.begin(), png.end()};
 }
 
-// calibration.json with one of the depth camera's intrinsics (ModelParameters: cx cy fx fy k1 …) replaced.
-std::string withIntrinsic(const fs::path& file, int index, double value) {
-  auto j = nlohmann::json::parse(readText(file));
-  for (auto& camera : j["CalibrationInformation"]["Cameras"])
-    if (camera["Location"] == "CALIBRATION_CameraLocationD0")
-      camera["Intrinsics"]["ModelParameters"][index] = value;
-  return j.dump(1);
-}
-
-// calibration.json with one field of the depth camera replaced.
-std::string withDepthCameraField(const fs::path& file, const std::string& key, const nlohmann::json& value) {
-  auto j = nlohmann::json::parse(readText(file));
-  for (auto& camera : j["CalibrationInformation"]["Cameras"])
-    if (camera["Location"] == "CALIBRATION_CameraLocationD0") camera[key] = value;
-  return j.dump(1);
+// `process` of a recording whose calibration.json has its depth camera's entry changed by `edit`.
+auto processWithDepthCamera(std::function<void(nlohmann::json&)> edit) {
+  return [edit](const fs::path& d) {
+    const std::string r = rec(d);
+    const auto f = d / "rec" / "calibration.json";
+    auto j = nlohmann::json::parse(readText(f));
+    for (auto& camera : j["CalibrationInformation"]["Cameras"])
+      if (camera["Location"] == "CALIBRATION_CameraLocationD0") edit(camera);
+    writeText(f, j.dump(1));
+    return process(d, r);
+  };
 }
 
 // body_tracking.json with the first frame's timestamp replaced (as text: the value may not fit a double).
@@ -274,30 +270,18 @@ std::vector<Case> cases() {
                  return process(d, r);
                },
                "body_tracking.json"});
+  // ModelParameters: cx cy fx fy k1 …
   for (const auto& parameter : {std::pair<std::string, int>{"cx", 0}, {"k1", 4}})
     c.push_back({"recording", "calibration.json's " + parameter.first + " of 1e300",
-                 [index = parameter.second](const fs::path& d) {
-                   const std::string r = rec(d);
-                   const auto f = d / "rec" / "calibration.json";
-                   writeText(f, withIntrinsic(f, index, 1e300));
-                   return process(d, r);
-                 },
+                 processWithDepthCamera([index = parameter.second](nlohmann::json& camera) {
+                   camera["Intrinsics"]["ModelParameters"][index] = 1e300;
+                 }),
                  "calibration.json"});
   c.push_back({"recording", "calibration.json's SensorWidth of 1e20",
-               [](const fs::path& d) {
-                 const std::string r = rec(d);
-                 const auto f = d / "rec" / "calibration.json";
-                 writeText(f, withDepthCameraField(f, "SensorWidth", 1e20));
-                 return process(d, r);
-               },
+               processWithDepthCamera([](nlohmann::json& camera) { camera["SensorWidth"] = 1e20; }),
                "SensorWidth"});
   c.push_back({"recording", "calibration.json's Location a number",
-               [](const fs::path& d) {
-                 const std::string r = rec(d);
-                 const auto f = d / "rec" / "calibration.json";
-                 writeText(f, withDepthCameraField(f, "Location", 5));
-                 return process(d, r);
-               },
+               processWithDepthCamera([](nlohmann::json& camera) { camera["Location"] = 5; }),
                "Cameras[0].Location"});
   c.push_back({"recording", "the depth folder is a file",
                [](const fs::path& d) {
