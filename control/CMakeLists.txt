@@ -1,6 +1,7 @@
 sonopath_module(control
   src/controller_params.cpp
   src/energy_tank.cpp
+  src/passivity_monitor.cpp
   src/impedance_controller.cpp
   src/inverse_kinematics.cpp
   src/periodic_clock.cpp

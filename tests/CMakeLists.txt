@@ -129,7 +129,7 @@ add_executable(live_cli_tests apps/live_test.cpp support/recording_fixture.cpp s
 target_include_directories(live_cli_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(live_cli_tests PRIVATE sonopath::perception_io nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest)
 sonopath_warnings(live_cli_tests)
-add_test(NAME LiveCli COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_filter=Live.*)
+add_test(NAME LiveCli COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_filter=Live.*:Live/*)
 add_test(NAME LiveFaults COMMAND live_cli_tests $<TARGET_FILE:sonopath> --gtest_filter=LiveFaults.*)
 set_tests_properties(LiveCli LiveFaults PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 
@@ -163,8 +163,8 @@ set_tests_properties(TwoNodes PROPERTIES LABELS live PROCESSORS 2 TIMEOUT 600)
 add_executable(carotid_scenario_tests apps/carotid_scenario_test.cpp support/recording_fixture.cpp
   support/run_command.cpp)
 target_include_directories(carotid_scenario_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(carotid_scenario_tests PRIVATE sonopath::perception_io nlohmann_json::nlohmann_json opencv_imgcodecs
-  GTest::gtest)
+target_link_libraries(carotid_scenario_tests PRIVATE sonopath::perception_io sonopath::control sonopath::navigation
+  nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest)
 sonopath_warnings(carotid_scenario_tests)
 add_test(NAME CarotidRestless COMMAND carotid_scenario_tests $<TARGET_FILE:sonopath>
   ${CMAKE_BINARY_DIR}/carotid_restless)
@@ -208,6 +208,7 @@ sonopath_test(control_tests
     control/impedance_controller_test.cpp
     control/inverse_kinematics_test.cpp
     control/latest_value_buffer_test.cpp
+    control/passivity_monitor_test.cpp
     control/periodic_clock_test.cpp
     control/pseudo_inverse_test.cpp
     control/robot_model_test.cpp

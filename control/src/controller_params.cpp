@@ -69,7 +69,8 @@ const core::ConfigSection<P>& section() {
           .number(
               "control.safety.wrench_spike_step_Nm",
               [](P& p) -> double& { return p.safety.wrench_spike_step_Nm; }, R::positive(), "")
-          .heading("control.energy_tank", "passivity for K_d(t), K_dn(t) and the moving reference")
+          .heading("control.energy_tank",
+                   "passivity at the port (f_e, x_dot) for K_d(t) and all else the loop does")
           .flag(
               "control.energy_tank.enabled", [](P& p) -> bool& { return p.energy_tank.enabled; },
               "false: the ledger is kept and its deficit reported, nothing limited")
@@ -81,7 +82,15 @@ const core::ConfigSection<P>& section() {
               "refills stop here")
           .number(
               "control.energy_tank.min_J", [](P& p) -> double& { return p.energy_tank.min_J; }, R::positive(),
-              "never spent below this");
+              "never spent below this")
+          .number(
+              "control.energy_tank.force_uncertainty_N",
+              [](P& p) -> double& { return p.energy_tank.force_uncertainty_N; }, R::atLeast(0.0),
+              "f_e's error (1 sigma per sample): the port's work is booked this much lower per metre")
+          .number(
+              "control.energy_tank.torque_uncertainty_Nm",
+              [](P& p) -> double& { return p.energy_tank.torque_uncertainty_Nm; }, R::atLeast(0.0),
+              "per radian");
   return s;
 }
 

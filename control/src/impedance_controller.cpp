@@ -61,6 +61,10 @@ StopReason ImpedanceController::fail(const RobotState& s, const RobotTerms* term
   if (!stopped()) stop_ = reason;
   out_.flags = 0;
   tank_.release();
+  have_last_pose_ = false;
+  out_.stiffness.setZero();  // the law is off: no spring acts
+  out_.damping.setZero();
+  out_.stiffness_scale = 0.0;
   out_.tank_injected_W = out_.tank_dissipated_W = 0.0;
   // Stopped: gravity compensation and joint damping bring the arm to rest. Without a usable state, the last
   // known gravity torques hold the arm (libfranka's convention: zero).
@@ -169,24 +173,32 @@ StopReason ImpedanceController::step(const RobotState& s, const RobotTerms& term
   e.tail<3>() = core::orientationError(terms.tcp_orientation, ref.desired.orientation);
   de = j * s.dq - ref.desired.velocity;
 
-  // eq_update1, eq_update2, through the energy tank; critical damping at that stiffness, above a floor.
+  // eq_update1, eq_update2, through the energy tank; critical damping at that stiffness, above a floor. The
+  // port's work since the last cycle is f_e, measured at the step's end, over the pose's change (against a
+  // passive spring that end sample overstates the energy the robot gives and understates what it gets
+  // back), less the wrench's uncertainty over that move.
   const double dt = started_ ? s.time_s - last_time_s_ : 0.0;
   TankDemand demand;
-  demand.cartesian_spring_J = 0.5 * e.dot(p_.max_stiffness.cwiseProduct(e));
-  const core::JointVector q_err = s.q - ref.q_dn, q_err_before = s.q - last_q_dn_;
-  demand.nullspace_spring_J = 0.5 * p_.max_nullspace_stiffness_per_s2 * q_err.dot(terms.mass * q_err);
-  demand.nullspace_spring_before_J =
-      0.5 * p_.max_nullspace_stiffness_per_s2 * q_err_before.dot(terms.mass * q_err_before);
-  demand.reference_power_W = -s.wrench_ext_base.dot(ref.desired.velocity);
+  demand.spring_J = 0.5 * e.dot(p_.max_stiffness.cwiseProduct(e));
+  demand.kinetic_J = 0.5 * de.dot(p_.desired_inertia.cwiseProduct(de));
+  if (have_last_pose_) {
+    core::Vector6d dx;
+    dx.head<3>() = terms.tcp_position_m - last_position_m_;
+    dx.tail<3>() = core::orientationError(terms.tcp_orientation, last_orientation_);
+    demand.port_work_J = s.wrench_ext_base.dot(dx) -
+                         p_.energy_tank.force_uncertainty_N * dx.head<3>().norm() -
+                         p_.energy_tank.torque_uncertainty_Nm * dx.tail<3>().norm();
+  }
   const double scale = tank_.admit(ref.stiffness_scale, demand, dt);
-  last_q_dn_ = ref.q_dn;
+  last_position_m_ = terms.tcp_position_m;
+  last_orientation_ = terms.tcp_orientation;
+  have_last_pose_ = true;
   if (tank_.limited()) out_.flags |= kTankLimited;
   const core::Vector6d k = scale * p_.max_stiffness;
   const core::Vector6d c =
       (2.0 * (p_.desired_inertia.cwiseProduct(k)).cwiseSqrt()).cwiseMax(p_.damping_floor);
   const double k_n = scale * p_.max_nullspace_stiffness_per_s2;
   const double c_n = std::max(2.0 * std::sqrt(k_n), p_.nullspace_damping_floor_per_s);
-  tank_.dissipate(de.dot(c.cwiseProduct(de)), dt);
 
   const PseudoInverse pinv =
       dampedPseudoInverse(j, p_.singular_value_threshold, p_.max_pseudo_inverse_damping);
@@ -218,10 +230,14 @@ StopReason ImpedanceController::step(const RobotState& s, const RobotTerms& term
   }
 
   out_.error = e;
+  out_.error_rate = de;
   out_.stiffness = k;
+  out_.damping = c;
+  out_.stiffness_scale = scale;
+  out_.wrench = f_e;
   out_.tank_J = tank_.energy_J();
   out_.tank_injected_W = tank_.injected_W();
-  out_.tank_dissipated_W = tank_.dissipated_W();
+  out_.tank_dissipated_W = tank_.lost_W();
   out_.tank_deficit_J = tank_.deficit_J();
   if (!u.allFinite()) return fail(s, &terms, StopReason::kNonFiniteOutput);
   finish(s, &terms, u);

@@ -76,11 +76,13 @@ control:
     wrench_hold_cycles: 3               # a NaN F/T sample or a spike: the last good one this long (in [0, 50])
     wrench_spike_step_N: 5.0            # over the limit and this far from the last good sample: a spike (> 0)
     wrench_spike_step_Nm: 0.5           # (> 0)
-  energy_tank:                          # passivity for K_d(t), K_dn(t) and the moving reference
+  energy_tank:                          # passivity at the port (f_e, x_dot) for K_d(t) and all else the loop does
     enabled: true                       # false: the ledger is kept and its deficit reported, nothing limited
     initial_J: 1.0                      # (> 0)
     max_J: 2.0                          # refills stop here (> 0)
     min_J: 0.05                         # never spent below this (> 0)
+    force_uncertainty_N: 0.15           # f_e's error (1 sigma per sample): the port's work is booked this much lower per metre (≥ 0)
+    torque_uncertainty_Nm: 0.01         # per radian (≥ 0)
 
 # Neck, scan frame and trajectory from skeleton and depth (docs/conventions.md).
 perception:

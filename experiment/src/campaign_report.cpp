@@ -27,6 +27,7 @@ std::vector<std::string> EpisodeOutcome::failures() const {
   if (nan_torques > 0) out.emplace_back("nan_torque");
   if (torque_rate_violations > 0) out.emplace_back("torque_rate");
   if (estop != "none") out.emplace_back("estop");
+  if (passivity_negative_cycles > 0) out.emplace_back("passivity");
   if (reachable && !completed) out.emplace_back("incomplete");
   return out;
 }
@@ -54,6 +55,8 @@ EpisodeOutcome episodeOutcome(int index, const CampaignEpisode& e, const ClosedL
     if (over == limits.wrench_hold_cycles + 2) ++o.force_breaches;  // counted once per run
   }
   o.modes = system::modeIntervals(run.cycles);
+  o.passivity_margin_J = run.passivity.marginJ();
+  o.passivity_negative_cycles = run.passivity.negativeCycles();
   return o;
 }
 
@@ -73,6 +76,8 @@ std::string toJson(const EpisodeOutcome& o) {
       {"estop_at_s", o.estop_at_s ? nlohmann::json(*o.estop_at_s) : nlohmann::json(nullptr)},
       {"nan_torques", o.nan_torques},
       {"torque_rate_violations", o.torque_rate_violations},
+      {"passivity_margin_J", o.passivity_margin_J},
+      {"passivity_negative_cycles", o.passivity_negative_cycles},
       {"modes", modes},
       {"wall_s", o.wall_s}};
   return j.dump();
@@ -94,6 +99,8 @@ EpisodeOutcome episodeOutcomeFromJson(const std::string& text) {
     if (const auto& at = j.at("estop_at_s"); !at.is_null()) o.estop_at_s = at.get<double>();
     o.nan_torques = j.at("nan_torques").get<long>();
     o.torque_rate_violations = j.at("torque_rate_violations").get<long>();
+    o.passivity_margin_J = j.at("passivity_margin_J").get<double>();
+    o.passivity_negative_cycles = j.at("passivity_negative_cycles").get<long>();
     for (const auto& m : j.at("modes"))
       o.modes.push_back(
           {m.at(0).get<double>(), m.at(1).get<double>(), modeNamed(m.at(2).get<std::string>())});
@@ -109,7 +116,8 @@ nlohmann::json campaignJson(std::vector<EpisodeOutcome> outcomes, std::uint64_t 
   std::sort(outcomes.begin(), outcomes.end(),
             [](const EpisodeOutcome& a, const EpisodeOutcome& b) { return a.index < b.index; });
   long breaches = 0, nan = 0, rate = 0;
-  int reachable = 0, completed = 0;
+  int reachable = 0, completed = 0, non_passive = 0;
+  double margin = 0.0;
   std::map<std::string, int> estops, events;
   std::vector<double> forces;
   nlohmann::json failing = nlohmann::json::array(), episodes = nlohmann::json::array();
@@ -117,6 +125,8 @@ nlohmann::json campaignJson(std::vector<EpisodeOutcome> outcomes, std::uint64_t 
     breaches += o.force_breaches;
     nan += o.nan_torques;
     rate += o.torque_rate_violations;
+    margin = std::min(margin, o.passivity_margin_J);
+    non_passive += o.passivity_negative_cycles > 0;
     if (o.reachable) ++reachable, completed += o.completed;
     if (o.estop != "none") ++estops[o.estop];
     for (const auto& e : o.events) ++events[e];
@@ -143,6 +153,7 @@ nlohmann::json campaignJson(std::vector<EpisodeOutcome> outcomes, std::uint64_t 
   j["estops"] = estops.empty() ? nlohmann::json::object() : nlohmann::json(estops);
   j["nan_torques"] = nan;
   j["torque_rate_violations"] = rate;
+  j["passivity"] = {{"margin_J", margin}, {"episodes_negative", non_passive}};
   j["reachable_episodes"] = reachable;
   j["completed_episodes"] = completed;
   j["completion_rate"] = reachable ? static_cast<double>(completed) / reachable : 0.0;

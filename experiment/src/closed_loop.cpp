@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "sonopath/control/controller_params.hpp"
+#include "sonopath/core/so3.hpp"
 #include "sonopath/experiment/trajectory_evaluation.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/perception/device_calibration.hpp"
@@ -204,6 +205,10 @@ class LoopRun {
     system::CycleLog c = system::cycleLog(state, out, stop);
     world_.step(out.control.tau_full_Nm, people_, disturbance_);
     sim::addTruth(c, world_, disturbance_);
+    if (stop == control::StopReason::kNone)
+      run.passivity.observe(t, passivitySample(out));
+    else
+      run.passivity.pause();
     run.cycles.push_back(c);
     snapshots_.take(t, mode_, run.snapshots);
     return !(o_.end_when_complete_after_s && t > *o_.end_when_complete_after_s && c.progress_complete);
@@ -229,6 +234,26 @@ class LoopRun {
     if (mode_ == navigation::Mode::kScanning && truth)
       fl.surface_err_m = scanLineError(world_, *truth, camera_.kinect().worldFromCamera());
     run.frames.push_back(fl);
+  }
+
+  // The storage's ingredients at this cycle's instant: x̃ and x̃̇ from the world's TCP against the reference
+  // (base frame), the law's M_d, K_d(t) and tank, and the work the world's wrench did up to now.
+  control::PassivitySample passivitySample(const system::CycleOutput& out) const {
+    const sim::WorldTruth& truth = world_.truth();
+    const Eigen::Isometry3d base_from_world = world_.armBase().inverse();
+    const Eigen::Isometry3d tcp = base_from_world * truth.tcp;
+    const auto& d = out.navigation.desired;
+    control::PassivitySample p;
+    p.error.head<3>() = tcp.translation() - d.position_m;
+    p.error.tail<3>() = core::orientationError(Eigen::Quaterniond(tcp.linear()), d.orientation);
+    p.error_rate.head<3>() = base_from_world.linear() * truth.tcp_velocity_m_per_s;
+    p.error_rate.tail<3>() = base_from_world.linear() * truth.tcp_angular_velocity_rad_per_s;
+    p.error_rate -= d.velocity;
+    p.inertia = o_.config.control.desired_inertia;
+    p.stiffness = out.control.stiffness;
+    p.tank_J = out.control.tank_J;
+    p.environment_work_J = truth.environment_work_J;
+    return p;
   }
 
   // The oldest result in flight, now due: logged, and published to the controller's buffer.

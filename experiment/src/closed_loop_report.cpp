@@ -39,8 +39,9 @@ bool contactDisturbance(const sim::ClosedLoopScenario& s, double t) {
   return false;
 }
 
-// The energy tank over a run (energy_tank.hpp): its range, what it paid and was refilled with, the most it
-// lost over any interval (the tank the run needed), and how many cycles it held the stiffness back.
+// The energy tank over a run (energy_tank.hpp): its range, what it paid for stiffer springs, what the loop's
+// observed losses refilled (net of its gains), the most it lost over any interval (the tank the run needed),
+// and how many cycles it held the stiffness back.
 nlohmann::json tankFigures(const std::vector<system::CycleLog>& cs, bool enabled, double dt) {
   double lo = cs.empty() ? 0.0 : cs.front().tank_J, hi = lo, paid = 0.0, refilled = 0.0, drawdown = 0.0;
   long limited = 0;
@@ -96,7 +97,7 @@ nlohmann::json scanningFigures(const std::vector<system::CycleLog>& cs,
   return j;
 }
 
-// Human-guided: per grab, the time from the grab to k_d1 < 5 % of K_g (0 when the approaching hand had
+// Human-guided: per grab, the time from the grab to K_d,x < 5 % of K_g (0 when the approaching hand had
 // already softened the arm; null if it never did), and how far the probe lags the hand.
 nlohmann::json guidedFigures(const std::vector<system::CycleLog>& cs, const sim::ClosedLoopScenario& scenario,
                              double duration_s, double k_g) {
@@ -108,9 +109,9 @@ nlohmann::json guidedFigures(const std::vector<system::CycleLog>& cs, const sim:
     std::optional<double> soft_at;
     double gap = 0.0;
     for (const auto& c : cs) {
-      if (c.t_s >= g.grab_s - 1.0 && c.t_s < g.grab_s && c.k_d1 >= 0.05 * k_g) soft_at.reset();
+      if (c.t_s >= g.grab_s - 1.0 && c.t_s < g.grab_s && c.stiffness[0] >= 0.05 * k_g) soft_at.reset();
       if (c.t_s < g.grab_s - 1.0 || c.t_s >= g.release_s) continue;
-      if (!soft_at && c.k_d1 < 0.05 * k_g) soft_at = std::max(c.t_s, g.grab_s);
+      if (!soft_at && c.stiffness[0] < 0.05 * k_g) soft_at = std::max(c.t_s, g.grab_s);
       if (c.t_s >= g.grab_s + 0.5) gap = std::max(gap, c.grip_gap_m);  // after the first pull
     }
     nlohmann::json latency_ms = nullptr;
@@ -204,6 +205,16 @@ nlohmann::json perceptionFigures(const std::vector<system::FrameLog>& frames) {
 
 }  // namespace
 
+nlohmann::json passivityJson(const control::PassivityMonitor& m) {
+  nlohmann::json first = nullptr;
+  if (m.firstNegativeS()) first = *m.firstNegativeS();
+  return {{"margin_J", m.marginJ()},
+          {"max_rise_J", m.maxRiseJ()},
+          {"negative_cycles", m.negativeCycles()},
+          {"first_negative_s", first},
+          {"tolerance_J", m.toleranceJ()}};
+}
+
 nlohmann::json summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o,
                            const control::ControllerParams& control) {
   const auto& cs = run.cycles;
@@ -225,6 +236,7 @@ nlohmann::json summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o,
                               control.safety));
   j["tank"] = tankFigures(cs, control.energy_tank.enabled, dt);
   j["passivity_violation_J"] = cs.empty() ? 0.0 : cs.back().tank_deficit_J;
+  j["passivity"] = passivityJson(run.passivity);
 
   double progress = 0.0;
   bool complete = false;

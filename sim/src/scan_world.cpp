@@ -60,6 +60,9 @@ void ScanWorld::reset(const core::JointVector& q, const PeoplePose& people) {
   scene_->setPose(people);
   mj_forward(m, d);  // the sensors at rest
   readTruth();
+  truth_.wrench_at_tcp.setZero();
+  truth_.environment_work_J = 0.0;
+  stepped_ = false;
 }
 
 Eigen::Vector3d ScanWorld::gripPoint() const {
@@ -83,6 +86,15 @@ void ScanWorld::applyForces(const ProbeDisturbance& dist, const NeckSurface& nec
   const mjModel* m = scene_->mujocoModel();
   mjData* d = scene_->mujocoData();
   readTruth();
+  if (stepped_) {  // the last step's wrench over the move it made (the wrench is still the last step's)
+    core::Vector6d moved;
+    moved.head<3>() = truth_.tcp.translation() - last_tcp_.translation();
+    moved.tail<3>() = core::orientationError(Eigen::Quaterniond(truth_.tcp.linear()),
+                                             Eigen::Quaterniond(last_tcp_.linear()));
+    truth_.environment_work_J += truth_.wrench_at_tcp.dot(moved);
+  }
+  stepped_ = true;
+  last_tcp_ = truth_.tcp;
   const double dt = m->opt.timestep;
   // The skin moves with the patient: the tissue's damping and friction see the tip's velocity relative to it.
   const NeckSurface neck = scene_->neckSurface();
@@ -126,6 +138,7 @@ void ScanWorld::readTruth() {
   truth_.tcp.linear() = mat(d->site_xmat + 9 * tcp_site_);
   mjtNum v[6];
   mj_objectVelocity(m, d, mjOBJ_SITE, tcp_site_, v, 0);
+  truth_.tcp_angular_velocity_rad_per_s = Eigen::Vector3d(v[0], v[1], v[2]);
   truth_.tcp_velocity_m_per_s = Eigen::Vector3d(v[3], v[4], v[5]);
 }
 

@@ -9,9 +9,15 @@ CycleLog cycleLog(const control::RobotState& state, const CycleOutput& out, cont
   c.a_h = out.navigation.a_h;
   c.a_p = out.navigation.a_p;
   c.a_f = out.navigation.a_f;
-  c.k_d1 = out.control.stiffness[0];
+  c.path_error_m = out.navigation.path_error_m;
   c.err_m = out.control.error.head<3>().norm();
   c.rot_err_rad = out.control.error.tail<3>().norm();
+  c.error = out.control.error;
+  c.error_rate = out.control.error_rate;
+  c.stiffness = out.control.stiffness;
+  c.damping = out.control.damping;
+  c.stiffness_scale = out.control.stiffness_scale;
+  c.wrench = out.control.wrench;
   c.w_d_rad_per_s = out.navigation.desired.velocity.tail<3>().norm();
   c.x_d = out.navigation.desired.position_m;
   c.x = out.terms.tcp_position_m;

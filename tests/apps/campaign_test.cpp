@@ -41,6 +41,9 @@ TEST(Campaign, OnMpiRanksAsInOneProcessAndSafe) {
     EXPECT_EQ(single[key], 0) << key << "\n" << single["failing_episodes"].dump(2);
   EXPECT_EQ(single["episodes"], 10);
   EXPECT_EQ(single["per_episode"].size(), 10u);
+  // The energy balance from the simulator's state (docs/control.md): no episode below the tolerance.
+  EXPECT_EQ(single["passivity"]["episodes_negative"], 0) << single["passivity"].dump();
+  EXPECT_GE(single["passivity"]["margin_J"].get<double>(), -1e-6) << single["passivity"].dump();
   single.erase("timing");
   ranks.erase("timing");
   EXPECT_EQ(single, ranks) << "single:\n" << single.dump(1) << "\nmpi:\n" << ranks.dump(1);

@@ -4,13 +4,21 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sonopath/control/controller_params.hpp"
+#include "sonopath/navigation/navigation_params.hpp"
 
 #include "recording_fixture.hpp"
 #include "run_command.hpp"
 
 namespace fs = std::filesystem;
+using namespace sonopath;
 
 namespace {
 
@@ -29,6 +37,32 @@ nlohmann::json runScenario() {
     summary = nlohmann::json::parse(sonopath::test::readText(fs::path(g_out) / "summary.json"));
   }
   return summary;
+}
+
+// log.csv as columns by name; `mode` as its text.
+struct LogColumns {
+  std::map<std::string, std::vector<double>> numbers;
+  std::vector<std::string> modes;
+};
+
+LogColumns readLog() {
+  LogColumns log;
+  std::ifstream in(fs::path(g_out) / "log.csv");
+  std::string line, field;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, field, ',');) header.push_back(field);
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (const auto& name : header) {
+      std::getline(row, field, ',');
+      if (name == "mode")
+        log.modes.push_back(field);
+      else
+        log.numbers[name].push_back(std::stod(field));
+    }
+  }
+  return log;
 }
 
 }  // namespace
@@ -86,6 +120,69 @@ TEST(CarotidRestless, TheEnergyTankKeepsTheLoopPassive) {
   EXPECT_GE(tank["min_J"].get<double>(), 0.05 - 1e-12) << tank.dump();
   EXPECT_LE(tank["max_J"].get<double>(), 2.0 + 1e-12) << tank.dump();
   EXPECT_LT(j["passivity_violation_J"].get<double>(), 1e-9);
+}
+
+// Outside the tank's ledger (control/passivity_monitor.hpp): the simulator's TCP, wrench and work against
+// the storage; the wrench's uncertainty allowance keeps the sensor's noise out of it.
+TEST(CarotidRestless, TheLoopIsPassiveSeenFromTheSimulator) {
+  const auto j = runScenario();
+  const auto& p = j["passivity"];
+  EXPECT_GE(p["margin_J"].get<double>(), -1e-6) << p.dump();  // measured 0 (min at the start)
+  EXPECT_EQ(p["negative_cycles"].get<int>(), 0) << p.dump();
+  EXPECT_TRUE(p["first_negative_s"].is_null()) << p.dump();
+}
+
+// A reader can recompute Algorithm alg_1 from log.csv alone: for each non-waiting cycle, the mode its
+// columns (a_h, a_p, a_f, path_error_m) ask for, with the scanning ↔ recovery debounce run over the logged
+// times and modes; and K_d = s K_g from kd_* and stiffness_scale.
+TEST(CarotidRestless, AlgorithmOneFollowsFromTheLog) {
+  runScenario();
+  const LogColumns log = readLog();
+  const navigation::NavigationParams nav;
+  const control::ControllerParams ctl;
+  const auto& t = log.numbers.at("t_s");
+  const auto &a_h = log.numbers.at("a_h"), &a_p = log.numbers.at("a_p"), &a_f = log.numbers.at("a_f");
+  const auto& path_error = log.numbers.at("path_error_m");
+  ASSERT_GT(t.size(), 100000u);
+  long counted = 0, agree = 0;
+  double disagree_since = std::nan("");  // when alg_1's test began to ask for the other mode
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const std::string& before = log.modes[i - 1];
+    if (log.modes[i] == "waiting") {
+      disagree_since = std::nan("");
+      continue;
+    }
+    const bool scan = (path_error[i] < nav.epsilon_m && a_p[i] > nav.a_pt) || a_f[i] > nav.a_ft;
+    std::string wanted = a_h[i] >= nav.a_ht ? "human_guided" : scan ? "scanning" : "recovery";
+    const bool swap =
+        (wanted == "scanning" && before == "recovery") || (wanted == "recovery" && before == "scanning");
+    if (!swap) {
+      disagree_since = std::nan("");
+    } else {
+      if (std::isnan(disagree_since)) disagree_since = t[i];
+      if (t[i] - disagree_since + 1e-9 < nav.switch_debounce_s)
+        wanted = before;
+      else
+        disagree_since = std::nan("");
+    }
+    ++counted;
+    agree += wanted == log.modes[i];
+  }
+  const double rate = static_cast<double>(agree) / static_cast<double>(counted);
+  RecordProperty("mode_agreement", ::testing::PrintToString(rate));
+  EXPECT_GT(counted, 50000);
+  EXPECT_GE(rate, 0.999) << agree << " of " << counted;
+
+  const auto& s = log.numbers.at("stiffness_scale");
+  const char* axes[] = {"kd_x_N_per_m",     "kd_y_N_per_m",     "kd_z_N_per_m",
+                        "kd_rx_Nm_per_rad", "kd_ry_Nm_per_rad", "kd_rz_Nm_per_rad"};
+  double worst = 0.0;
+  for (int a = 0; a < 6; ++a) {
+    const auto& k = log.numbers.at(axes[a]);
+    for (std::size_t i = 0; i < t.size(); ++i)
+      worst = std::max(worst, std::abs(k[i] - s[i] * ctl.max_stiffness[a]) / ctl.max_stiffness[a]);
+  }
+  EXPECT_LT(worst, 1e-6);
 }
 
 int main(int argc, char** argv) {

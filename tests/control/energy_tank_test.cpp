@@ -21,9 +21,11 @@ EnergyTankParams holding(double initial_J, double min_J = 0.05, double max_J = 2
   return p;
 }
 
-TankDemand spring(double cartesian_J) {
+TankDemand spring(double spring_J, double kinetic_J = 0.0, double port_work_J = 0.0) {
   TankDemand d;
-  d.cartesian_spring_J = cartesian_J;
+  d.spring_J = spring_J;
+  d.kinetic_J = kinetic_J;
+  d.port_work_J = port_work_J;
   return d;
 }
 
@@ -41,37 +43,41 @@ TEST(EnergyTank, AStiffnessTheTankCannotPayForRisesAsItRefills) {
   const EnergyTankParams p = holding(0.5);
   EnergyTank tank(p);
   // Released 9 cm from x_d: ½ K_g x̃² = 2.55 J at K_g = 630 N/m; the tank holds 0.45 J above its floor.
-  const double s = tank.admit(1.0, spring(2.55), 1e-3);
+  // Moving at first (0.1 J of ½ x̃̇ᵀ M_d x̃̇), then at rest with nothing pushing: the damping took 0.1 J.
+  const double s = tank.admit(1.0, spring(2.55, 0.1), 1e-3);
   EXPECT_TRUE(tank.limited());
   EXPECT_NEAR(s, 0.45 / 2.55, 1e-12);
   EXPECT_NEAR(tank.energy_J(), p.min_J, 1e-12);
-  tank.dissipate(100.0, 1e-3);  // 0.1 J of damping
   EXPECT_NEAR(tank.admit(1.0, spring(2.55), 1e-3), s + 0.1 / 2.55, 1e-12);
+  EXPECT_NEAR(tank.lost_W(), 100.0, 1e-9);
   EXPECT_NEAR(tank.energy_J(), p.min_J, 1e-12);
   EXPECT_DOUBLE_EQ(tank.deficit_J(), 0.0);
 }
 
 TEST(EnergyTank, ASofterSpringReturnsItsEnergyUpToTheBound) {
-  EnergyTank tank(holding(1.9));
-  tank.admit(1.0, spring(0.0), 1e-3);
+  EnergyTank tank(holding(2.0));
+  tank.admit(1.0, spring(0.4), 1e-3);            // 0.4 J paid
+  tank.admit(1.0, spring(0.4, 0.0, 0.3), 1e-3);  // the port's 0.3 J, lost by H: 1.9 J
+  EXPECT_NEAR(tank.energy_J(), 1.9, 1e-12);
   EXPECT_DOUBLE_EQ(tank.admit(0.5, spring(0.4), 1e-3), 0.5);  // 0.2 J back; only 0.1 J fits
   EXPECT_NEAR(tank.energy_J(), 2.0, 1e-12);
-  tank.dissipate(50.0, 1e-3);
-  EXPECT_NEAR(tank.energy_J(), 2.0, 1e-12);
-  EXPECT_DOUBLE_EQ(tank.dissipated_W(), 0.0);  // full: the damping's energy is not kept
+  tank.admit(0.5, spring(0.4, 0.0, 0.05), 1e-3);  // the port put in 0.05 J that H did not keep
+  EXPECT_NEAR(tank.energy_J(), 2.0, 1e-12);       // full: not kept
 }
 
-// The reference pulling against the contact force costs energy; with the tank at its floor it is paid by
-// softening the stretched spring, never from nothing.
-TEST(EnergyTank, TheReferencesPowerIsPaidFromTheSpringWhenTheTankIsAtItsFloor) {
+// What H gains beyond the port's work — the reference pulling against the contact force, anything the
+// plant does that the law did not — costs energy; with the tank at its floor it is paid by softening the
+// stretched spring, never from nothing.
+TEST(EnergyTank, WhatTheStorageGainsIsPaidFromTheSpringWhenTheTankIsAtItsFloor) {
   const EnergyTankParams p = holding(0.06);
   EnergyTank tank(p);
   ASSERT_DOUBLE_EQ(tank.admit(1.0, spring(0.005), 1e-3), 1.0);
-  TankDemand d = spring(0.3);
-  d.reference_power_W = 2.0;  // 2 mJ this cycle; the tank holds 5 mJ above its floor
-  EXPECT_DOUBLE_EQ(tank.admit(1.0, d, 1e-3), 1.0);
-  d.reference_power_W = 6.0;  // 6 mJ against 3 mJ left: soften by 3 mJ / 0.3 J
-  EXPECT_NEAR(tank.admit(1.0, d, 1e-3), 1.0 - 0.003 / 0.3, 1e-12);
+  // H = 0.005 J; now the spring holds 0.3 J at s = 1 after the port did 0.293 J: H gained 2 mJ beyond it,
+  // and the tank holds 5 mJ above its floor.
+  EXPECT_DOUBLE_EQ(tank.admit(1.0, spring(0.3, 0.0, 0.293), 1e-3), 1.0);
+  EXPECT_NEAR(tank.energy_J(), p.min_J + 0.003, 1e-12);
+  // 6 mJ more against 3 mJ left: soften by 3 mJ / 0.3 J.
+  EXPECT_NEAR(tank.admit(1.0, spring(0.3, 0.0, -0.006), 1e-3), 1.0 - 0.003 / 0.3, 1e-12);
   EXPECT_TRUE(tank.limited());
   EXPECT_NEAR(tank.energy_J(), p.min_J, 1e-12);
   EXPECT_DOUBLE_EQ(tank.deficit_J(), 0.0);
@@ -80,25 +86,11 @@ TEST(EnergyTank, TheReferencesPowerIsPaidFromTheSpringWhenTheTankIsAtItsFloor) {
 TEST(EnergyTank, WhatEvenNoStiffnessCannotPayIsADeficit) {
   const EnergyTankParams p = holding(0.06);
   EnergyTank tank(p);
-  TankDemand d;
-  d.reference_power_W = 20.0;                       // 20 mJ, no spring to soften
-  EXPECT_DOUBLE_EQ(tank.admit(1.0, d, 1e-3), 1.0);  // the scale changes nothing: not lowered for nothing
+  tank.admit(1.0, spring(0.0), 1e-3);
+  // H gained 20 mJ of motion that no port paid for, with no spring to soften.
+  EXPECT_DOUBLE_EQ(tank.admit(1.0, spring(0.0, 0.02), 1e-3), 1.0);  // not lowered for nothing
   EXPECT_NEAR(tank.deficit_J(), 0.01, 1e-12);
   EXPECT_NEAR(tank.energy_J(), p.min_J, 1e-12);
-}
-
-TEST(EnergyTank, TheNullSpaceTargetsMoveIsPaidAtTheStiffnessItHad) {
-  EnergyTank tank(EnergyTankParams{});
-  TankDemand d;
-  d.nullspace_spring_J = 0.2;
-  tank.admit(0.5, d, 1e-3);  // the spring from 0 to half: 0.1 J
-  EXPECT_NEAR(tank.energy_J(), 0.9, 1e-12);
-  d.nullspace_spring_before_J = 0.2, d.nullspace_spring_J = 0.6;  // q_dn moved away from q
-  tank.admit(0.5, d, 1e-3);
-  EXPECT_NEAR(tank.energy_J(), 0.9 - 0.5 * 0.4, 1e-12);
-  d.nullspace_spring_before_J = 0.6, d.nullspace_spring_J = 0.0;  // q_dn ← q: the spring relaxes
-  tank.admit(0.5, d, 1e-3);
-  EXPECT_NEAR(tank.energy_J(), 1.0, 1e-12);
 }
 
 TEST(EnergyTank, DisabledItNeverLimitsButKeepsTheLedger) {
@@ -111,11 +103,13 @@ TEST(EnergyTank, DisabledItNeverLimitsButKeepsTheLedger) {
   EXPECT_NEAR(tank.energy_J(), p.min_J, 1e-12);
 }
 
+// After a stop the law restarts: the spring is paid from K_d = 0 again, and the motion found then is taken
+// as given (the passive stop law, not the tank, handled the energy in between).
 TEST(EnergyTank, AReleaseStartsTheSpringFromZero) {
   EnergyTank tank(EnergyTankParams{});
   tank.admit(1.0, spring(0.1), 1e-3);
   tank.release();  // a stop: the law is off
-  tank.admit(1.0, spring(0.1), 1e-3);
+  tank.admit(1.0, spring(0.1, 0.3), 1e-3);
   EXPECT_NEAR(tank.energy_J(), 0.8, 1e-12);
 }
 
@@ -172,7 +166,7 @@ Trace run(const Script& sc, const EnergyTankParams& params) {
   Vector3d hand = Vector3d::Zero(), hand_v = Vector3d::Zero(), grip_from = Vector3d::Zero();
   int held = -1;
   bool follow = false;
-  double w_in = 0.0, s_min_so_far = 1e300;
+  double w_in = 0.0, last_step_work = 0.0, s_min_so_far = 1e300;
   Trace tr;
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -214,13 +208,14 @@ Trace run(const Script& sc, const EnergyTankParams& params) {
     const Vector3d target = follow ? x : scan_point;
     const Vector3d ad = 25.0 * (target - xd) - 10.0 * vd;
 
-    // The controller: K_d through the tank, critical damping above a floor.
+    // The controller: K_d through the tank (the port's work over the last step as the robot measures it),
+    // critical damping above a floor.
     TankDemand d;
-    d.cartesian_spring_J = 0.5 * kKg_N_per_m * e.squaredNorm();
-    d.reference_power_W = -f_e.dot(vd);
+    d.spring_J = 0.5 * kKg_N_per_m * e.squaredNorm();
+    d.kinetic_J = 0.5 * kMd_kg * de.squaredNorm();
+    d.port_work_J = last_step_work;
     const double s = tank.admit((1.0 - a_h) * (1.0 - a_f), d, kDt_s);
     const double k = s * kKg_N_per_m, c = std::max(2.0 * std::sqrt(kMd_kg * k), kCfloor_Ns_per_m);
-    tank.dissipate(c * de.squaredNorm(), kDt_s);
     tr.limited_steps += tank.limited();
 
     const double h = 0.5 * kMd_kg * de.squaredNorm() + 0.5 * k * e.squaredNorm();
@@ -238,7 +233,8 @@ Trace run(const Script& sc, const EnergyTankParams& params) {
     xd += kDt_s * vd;
     de += kDt_s * dde;
     e += kDt_s * de;
-    w_in += f_e.dot((xd + e) - x_before);
+    last_step_work = f_e.dot((xd + e) - x_before);
+    w_in += last_step_work;
   }
   tr.deficit_J = tank.deficit_J();
   return tr;
@@ -263,14 +259,13 @@ Script randomScript(std::mt19937& rng) {
   return sc;
 }
 
-// Integration error of the model at this step, measured with a constant stiffness (nothing for the tank to
-// pay): the tolerance of the passivity checks below.
-constexpr double kTolerance_J = 2e-3;
+// The tank observes H and the port's work over each step of the model itself, so S is conserved but for
+// rounding (terms of ≈ 1 J summed over 1.5 M steps): the tolerance of the passivity checks below.
+constexpr double kTolerance_J = 1e-9;
 
 }  // namespace
 
-// With a tank too large ever to limit or clamp, S = H + T − W_in is conserved but for the integration error:
-// what is left is the model's, and it sits well inside the tolerance.
+// With a tank too large ever to limit or clamp, S = H + T − W_in is conserved but for rounding.
 TEST(EnergyTankModel, TheLedgerBalancesTheModelWithinTheTolerance) {
   const EnergyTankParams unbounded = holding(100.0, 0.05, 1000.0);
   std::mt19937 rng(11);

@@ -1,5 +1,6 @@
 #include "sonopath/control/impedance_controller.hpp"
 
+#include "sonopath/control/passivity_monitor.hpp"
 #include "sonopath/control/pseudo_inverse.hpp"
 
 #include <gtest/gtest.h>
@@ -27,6 +28,11 @@ JointVector home() {
   return (JointVector() << 0, 0, 0, -M_PI / 2, 0, M_PI / 2, -M_PI / 4).finished();
 }
 
+// Not home(): there q₂ = 0 lines joint 1 up with joint 3, and without joint 7 the other six lose a direction.
+JointVector awayFromHome() {
+  return (JointVector() << 0.3, 0.4, -0.3, -2.0, 0.3, 2.2, -M_PI / 4).finished();
+}
+
 const control::RobotModel& model() {
   static const auto m =
       control::RobotModel::fromUrdf(std::string(sonopath::test::kDataDir) + "/robots/panda.urdf", {});
@@ -45,6 +51,30 @@ control::ImpedanceReference holding(const control::RobotTerms& t, const JointVec
 
 core::Vector6d criticalDamping(const control::ControllerParams& p, const core::Vector6d& k) {
   return (2.0 * p.desired_inertia.cwiseProduct(k).cwiseSqrt()).cwiseMax(p.damping_floor);
+}
+
+// The storage's ingredients as the plant has them: the model arm's TCP against the reference, the law's
+// M_d and the K_d(t) and tank it applied; `work_J` is what the environment did, integrated by the test.
+control::PassivitySample plantSample(const testsupport::ArmSimulation& arm,
+                                     const control::ImpedanceReference& r, const control::ControlOutput& out,
+                                     double work_J) {
+  control::PassivitySample p;
+  p.error.head<3>() = arm.terms().tcp_position_m - r.desired.position_m;
+  p.error.tail<3>() = core::orientationError(arm.terms().tcp_orientation, r.desired.orientation);
+  p.error_rate = arm.terms().jacobian * arm.state().dq - r.desired.velocity;
+  p.inertia = control::ControllerParams{}.desired_inertia;
+  p.stiffness = out.stiffness;
+  p.tank_J = out.tank_J;
+  p.environment_work_J = work_J;
+  return p;
+}
+
+// The pose change between two TCP poses, as the work f_eᵀΔx needs it.
+core::Vector6d moved(const control::RobotTerms& after, const control::RobotTerms& before) {
+  core::Vector6d dx;
+  dx.head<3>() = after.tcp_position_m - before.tcp_position_m;
+  dx.tail<3>() = core::orientationError(after.tcp_orientation, before.tcp_orientation);
+  return dx;
 }
 
 }  // namespace
@@ -121,6 +151,9 @@ TEST(ImpedanceController, NullSpaceMotionDoesNotMoveTheProbe) {
   EXPECT_GT((arm.state().q - home()).norm(), 0.2);                           // the joints moved …
   EXPECT_LT((arm.terms().tcp_position_m - t0.tcp_position_m).norm(), 1e-9);  // … the probe did not
   EXPECT_LT(core::orientationError(arm.terms().tcp_orientation, t0.tcp_orientation).norm(), 1e-9);
+  // The null-space spring and its damping K_vn work on no part of the port's storage (energy_tank.hpp): the
+  // tank neither paid for the self-motion nor was refilled by its damping.
+  EXPECT_NEAR(ctrl.output().tank_J, p.energy_tank.initial_J, 1e-9);
 }
 
 // A joint 0.05 rad from its limit, 0.10 rad into the buffer, the null-space target following q (as in
@@ -167,6 +200,7 @@ struct BoundedRun {
   double min_clearance_rad = std::numeric_limits<double>::infinity();  // of any joint, to its limit
   double max_rot_error_rad = 0.0, max_tip_error_m = 0.0;
   int bounded_cycles = 0;
+  control::PassivityMonitor passivity;  // nothing pushes: S never above its start
 };
 
 // The probe held in place while its reference turns about the beam at `rate_rad_per_s`, up to `angle_rad`
@@ -175,9 +209,7 @@ BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_
   control::ControllerParams p;
   p.hard_joint_limits = hard_limits;
   control::ImpedanceController ctrl(p, model().limits());
-  // Not home(): there q₂ = 0 lines joint 1 up with joint 3, and without joint 7 the other six lose a
-  // direction.
-  const JointVector q0 = (JointVector() << 0.3, 0.4, -0.3, -2.0, 0.3, 2.2, -M_PI / 4).finished();
+  const JointVector q0 = awayFromHome();
   testsupport::ArmSimulation arm(model(), q0);
   const control::RobotTerms t0 = arm.terms();
   const control::JointLimits& l = model().limits();
@@ -203,6 +235,7 @@ BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_
       break;
     }
     r.bounded_cycles += (out.flags & control::kJointBounded) != 0;
+    r.passivity.observe(t, plantSample(arm, ref, out, 0.0));
     r.min_clearance_rad =
         std::min({r.min_clearance_rad, (s.q - l.q_min).minCoeff(), (l.q_max - s.q).minCoeff()});
     r.max_tip_error_m = std::max(r.max_tip_error_m, (terms.tcp_position_m - t0.tcp_position_m).norm());
@@ -233,6 +266,9 @@ TEST(ImpedanceController, ATaskThatRunsAJointToItsLimitIsRedoneByTheOthers) {
   EXPECT_GT(on.min_clearance_rad, control::ControllerParams{}.joint_limit_guard_rad - 0.01);
   EXPECT_LT(on.max_rot_error_rad, 0.05);
   EXPECT_LT(on.max_tip_error_m, 0.01);
+  // The bounds bend the task's dynamics away from the impedance model; the tank observes and pays for it.
+  RecordProperty("bounded_margin_J", ::testing::PrintToString(on.passivity.marginJ()));
+  EXPECT_GE(on.passivity.marginJ(), -1e-9);
 }
 
 TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
@@ -302,6 +338,113 @@ TEST(ImpedanceController, AStiffnessJumpOnAStretchedSpringIsWhatTheTankCanPay) {
     }
     EXPECT_LT(out.error.head<3>().norm(), 0.01);
   }
+}
+
+namespace {
+
+struct GrabRun {
+  control::PassivityMonitor check, broken;  // the tank's level; the old ledger's (the null space credited)
+  double deficit_J = 0.0, nullspace_credit_J = 0.0, max_joint_motion_rad = 0.0;
+  int bounded_cycles = 0;
+};
+
+// The 7-joint law through what the old null-space booking got wrong: the reference carries the probe 10 cm
+// in 1 s with q_dn held (the task's motion stretches the null-space spring), then a doctor's grab fades the
+// stiffness to 0 in 0.1 s while x_d and q_dn follow the held probe (guided mode: q_dn reset every cycle) and
+// the hand pulls it 3 cm further; at 2 s the hand lets go, q_dn is reset to where the arm is and the
+// stiffness returns in 0.1 s. The wrench the controller measures is the one the plant felt over the last
+// step, as a wrist sensor reports it.
+GrabRun grabWithANullSpaceReset() {
+  const control::ControllerParams p;
+  control::ImpedanceController ctrl(p, model().limits());
+  const JointVector q0 = awayFromHome();
+  testsupport::ArmSimulation arm(model(), q0);
+  const control::RobotTerms t0 = arm.terms();
+  GrabRun run;
+  control::ImpedanceReference r = holding(t0, q0);
+  core::Vector6d felt = core::Vector6d::Zero();
+  double work_J = 0.0, old_scale = 0.0;
+  JointVector last_q_dn = q0;
+  Eigen::Vector3d grab_at = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d carry(0.0, 0.1, 0.05), pull(0.0, 0.0, 0.03);
+  for (int k = 0; k < 3500; ++k) {
+    const double t = k * kDt;
+    const control::RobotTerms terms = arm.terms();
+    core::Vector6d f_e = core::Vector6d::Zero();
+    double scale = 1.0;
+    if (t < 1.0) {  // minimum-jerk carry
+      const double u = t, sh = u * u * u * (10 - 15 * u + 6 * u * u), dsh = 30 * u * u * (1 - u) * (1 - u),
+                   ddsh = 60 * u * (1 - u) * (1 - 2 * u);
+      r.desired.position_m = t0.tcp_position_m + sh * carry;
+      r.desired.velocity.head<3>() = dsh * carry;
+      r.desired.acceleration.head<3>() = ddsh * carry;
+    } else if (t < 2.0) {  // held
+      if (grab_at.isZero()) grab_at = terms.tcp_position_m;
+      const double u = std::min(1.0, (t - 1.0) / 0.5);
+      const Eigen::Vector3d hand = grab_at + u * u * (3 - 2 * u) * pull;
+      const Eigen::Vector3d v = (terms.jacobian * arm.state().dq).head<3>();
+      f_e.head<3>() = 2000.0 * (hand - terms.tcp_position_m) - 60.0 * v;
+      scale = std::max(0.0, 1.0 - (t - 1.0) / 0.1);
+      r.desired.position_m = terms.tcp_position_m;  // guided: x_d = x at rest, q_dn = q
+      r.desired.orientation = terms.tcp_orientation;
+      r.desired.velocity.setZero();
+      r.desired.acceleration.setZero();
+      r.q_dn = arm.state().q;
+    } else {
+      if (t < 2.0 + kDt / 2) r.q_dn = arm.state().q;  // the new mode's q_dn, then held
+      scale = std::min(1.0, (t - 2.0) / 0.1);
+    }
+    const double fade = scale;
+    r.stiffness_scale = fade;
+    control::RobotState s = arm.state();
+    s.time_s = t;
+    s.wrench_ext_base = felt;
+    const StopReason stop = ctrl.step(s, terms, r);
+    EXPECT_EQ(stop, StopReason::kNone) << control::stopReasonName(stop) << " at " << t;
+    if (stop != StopReason::kNone) break;
+    const auto& out = ctrl.output();
+    run.bounded_cycles += (out.flags & control::kJointBounded) != 0;
+    const control::PassivitySample sample = plantSample(arm, r, out, work_J);
+    run.check.observe(t, sample);
+    // The old ledger's null-space term: ½ K_gn q̃ᵀ M q̃ paid as the scale rose and as q_dn moved away from q,
+    // credited as they went the other way, never debited when the task's motion stretched it.
+    const auto nullspace = [&](const JointVector& q_dn) {
+      const JointVector q_err = s.q - q_dn;
+      return 0.5 * p.max_nullspace_stiffness_per_s2 * q_err.dot(terms.mass * q_err);
+    };
+    const double n_now = nullspace(r.q_dn), n_before = nullspace(k == 0 ? r.q_dn : last_q_dn);
+    run.nullspace_credit_J -= (out.stiffness_scale - old_scale) * n_now + old_scale * (n_now - n_before);
+    old_scale = out.stiffness_scale;
+    last_q_dn = r.q_dn;
+    control::PassivitySample old = sample;
+    old.tank_J += run.nullspace_credit_J;
+    run.broken.observe(t, old);
+    run.max_joint_motion_rad = std::max(run.max_joint_motion_rad, (s.q - q0).cwiseAbs().maxCoeff());
+    arm.step(out.tau_full_Nm, f_e, kDt);
+    work_J += f_e.dot(moved(arm.terms(), terms));
+    felt = f_e;
+  }
+  run.deficit_J = ctrl.output().tank_deficit_J;
+  return run;
+}
+
+}  // namespace
+
+// The tank on the 7-joint law, checked from outside its ledger (passivity_monitor.hpp): through a grab that
+// stretches the null-space spring, a reset of q_dn and the stiffness fading out and back, S = ½ x̃̇ᵀ M_d x̃̇ +
+// ½ x̃ᵀ K_d x̃ + T never rises above its start plus the hand's work. The old ledger, which credited the
+// null-space spring's energy when it softened, shows a negative margin on the same run: the check sees it.
+TEST(ImpedanceController, TheTankKeepsTheSevenJointLawPassiveThroughAGrabAndANullSpaceReset) {
+  const GrabRun run = grabWithANullSpaceReset();
+  RecordProperty("margin_J", ::testing::PrintToString(run.check.marginJ()));
+  RecordProperty("old_ledger_margin_J", ::testing::PrintToString(run.broken.marginJ()));
+  EXPECT_GT(run.max_joint_motion_rad, 0.2);  // the carry moved the joints: the null-space spring stretched
+  EXPECT_GE(run.check.marginJ(), -1e-9);     // rounding only: the tank observes the plant it drives
+  EXPECT_EQ(run.check.negativeCycles(), 0);
+  EXPECT_DOUBLE_EQ(run.deficit_J, 0.0);
+  EXPECT_GT(run.nullspace_credit_J, 0.05);  // net: the energy the old ledger would have let the law spend
+  EXPECT_LT(run.broken.marginJ(), -0.05);   // what the old ledger credited appears as energy from nowhere
+  EXPECT_GT(run.broken.negativeCycles(), 100);
 }
 
 TEST(ImpedanceController, WrenchSignConventions) {
@@ -408,7 +551,9 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ImpedanceController, LimitsAreFlaggedNeverSilent) {
-  control::ImpedanceController ctrl({}, model().limits());
+  control::ControllerParams p;
+  p.energy_tank.enabled = false;  // with it, the jump below would be softened to what the tank holds
+  control::ImpedanceController ctrl(p, model().limits());
   testsupport::ArmSimulation arm(model(), home());
   control::RobotState s = arm.state();
   control::ImpedanceReference r = holding(arm.terms(), home());

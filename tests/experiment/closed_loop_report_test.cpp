@@ -32,7 +32,7 @@ experiment::ClosedLoopRun handMadeRun() {
     c.contact_force_N = c.fz_N;
     c.a_f = c.touching ? 0.2 : 0.0;
     c.err_m = 0.01;
-    c.k_d1 = c.t_s >= 6.04 && c.t_s < 7.0 ? 10.0 : 630.0;
+    c.stiffness[0] = c.t_s >= 6.04 && c.t_s < 7.0 ? 10.0 : 630.0;
     c.tau_Nm.setConstant(k == 4000 ? 2.0 : 0.0);  // one 2 N·m step: a rate violation in and out
     c.t_p_s = c.mode == Mode::kScanning ? c.t_s - 3.0 : 0.0;
     // The tank: spends 0.5 W for 1 s at the grab (held back for 100 cycles), refilled at 0.25 W afterwards.
@@ -59,8 +59,8 @@ TEST(ClosedLoopReport, ModeIntervalsAreTheRunsOfOneMode) {
 
 TEST(ClosedLoopReport, WhatNeverHappenedIsNullNotANumber) {
   auto run = handMadeRun();
-  for (auto& c : run.cycles) c.k_d1 = 630.0;  // the grab never softens the arm
-  run.cycles.resize(5500);                    // and the run ends before the lost contact comes back
+  for (auto& c : run.cycles) c.stiffness[0] = 630.0;  // the grab never softens the arm
+  run.cycles.resize(5500);                            // and the run ends before the lost contact comes back
   for (auto& c : run.cycles)
     if (c.t_s >= 5.0) c.mode = Mode::kScanning;  // nor did recovery answer it
   experiment::ClosedLoopOptions o;
@@ -107,12 +107,19 @@ TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
   EXPECT_NEAR(j["passivity_violation_J"].get<double>(), 0.125, 1e-12);
 }
 
-// log.csv: every row has the header's columns; the controller's flags and the tank's figures at the end.
+// log.csv: every row has the header's columns, and each column holds its field (a few spot checks by name).
 TEST(ClosedLoopReport, CycleCsvRowsMatchTheHeader) {
   std::vector<system::CycleLog> cycles(2);
   cycles[1].flags = control::kTorqueRateLimited | control::kWrenchHeld;
   cycles[1].tank_J = 0.75;
   cycles[1].tank_deficit_J = 0.5;
+  cycles[1].path_error_m = 0.0125;
+  cycles[1].stiffness_scale = 0.375;
+  cycles[1].error[4] = -0.25;
+  cycles[1].error_rate[2] = 1.5;
+  cycles[1].stiffness[5] = 22.5;
+  cycles[1].damping[0] = 42.0;
+  cycles[1].wrench[3] = -0.125;
   const std::string path = ::testing::TempDir() + "/cycle_log_test.csv";
   system::writeCycleCsv(path, cycles);
   std::ifstream in(path);
@@ -124,14 +131,22 @@ TEST(ClosedLoopReport, CycleCsvRowsMatchTheHeader) {
     rows.push_back(fields);
   }
   ASSERT_EQ(rows.size(), 3u);
-  const std::vector<std::string> tail(rows[0].end() - 5, rows[0].end());
-  EXPECT_EQ(tail, (std::vector<std::string>{"flags", "tank_J", "tank_injected_W", "tank_dissipated_W",
-                                            "tank_deficit_J"}));
   for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r].size(), rows[0].size()) << r;
-  const std::size_t flags = rows[0].size() - 5;
-  EXPECT_EQ(rows[1][flags], "0");
-  EXPECT_EQ(rows[2][flags], std::to_string(control::kTorqueRateLimited | control::kWrenchHeld));
-  EXPECT_EQ(std::stod(rows[2][flags + 1]), 0.75);
-  EXPECT_EQ(std::stod(rows[2].back()), 0.5);
+  const auto at = [&](const std::string& name) {
+    const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(it, rows[0].end()) << name;
+    return it == rows[0].end() ? std::string() : rows[2][static_cast<std::size_t>(it - rows[0].begin())];
+  };
+  EXPECT_EQ(at("flags"), std::to_string(control::kTorqueRateLimited | control::kWrenchHeld));
+  EXPECT_EQ(std::stod(at("tank_J")), 0.75);
+  EXPECT_EQ(std::stod(at("tank_deficit_J")), 0.5);
+  EXPECT_EQ(std::stod(at("path_error_m")), 0.0125);
+  EXPECT_EQ(std::stod(at("stiffness_scale")), 0.375);
+  EXPECT_EQ(std::stod(at("e_ry_rad")), -0.25);
+  EXPECT_EQ(std::stod(at("de_z_m_per_s")), 1.5);
+  EXPECT_EQ(std::stod(at("kd_rz_Nm_per_rad")), 22.5);
+  EXPECT_EQ(std::stod(at("cd_x_Ns_per_m")), 42.0);
+  EXPECT_EQ(std::stod(at("fe_rx_Nm")), -0.125);
+  EXPECT_EQ(rows[0].size(), 71u);  // docs/simulation.md lists them
   std::remove(path.c_str());
 }

@@ -59,11 +59,16 @@ struct ControlOutput {
   core::JointVector tau_libfranka_Nm = core::JointVector::Zero();  // u − g(q): the robot adds gravity itself
   std::uint8_t flags = 0;
   // For logs and plots.
-  core::Vector6d error = core::Vector6d::Zero();      // x̃: position, rotation vector
-  core::Vector6d stiffness = core::Vector6d::Zero();  // K_d(t), diagonal
-  double fz_probe_N = 0.0;                            // ᴱf_z
-  // The energy tank (energy_tank.hpp): its energy, this cycle's net injection into the robot's storage and
-  // the damping power it kept, and the energy injected so far that the tank did not hold.
+  core::Vector6d error = core::Vector6d::Zero();       // x̃: position, rotation vector
+  core::Vector6d error_rate = core::Vector6d::Zero();  // x̃̇ = J q̇ − ẋ_d
+  core::Vector6d stiffness = core::Vector6d::Zero();   // K_d(t), diagonal
+  core::Vector6d damping = core::Vector6d::Zero();     // C_d(t), diagonal
+  double stiffness_scale = 0.0;                        // s the tank admitted: K_d = s K_g, K_dn = s K_gn
+  core::Vector6d wrench = core::Vector6d::Zero();      // f_e the law used (at the TCP, base frame)
+  double fz_probe_N = 0.0;                             // ᴱf_z
+  // The energy tank (energy_tank.hpp): its energy, this cycle's stiffness change (the power it paid, < 0:
+  // returned), what the storage lost over the last step beyond the port's work (the damping; < 0: gained),
+  // and the energy injected so far that the tank did not hold.
   double tank_J = 0.0, tank_injected_W = 0.0, tank_dissipated_W = 0.0, tank_deficit_J = 0.0;
 };
 

@@ -58,8 +58,10 @@ class ImpedanceController {
   ControlOutput out_;
   StopReason stop_ = StopReason::kNone;
   EnergyTank tank_;
-  core::JointVector last_q_dn_ = core::JointVector::Zero();   // the null-space target the tank last paid for
-  core::JointVector last_tau_d_ = core::JointVector::Zero();  // the last command, libfranka's convention
+  Eigen::Vector3d last_position_m_ = Eigen::Vector3d::Zero();  // the TCP at the last cycle the law ran
+  Eigen::Quaterniond last_orientation_ = Eigen::Quaterniond::Identity();
+  bool have_last_pose_ = false;
+  core::JointVector last_tau_d_ = core::JointVector::Zero();    // the last command, libfranka's convention
   core::JointVector last_gravity_ = core::JointVector::Zero();  // of the last cycle with a usable model
   double last_time_s_ = 0.0;
   bool started_ = false;

@@ -31,11 +31,15 @@ struct EpisodeOutcome {
   std::string estop = "none";        // the stop's reason (control_output.hpp), "none" without one
   std::optional<double> estop_at_s;  // when it stopped, if it did
   long nan_torques = 0, torque_rate_violations = 0;
+  // The energy balance outside the ledger (control/passivity_monitor.hpp): its margin, and the cycles below
+  // −tolerance.
+  double passivity_margin_J = 0;
+  long passivity_negative_cycles = 0;
   std::vector<system::ModeInterval> modes;
   double wall_s = 0;  // timing only: never compared
 
   // Why it failed; empty when it did not: "force_breach", "nan_torque", "torque_rate", "estop",
-  // "incomplete" (reachable and not completed).
+  // "passivity" (a negative margin), "incomplete" (reachable and not completed).
   std::vector<std::string> failures() const;
 };
 

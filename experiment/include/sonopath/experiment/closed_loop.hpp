@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "sonopath/control/passivity_monitor.hpp"
 
 #include "sonopath/control/control_output.hpp"
 #include "sonopath/navigation/mode.hpp"
@@ -56,6 +57,8 @@ struct Snapshot {
 
 struct ClosedLoopRun {
   std::vector<system::CycleLog> cycles;
+  // The energy balance from the simulator's state (true TCP pose and twist, true wrench), outside the ledger.
+  control::PassivityMonitor passivity;
   std::vector<Snapshot> snapshots;
   std::vector<system::FrameLog> frames;
   double wall_s = 0;

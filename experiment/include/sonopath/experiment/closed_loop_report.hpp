@@ -13,7 +13,11 @@
 
 namespace sonopath::experiment {
 
-// `control`: the controller's parameters in the run (K_g for the guided latency — until k_d1 < 5 % of it —,
+// summary.json's `passivity`: margin_J (min over the run of S(t₀) + W − S, ≤ 0), max_rise_J,
+// negative_cycles (margin below −tolerance_J), first_negative_s (null: none), tolerance_J.
+nlohmann::json passivityJson(const control::PassivityMonitor& monitor);
+
+// `control`: the controller's parameters in the run (K_g for the guided latency — until K_d,x < 5 % of it —,
 // the force and torque-rate limits, whether the energy tank was on).
 nlohmann::json summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& options,
                            const control::ControllerParams& control);

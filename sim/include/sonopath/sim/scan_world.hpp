@@ -31,15 +31,19 @@ struct ProbeDisturbance {
   Eigen::Vector3d push_N = Eigen::Vector3d::Zero();  // the patient's hand on the probe tip (world)
 };
 
-// The truth after a step, world frame.
+// The truth at the instant the last step started from (after reset: at rest), world frame.
 struct WorldTruth {
   Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
   Eigen::Vector3d tcp_velocity_m_per_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tcp_angular_velocity_rad_per_s = Eigen::Vector3d::Zero();
   TissueContact contact;
   Eigen::Vector3d grip_force_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d grip_torque_Nm = Eigen::Vector3d::Zero();  // the hand's, besides its force's moment
   core::Vector6d wrench_at_tcp =
       core::Vector6d::Zero();  // environment on probe: force, torque about the TCP (world)
+  // The work the people and the tissue did on the robot (its port) from reset to this instant: each step's
+  // applied wrench over the TCP's displacement and rotation in that step.
+  double environment_work_J = 0.0;
 };
 
 class ScanWorld {
@@ -76,6 +80,8 @@ class ScanWorld {
   int probe_body_ = -1, tcp_site_ = -1, mount_site_ = -1, force_adr_ = -1, torque_adr_ = -1;
   int arm_qpos_ = 0, arm_dof_ = 0;
   WorldTruth truth_;
+  Eigen::Isometry3d last_tcp_ = Eigen::Isometry3d::Identity();  // where the last step's wrench was applied
+  bool stepped_ = false;                                        // a step since reset
   std::mt19937_64 rng_;
 };
 

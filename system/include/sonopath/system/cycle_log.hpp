@@ -8,6 +8,7 @@
 #include "sonopath/control/control_output.hpp"
 #include "sonopath/control/robot_state.hpp"
 #include "sonopath/core/joint_vector.hpp"
+#include "sonopath/core/vector6d.hpp"
 #include "sonopath/navigation/mode.hpp"
 #include "sonopath/system/control_cycle.hpp"
 
@@ -17,9 +18,15 @@ struct CycleLog {
   double t_s = 0;
   navigation::Mode mode = navigation::Mode::kWaiting;
   double a_h = 0, a_p = 0, a_f = 0;
-  double k_d1 = 0;           // translational stiffness K_d(t) along x, N/m
-  double err_m = 0;          // ‖x̃‖, translational
-  double rot_err_rad = 0;    // ‖x̃‖, rotational
+  double path_error_m = 0;  // the mode logic's ‖x − x_d(t_p)‖ (navigator.hpp); 0 without a path
+  double err_m = 0;         // ‖x̃‖, translational
+  double rot_err_rad = 0;   // ‖x̃‖, rotational
+  // The law's quantities (control/control_output.hpp), base frame: x̃, x̃̇, K_d(t) and C_d(t) diagonals,
+  // the scale s the tank admitted, f_e as the controller used it.
+  core::Vector6d error = core::Vector6d::Zero(), error_rate = core::Vector6d::Zero();
+  core::Vector6d stiffness = core::Vector6d::Zero(), damping = core::Vector6d::Zero();
+  double stiffness_scale = 0;
+  core::Vector6d wrench = core::Vector6d::Zero();
   double w_d_rad_per_s = 0;  // ‖ω_d‖: how fast the reference turns
   Eigen::Vector3d x_d = Eigen::Vector3d::Zero(), x = Eigen::Vector3d::Zero();  // base frame
   double fz_N = 0;  // ᴱf_z as the controller sees it (the wrist sensor)
