@@ -81,7 +81,7 @@ int runLiveCommand(const LiveCommandOptions& c) {
 
   live::LiveRun run;
   {
-    const InterruptHandler handler;
+    const InterruptHandler handler("live");
     run = live::runLive(parts, o, interrupts());
   }
 

@@ -30,12 +30,14 @@ const std::atomic<int>& interrupts() {
   return g_interrupts;
 }
 
-InterruptHandler::InterruptHandler() {
+InterruptHandler::InterruptHandler(const std::string& command) {
   struct sigaction sa {};
   sa.sa_handler = onInterrupt;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &old_int_);
   sigaction(SIGTERM, &sa, &old_term_);
+  std::cerr << "sonopath " << command
+            << ": running; Ctrl-C (or SIGTERM) winds it down, a second one exits at once" << std::endl;
 }
 
 InterruptHandler::~InterruptHandler() {

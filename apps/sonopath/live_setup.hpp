@@ -31,7 +31,9 @@ const std::atomic<int>& interrupts();
 
 class InterruptHandler {
  public:
-  InterruptHandler();
+  // Installs the handler, then says so on stderr ("sonopath <command>: running; …"): a signal sent after that
+  // line is counted, one sent before it takes the default action.
+  explicit InterruptHandler(const std::string& command);
   ~InterruptHandler();
   InterruptHandler(const InterruptHandler&) = delete;
   InterruptHandler& operator=(const InterruptHandler&) = delete;

@@ -224,7 +224,7 @@ int runPerceive(const PerceiveOptions& c) {
 
   live::LiveRun run;
   {
-    const InterruptHandler handler;
+    const InterruptHandler handler("perceive");
     run = live::runLive(parts, o, interrupts());
   }
   createOutputDirectory(c.out);
@@ -286,7 +286,7 @@ int runControl(const ControlOptions& c) {
 
   live::LiveRun run;
   {
-    const InterruptHandler handler;
+    const InterruptHandler handler("control");
     run = live::runLive(parts, o, interrupts());
   }
   world_out.reset();

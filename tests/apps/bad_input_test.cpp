@@ -1,7 +1,8 @@
 // Every family of bad input a user can hand the CLI, as one table: each case must exit 2 with a message that
-// names the file or option at fault, and leave nothing behind (no new file or folder anywhere in its
-// temporary folder). docs/bad-inputs.md, the table of what the user sees, is generated from these cases: with
-// SONOPATH_WRITE_BAD_INPUT_TABLE=1 the test rewrites it; otherwise it fails when the doc has drifted.
+// holds the words written with it (the file, option or key at fault and what is wrong), and leave nothing
+// behind (no new file or folder anywhere in its temporary folder). docs/bad-inputs.md, the table of what the
+// user sees, is generated from the runs: with SONOPATH_WRITE_BAD_INPUT_TABLE=1 the test rewrites it;
+// otherwise it fails when the doc has drifted (the doc's freshness, not the cases' expectation).
 // The sonopath binary arrives as the first argument (CTest passes it).
 
 #include <gtest/gtest.h>
@@ -36,7 +37,9 @@ struct Case {
   std::string family;                                 // a heading of the table
   std::string input;                                  // what is wrong, in words
   std::function<std::string(const fs::path&)> setup;  // writes the inputs under DIR; returns the arguments
-  std::string named;  // the message must contain it; $DIR is the case's folder
+  // Written by hand, never read back from a run: the message must contain each (the culprit — file, option
+  // or key — and what is wrong with it); $DIR is the case's folder.
+  std::vector<std::string> words;
 };
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
@@ -147,113 +150,154 @@ std::vector<Case> cases() {
   const auto p = [](const fs::path& d) { return process(d, rec(d)); };
   std::vector<Case> c;
   // --- command line
+  c.push_back({"command line",
+               "an unknown command",
+               [](auto&) { return std::string("frobnicate"); },
+               {"frobnicate", "unknown command"}});
+  c.push_back({"command line",
+               "an unknown option",
+               [&](const fs::path& d) { return p(d) + " --bogus 1"; },
+               {"--bogus", "not expected"}});
+  c.push_back({"command line",
+               "a missing --out",
+               [](const fs::path& d) { return "process " + rec(d); },
+               {"--out", "required"}});
   c.push_back(
-      {"command line", "an unknown command", [](auto&) { return std::string("frobnicate"); }, "frobnicate"});
-  c.push_back({"command line", "an unknown option", [&](const fs::path& d) { return p(d) + " --bogus 1"; },
-               "--bogus"});
-  c.push_back(
-      {"command line", "a missing --out", [](const fs::path& d) { return "process " + rec(d); }, "--out"});
-  c.push_back(
-      {"command line", "a frame index out of range",
+      {"command line",
+       "a frame index out of range",
        [](const fs::path& d) { return "export " + rec(d) + " --frame 7 --out " + (d / "c.ply").string(); },
-       "--frame"});
+       {"--frame", "0..1"}});
   for (const std::string v : {"1e9", "1e300", "0.001", "-1", "nan"})
-    c.push_back({"command line", "simulate --duration " + v,
+    c.push_back({"command line",
+                 "simulate --duration " + v,
                  [v](const fs::path& d) {
                    return "simulate --scenario approach_only --duration " + v + " --out " +
                           (d / "out").string();
                  },
-                 "--duration"});
-  c.push_back({"command line", "simulate --seed past 2^64",
+                 {"--duration", "'" + v + "'", "[0.1, 3600]"}});
+  c.push_back({"command line",
+               "simulate --seed past 2^64",
                [](const fs::path& d) {
                  return "simulate --scenario approach_only --seed 99999999999999999999 --out " +
                         (d / "out").string();
                },
-               "--seed"});
-  c.push_back({"command line", "campaign --episodes 1e9",
+               {"--seed", "99999999999999999999", "[0, 18446744073709551615]"}});
+  c.push_back({"command line",
+               "campaign --episodes 1e9",
                [](const fs::path& d) { return "campaign --episodes 1e9 --out " + (d / "out").string(); },
-               "--episodes"});
-  c.push_back({"command line", "control --domain 999 (ROS 2 allows 0 to 232)",
+               {"--episodes", "1e9", "1 to 100000"}});
+  c.push_back({"command line",
+               "control --domain 999 (ROS 2 allows 0 to 232)",
                [](const fs::path& d) {
                  return "control --backend kinematic --domain 999 --out " + (d / "out").string();
                },
-               "--domain"});
-  c.push_back({"command line", "control --backend sim without a scenario",
+               {"--domain", "999", "0 to 232"}});
+  c.push_back({"command line",
+               "control --backend sim without a scenario",
                [](const fs::path& d) { return "control --backend sim --out " + (d / "out").string(); },
-               "--scenario"});
-  c.push_back({"command line", "perceive from a recording that does not exist",
+               {"--backend sim", "--scenario"}});
+  c.push_back({"command line",
+               "perceive from a recording that does not exist",
                [](const fs::path& d) {
                  return "perceive --source " + (d / "nothing").string() + " --out " + (d / "out").string();
                },
-               "nothing"});
+               {"$DIR/nothing", "no such recording"}});
   // --- configuration
-  c.push_back({"configuration", "a typo in a --set key",
+  c.push_back({"configuration",
+               "a typo in a --set key",
                [&](const fs::path& d) { return p(d) + " --set perception.mls.serach_radius_m=0.5"; },
-               "serach_radius_m"});
-  c.push_back({"configuration", "a typo in a --config file",
+               {"--set perception.mls.serach_radius_m=0.5", "unknown key",
+                "did you mean 'perception.mls.search_radius_m'"}});
+  c.push_back({"configuration",
+               "a typo in a --config file",
                [](const fs::path& d) {
                  writeText(d / "my.yaml", "perception:\n  mls:\n    serach_radius_m: 0.5\n");
                  return process(d, rec(d), " --config " + (d / "my.yaml").string());
                },
-               "$DIR/my.yaml"});
-  c.push_back({"configuration", "a negative radius",
+               {"$DIR/my.yaml", "unknown key 'perception.mls.serach_radius_m'", "did you mean"}});
+  c.push_back({"configuration",
+               "a negative radius",
                [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m=-1"; },
-               "search_radius_m"});
-  c.push_back({"configuration", "NaN for a radius",
+               {"--set perception.mls.search_radius_m=-1", "must be > 0"}});
+  c.push_back({"configuration",
+               "NaN for a radius",
                [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m=nan"; },
-               "search_radius_m"});
-  c.push_back({"configuration", "a size that would run away",
+               {"--set perception.mls.search_radius_m=nan", "'nan'", "finite"}});
+  c.push_back({"configuration",
+               "a size that would run away",
                [&](const fs::path& d) { return p(d) + " --set perception.trajectory.points=100000000"; },
-               "trajectory.points"});
-  c.push_back({"configuration", "a joint-limit guard that leaves a joint no range",
+               {"perception.trajectory.points", "100000000", "[2, 10000]"}});
+  c.push_back({"configuration",
+               "a joint-limit guard that leaves a joint no range",
                [](const fs::path& d) {
                  return "simulate --scenario approach_only --set control.joint_limit_guard_rad=1.6 --out " +
                         (d / "out").string();
                },
-               "control.joint_limit_guard_rad"});
-  c.push_back({"configuration", "a value where a section belongs",
-               [&](const fs::path& d) { return p(d) + " --set perception.mls=0.02"; }, "perception.mls"});
-  c.push_back({"configuration", "an empty --set value",
+               {"control.joint_limit_guard_rad", "1.6", "joint 4", "no range"}});
+  c.push_back({"configuration",
+               "a value where a section belongs",
+               [&](const fs::path& d) { return p(d) + " --set perception.mls=0.02"; },
+               {"--set perception.mls=0.02", "is a section"}});
+  c.push_back({"configuration",
+               "an empty --set value",
                [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m="; },
-               "--set perception.mls.search_radius_m="});
-  c.push_back({"configuration", "an unknown section by --set",
-               [&](const fs::path& d) { return p(d) + " --set percepton.mls.search_radius_m=0.02"; },
-               "--set percepton.mls.search_radius_m=0.02"});
-  c.push_back({"configuration", "--set without '='",
-               [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m"; }, "--set"});
-  c.push_back({"configuration", "--config is a directory",
-               [](const fs::path& d) { return process(d, rec(d), " --config " + d.string()); }, "$DIR"});
-  c.push_back({"configuration", "--config is not YAML",
+               {"--set perception.mls.search_radius_m=", "no value"}});
+  c.push_back(
+      {"configuration",
+       "an unknown section by --set",
+       [&](const fs::path& d) { return p(d) + " --set percepton.mls.search_radius_m=0.02"; },
+       {"--set percepton.mls.search_radius_m=0.02", "unknown key 'percepton'", "did you mean 'perception'"}});
+  c.push_back({"configuration",
+               "--set without '='",
+               [&](const fs::path& d) { return p(d) + " --set perception.mls.search_radius_m"; },
+               {"--set perception.mls.search_radius_m", "key=value"}});
+  c.push_back({"configuration",
+               "--config is a directory",
+               [](const fs::path& d) { return process(d, rec(d), " --config " + d.string()); },
+               {"--config", "directory", "$DIR"}});
+  c.push_back({"configuration",
+               "--config is not YAML",
                [](const fs::path& d) {
                  writeText(d / "my.yaml", "perception: [1, 2\n");
                  return process(d, rec(d), " --config " + (d / "my.yaml").string());
                },
-               "$DIR/my.yaml"});
+               {"$DIR/my.yaml", "invalid YAML"}});
   // --- recording directory
-  c.push_back({"recording", "the recording does not exist",
-               [](const fs::path& d) { return process(d, (d / "nothing").string()); }, "$DIR/nothing"});
-  c.push_back({"recording", "body_tracking.json is a directory",
+  c.push_back({"recording",
+               "the recording does not exist",
+               [](const fs::path& d) { return process(d, (d / "nothing").string()); },
+               {"$DIR/nothing", "does not exist"}});
+  c.push_back({"recording",
+               "body_tracking.json is a directory",
                [](const fs::path& d) {
                  const std::string r = rec(d);
                  fs::remove(d / "rec" / "body_tracking.json");
                  fs::create_directory(d / "rec" / "body_tracking.json");
                  return process(d, r);
                },
-               "body_tracking.json"});
-  c.push_back({"recording", "recording.yaml is a directory",
+               {"$DIR/rec/body_tracking.json", "directory"}});
+  c.push_back({"recording",
+               "recording.yaml is a directory",
                [](const fs::path& d) {
                  const std::string r = rec(d);
                  fs::create_directory(d / "rec" / "recording.yaml");
                  return process(d, r);
                },
-               "recording.yaml"});
-  c.push_back({"recording", "a typo in recording.yaml's artery_side",
-               processWithRecordingYaml("artery_side: rihgt\n"), "artery_side"});
-  c.push_back({"recording", "an unknown depth mode in recording.yaml",
-               processWithRecordingYaml("depth_mode: NFOV_4K\n"), "recording.yaml: depth_mode"});
-  c.push_back({"recording", "a misspelt key in recording.yaml",
-               processWithRecordingYaml("artery_sde: left\n"), "artery_sde"});
-  c.push_back({"recording", "body_tracking.json cut short",
+               {"$DIR/rec/recording.yaml", "directory"}});
+  c.push_back({"recording",
+               "a typo in recording.yaml's artery_side",
+               processWithRecordingYaml("artery_side: rihgt\n"),
+               {"$DIR/rec/recording.yaml", "artery_side", "'rihgt'"}});
+  c.push_back({"recording",
+               "an unknown depth mode in recording.yaml",
+               processWithRecordingYaml("depth_mode: NFOV_4K\n"),
+               {"$DIR/rec/recording.yaml", "depth_mode", "NFOV_4K"}});
+  c.push_back({"recording",
+               "a misspelt key in recording.yaml",
+               processWithRecordingYaml("artery_sde: left\n"),
+               {"$DIR/rec/recording.yaml", "artery_sde", "did you mean 'artery_side'"}});
+  c.push_back({"recording",
+               "body_tracking.json cut short",
                [](const fs::path& d) {
                  const std::string r = rec(d);
                  const auto f = d / "rec" / "body_tracking.json";
@@ -261,129 +305,159 @@ std::vector<Case> cases() {
                  writeText(f, text.substr(0, text.size() / 2));
                  return process(d, r);
                },
-               "body_tracking.json"});
-  c.push_back({"recording", "a body frame's timestamp_usec of -2^63",
+               {"$DIR/rec/body_tracking.json", "malformed JSON"}});
+  c.push_back({"recording",
+               "a body frame's timestamp_usec of -2^63",
                [](const fs::path& d) {
                  const std::string r = rec(d);
                  const auto f = d / "rec" / "body_tracking.json";
                  writeText(f, withFirstTimestamp(f, "-9223372036854775808"));
                  return process(d, r);
                },
-               "body_tracking.json"});
+               {"$DIR/rec/body_tracking.json", "frames[0].timestamp_usec", "-9223372036854775808"}});
   // ModelParameters: cx cy fx fy k1 …
   for (const auto& parameter : {std::pair<std::string, int>{"cx", 0}, {"k1", 4}})
-    c.push_back({"recording", "calibration.json's " + parameter.first + " of 1e300",
-                 processWithDepthCamera([index = parameter.second](nlohmann::json& camera) {
-                   camera["Intrinsics"]["ModelParameters"][index] = 1e300;
-                 }),
-                 "calibration.json"});
-  c.push_back({"recording", "calibration.json's SensorWidth of 1e20",
+    c.push_back(
+        {"recording",
+         "calibration.json's " + parameter.first + " of 1e300",
+         processWithDepthCamera([index = parameter.second](nlohmann::json& camera) {
+           camera["Intrinsics"]["ModelParameters"][index] = 1e300;
+         }),
+         {"$DIR/rec/calibration.json",
+          "ModelParameters[" + std::to_string(parameter.second) + "] (" + parameter.first + ")", "1e+300"}});
+  c.push_back({"recording",
+               "calibration.json's SensorWidth of 1e20",
                processWithDepthCamera([](nlohmann::json& camera) { camera["SensorWidth"] = 1e20; }),
-               "SensorWidth"});
-  c.push_back({"recording", "calibration.json's Location a number",
+               {"$DIR/rec/calibration.json", "Cameras[0].SensorWidth", "whole number", "1e+20"}});
+  c.push_back({"recording",
+               "calibration.json's Location a number",
                processWithDepthCamera([](nlohmann::json& camera) { camera["Location"] = 5; }),
-               "Cameras[0].Location"});
-  c.push_back({"recording", "the depth folder is a file",
+               {"$DIR/rec/calibration.json", "Cameras[0].Location", "must be a string", "is 5"}});
+  c.push_back({"recording",
+               "the depth folder is a file",
                [](const fs::path& d) {
                  const std::string r = rec(d);
                  fs::remove_all(d / "rec" / "depth");
                  writeText(d / "rec" / "depth", "x");
                  return process(d, r);
                },
-               "depth"});
-  c.push_back({"recording", "an 8-bit depth image",
+               {"$DIR/rec", "depth/"}});
+  c.push_back({"recording",
+               "an 8-bit depth image",
                [](const fs::path& d) {
                  const std::string r = rec(d);
                  cv::imwrite((d / "rec" / "depth" / "000000.png").string(),
                              cv::Mat(576, 640, CV_8U, cv::Scalar(1)));
                  return process(d, r);
                },
-               "000000.png"});
-  c.push_back({"recording", "a depth PNG announcing 60000 × 60000",
+               {"$DIR/rec/depth/000000.png", "16-bit", "8-bit"}});
+  c.push_back({"recording",
+               "a depth PNG announcing 60000 × 60000",
                [](const fs::path& d) {
                  const std::string r = rec(d);
                  writeText(d / "rec" / "depth" / "000000.png", pngAnnouncing(60000, 60000));
                  return process(d, r);
                },
-               "000000.png"});
-  c.push_back({"recording", "a PCD of garbage",
+               {"$DIR/rec/depth/000000.png", "60000x60000", "640x576"}});
+  c.push_back({"recording",
+               "a PCD of garbage",
                [](const fs::path& d) { return process(d, cloudRec(d, "pcd", "\x01garbage\xff\n\n")); },
-               "000000.pcd"});
-  c.push_back({"recording", "an empty PCD",
-               [](const fs::path& d) { return process(d, cloudRec(d, "pcd", "")); }, "000000.pcd"});
-  c.push_back({"recording", "a PCD header announcing 4e9 points",
+               {"$DIR/rec/clouds/000000.pcd", "not a PCD"}});
+  c.push_back({"recording",
+               "an empty PCD",
+               [](const fs::path& d) { return process(d, cloudRec(d, "pcd", "")); },
+               {"$DIR/rec/clouds/000000.pcd", "empty file"}});
+  c.push_back({"recording",
+               "a PCD header announcing 4e9 points",
                [](const fs::path& d) { return process(d, cloudRec(d, "pcd", pcdHeader("4000000000"))); },
-               "000000.pcd"});
-  c.push_back({"recording", "a PCD header announcing -5 points",
+               {"$DIR/rec/clouds/000000.pcd", "4000000000 points", "24 bytes"}});
+  c.push_back({"recording",
+               "a PCD header announcing -5 points",
                [](const fs::path& d) { return process(d, cloudRec(d, "pcd", pcdHeader("-5"))); },
-               "000000.pcd"});
-  c.push_back({"recording", "a PLY header announcing 4e9 vertices",
+               {"$DIR/rec/clouds/000000.pcd", "WIDTH", "'-5'"}});
+  c.push_back({"recording",
+               "a PLY header announcing 4e9 vertices",
                [](const fs::path& d) { return process(d, cloudRec(d, "ply", plyHeader("4000000000"))); },
-               "000000.ply"});
-  c.push_back({"recording", "a PLY header announcing -3 vertices",
+               {"$DIR/rec/clouds/000000.ply", "4000000000 points", "24 bytes"}});
+  c.push_back({"recording",
+               "a PLY header announcing -3 vertices",
                [](const fs::path& d) { return process(d, cloudRec(d, "ply", plyHeader("-3"))); },
-               "000000.ply"});
+               {"$DIR/rec/clouds/000000.ply", "element vertex", "'-3'"}});
   // --- Azure Kinect MKV
-  c.push_back({"Kinect MKV", "cut inside its depth frame",
+  c.push_back({"Kinect MKV",
+               "cut inside its depth frame",
                [](const fs::path& d) {
                  const std::string real = std::string(sonopath::test::kRealK4aDir) + "/recording.mkv";
                  writeText(d / "cut.mkv", readText(real).substr(0, 900000));
                  return process(d, (d / "cut.mkv").string());
                },
-               "truncated"});
-  c.push_back({"Kinect MKV", "a colour image that is not a JPEG",
+               {"$DIR/cut.mkv", "DEPTH track", "truncated"}});
+  c.push_back({"Kinect MKV",
+               "a colour image that is not a JPEG",
                [](const fs::path& d) {
                  return process(d, mkv(d, std::vector<std::uint8_t>(4000, 0x5a), "MJPG_720P"));
                },
-               "$DIR/rec.mkv"});
-  c.push_back({"Kinect MKV", "a colour mode no Azure Kinect has",
-               [](const fs::path& d) { return process(d, mkv(d, goodJpeg(), "RGB_720P")); }, "RGB_720P"});
-  c.push_back({"Kinect MKV", "colour frames of another size than their mode's",
+               {"$DIR/rec.mkv", "colour frame 0", "MJPG_720P"}});
+  c.push_back({"Kinect MKV",
+               "a colour mode no Azure Kinect has",
+               [](const fs::path& d) { return process(d, mkv(d, goodJpeg(), "RGB_720P")); },
+               {"$DIR/rec.mkv", "K4A_COLOR_MODE", "RGB_720P"}});
+  c.push_back({"Kinect MKV",
+               "colour frames of another size than their mode's",
                [](const fs::path& d) { return process(d, mkv(d, goodJpeg(), "NV12_720P")); },
-               "$DIR/rec.mkv"});
-  c.push_back({"Kinect MKV", "--bodies from another recording",
+               {"$DIR/rec.mkv", "colour frame 0", "expected 1382400"}});
+  c.push_back({"Kinect MKV",
+               "--bodies from another recording",
                [](const fs::path& d) {
                  const std::string r = rec(d);
                  const std::string real = std::string(sonopath::test::kRealK4aDir) + "/recording.mkv";
                  return process(d, real, " --bodies " + (d / "rec" / "body_tracking.json").string());
                },
-               "body_tracking.json"});
+               {"$DIR/rec/body_tracking.json", "another recording"}});
   // --- outputs
-  c.push_back({"output", "--out is empty",
-               [](const fs::path& d) { return "process " + rec(d) + " --out ''"; }, "--out"});
-  c.push_back({"output", "--out is a file",
+  c.push_back({"output",
+               "--out is empty",
+               [](const fs::path& d) { return "process " + rec(d) + " --out ''"; },
+               {"--out", "''"}});
+  c.push_back({"output",
+               "--out is a file",
                [](const fs::path& d) {
                  writeText(d / "file", "x");
                  return "process " + rec(d) + " --out " + (d / "file").string();
                },
-               "$DIR/file is a file"});
-  c.push_back({"output", "--out lies under a file",
+               {"$DIR/file", "$DIR/file is a file"}});
+  c.push_back({"output",
+               "--out lies under a file",
                [](const fs::path& d) {
                  writeText(d / "file", "x");
                  return "process " + rec(d) + " --out " + (d / "file" / "out").string();
                },
-               "$DIR/file is a file"});
-  c.push_back({"output", "--out cannot be created",
+               {"$DIR/file/out", "$DIR/file is a file"}});
+  c.push_back({"output",
+               "--out cannot be created",
                [](const fs::path& d) { return "process " + rec(d) + " --out /proc/sonopath-out"; },
-               "/proc/sonopath-out"});
-  c.push_back({"output", "a cloud written to a full disk",
+               {"/proc/sonopath-out", "cannot create"}});
+  c.push_back({"output",
+               "a cloud written to a full disk",
                [](const fs::path& d) {
                  fs::create_symlink("/dev/full", d / "full.ply");
                  return "export " + rec(d) + " --frame 0 --out " + (d / "full.ply").string();
                },
-               "$DIR/full.ply"});
+               {"$DIR/full.ply", "cannot write"}});
   c.push_back(
-      {"output", "a cloud of another format than .ply or .pcd",
+      {"output",
+       "a cloud of another format than .ply or .pcd",
        [](const fs::path& d) { return "export " + rec(d) + " --frame 0 --out " + (d / "c.xyz").string(); },
-       "c.xyz"});
-  c.push_back({"output", "evaluate: a trajectory.json of garbage",
+       {"--out", ".ply or .pcd", "c.xyz"}});
+  c.push_back({"output",
+               "evaluate: a trajectory.json of garbage",
                [](const fs::path& d) {
                  fs::create_directories(d / "run");
                  writeText(d / "run" / "trajectory.json", "{\"frames\": [1, 2");
                  writeText(d / "truth.json", "{}");
                  return "evaluate " + (d / "run").string() + " --truth " + (d / "truth.json").string();
                },
-               "trajectory.json"});
+               {"$DIR/run/trajectory.json", "malformed"}});
   return c;
 }
 
@@ -419,10 +493,12 @@ TEST(BadInput, EveryCaseExitsWithTwoNamesTheCulpritAndWritesNothing) {
     const std::string args = k.setup(d);
     const auto before = listing(d);
     const auto r = sonopath::test::runBinary(g_binary, args);
-    const std::string named = replaceAll(k.named, "$DIR", d.string());
     EXPECT_EQ(r.code, 2) << k.input << ": " << args << "\n" << r.output;
     const std::string message = errorLine(r.output);
-    EXPECT_NE(message.find(named), std::string::npos) << k.input << ": " << args << "\n" << r.output;
+    for (const auto& word : k.words)
+      EXPECT_NE(message.find(replaceAll(word, "$DIR", d.string())), std::string::npos)
+          << k.input << ": no \"" << word << "\" in\n"
+          << r.output;
     EXPECT_EQ(listing(d), before) << k.input << ": " << args << " wrote files\n" << r.output;
     const auto clean = [&](const std::string& s) {
       return replaceAll(replaceAll(s, d.string(), "DIR"), sonopath::test::kDataDir, "DATA");

@@ -45,12 +45,14 @@ std::string lastMode(const fs::path& log_csv) {
   return line.substr(a + 1, line.find(',', a + 1) - a - 1);
 }
 
-// A 60-s simulator run in the background that `signals` (shell, with $pid) interrupts; the output ends with
-// "exit=CODE".
+// A 60-s simulator run in the background that `signals` (shell, with $pid) interrupts once the run has said
+// its handler is installed (at most 60 s of waiting for that line); the output ends with "exit=CODE".
 sonopath::test::CommandResult interruptedRun(const fs::path& out, const std::string& signals) {
-  return sonopath::test::runCommand("(" + g_binary +
-                                    " live --source sim --scenario approach_only --duration 60 --out " +
-                                    out.string() + " & pid=$!; " + signals + "; wait $pid; echo exit=$?)");
+  const std::string err = out.string() + ".stderr";
+  return sonopath::test::runCommand(
+      "(" + g_binary + " live --source sim --scenario approach_only --duration 60 --out " + out.string() +
+      " 2>" + err + " & pid=$!; for i in $(seq 3000); do grep -q 'live: running' " + err +
+      " && break; sleep 0.02; done; " + signals + "; wait $pid; echo exit=$?; cat " + err + ")");
 }
 
 // One run with the three faults, shared by the tests of each, on a neck phantom (it never moves): what the
@@ -175,10 +177,13 @@ TEST(Live, ReplayGivesWhatProcessGives) {
   EXPECT_GT(valid, 20);  // measured: 31 of 60
 }
 
-TEST(Live, InterruptBringsTheArmToRestAndWritesTheSummary) {
+// SIGINT (Ctrl-C) and SIGTERM (a service manager's stop) alike: the arm brought to rest, everything written.
+class LiveStop : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(LiveStop, BringsTheArmToRestAndWritesTheSummary) {
   TempDir dir;
   const auto out = dir.path() / "out";
-  const auto r = interruptedRun(out, "sleep 8; kill -INT $pid");
+  const auto r = interruptedRun(out, std::string("sleep 8; kill -") + GetParam() + " $pid");
   ASSERT_NE(r.output.find("exit=0"), std::string::npos) << r.output;
   const auto j = summaryOf(out);
   EXPECT_TRUE(j["interrupted"].get<bool>());
@@ -188,10 +193,18 @@ TEST(Live, InterruptBringsTheArmToRestAndWritesTheSummary) {
   EXPECT_EQ(lastMode(out / "log.csv"), "waiting");
 }
 
+INSTANTIATE_TEST_SUITE_P(Live, LiveStop, ::testing::Values("INT", "TERM"));
+
+// The first signal is the handler's: 0.1 s later the run is still winding down (the arm approaching, 4 s in,
+// takes longer to come to rest); the second ends it at once with 130, nothing written. Measured against two
+// broken handlers: one that ignores the second signal, and none at all for SIGINT (a background job then
+// inherits SIG_IGN): both fail here.
 TEST(Live, SecondInterruptExitsAtOnceWith130) {
   TempDir dir;
   const auto out = dir.path() / "out";
-  const auto r = interruptedRun(out, "sleep 4; kill -INT $pid; sleep 0.05; kill -INT $pid");
+  const auto r = interruptedRun(
+      out, "sleep 4; kill -INT $pid; sleep 0.1; kill -0 $pid && echo still-running; kill -INT $pid");
+  EXPECT_NE(r.output.find("still-running"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("exit=130"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }

@@ -1,9 +1,13 @@
-// Corrupted files — truncated anywhere, or with bytes overwritten — give InputError or a valid read, never
-// another exception or a crash. A seeded sweep, not a fuzzer: the fault campaign of a later issue goes
-// further.
+// Corrupted files — truncated anywhere, or with bytes overwritten — give InputError or a read that is right,
+// never another exception, a crash or a silently wrong result. What reads back is looked at: a truncation
+// that reads must read what the whole file does (it may only have lost bytes that carry nothing), and an
+// overwrite that reads must give finite values (a changed digit may change a value, never into NaN) — or,
+// for formats that checksum their data (PNG), exactly the original. A seeded sweep, not a fuzzer.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <tuple>
@@ -24,11 +28,14 @@ using test::writeText;
 
 namespace {
 
-// Variants of `original`: truncations at many lengths, and copies with a few bytes overwritten.
+// Variants of `original`: truncations at many lengths (the first kTruncations), and copies with a few bytes
+// overwritten.
+constexpr std::size_t kTruncations = 40;
+
 std::vector<std::string> corruptions(const std::string& original, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<std::string> out;
-  for (int i = 0; i < 40; ++i)
+  for (std::size_t i = 0; i < kTruncations; ++i)
     out.push_back(
         original.substr(0, std::uniform_int_distribution<std::size_t>(0, original.size() - 1)(rng)));
   using namespace std::string_literals;
@@ -43,13 +50,37 @@ std::vector<std::string> corruptions(const std::string& original, std::uint64_t 
   return out;
 }
 
+// What a read gave, as text: every value to the last bit, and whether all of them are finite.
+struct Reading {
+  std::string values;
+  bool finite = true;
+  void add(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%a ", v);  // hexadecimal: every bit
+    values += text;
+    finite = finite && std::isfinite(v);
+  }
+};
+
+enum class Overwrites { kFinite, kUnchanged };  // what an overwritten variant that reads back must give
+
+// `read` returns the Reading of a variant; `original` is the whole file.
 template <typename Read>
-void expectCleanFailures(const std::string& what, const std::vector<std::string>& variants,
-                         const Read& read) {
-  int errors = 0;
+void expectCleanFailures(const std::string& what, const std::string& original, std::uint64_t seed,
+                         Overwrites overwrites, const Read& read) {
+  const Reading whole = read(original);
+  ASSERT_TRUE(whole.finite) << what;
+  const auto variants = corruptions(original, seed);
+  int errors = 0, read_back = 0;
   for (std::size_t i = 0; i < variants.size(); ++i) {
     try {
-      read(variants[i]);
+      const Reading r = read(variants[i]);
+      ++read_back;
+      if (i < kTruncations || overwrites == Overwrites::kUnchanged) {
+        EXPECT_EQ(r.values, whole.values) << what << " variant " << i << " read back something else";
+      } else {
+        EXPECT_TRUE(r.finite) << what << " variant " << i << " read back a non-finite value";
+      }
     } catch (const InputError&) {
       ++errors;
     } catch (const std::exception& e) {
@@ -57,33 +88,72 @@ void expectCleanFailures(const std::string& what, const std::vector<std::string>
     }
   }
   EXPECT_GT(errors, static_cast<int>(variants.size()) / 3) << what;  // most corruptions are detected
+  ::testing::Test::RecordProperty(what + "_read_back", read_back);
+}
+
+Reading ofCalibration(const perception::DeviceCalibration& c) {
+  Reading r;
+  const auto& k = c.depth.intrinsics;
+  for (double v : {k.cx, k.cy, k.fx, k.fy, k.k1, k.k2, k.k3, k.k4, k.k5, k.k6, k.codx, k.cody, k.p2, k.p1,
+                   k.metric_radius})
+    r.add(v);
+  r.add(c.depth.sensor_width), r.add(c.depth.sensor_height);
+  if (c.colour) {
+    for (int i = 0; i < 9; ++i) r.add(c.colour->rotation(i));
+    for (int i = 0; i < 3; ++i) r.add(c.colour->translation_m[i]);
+  }
+  return r;
+}
+
+Reading ofFrame(const perception::RecordingFrame& f) {
+  Reading r;
+  r.add(static_cast<double>(f.timestamp_usec));
+  if (!f.depth_mm.empty()) {
+    r.add(f.depth_mm.rows), r.add(f.depth_mm.cols);
+    for (int y = 0; y < f.depth_mm.rows; ++y)
+      for (int x = 0; x < f.depth_mm.cols; ++x) r.add(f.depth_mm.at<std::uint16_t>(y, x));
+  }
+  if (f.cloud_m)
+    for (const auto& p : *f.cloud_m) r.add(p.x), r.add(p.y), r.add(p.z);
+  for (const auto& b : f.bodies)
+    for (const auto& j : b.joints_m) r.add(j.x()), r.add(j.y()), r.add(j.z());
+  return r;
 }
 
 }  // namespace
 
 TEST(CorruptedInput, CalibrationJson) {
-  expectCleanFailures("calibration", corruptions(readText(test::kCalibrationFile), 1),
-                      [](const std::string& text) { perception::parseCalibrationJson(text, "cal.json"); });
+  expectCleanFailures("calibration", readText(test::kCalibrationFile), 1, Overwrites::kFinite,
+                      [](const std::string& text) {
+                        return ofCalibration(perception::parseCalibrationJson(text, "cal.json"));
+                      });
 }
 
 TEST(CorruptedInput, BodyTrackingJson) {
   TempDir dir;
   test::writeMinimalRecording(dir.path(), 3);
   const auto file = dir.path() / "body_tracking.json";
-  expectCleanFailures("body tracking", corruptions(readText(file), 2), [&](const std::string& text) {
+  expectCleanFailures("body_tracking", readText(file), 2, Overwrites::kFinite, [&](const std::string& text) {
     writeText(file, text);
-    perception::readBodyTrackingJson(file.string());
+    Reading r;
+    for (const auto& f : perception::readBodyTrackingJson(file.string())) {
+      r.add(f.frame_id), r.add(static_cast<double>(f.timestamp_usec));
+      for (const auto& b : f.bodies)
+        for (const auto& j : b.joints_m) r.add(j.x()), r.add(j.y()), r.add(j.z());
+    }
+    return r;
   });
 }
 
+// PNG checksums its chunks (CRC) and its image data (zlib's Adler-32): an overwrite reads back unchanged or
+// not at all.
 TEST(CorruptedInput, DepthPng) {
   TempDir dir;
   test::writeMinimalRecording(dir.path(), 1);
   const auto file = dir.path() / "depth" / "000000.png";
-  const auto original = readText(file);
-  expectCleanFailures("depth png", corruptions(original, 3), [&](const std::string& bytes) {
+  expectCleanFailures("depth_png", readText(file), 3, Overwrites::kUnchanged, [&](const std::string& bytes) {
     writeText(file, bytes);
-    perception::openRecording(dir.path().string())->frame(0);
+    return ofFrame(perception::openRecording(dir.path().string())->frame(0));
   });
 }
 
@@ -107,10 +177,10 @@ TEST(CorruptedInput, PointClouds) {
   for (const auto& [name, original, seed] :
        {std::tuple{"000000.pcd", pcd, 4}, std::tuple{"000000.ply", ply, 5}}) {
     const auto file = dir.path() / "clouds" / name;
-    expectCleanFailures(name, corruptions(original, static_cast<std::uint64_t>(seed)),
+    expectCleanFailures(name, original, static_cast<std::uint64_t>(seed), Overwrites::kFinite,
                         [&](const std::string& bytes) {
                           writeText(file, bytes);
-                          perception::openRecording(dir.path().string())->frame(0);
+                          return ofFrame(perception::openRecording(dir.path().string())->frame(0));
                         });
     std::filesystem::remove(file);
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <utility>
 
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/system/probe_volume.hpp"
@@ -40,6 +41,40 @@ struct ArmWorld {
   }
 };
 
+// The worst relative errors of MuJoCo's mass matrix and bias forces (C q̇ + g) against the model's over
+// `states` random states within the joint limits.
+std::pair<double, double> worstDynamicsErrors(const mjModel* m, mjData* d, const control::RobotModel& model,
+                                              unsigned seed, int states) {
+  control::RobotModelData data(model);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.05, 0.95), v(-2.0, 2.0);
+  double worst_m = 0.0, worst_bias = 0.0;
+  for (int k = 0; k < states; ++k) {
+    core::JointVector q, dq;
+    for (int i = 0; i < core::kJoints; ++i) {
+      q[i] = model.limits().q_min[i] + u(rng) * (model.limits().q_max[i] - model.limits().q_min[i]);
+      dq[i] = v(rng);
+      d->qpos[i] = q[i];
+      d->qvel[i] = dq[i];
+    }
+    mj_forward(m, d);
+    control::JointMatrix m_mj;
+    mj_fullM(m, m_mj.data(), d->qM);  // symmetric: row/column order does not matter
+    const core::JointVector bias_mj = Eigen::Map<const core::JointVector>(d->qfrc_bias);
+    control::RobotTerms t;
+    EXPECT_TRUE(data.compute(q, dq, t));
+    worst_m = std::max(worst_m, (m_mj - t.mass).norm() / t.mass.norm());
+    worst_bias =
+        std::max(worst_bias, (bias_mj - (t.coriolis + t.gravity)).norm() / (t.coriolis + t.gravity).norm());
+    // The TCP site, where the generated MJCF has one, is the model's TCP.
+    const int tcp = mj_name2id(m, mjOBJ_SITE, sim::kTcpSite);
+    if (tcp >= 0) {
+      EXPECT_LT((Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp) - t.tcp_position_m).norm(), 1e-9);
+    }
+  }
+  return {worst_m, worst_bias};
+}
+
 }  // namespace
 
 // MuJoCo's mass matrix and bias forces (C q̇ + g) equal the KDL model's, at random states.
@@ -50,32 +85,33 @@ TEST(ArmMjcf, MuJoCoDynamicsEqualTheControllersModel) {
   ASSERT_NE(world.m, nullptr);
   ASSERT_EQ(world.m->nv, core::kJoints);
   ASSERT_EQ(world.m->nu, core::kJoints);
-  control::RobotModelData data(model);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(0.1, 0.9), v(-1.5, 1.5);
-  double worst_m = 0.0, worst_bias = 0.0;
-  for (int k = 0; k < 20; ++k) {
-    core::JointVector q, dq;
-    for (int i = 0; i < core::kJoints; ++i) {
-      q[i] = model.limits().q_min[i] + u(rng) * (model.limits().q_max[i] - model.limits().q_min[i]);
-      dq[i] = v(rng);
-      world.d->qpos[i] = q[i];
-      world.d->qvel[i] = dq[i];
-    }
-    mj_forward(world.m, world.d);
-    control::JointMatrix m_mj;
-    mj_fullM(world.m, m_mj.data(), world.d->qM);  // symmetric: row/column order does not matter
-    const core::JointVector bias_mj = Eigen::Map<const core::JointVector>(world.d->qfrc_bias);
-    control::RobotTerms t;
-    ASSERT_TRUE(data.compute(q, dq, t));
-    worst_m = std::max(worst_m, (m_mj - t.mass).norm() / t.mass.norm());
-    worst_bias =
-        std::max(worst_bias, (bias_mj - (t.coriolis + t.gravity)).norm() / (t.coriolis + t.gravity).norm());
-    // The TCP site is the model's TCP.
-    const int tcp = mj_name2id(world.m, mjOBJ_SITE, sim::kTcpSite);
-    EXPECT_LT((Eigen::Map<const Eigen::Vector3d>(world.d->site_xpos + 3 * tcp) - t.tcp_position_m).norm(),
-              1e-9);
-  }
+  const auto [worst_m, worst_bias] = worstDynamicsErrors(world.m, world.d, model, 5, 20);
+  RecordProperty("mass_matrix_relative_error", ::testing::PrintToString(worst_m));
+  RecordProperty("bias_relative_error", ::testing::PrintToString(worst_bias));
+  EXPECT_LT(worst_m, 1e-6);
+  EXPECT_LT(worst_bias, 1e-6);
+}
+
+// An oracle that shares no code with the model: MuJoCo's own URDF importer reads data/robots/panda.urdf (the
+// model reads it through urdfdom into KDL), and its mass matrix and bias forces (C q̇ + g) at random states
+// equal the model's without a tool. A link misread by the parser shows here, where the generated MJCF above
+// would carry the same misreading on both sides.
+TEST(ArmMjcf, MuJoCosUrdfImportHasTheControllersDynamics) {
+  const std::string urdf = std::string(sonopath::test::kDataDir) + "/robots/panda.urdf";
+  control::ToolParams none;
+  none.mass_kg = 0.0;
+  none.com_m.setZero();
+  none.inertia_kgm2.setZero();
+  none.tcp_m.setZero();
+  const auto model = control::RobotModel::fromUrdf(urdf, none);
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(urdf.c_str(), nullptr, error, sizeof error);
+  ASSERT_NE(m, nullptr) << error;
+  mjData* d = mj_makeData(m);
+  ASSERT_EQ(m->nv, core::kJoints);
+  const auto [worst_m, worst_bias] = worstDynamicsErrors(m, d, model, 17, 50);
+  mj_deleteData(d);
+  mj_deleteModel(m);
   RecordProperty("mass_matrix_relative_error", ::testing::PrintToString(worst_m));
   RecordProperty("bias_relative_error", ::testing::PrintToString(worst_bias));
   EXPECT_LT(worst_m, 1e-6);
