@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "sonopath/control/controller_params.hpp"
-#include "sonopath/core/so3.hpp"
 #include "sonopath/experiment/trajectory_evaluation.hpp"
 #include "sonopath/navigation/navigation_params.hpp"
 #include "sonopath/perception/device_calibration.hpp"
@@ -236,23 +235,17 @@ class LoopRun {
     run.frames.push_back(fl);
   }
 
-  // The storage's ingredients at this cycle's instant: x̃ and x̃̇ from the world's TCP against the reference
-  // (base frame), the law's M_d, K_d(t) and tank, and the work the world's wrench did up to now.
+  // The storage at this cycle's instant, as the law holds it (its x̃, x̃̇, M_d, the K_d(t) it applied, the
+  // tank), against the work the world's wrench did on the TCP's true motion up to now: the ledger's own
+  // measure of the port (the wrist sensor, the model's kinematics) is not used.
   control::PassivitySample passivitySample(const system::CycleOutput& out) const {
-    const sim::WorldTruth& truth = world_.truth();
-    const Eigen::Isometry3d base_from_world = world_.armBase().inverse();
-    const Eigen::Isometry3d tcp = base_from_world * truth.tcp;
-    const auto& d = out.navigation.desired;
     control::PassivitySample p;
-    p.error.head<3>() = tcp.translation() - d.position_m;
-    p.error.tail<3>() = core::orientationError(Eigen::Quaterniond(tcp.linear()), d.orientation);
-    p.error_rate.head<3>() = base_from_world.linear() * truth.tcp_velocity_m_per_s;
-    p.error_rate.tail<3>() = base_from_world.linear() * truth.tcp_angular_velocity_rad_per_s;
-    p.error_rate -= d.velocity;
+    p.error = out.control.error;
+    p.error_rate = out.control.error_rate;
     p.inertia = o_.config.control.desired_inertia;
     p.stiffness = out.control.stiffness;
     p.tank_J = out.control.tank_J;
-    p.environment_work_J = truth.environment_work_J;
+    p.environment_work_J = world_.truth().environment_work_J;
     return p;
   }
 

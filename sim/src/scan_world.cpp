@@ -138,7 +138,6 @@ void ScanWorld::readTruth() {
   truth_.tcp.linear() = mat(d->site_xmat + 9 * tcp_site_);
   mjtNum v[6];
   mj_objectVelocity(m, d, mjOBJ_SITE, tcp_site_, v, 0);
-  truth_.tcp_angular_velocity_rad_per_s = Eigen::Vector3d(v[0], v[1], v[2]);
   truth_.tcp_velocity_m_per_s = Eigen::Vector3d(v[3], v[4], v[5]);
 }
 

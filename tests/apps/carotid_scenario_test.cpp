@@ -75,7 +75,11 @@ TEST(CarotidRestless, ScanningReachesThePapersFigures) {
   // The paper's a_f ≤ 0.3: measured 0.267 on this seed, 0.25–0.30 on seeds 2–5
   // (docs/experiments/2026-12-17-scan-frame-estimate.md).
   EXPECT_LE(s["max_af"].get<double>(), 0.3);
-  EXPECT_LE(s["max_err_m"].get<double>(), 0.04);
+  // ‖x̃‖ in contact is the spring's stretch, ᴱf_z / K_d,z: with a_f ≤ 0.3 (ᴱf_z ≤ 10.85 N) and a_h = 0,
+  // K_d,z = (1 − a_f) K_g ≥ 441 N/m, so ≤ 24.6 mm; 5 mm more for the tangential lag behind a moving path.
+  // Measured 22.5 mm.
+  const double k_min = (1.0 - 0.3) * control::ControllerParams{}.max_stiffness[2];
+  EXPECT_LE(s["max_err_m"].get<double>(), 10.85 / k_min + 0.005);
   EXPECT_TRUE(j["progress_complete"].get<bool>()) << j["progress_max_s"];
 }
 

@@ -35,7 +35,6 @@ struct ProbeDisturbance {
 struct WorldTruth {
   Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
   Eigen::Vector3d tcp_velocity_m_per_s = Eigen::Vector3d::Zero();
-  Eigen::Vector3d tcp_angular_velocity_rad_per_s = Eigen::Vector3d::Zero();
   TissueContact contact;
   Eigen::Vector3d grip_force_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d grip_torque_Nm = Eigen::Vector3d::Zero();  // the hand's, besides its force's moment
