@@ -33,7 +33,7 @@ struct LiveCommandOptions {
   FaultOptions faults;
   std::optional<double> duration_s;
   std::optional<std::uint64_t> seed;
-  bool no_realtime = false;
+  bool no_realtime = false, every_frame = false;
   ConfigOptions config;
 };
 
@@ -46,8 +46,10 @@ int runLiveCommand(const LiveCommandOptions& c) {
     if (c.scenario.empty()) throw UsageError("--source sim needs --scenario NAME");
     scenario = sim::closedLoopScenarioByName(c.scenario);
     if (!c.bodies.empty()) throw UsageError("--bodies is for a recording source, not --source sim");
+    if (c.every_frame) throw UsageError("--every-frame is for a recording source, not --source sim");
   } else {
     if (!c.scenario.empty()) throw UsageError("--scenario needs --source sim");
+    o.every_frame = c.every_frame;
     recording = openSourceRecording(c.source, c.bodies);
   }
   if (c.seed) o.seed = *c.seed;
@@ -126,6 +128,8 @@ Command liveCommand(CLI::App& root) {
   addDurationOption(*app, c->duration_s, "seconds to run (default: the scenario's, or the recording's)");
   addSeedOption(*app, "--seed", c->seed, "the simulated world's seed (default: the scenario's)");
   app->add_flag("--no-realtime", c->no_realtime, "ask for no SCHED_FIFO, mlockall or core of its own");
+  app->add_flag("--every-frame", c->every_frame,
+                "a recording: hold each frame until perception takes it (none dropped; the replay may lag)");
   c->faults.addTo(*app);
   app->add_option("--calibration", c->calibration, "with --source sim: the virtual Kinect's calibration")
       ->check(CLI::ExistingFile);

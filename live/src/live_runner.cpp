@@ -33,6 +33,7 @@ struct Shared {
   std::atomic<bool> camera_done{false};     // the source has no more frames
   std::atomic<std::uint32_t> wake{0};       // bumped on every new frame and on stop: perception waits on it
   std::atomic<long> captured{0}, blacked_out{0};
+  std::atomic<long> taken{0};  // frames perception has taken from the buffer
   control::LatestValueBuffer<system::CapturedFrame> frames;
   std::exception_ptr camera_error, perception_error;  // each written by its own thread only, read after join
 
@@ -51,8 +52,8 @@ double msSince(std::int64_t start_ns) {
 }
 
 // The camera thread: every frame the source delivers, less those a blackout hides, with its faults, into
-// the latest-value buffer.
-void camera(Shared& shared, system::FramePreparer& preparer, system::FrameSource& source) {
+// the latest-value buffer; with `every_frame`, each waits there until perception has taken it.
+void camera(Shared& shared, system::FramePreparer& preparer, system::FrameSource& source, bool every_frame) {
   system::CapturedFrame captured;
   while (source.next(captured, shared.stop)) {
     if (!preparer.cameraLive(captured.robot_time_s)) {
@@ -62,9 +63,11 @@ void camera(Shared& shared, system::FramePreparer& preparer, system::FrameSource
     preparer.corrupt(captured.frame, captured.robot_time_s);
     system::CapturedFrame& slot = shared.frames.writeSlot();
     std::swap(slot, captured);
-    shared.captured.fetch_add(1);
+    const long published = shared.captured.fetch_add(1) + 1;
     shared.frames.publish();
     shared.wakePerception();
+    while (every_frame && shared.taken.load() < published && !shared.stop.load())
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 }
 
@@ -88,6 +91,7 @@ void perceive(Shared& shared, const system::FramePreparer& preparer, perception:
       shared.wake.wait(wake, std::memory_order_acquire);
       continue;
     }
+    shared.taken.fetch_add(1);
     const std::int64_t taken_ns = control::monotonicNowNs();
     // A stall: the thread sleeps through the window; frames meanwhile are dropped.
     // (The window is on the robot's clock: poll it, the robot may run behind the wall clock.)
@@ -237,7 +241,8 @@ class CameraHalf {
         base_from_camera_(parts.source->baseFromCamera()),
         pipeline_(parts.perception, parts.source->depthIntrinsics(), parts.source->recordingConfig()),
         preparer_(o.faults, parts.source->depthIntrinsics(), parts.model->description().tool,
-                  o.probe_filter_margin_m) {
+                  o.probe_filter_margin_m),
+        every_frame_(o.every_frame) {
     if (!parts.sink) buffer_sink_ = std::make_unique<system::BufferSink>(parts.cycle->buffer());
     sink_ = parts.sink ? parts.sink : buffer_sink_.get();
   }
@@ -254,7 +259,7 @@ class CameraHalf {
           shared_.requestStop();
         });
     camera_ = worker(
-        shared_.camera_error, [this] { camera(shared_, preparer_, *parts_.source); },
+        shared_.camera_error, [this] { camera(shared_, preparer_, *parts_.source, every_frame_); },
         [this] {
           if (shared_.camera_error) shared_.abort.store(true);
           shared_.camera_done.store(true);
@@ -277,6 +282,7 @@ class CameraHalf {
   Eigen::Isometry3d base_from_camera_;
   perception::NeckPipeline pipeline_;
   system::FramePreparer preparer_;
+  bool every_frame_;
   std::unique_ptr<system::BufferSink> buffer_sink_;
   system::TrajectorySink* sink_ = nullptr;
   PerceptionResults perceived_;

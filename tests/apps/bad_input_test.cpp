@@ -197,6 +197,13 @@ std::vector<Case> cases() {
                [](const fs::path& d) { return "control --backend sim --out " + (d / "out").string(); },
                {"--backend sim", "--scenario"}});
   c.push_back({"command line",
+               "live --every-frame with the simulator as source",
+               [](const fs::path& d) {
+                 return "live --source sim --scenario approach_only --every-frame --out " +
+                        (d / "out").string();
+               },
+               {"--every-frame", "recording source"}});
+  c.push_back({"command line",
                "perceive from a recording that does not exist",
                [](const fs::path& d) {
                  return "perceive --source " + (d / "nothing").string() + " --out " + (d / "out").string();

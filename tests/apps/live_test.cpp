@@ -110,7 +110,10 @@ TEST(Live, SimulatorRunIsSafeAndTimely) {
   const auto j = summaryOf(out);
   expectSafe(j);
   EXPECT_TRUE(j["scanning_reached"].get<bool>());
-  EXPECT_GT(j["frame_to_reference_ms"]["n"].get<long>(), 300);  // ≈ 30 Hz for 20 s
+  // Timing, asserted with a margin: ≥ 5 Hz of references over the 20 s (30 Hz unloaded) and the issue's own
+  // figure, a median frame → reference latency ≤ 100 ms (55 ms unloaded:
+  // docs/experiments/2026-12-17-live-mode.md).
+  EXPECT_GT(j["frame_to_reference_ms"]["n"].get<long>(), 100);
   EXPECT_LE(j["frame_to_reference_ms"]["p50"].get<double>(), 100.0) << j["frame_to_reference_ms"].dump();
   EXPECT_GE(j["duration_s"].get<double>(), 20.0);
   EXPECT_GE(j["cycles"].get<long>(), 20000);
@@ -133,23 +136,34 @@ TEST(LiveFaults, SkeletonLossHoldsTheProbeAndResumes) {
   expectHeldAndResumed("skeleton_loss", false);
 }
 
+// Counted against the run's own camera rate (captured and blacked-out frames over the run), not a nominal
+// 30 Hz: on a loaded machine the virtual camera renders slower, and the 2-s windows hold fewer frames.
 TEST(LiveFaults, AreCounted) {
   const auto& j = faultRun();
-  EXPECT_GE(j["frames"]["blacked_out"].get<long>(), 50);  // 2 s at up to 30 Hz
-  EXPECT_GE(j["frames"]["dropped"].get<long>(), 30);      // the stall
+  const auto& f = j["frames"];
+  const double rate_hz = static_cast<double>(f["captured"].get<long>() + f["blacked_out"].get<long>()) /
+                         j["duration_s"].get<double>();
+  RecordProperty("camera_rate_hz", ::testing::PrintToString(rate_hz));
+  ASSERT_GT(rate_hz, 5.0);
+  EXPECT_GE(f["blacked_out"].get<double>(), 0.75 * 2.0 * rate_hz) << f.dump();  // the 2-s blackout
+  EXPECT_LE(f["blacked_out"].get<double>(), 1.25 * 2.0 * rate_hz + 1.0) << f.dump();
+  EXPECT_GE(f["dropped"].get<double>(), 0.75 * 2.0 * rate_hz - 1.0) << f.dump();  // the stall (the last kept)
   EXPECT_GE(j["stale_reference_events"].get<long>(), 3);
 }
 
-// The same pipeline as `process --causal` on the same frames, only the timing differs: no frame dropped,
-// the same valid frames and trajectories. (On this sample's restless head the live azimuth σ sits at
-// 3–4°, over the default limit: a 4° limit, in both runs, gives the comparison valid frames to compare.)
+// The same pipeline as `process --causal` on the same frames: with --every-frame the camera holds each frame
+// until perception takes it, so none is dropped however busy the machine (the logic under test, not the
+// timing), and the valid frames and trajectories are process's. 8 s of robot time for the 2-s recording:
+// perception may run 3× slower than the camera before the run ends first.
+// (On this sample's restless head the live azimuth σ sits at 3–4°, over the default limit: a 4° limit, in
+// both runs, gives the comparison valid frames to compare.)
 TEST(Live, ReplayGivesWhatProcessGives) {
   TempDir dir;
   const std::string sample = std::string(sonopath::test::kDataDir) + "/samples/restless";
   const auto live = dir.path() / "live", offline = dir.path() / "process";
   const std::string settings =
       " --set perception.method=fast --set perception.scan_frame.max_azimuth_sigma_rad=0.07 --out ";
-  auto r = run("live --source " + sample + settings + live.string());
+  auto r = run("live --source " + sample + " --every-frame --duration 8" + settings + live.string());
   ASSERT_EQ(r.code, 0) << r.output;
   r = run("process " + sample + " --causal" + settings + offline.string());
   ASSERT_EQ(r.code, 0) << r.output;

@@ -63,6 +63,10 @@ struct LiveOptions {
   // sensors are the simulator's alone, and runLive refuses them.
   system::SensorFaults faults;
   bool realtime = true;  // ask for SCHED_FIFO, mlockall and a core
+  // The camera waits until perception has taken each frame: none is dropped, and a recording's replay falls
+  // behind its timestamps when perception is slower than the camera (a replay's results then do not depend
+  // on how busy the machine is). A real camera cannot wait: off by default.
+  bool every_frame = false;
   int realtime_priority = 80;
   // Called once, on the calling thread, as soon as the control thread knows what it was refused.
   std::function<void(const std::string&)> on_realtime_warning;
