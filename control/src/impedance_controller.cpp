@@ -61,7 +61,6 @@ StopReason ImpedanceController::fail(const RobotState& s, const RobotTerms* term
   if (!stopped()) stop_ = reason;
   out_.flags = 0;
   tank_.release();
-  have_last_pose_ = false;
   out_.stiffness.setZero();  // the law is off: no spring acts
   out_.damping.setZero();
   out_.stiffness_scale = 0.0;
@@ -181,7 +180,7 @@ StopReason ImpedanceController::step(const RobotState& s, const RobotTerms& term
   TankDemand demand;
   demand.spring_J = 0.5 * e.dot(p_.max_stiffness.cwiseProduct(e));
   demand.kinetic_J = 0.5 * de.dot(p_.desired_inertia.cwiseProduct(de));
-  if (have_last_pose_) {
+  if (tank_.observing()) {  // else the pose of the last cycle the law ran is not this run's
     core::Vector6d dx;
     dx.head<3>() = terms.tcp_position_m - last_position_m_;
     dx.tail<3>() = core::orientationError(terms.tcp_orientation, last_orientation_);
@@ -192,7 +191,6 @@ StopReason ImpedanceController::step(const RobotState& s, const RobotTerms& term
   const double scale = tank_.admit(ref.stiffness_scale, demand, dt);
   last_position_m_ = terms.tcp_position_m;
   last_orientation_ = terms.tcp_orientation;
-  have_last_pose_ = true;
   if (tank_.limited()) out_.flags |= kTankLimited;
   const core::Vector6d k = scale * p_.max_stiffness;
   const core::Vector6d c =

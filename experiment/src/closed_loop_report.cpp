@@ -73,7 +73,7 @@ nlohmann::json scanningFigures(const std::vector<system::CycleLog>& cs,
       ++n;
       fz_sum += c.fz_N;
       max_af = std::max(max_af, c.a_f);
-      max_err = std::max(max_err, c.err_m);
+      max_err = std::max(max_err, c.error.head<3>().norm());
     }
     nlohmann::json json(double dt) const {
       return {{"seconds", n * dt},

@@ -60,9 +60,9 @@ void ScanWorld::reset(const core::JointVector& q, const PeoplePose& people) {
   scene_->setPose(people);
   mj_forward(m, d);  // the sensors at rest
   readTruth();
-  truth_.wrench_at_tcp.setZero();
+  truth_.wrench_at_tcp.setZero();  // so the first step adds no work
   truth_.environment_work_J = 0.0;
-  stepped_ = false;
+  last_tcp_ = truth_.tcp;
 }
 
 Eigen::Vector3d ScanWorld::gripPoint() const {
@@ -86,14 +86,12 @@ void ScanWorld::applyForces(const ProbeDisturbance& dist, const NeckSurface& nec
   const mjModel* m = scene_->mujocoModel();
   mjData* d = scene_->mujocoData();
   readTruth();
-  if (stepped_) {  // the last step's wrench over the move it made (the wrench is still the last step's)
-    core::Vector6d moved;
-    moved.head<3>() = truth_.tcp.translation() - last_tcp_.translation();
-    moved.tail<3>() = core::orientationError(Eigen::Quaterniond(truth_.tcp.linear()),
-                                             Eigen::Quaterniond(last_tcp_.linear()));
-    truth_.environment_work_J += truth_.wrench_at_tcp.dot(moved);
-  }
-  stepped_ = true;
+  // The last step's wrench (still in truth_) over the move it made.
+  core::Vector6d moved;
+  moved.head<3>() = truth_.tcp.translation() - last_tcp_.translation();
+  moved.tail<3>() =
+      core::orientationError(Eigen::Quaterniond(truth_.tcp.linear()), Eigen::Quaterniond(last_tcp_.linear()));
+  truth_.environment_work_J += truth_.wrench_at_tcp.dot(moved);
   last_tcp_ = truth_.tcp;
   const double dt = m->opt.timestep;
   // The skin moves with the patient: the tissue's damping and friction see the tip's velocity relative to it.

@@ -10,8 +10,6 @@ CycleLog cycleLog(const control::RobotState& state, const CycleOutput& out, cont
   c.a_p = out.navigation.a_p;
   c.a_f = out.navigation.a_f;
   c.path_error_m = out.navigation.path_error_m;
-  c.err_m = out.control.error.head<3>().norm();
-  c.rot_err_rad = out.control.error.tail<3>().norm();
   c.error = out.control.error;
   c.error_rate = out.control.error_rate;
   c.stiffness = out.control.stiffness;

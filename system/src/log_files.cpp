@@ -54,9 +54,9 @@ void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles)
   std::fputc('\n', f.get());
   for (const auto& c : cycles) {
     std::fprintf(f.get(), "%.3f,%s,%.9g,%.9g,%.9g,%.9g,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f",
-                 c.t_s, navigation::modeName(c.mode), c.a_h, c.a_p, c.a_f, c.path_error_m, c.err_m,
-                 c.rot_err_rad, c.w_d_rad_per_s, c.x_d.x(), c.x_d.y(), c.x_d.z(), c.x.x(), c.x.y(), c.x.z(),
-                 c.fz_N);
+                 c.t_s, navigation::modeName(c.mode), c.a_h, c.a_p, c.a_f, c.path_error_m,
+                 c.error.head<3>().norm(), c.error.tail<3>().norm(), c.w_d_rad_per_s, c.x_d.x(), c.x_d.y(),
+                 c.x_d.z(), c.x.x(), c.x.y(), c.x.z(), c.fz_N);
     for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.4f", c.tau_Nm[i]);
     for (int i = 0; i < 7; ++i) std::fprintf(f.get(), ",%.5f", c.q[i]);
     std::fprintf(f.get(), ",%.3f,%d,%.3f,%d,%d,%u,%.9g,%.5f,%.5f,%.5f,%.9g", c.t_p_s, c.touching,

@@ -31,7 +31,7 @@ experiment::ClosedLoopRun handMadeRun() {
     c.fz_N = c.touching ? 10.0 : 0.0;
     c.contact_force_N = c.fz_N;
     c.a_f = c.touching ? 0.2 : 0.0;
-    c.err_m = 0.01;
+    c.error[0] = 0.01;
     c.stiffness[0] = c.t_s >= 6.04 && c.t_s < 7.0 ? 10.0 : 630.0;
     c.tau_Nm.setConstant(k == 4000 ? 2.0 : 0.0);  // one 2 N·m step: a rate violation in and out
     c.t_p_s = c.mode == Mode::kScanning ? c.t_s - 3.0 : 0.0;

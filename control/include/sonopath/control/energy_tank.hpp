@@ -44,6 +44,9 @@ class EnergyTank {
   double admit(double requested, const TankDemand& demand, double dt_s) noexcept;
   // The arm stopped (the law is off): the next admit starts from K_d = 0 and a new H.
   void release() noexcept;
+  // Whether the next admit observes H's change (false at start and after a release: its port_work_J is
+  // then not read).
+  bool observing() const noexcept { return have_storage_; }
 
   double energy_J() const noexcept { return energy_J_; }
   double deficit_J() const noexcept { return deficit_J_; }  // energy injected that the tank did not hold

@@ -60,7 +60,6 @@ class ImpedanceController {
   EnergyTank tank_;
   Eigen::Vector3d last_position_m_ = Eigen::Vector3d::Zero();  // the TCP at the last cycle the law ran
   Eigen::Quaterniond last_orientation_ = Eigen::Quaterniond::Identity();
-  bool have_last_pose_ = false;
   core::JointVector last_tau_d_ = core::JointVector::Zero();    // the last command, libfranka's convention
   core::JointVector last_gravity_ = core::JointVector::Zero();  // of the last cycle with a usable model
   double last_time_s_ = 0.0;

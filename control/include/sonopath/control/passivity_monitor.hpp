@@ -1,13 +1,13 @@
 #pragma once
 // The energy balance of the impedance law checked from outside the tank's ledger. Each cycle the caller
-// gives the storage's ingredients as a plant sees them — x̃ and x̃̇ from the true TCP pose and twist, the
-// law's M_d, the K_d(t) it applied, the tank's level — and the work the environment has done on the robot
-// since the start (∫ f_eᵀ ẋ dt with the true wrench and twist). Passive means
+// gives the storage's ingredients — x̃ and x̃̇, the law's M_d, the K_d(t) it applied, the tank's level — and
+// the work the environment has really done on the robot since the start (the simulator's wrench over the
+// TCP's true motion, not the wrist sensor's over the model's). Passive means
 //   S(t) ≤ S(t₀) + W(t₀, t),   S = ½ x̃̇ᵀ M_d x̃̇ + ½ x̃ᵀ K_d(t) x̃ + T,
-// over the run: the margin S(t₀) + W − S never falls below zero. What the ledger cannot see — the joint
-// bounds, torque clamps and rate limits, held F/T samples, a damped J⁺, the plant's own dynamics — shows
-// here. A stop hands the arm to a passive law (gravity compensation and joint damping): the balance
-// restarts when the impedance law resumes. docs/control.md.
+// over the run: the margin S(t₀) + W − S never falls below zero. A ledger that books energy it did not
+// observe, or a port measure that books more work than the world did, shows here. A stop hands the arm to
+// a passive law (gravity compensation and joint damping): the balance restarts when the impedance law
+// resumes. docs/control.md.
 
 #include <optional>
 

@@ -57,7 +57,7 @@ struct Snapshot {
 
 struct ClosedLoopRun {
   std::vector<system::CycleLog> cycles;
-  // The energy balance from the simulator's state (true TCP pose and twist, true wrench), outside the ledger.
+  // The energy balance against the simulator's own wrench and motion, outside the ledger.
   control::PassivityMonitor passivity;
   std::vector<Snapshot> snapshots;
   std::vector<system::FrameLog> frames;

@@ -80,7 +80,6 @@ class ScanWorld {
   int arm_qpos_ = 0, arm_dof_ = 0;
   WorldTruth truth_;
   Eigen::Isometry3d last_tcp_ = Eigen::Isometry3d::Identity();  // where the last step's wrench was applied
-  bool stepped_ = false;                                        // a step since reset
   std::mt19937_64 rng_;
 };
 

@@ -19,8 +19,6 @@ struct CycleLog {
   navigation::Mode mode = navigation::Mode::kWaiting;
   double a_h = 0, a_p = 0, a_f = 0;
   double path_error_m = 0;  // the mode logic's ‖x − x_d(t_p)‖ (navigator.hpp); 0 without a path
-  double err_m = 0;         // ‖x̃‖, translational
-  double rot_err_rad = 0;   // ‖x̃‖, rotational
   // The law's quantities (control/control_output.hpp), base frame: x̃, x̃̇, K_d(t) and C_d(t) diagonals,
   // the scale s the tank admitted, f_e as the controller used it.
   core::Vector6d error = core::Vector6d::Zero(), error_rate = core::Vector6d::Zero();
