@@ -27,8 +27,10 @@ navigation:
   force_filter_s: 0.1                   # ᴱf_z low-passed for a_f (≥ 0)
   blend:                                # x_d, ẋ_d, ẍ_d stay continuous: the old reference fades into the new
     mode_switch_s: 0.5                  # (> 0)
+    mode_switch_max_speed_m_per_s: 0.25 # … longer for a longer jump (at most T_rec) (> 0)
+    mode_switch_max_turn_rate_rad_per_s: 0.75 # (> 0)
     update_s: 0.3                       # also averages perception's jitter (> 0)
-    max_speed_m_per_s: 0.05             # fading never moves x_d faster (> 0)
+    max_speed_m_per_s: 0.05             # an update's fade never moves x_d faster (> 0)
     max_turn_rate_rad_per_s: 0.3        # (> 0)
   recovery_qdn_period_cycles: 100       # table_mode (≥ 1)
   switch_debounce_s: 0.05               # scanning ↔ recovery once Algorithm 1's test held this long (≥ 0)

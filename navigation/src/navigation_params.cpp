@@ -51,10 +51,14 @@ const core::ConfigSection<N>& section() {
                   "ᴱf_z low-passed for a_f")
           .heading("navigation.blend", "x_d, ẋ_d, ẍ_d stay continuous: the old reference fades into the new")
           .number("navigation.blend.mode_switch_s", &N::mode_blend_s, R::positive(), "")
+          .number("navigation.blend.mode_switch_max_speed_m_per_s", &N::mode_blend_max_speed_m_per_s,
+                  R::positive(), "… longer for a longer jump (at most T_rec)")
+          .number("navigation.blend.mode_switch_max_turn_rate_rad_per_s",
+                  &N::mode_blend_max_turn_rate_rad_per_s, R::positive(), "")
           .number("navigation.blend.update_s", &N::update_blend_s, R::positive(),
                   "also averages perception's jitter")
           .number("navigation.blend.max_speed_m_per_s", &N::blend_max_speed_m_per_s, R::positive(),
-                  "fading never moves x_d faster")
+                  "an update's fade never moves x_d faster")
           .number("navigation.blend.max_turn_rate_rad_per_s", &N::blend_max_turn_rate_rad_per_s,
                   R::positive(), "")
           .integer("navigation.recovery_qdn_period_cycles", &N::recovery_qdn_period_cycles, R::atLeast(1),

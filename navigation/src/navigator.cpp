@@ -47,21 +47,27 @@ core::Pose withOffset(const core::Pose& pose, const core::Vector6d& e) noexcept 
 }
 
 // The offset (value, rate, second derivative at the middle sample) that turns `base` into `target`, fading
-// over `duration_s`, or longer when given rate limits: then long enough that fading it moves the reference at
+// over `duration_s`, or longer when the rate limits ask: long enough that fading it moves the reference at
 // most max_speed_m_per_s and max_turn_rate_rad_per_s (a quintic's peak rate is 1.875 × its height over its
-// duration).
+// duration), but the rates lengthen it to no more than max_duration_s.
+struct FadeLimits {
+  double max_speed_m_per_s = std::numeric_limits<double>::infinity();
+  double max_turn_rate_rad_per_s = std::numeric_limits<double>::infinity();
+  double max_duration_s = std::numeric_limits<double>::infinity();
+};
+
 void startOffset(OffsetBlend& offset, double time_s, const std::array<core::Pose, 3>& target,
                  const std::array<core::Pose, 3>& base, double duration_s,
-                 double max_speed_m_per_s = std::numeric_limits<double>::infinity(),
-                 double max_turn_rate_rad_per_s = std::numeric_limits<double>::infinity()) noexcept {
+                 const FadeLimits& limits) noexcept {
   std::array<core::Vector6d, 3> e;
   for (int i = 0; i < 3; ++i) {
     e[i].head<3>() = target[i].position_m - base[i].position_m;
     e[i].tail<3>() = core::orientationError(target[i].orientation, base[i].orientation);
   }
   constexpr double kPeak = 1.875;
-  const double t = std::max({duration_s, kPeak * e[1].head<3>().norm() / max_speed_m_per_s,
-                             kPeak * e[1].tail<3>().norm() / max_turn_rate_rad_per_s});
+  const double paced_s = std::max(kPeak * e[1].head<3>().norm() / limits.max_speed_m_per_s,
+                                  kPeak * e[1].tail<3>().norm() / limits.max_turn_rate_rad_per_s);
+  const double t = std::max(duration_s, std::min(paced_s, limits.max_duration_s));
   offset.start(time_s, e[1], (e[2] - e[0]) / (2.0 * kStep_s),
                (e[2] - 2.0 * e[1] + e[0]) / (kStep_s * kStep_s), t);
 }
@@ -125,10 +131,14 @@ void Navigator::rebaseModeOffset(double time_s, const Samples& before) noexcept 
   for (int i = 0; i < 3; ++i) raw[i] = rawPose(time_s + (i - 1) * kStep_s);
   // Both running offsets are absorbed into the new one, which therefore fades no faster than either would
   // have: a path change being faded at the rate bounds (a 30° turn takes ≈ 2 s) must not be flung at the
-  // wrist in mode_blend_s because the task ended or the mode changed meanwhile.
+  // wrist in mode_blend_s because the task ended or the mode changed meanwhile. A long jump (the probe
+  // carried away by a push, then released) fades at the mode switch's rates, but within T_rec: never slower
+  // than a recovery would bring the probe back.
   const double duration_s =
       std::max({p_.mode_blend_s, mode_offset_.remaining(time_s), update_offset_.remaining(time_s)});
-  startOffset(mode_offset_, time_s, before, raw, duration_s);
+  startOffset(
+      mode_offset_, time_s, before, raw, duration_s,
+      {p_.mode_blend_max_speed_m_per_s, p_.mode_blend_max_turn_rate_rad_per_s, p_.recovery_duration_s});
   update_offset_ = OffsetBlend();
 }
 
@@ -140,8 +150,8 @@ void Navigator::rebaseUpdateOffset(double time_s, const Samples& before) noexcep
   }
   // A large jump from perception — a path seen again after an occlusion, a jerk the tracker overshot — is
   // absorbed slowly instead of flung at the wrist.
-  startOffset(update_offset_, time_s, before, base, p_.update_blend_s, p_.blend_max_speed_m_per_s,
-              p_.blend_max_turn_rate_rad_per_s);
+  startOffset(update_offset_, time_s, before, base, p_.update_blend_s,
+              {p_.blend_max_speed_m_per_s, p_.blend_max_turn_rate_rad_per_s});
 }
 
 bool Navigator::acceptUpdate(const TrajectoryUpdate& u) noexcept {

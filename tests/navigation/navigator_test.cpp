@@ -55,6 +55,13 @@ Eigen::Vector3d pathPoint(const TrajectoryUpdate& u, int i) {
   return u.frame_origin_m + u.frame_orientation * u.path_position_m[i];
 }
 
+// The straight test path's point at progress t_p (T = 30 s).
+Eigen::Vector3d pathAtProgress(const TrajectoryUpdate& u, double progress_s) {
+  return u.frame_origin_m +
+         u.frame_orientation *
+             (u.path_position_m[0] + (u.path_position_m[99] - u.path_position_m[0]) * (progress_s / 30.0));
+}
+
 NavigationInput at(double t, const Eigen::Vector3d& x,
                    const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity(), double fz = 0.0) {
   NavigationInput in;
@@ -316,10 +323,10 @@ TEST(Navigator, FeedForwardOfAMovingNeck) {
       fresh = u.get();
       next_capture += 1.0 / 30.0;
     }
-    // The probe sits 2 cm above x_d(t_p), in contact with 10 N: scanning.
+    // The probe sits 2 cm above x_d(t_p), turned as the path is, in contact with 10 N: scanning.
     const Eigen::Vector3d on_path = origin0 + v * t + u->frame_orientation * u->path_position_m[0];
-    const auto& out = advance(
-        nav, at(t, on_path + Eigen::Vector3d(-0.02, 0, 0), Eigen::Quaterniond::Identity(), 10.0), fresh);
+    const Eigen::Quaterniond turned = u->frame_orientation * u->path_orientation[0];
+    const auto& out = advance(nav, at(t, on_path + Eigen::Vector3d(-0.02, 0, 0), turned, 10.0), fresh);
     if (t > 5.0) {
       ASSERT_EQ(out.mode, Mode::kScanning);
       const Eigen::Vector3d along = u->frame_orientation * Eigen::Vector3d(0.06 / 30.0, 0, 0);
@@ -362,13 +369,55 @@ TEST(Navigator, LargePerceptionJumpsAreAbsorbedAtBoundedRates) {
   }
   EXPECT_LT(v_max, 1.1 * p.blend_max_speed_m_per_s + 0.003);  // plus the slow motion along the path
   EXPECT_LT(w_max, 1.1 * p.blend_max_turn_rate_rad_per_s);
-  const double t_p = nav.output().progress_s;
-  const Eigen::Vector3d target =
-      u->frame_origin_m +
-      u->frame_orientation *
-          (u->path_position_m[0] + (u->path_position_m[99] - u->path_position_m[0]) * (t_p / 30.0));
+  const Eigen::Vector3d target = pathAtProgress(*u, nav.output().progress_s);
   EXPECT_LT((nav.output().desired.position_m - target).norm(), 1e-3);  // arrived within 3 s
 }
+
+// Scanning, then the probe is carried away (a push, a patient leaning off) and left there: recovery starts
+// from the probe, and x_d's sweep from the scanning reference to it fades at the mode switch's rates, but
+// within T_rec. The bound on ‖ẋ_d‖ is the fade's peak plus the recovery's own (each 1.875 × its distance
+// over its duration). Faded in 0.5 s, as every switch was, the 0.4-m carry swept x_d at 1.5 m/s.
+class CarriedAway : public ::testing::TestWithParam<double> {};
+
+TEST_P(CarriedAway, TheSweepBackIsPacedAndEndsWithinTheRecovery) {
+  const double carried_m = GetParam();
+  const double turned_rad = 1.0;
+  navigation::NavigationParams p;
+  Navigator nav(p);
+  auto u = neckUpdate(0.0);
+  Eigen::Vector3d x = pathPoint(*u, 0);
+  const Eigen::Quaterniond q0 = u->frame_orientation * u->path_orientation[0];
+  double t = 0.0;
+  for (; t < 3.0; t += kDt) x = advance(nav, at(t, x, q0, 10.0), republish(*u, t)).desired.position_m;
+  ASSERT_EQ(nav.output().mode, Mode::kScanning);
+  const Eigen::Vector3d away = x + Eigen::Vector3d(carried_m, 0.0, 0.0);
+  const Eigen::Quaterniond q_away = Eigen::AngleAxisd(turned_rad, Eigen::Vector3d::UnitZ()) * q0;
+  double switched_s = -1.0;
+  while (switched_s < 0.0) {
+    if (advance(nav, at(t, away, q_away), republish(*u, t)).mode == Mode::kRecovery) switched_s = t;
+    t += kDt;
+    ASSERT_LT(t, 4.0);
+  }
+  double v_max = 0.0, w_max = 0.0;
+  for (; t < switched_s + p.recovery_duration_s + 0.01; t += kDt) {  // the probe stays where it was left
+    const auto& out = advance(nav, at(t, away, q_away), republish(*u, t));
+    ASSERT_EQ(out.mode, Mode::kRecovery) << t;
+    v_max = std::max(v_max, out.desired.velocity.head<3>().norm());
+    w_max = std::max(w_max, out.desired.velocity.tail<3>().norm());
+  }
+  constexpr double kPeak = 1.875;
+  const double fade_s = std::clamp(std::max(kPeak * carried_m / p.mode_blend_max_speed_m_per_s,
+                                            kPeak * turned_rad / p.mode_blend_max_turn_rate_rad_per_s),
+                                   p.mode_blend_s, p.recovery_duration_s);
+  EXPECT_LT(v_max, 1.1 * kPeak * carried_m * (1.0 / fade_s + 1.0 / p.recovery_duration_s));
+  EXPECT_LT(w_max, 1.1 * kPeak * turned_rad * (1.0 / fade_s + 1.0 / p.recovery_duration_s));
+  const Eigen::Vector3d target = pathAtProgress(*u, nav.output().progress_s);
+  EXPECT_LT((nav.output().desired.position_m - target).norm(), 1e-3);  // back within T_rec
+  EXPECT_LT(nav.output().desired.orientation.angularDistance(q0), 1e-3);
+}
+
+// 0.4 m: paced at the speed limit (3 s); 1.5 m: the limit would take 11 s, T_rec caps it at 8.
+INSTANTIATE_TEST_SUITE_P(Navigator, CarriedAway, ::testing::Values(0.4, 1.5));
 
 // The same jump 0.5 s before the end of the task: the end of the task (a switch of the raw reference)
 // starts while the jump is being faded, and the fade keeps its bounded rates through it.

@@ -27,6 +27,10 @@ struct NavigationParams {
   double update_blend_s = 0.3;            // offset decay after a perception update (filters its jitter)
   double blend_max_speed_m_per_s = 0.05;  // a blend lasts long enough to stay below these rates
   double blend_max_turn_rate_rad_per_s = 0.3;
+  // A mode switch's fade lasts long enough to stay below these (within T_rec): a recovery's own peak rates
+  // for a reach-sized jump (1.875 × 1 m or π rad over T_rec = 8 s).
+  double mode_blend_max_speed_m_per_s = 0.25;
+  double mode_blend_max_turn_rate_rad_per_s = 0.75;
   TrajectorySource trajectory_source = TrajectorySource::kPerFrame;
   double path_smoothing_s = 0.6;         // time constant of the path's smoothing across updates; 0: none
   double force_filter_s = 0.1;           // ᴱf_z low-pass for a_f; 0: none
