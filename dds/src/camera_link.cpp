@@ -97,6 +97,7 @@ struct CameraLink::Impl {
   }
 
   LinkNames names;
+  std::int64_t delay_ns = 0;
   Entity participant;
   Writer<ScanTrajectoryMsg> trajectories;
   Writer<PoseArrayMsg> poses;
@@ -105,7 +106,6 @@ struct CameraLink::Impl {
   LinkCounters counters;
   std::atomic<long> joint_states_received{0};
   std::uint32_t frame_number = 0;
-  std::int64_t delay_ns = 0;
   Item item;  // the undelayed path's, reused
   std::mutex queue_mutex;
   std::condition_variable queue_ready;
