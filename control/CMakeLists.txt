@@ -10,6 +10,7 @@ sonopath_module(control
   src/robot_config.cpp
   src/robot_description.cpp
   src/robot_model.cpp
+  src/wrench_bias_observer.cpp
   src/wrench_guard.cpp)
 target_link_libraries(sonopath_control PUBLIC sonopath::core Eigen3::Eigen
   PRIVATE Threads::Threads ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)

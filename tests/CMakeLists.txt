@@ -170,6 +170,15 @@ add_test(NAME CarotidRestless COMMAND carotid_scenario_tests $<TARGET_FILE:sonop
   ${CMAKE_BINARY_DIR}/carotid_restless)
 set_tests_properties(CarotidRestless PROPERTIES LABELS scenario COST 5000 TIMEOUT 2400)
 
+# The campaign's fixed failures replayed (≈ 1.5 min): scenario label, as the closed loop is too slow for ASan.
+add_executable(fault_replay_tests apps/fault_replay_test.cpp support/recording_fixture.cpp support/run_command.cpp)
+target_include_directories(fault_replay_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(fault_replay_tests PRIVATE sonopath::perception_io nlohmann_json::nlohmann_json opencv_imgcodecs
+  GTest::gtest)
+sonopath_warnings(fault_replay_tests)
+add_test(NAME FaultReplay COMMAND fault_replay_tests $<TARGET_FILE:sonopath> ${CMAKE_BINARY_DIR}/fault_replay)
+set_tests_properties(FaultReplay PROPERTIES LABELS scenario COST 3000 TIMEOUT 1200)
+
 # The fault campaign, in one process and on two MPI ranks (docs/campaign.md, "In CI"): ≈ 2 min.
 find_package(MPI REQUIRED COMPONENTS C)
 add_executable(campaign_tests apps/campaign_test.cpp support/recording_fixture.cpp support/run_command.cpp)
@@ -213,6 +222,7 @@ sonopath_test(control_tests
     control/pseudo_inverse_test.cpp
     control/robot_model_test.cpp
     control/spsc_ring_test.cpp
+    control/wrench_bias_observer_test.cpp
     control/wrench_guard_test.cpp
   LIBS sonopath::control urdfdom::urdfdom_model Threads::Threads
   LABELS unit)

@@ -75,7 +75,11 @@ RobotHalf buildRobotHalf(const system::SystemConfig& config, const control::Robo
                          const std::string& calibration, live::LiveOptions& o, live::LiveParts& parts) {
   RobotHalf h;
   h.buffer = std::make_unique<system::TrajectoryBuffer>();
-  h.cycle = std::make_unique<system::ControlCycle>(model, config.control, config.navigation, *h.buffer);
+  // The kinematic stand-in ignores torques: its q̇ obeys no dynamics, so the F/T bias cannot be estimated
+  // against the model there (it has no sensor to drift either).
+  control::ControllerParams control = config.control;
+  if (!scenario) control.wrench_bias.enabled = false;
+  h.cycle = std::make_unique<system::ControlCycle>(model, control, config.navigation, *h.buffer);
   parts.model = &model;
   parts.cycle = h.cycle.get();
   if (scenario) {

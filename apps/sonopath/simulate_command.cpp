@@ -14,6 +14,7 @@
 #include "sonopath/experiment/closed_loop.hpp"
 #include "sonopath/experiment/closed_loop_report.hpp"
 #include "sonopath/system/log_files.hpp"
+#include "sonopath/system/sensor_faults.hpp"
 #include "timeline_plot.hpp"
 
 namespace fs = std::filesystem;
@@ -37,7 +38,7 @@ experiment::ClosedLoopOptions LoopOptions::closedLoop() const {
 namespace {
 
 struct SimulateOptions {
-  std::string scenario, out, snapshots;
+  std::string scenario, out, snapshots, ft_bias_drift;
   std::optional<std::uint64_t> episode_seed, seed;
   std::optional<double> duration_s;
   LoopOptions loop;
@@ -55,6 +56,8 @@ int simulate(const SimulateOptions& s) {
     o.scenario = sim::closedLoopScenarioByName(s.scenario);
   }
   if (s.seed) o.seed = *s.seed;
+  if (!s.ft_bias_drift.empty())
+    o.faults.bias_drifts.push_back(system::parseBiasDrift(s.ft_bias_drift, "--ft-bias-drift"));
   const std::vector<double> snapshots_s =
       s.snapshots.empty() ? o.scenario.snapshot_times_s : toTimes(s.snapshots, "--snapshots");
   for (double t : snapshots_s)
@@ -103,6 +106,9 @@ Command simulateCommand(CLI::App& root) {
   app->add_option("--out", o->out, "the output directory")->required()->type_name("DIR");
   addSeedOption(*app, "--seed", o->seed, "the sensors' and the patient's seed (default: the scenario's)");
   addDurationOption(*app, o->duration_s, "seconds to simulate (default: the scenario's)");
+  app->add_option("--ft-bias-drift", o->ft_bias_drift,
+                  "the wrist sensor's force bias drifts at X,Y,Z N/s (base frame) over the window")
+      ->type_name("S:D:X,Y,Z");
   app->add_option("--snapshots", o->snapshots, "scene pictures at these times, s (default: the scenario's)")
       ->type_name("T[,T...]");
   o->loop.addTo(*app);

@@ -34,6 +34,8 @@ const core::ConfigSection<P>& section() {
                   "a joint comes to rest this far before its limit")
           .number("control.joint_limit_braking_rad_per_s2", &P::joint_limit_braking_rad_per_s2, R::positive(),
                   "braked at no more than this")
+          .number("control.joint_speed_fraction", &P::joint_speed_fraction, R{0.0, 1.0, true, false},
+                  "the bounds also hold |dq| under this fraction of dq_max")
           .number("control.singular_value_threshold", &P::singular_value_threshold, R::positive(),
                   "σ_min(J) below this: damped J⁺")
           .number("control.max_pseudo_inverse_damping", &P::max_pseudo_inverse_damping, R::positive(),
@@ -90,7 +92,21 @@ const core::ConfigSection<P>& section() {
           .number(
               "control.energy_tank.torque_uncertainty_Nm",
               [](P& p) -> double& { return p.energy_tank.torque_uncertainty_Nm; }, R::atLeast(0.0),
-              "per radian");
+              "per radian")
+          .heading("control.wrench_bias", "the F/T sensor's drift, estimated against the arm's model")
+          .flag(
+              "control.wrench_bias.estimate", [](P& p) -> bool& { return p.wrench_bias.enabled; },
+              "false: the sensor's wrench as it is")
+          .number(
+              "control.wrench_bias.time_constant_s",
+              [](P& p) -> double& { return p.wrench_bias.time_constant_s; }, R::positive(),
+              "of the bias loop (a ramp followed without lag)")
+          .number(
+              "control.wrench_bias.max_force_N", [](P& p) -> double& { return p.wrench_bias.max_force_N; },
+              R::positive(), "a larger bias is a broken sensor: held here and flagged")
+          .number(
+              "control.wrench_bias.max_torque_Nm",
+              [](P& p) -> double& { return p.wrench_bias.max_torque_Nm; }, R::positive(), "");
   return s;
 }
 
@@ -116,6 +132,12 @@ ControllerParams ControllerParams::fromConfig(const core::ConfigTree& t) {
         ": control.joint_limit_guard_rad must exceed control.safety.joint_position_margin_rad, not " +
         std::to_string(p.joint_limit_guard_rad) +
         " <= " + std::to_string(p.safety.joint_position_margin_rad));
+  if (!(p.joint_speed_fraction < p.safety.joint_velocity_fraction))
+    throw ConfigError(
+        t.sourceOfAny({"control.joint_speed_fraction", "control.safety.joint_velocity_fraction"}) +
+        ": control.joint_speed_fraction must be below control.safety.joint_velocity_fraction (the bounds "
+        "would let a joint reach the speed that stops the arm), not " +
+        std::to_string(p.joint_speed_fraction) + " >= " + std::to_string(p.safety.joint_velocity_fraction));
   return p;
 }
 

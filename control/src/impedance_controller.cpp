@@ -114,10 +114,10 @@ core::JointVector ImpedanceController::jointLimitAcceleration(const core::JointV
   return p_.joint_limit_stiffness_per_s2 * (below - above);
 }
 
-bool ImpedanceController::boundJoints(const RobotState& s, const Jacobian& j,
-                                      const core::Vector6d& task_accel,
-                                      const core::JointVector& nullspace_accel,
-                                      core::JointVector& qdd) const noexcept {
+std::uint8_t ImpedanceController::boundJoints(const RobotState& s, const Jacobian& j,
+                                              const core::Vector6d& task_accel,
+                                              const core::JointVector& nullspace_accel,
+                                              core::JointVector& qdd) const noexcept {
   // The speed toward a limit from which braking at a stops the joint at the guard, d away: √(2ad) far
   // off, d/T near it (smooth at d = 0, and pushing back inside the guard). The acceleration servoes q̇ to
   // that speed in kServo_s: near the guard q̃ obeys τq̈ + q̇ + q̃/T = 0, ω 71 rad/s, ζ 0.71 — stiff enough
@@ -127,13 +127,18 @@ bool ImpedanceController::boundJoints(const RobotState& s, const Jacobian& j,
   const auto speed = [&](double d) {
     return std::copysign(std::sqrt(2.0 * a * std::abs(d) + a * a * kT_s * kT_s) - a * kT_s, d);
   };
+  // The speed bound is the same servo toward ±v_max. Where the two disagree the position bound wins: it is
+  // what brings a joint back inside its guard.
   core::JointVector lo, hi;
   for (int i = 0; i < core::kJoints; ++i) {
-    hi[i] = (speed(limits_.q_max[i] - p_.joint_limit_guard_rad - s.q[i]) - s.dq[i]) / kServo_s;
-    lo[i] = (-speed(s.q[i] - limits_.q_min[i] - p_.joint_limit_guard_rad) - s.dq[i]) / kServo_s;
+    const double v_max = p_.joint_speed_fraction * limits_.dq_max[i];
+    const double hi_q = (speed(limits_.q_max[i] - p_.joint_limit_guard_rad - s.q[i]) - s.dq[i]) / kServo_s;
+    const double lo_q = (-speed(s.q[i] - limits_.q_min[i] - p_.joint_limit_guard_rad) - s.dq[i]) / kServo_s;
+    hi[i] = std::max(std::min(hi_q, (v_max - s.dq[i]) / kServo_s), lo_q);
+    lo[i] = std::min(std::max(lo_q, (-v_max - s.dq[i]) / kServo_s), hi[i]);
   }
   core::JointVector unbound = core::JointVector::Ones(), fixed = core::JointVector::Zero();
-  bool bounded = false;
+  std::uint8_t flags = 0;
   for (int round = 0; round < core::kJoints; ++round) {
     int worst = -1;
     double most = 0.0;
@@ -145,16 +150,17 @@ bool ImpedanceController::boundJoints(const RobotState& s, const Jacobian& j,
       }
     }
     if (worst < 0) break;
-    bounded = true;
+    flags |= kJointBounded;
     unbound[worst] = 0.0;
     fixed[worst] = std::clamp(qdd[worst], lo[worst], hi[worst]);
     const Jacobian j_free = j * unbound.asDiagonal();
     const PseudoInverse pinv =
         dampedPseudoInverse(j_free, p_.singular_value_threshold, p_.max_pseudo_inverse_damping);
+    if (pinv.damped) flags |= kSingularityDamped;
     qdd = fixed + pinv.matrix * (task_accel - j * fixed) +
           (JointMatrix::Identity() - pinv.matrix * j_free) * unbound.cwiseProduct(nullspace_accel);
   }
-  return bounded;
+  return flags;
 }
 
 StopReason ImpedanceController::step(const RobotState& s, const RobotTerms& terms,
@@ -220,8 +226,10 @@ StopReason ImpedanceController::step(const RobotState& s, const RobotTerms& term
   // A law that overflowed is a stop, not something for the bounds to clamp into a finite command.
   if (!qdd.allFinite()) return fail(s, &terms, StopReason::kNonFiniteOutput);
   core::JointVector u;
-  if (p_.hard_joint_limits && boundJoints(s, j, task_accel + md_inv_fe, nullspace_accel, qdd)) {
-    out_.flags |= kJointBounded;
+  const std::uint8_t bound_flags =
+      p_.hard_joint_limits ? boundJoints(s, j, task_accel + md_inv_fe, nullspace_accel, qdd) : 0;
+  out_.flags |= bound_flags;
+  if (bound_flags & kJointBounded) {
     u = terms.mass * qdd + terms.coriolis + terms.gravity - j.transpose() * f_e;
   } else {
     u = terms.mass * qdd_c + terms.coriolis + terms.gravity - j.transpose() * f_e + terms.mass * qdd_f;

@@ -66,6 +66,7 @@ control:
   hard_joint_limits: true               # bound each joint's acceleration, redo the task with the others
   joint_limit_guard_rad: 0.05           # a joint comes to rest this far before its limit (> 0)
   joint_limit_braking_rad_per_s2: 5.0   # braked at no more than this (> 0)
+  joint_speed_fraction: 0.8             # the bounds also hold |dq| under this fraction of dq_max (in (0, 1])
   singular_value_threshold: 0.05        # σ_min(J) below this: damped J⁺ (> 0)
   max_pseudo_inverse_damping: 0.05      # λ at σ_min = 0 (> 0)
   safety:                               # emergency stop (docs/control.md)
@@ -85,6 +86,11 @@ control:
     min_J: 0.05                         # never spent below this (> 0)
     force_uncertainty_N: 0.15           # f_e's error (1 sigma per sample): the port's work is booked this much lower per metre (≥ 0)
     torque_uncertainty_Nm: 0.01         # per radian (≥ 0)
+  wrench_bias:                          # the F/T sensor's drift, estimated against the arm's model
+    estimate: true                      # false: the sensor's wrench as it is
+    time_constant_s: 1.0                # of the bias loop (a ramp followed without lag) (> 0)
+    max_force_N: 8.0                    # a larger bias is a broken sensor: held here and flagged (> 0)
+    max_torque_Nm: 0.8                  # (> 0)
 
 # Neck, scan frame and trajectory from skeleton and depth (docs/conventions.md).
 perception:

@@ -202,6 +202,7 @@ class LoopRun {
     const system::CycleOutput& out = cycle_->output();
     mode_ = out.navigation.mode;
     system::CycleLog c = system::cycleLog(state, out, stop);
+    c.force_bias_true_N = o_.faults.forceBiasAt(t) + world_.sensorForceBias();
     world_.step(out.control.tau_full_Nm, people_, disturbance_);
     sim::addTruth(c, world_, disturbance_);
     if (stop == control::StopReason::kNone)

@@ -64,6 +64,20 @@ namespace {
 // Scanning, as the paper quotes it (its 14–34 s and 122–146 s): settled, and away from the contact
 // disturbances (pushes, grabs, dodges, sneezes) that are meant to upset it; head turns, tilts and sway stay
 // in. The same figures over every scanning cycle are under "all".
+// The F/T bias estimate against the sensor's true force bias, over the run.
+nlohmann::json wrenchBiasFigures(const std::vector<system::CycleLog>& cs, bool estimated) {
+  double max_error = 0.0, max_true = 0.0, final_error = 0.0;
+  for (const auto& c : cs) {
+    final_error = (c.wrench_bias.head<3>() - c.force_bias_true_N).norm();
+    max_error = std::max(max_error, final_error);
+    max_true = std::max(max_true, c.force_bias_true_N.norm());
+  }
+  return {{"estimated", estimated},
+          {"max_error_N", max_error},
+          {"final_error_N", final_error},
+          {"max_true_N", max_true}};
+}
+
 nlohmann::json scanningFigures(const std::vector<system::CycleLog>& cs,
                                const sim::ClosedLoopScenario& scenario, double dt) {
   struct Stats {
@@ -237,6 +251,7 @@ nlohmann::json summaryJson(const ClosedLoopRun& run, const ClosedLoopOptions& o,
   j["tank"] = tankFigures(cs, control.energy_tank.enabled, dt);
   j["passivity_violation_J"] = cs.empty() ? 0.0 : cs.back().tank_deficit_J;
   j["passivity"] = passivityJson(run.passivity);
+  j["wrench_bias"] = wrenchBiasFigures(cs, control.wrench_bias.enabled);
 
   double progress = 0.0;
   bool complete = false;

@@ -146,6 +146,11 @@ core::JointVector ScanWorld::jointPositions() const {
   return q;
 }
 
+Eigen::Vector3d ScanWorld::sensorForceBias() const {
+  const Eigen::Matrix3d r = mat(scene_->mujocoData()->site_xmat + 9 * mount_site_);
+  return -(params_.arm_base.linear().transpose() * (r * params_.sensor.force_bias_N));  // f_env = m a − f
+}
+
 control::RobotState ScanWorld::robotState(double time_s) {
   const mjData* d = scene_->mujocoData();
   control::RobotState s;

@@ -30,6 +30,7 @@ ControlCycle::ControlCycle(const control::RobotModel& model, const control::Cont
       navigator_(nav),
       controller_(control, model.limits()),
       guard_(control.safety),
+      bias_(control.wrench_bias, control.singular_value_threshold, control.max_pseudo_inverse_damping),
       perception_(perception) {}
 
 control::StopReason ControlCycle::step(const control::RobotState& s) noexcept {
@@ -45,6 +46,11 @@ control::StopReason ControlCycle::step(const control::RobotState& raw,
       guard_.filter(raw.wrench_ext_base, s.wrench_ext_base) == control::WrenchGuard::Status::kHeld;
   if (!(s.q.allFinite() && s.dq.allFinite())) return fail(s, nullptr, control::StopReason::kNonFiniteInput);
   if (!data_.compute(s.q, s.dq, out_.terms)) return fail(s, nullptr, control::StopReason::kModelFailure);
+  // The torque that acted since the last cycle is the last command (zero before the first: the robot's own
+  // gravity compensation, which the observer's first call does not use).
+  bias_.update(s.time_s, s.wrench_ext_base, !held, s.dq, out_.terms, out_.control.tau_full_Nm);
+  out_.wrench_bias = bias_.bias();
+  s.wrench_ext_base -= out_.wrench_bias;
   navigation::NavigationInput in;
   in.time_s = s.time_s;
   in.probe_position_m = out_.terms.tcp_position_m;
@@ -58,6 +64,7 @@ control::StopReason ControlCycle::step(const control::RobotState& raw,
                                        : controller_.fail(s, &out_.terms, stopReasonFor(navigated));
   out_.control = controller_.output();
   if (held) out_.control.flags |= control::kWrenchHeld;
+  if (bias_.saturated()) out_.control.flags |= control::kWrenchBiasHeld;
   return stop;
 }
 

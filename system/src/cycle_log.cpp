@@ -16,6 +16,7 @@ CycleLog cycleLog(const control::RobotState& state, const CycleOutput& out, cont
   c.damping = out.control.damping;
   c.stiffness_scale = out.control.stiffness_scale;
   c.wrench = out.control.wrench;
+  c.wrench_bias = out.wrench_bias;
   c.w_d_rad_per_s = out.navigation.desired.velocity.tail<3>().norm();
   c.x_d = out.navigation.desired.position_m;
   c.x = out.terms.tcp_position_m;

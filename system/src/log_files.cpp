@@ -51,6 +51,7 @@ void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles)
   vectorHeader(f.get(), "kd", "N_per_m", "Nm_per_rad");
   vectorHeader(f.get(), "cd", "Ns_per_m", "Nms_per_rad");
   vectorHeader(f.get(), "fe", "N", "Nm");
+  vectorHeader(f.get(), "fb", "N", "Nm");
   std::fputc('\n', f.get());
   for (const auto& c : cycles) {
     std::fprintf(f.get(), "%.3f,%s,%.9g,%.9g,%.9g,%.9g,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f",
@@ -67,6 +68,7 @@ void writeCycleCsv(const std::string& path, const std::vector<CycleLog>& cycles)
     vectorFields(f.get(), c.stiffness);
     vectorFields(f.get(), c.damping);
     vectorFields(f.get(), c.wrench);
+    vectorFields(f.get(), c.wrench_bias);
     std::fputc('\n', f.get());
   }
   closeChecked(std::move(f), path);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "sonopath/core/error.hpp"
@@ -27,6 +28,13 @@ bool SensorFaults::cameraDark(double t) const {
                      [t](const core::Interval& i) { return i.contains(t); });
 }
 
+Eigen::Vector3d SensorFaults::forceBiasAt(double t) const {
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const auto& d : bias_drifts)
+    b += d.rate_N_per_s * std::clamp(t - d.when.start_s, 0.0, d.when.end_s - d.when.start_s);
+  return b;
+}
+
 double SensorFaults::deliveredAt(double due_s) const {
   double at = due_s;
   for (const auto& s : perception_stalls)
@@ -36,9 +44,7 @@ double SensorFaults::deliveredAt(double due_s) const {
 
 void SensorFaults::corrupt(control::RobotState& s, std::mt19937_64& rng) const {
   const double t = s.time_s;
-  for (const auto& d : bias_drifts)
-    s.wrench_ext_base.head<3>() +=
-        d.rate_N_per_s * std::clamp(t - d.when.start_s, 0.0, d.when.end_s - d.when.start_s);
+  s.wrench_ext_base.head<3>() += forceBiasAt(t);
   for (const auto& g : wrench_glitches) {
     // Cycle k of the glitch covers [at + k ms, at + (k + 1) ms).
     if (t < g.at_s || t >= g.at_s + 1e-3 * g.cycles - 1e-9) continue;
@@ -109,6 +115,24 @@ bool SensorFaults::touchRobotState() const {
   return !wrench_glitches.empty() || !bias_drifts.empty() || joint_velocity_noise_rad_per_s > 0;
 }
 
+namespace {
+
+// A finite number that is the whole of `s`, else fail().
+template <class Fail>
+double finiteNumber(const std::string& s, const Fail& fail) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    fail();
+  }
+  if (used != s.size() || !std::isfinite(v)) fail();
+  return v;
+}
+
+}  // namespace
+
 core::Interval parseFaultWindow(const std::string& text, const std::string& option) {
   const auto fail = [&] {
     throw UsageError(option + " '" + text +
@@ -116,20 +140,34 @@ core::Interval parseFaultWindow(const std::string& text, const std::string& opti
   };
   const auto colon = text.find(':');
   if (colon == std::string::npos) fail();
-  const auto number = [&](const std::string& s) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(s, &used);
-    } catch (const std::exception&) {
-      fail();
-    }
-    if (used != s.size() || !std::isfinite(v)) fail();
-    return v;
-  };
-  const double start_s = number(text.substr(0, colon)), duration_s = number(text.substr(colon + 1));
+  const double start_s = finiteNumber(text.substr(0, colon), fail),
+               duration_s = finiteNumber(text.substr(colon + 1), fail);
   if (start_s < 0.0 || duration_s <= 0.0) fail();
   return {start_s, start_s + duration_s};
+}
+
+BiasDrift parseBiasDrift(const std::string& text, const std::string& option) {
+  const auto fail = [&] {
+    throw UsageError(option + " '" + text +
+                     "': expected START:DURATION:X,Y,Z (seconds, START >= 0, DURATION > 0; the rate in N/s, "
+                     "base frame)");
+  };
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || text.find(':') == colon) fail();
+  BiasDrift d;
+  try {
+    d.when = parseFaultWindow(text.substr(0, colon), option);
+  } catch (const UsageError&) {
+    fail();  // this option's own form in the message
+  }
+  std::stringstream in(text.substr(colon + 1));
+  int n = 0;
+  for (std::string item; std::getline(in, item, ',');) {
+    if (n == 3) fail();
+    d.rate_N_per_s[n++] = finiteNumber(item, fail);
+  }
+  if (n != 3 || text.back() == ',') fail();
+  return d;
 }
 
 }  // namespace sonopath::system

@@ -183,6 +183,13 @@ std::vector<Case> cases() {
                },
                {"--seed", "99999999999999999999", "[0, 18446744073709551615]"}});
   c.push_back({"command line",
+               "an F/T bias drift with two components",
+               [](const fs::path& d) {
+                 return "simulate --scenario approach_only --ft-bias-drift 10:20:0.1,0.2 --out " +
+                        (d / "out").string();
+               },
+               {"--ft-bias-drift", "10:20:0.1,0.2", "START:DURATION:X,Y,Z"}});
+  c.push_back({"command line",
                "campaign --episodes 1e9",
                [](const fs::path& d) { return "campaign --episodes 1e9 --out " + (d / "out").string(); },
                {"--episodes", "1e9", "1 to 100000"}});
@@ -241,6 +248,13 @@ std::vector<Case> cases() {
                         (d / "out").string();
                },
                {"control.joint_limit_guard_rad", "1.6", "joint 4", "no range"}});
+  c.push_back({"configuration",
+               "a joint speed bound at the safety's stop",
+               [](const fs::path& d) {
+                 return "simulate --scenario approach_only --set control.joint_speed_fraction=0.95 --out " +
+                        (d / "out").string();
+               },
+               {"control.joint_speed_fraction", "0.95", "below control.safety.joint_velocity_fraction"}});
   c.push_back({"configuration",
                "a value where a section belongs",
                [&](const fs::path& d) { return p(d) + " --set perception.mls=0.02"; },

@@ -45,7 +45,9 @@ TEST(ControllerParams, BadValuesNameTheKey) {
        "control.safety.wrench_spike_step_Nm=-1", "control.energy_tank.enabled=maybe",
        "control.energy_tank.min_J=0", "control.energy_tank.initial_J=3", "control.energy_tank.min_J=1.5",
        "control.hard_joint_limits=sometimes", "control.joint_limit_guard_rad=0.01",
-       "control.safety.joint_position_margin_rad=0.06", "control.joint_limit_braking_rad_per_s2=0"});
+       "control.safety.joint_position_margin_rad=0.06", "control.joint_limit_braking_rad_per_s2=0",
+       "control.joint_speed_fraction=0", "control.joint_speed_fraction=0.95",
+       "control.safety.joint_velocity_fraction=0.7"});
   testsupport::expectEachOverrideRejectedNamingItsKey(
       [](const core::ConfigTree& t) { (void)control::RobotConfig::fromConfig(t); },
       {"robot.tool.inertia_kgm2=[1, 0.1, 0.1]", "robot.tool.mass_kg=-1", "robot.tool.tcp_m=[0, 0.15]"});

@@ -199,17 +199,18 @@ struct BoundedRun {
   StopReason reason = StopReason::kNone;
   double min_clearance_rad = std::numeric_limits<double>::infinity();  // of any joint, to its limit
   double max_rot_error_rad = 0.0, max_tip_error_m = 0.0;
-  int bounded_cycles = 0;
+  int bounded_cycles = 0, damped_cycles = 0;
+  double max_speed_fraction = 0.0;      // of any joint, |q̇| / dq_max
   control::PassivityMonitor passivity;  // nothing pushes: S never above its start
 };
 
 // The probe held in place while its reference turns about the beam at `rate_rad_per_s`, up to `angle_rad`
 // (joint 7 alone would turn it), then holds for 2 s.
-BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_per_s) {
+BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_per_s,
+                            const JointVector& q0 = awayFromHome()) {
   control::ControllerParams p;
   p.hard_joint_limits = hard_limits;
   control::ImpedanceController ctrl(p, model().limits());
-  const JointVector q0 = awayFromHome();
   testsupport::ArmSimulation arm(model(), q0);
   const control::RobotTerms t0 = arm.terms();
   const control::JointLimits& l = model().limits();
@@ -235,6 +236,8 @@ BoundedRun turnAboutTheBeam(bool hard_limits, double angle_rad, double rate_rad_
       break;
     }
     r.bounded_cycles += (out.flags & control::kJointBounded) != 0;
+    r.damped_cycles += (out.flags & control::kJointBounded) && (out.flags & control::kSingularityDamped);
+    r.max_speed_fraction = std::max(r.max_speed_fraction, s.dq.cwiseAbs().cwiseQuotient(l.dq_max).maxCoeff());
     r.passivity.observe(t, plantSample(arm, ref, out, 0.0));
     r.min_clearance_rad =
         std::min({r.min_clearance_rad, (s.q - l.q_min).minCoeff(), (l.q_max - s.q).minCoeff()});
@@ -271,6 +274,24 @@ TEST(ImpedanceController, ATaskThatRunsAJointToItsLimitIsRedoneByTheOthers) {
   EXPECT_GE(on.passivity.marginJ(), -1e-9);
 }
 
+// The same turn from home, where q₂ = 0 lines joint 1 up with joint 3: with joint 7 at its bound the six
+// left are singular, and the damped re-solve drives joints 1 and 3 against each other (they reached the
+// safety's speed before the speed bounds: a joint_velocity stop). Now they are held under
+// joint_speed_fraction, the re-solve is flagged as damped, and the probe still turns; the direction the six
+// have lost is where the tip gives way (measured 9.0 cm, the rotation held to 0.04 rad).
+TEST(ImpedanceController, ABoundedJointAtASingularityDoesNotSwingTheOthers) {
+  const BoundedRun on = turnAboutTheBeam(true, -2.3, 0.3, home());
+  RecordProperty("max_speed_fraction", ::testing::PrintToString(on.max_speed_fraction));
+  RecordProperty("damped_cycles", on.damped_cycles);
+  RecordProperty("max_rot_error_rad", ::testing::PrintToString(on.max_rot_error_rad));
+  EXPECT_FALSE(on.stopped) << control::stopReasonName(on.reason);
+  EXPECT_GT(on.damped_cycles, 0);
+  EXPECT_LT(on.max_speed_fraction, control::ControllerParams{}.joint_speed_fraction + 0.02);
+  EXPECT_LT(on.max_rot_error_rad, 0.05);
+  EXPECT_LT(on.max_tip_error_m, 0.12);
+  EXPECT_GE(on.passivity.marginJ(), -1e-9);
+}
+
 TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
   // Human-guided: K_d = 0, x_d = x at rest, so M_d ẍ + C_d ẋ = f_e with the damping floor.
   const control::ControllerParams p;
@@ -297,6 +318,65 @@ TEST(ImpedanceController, ReleasedArmComesToRestAtZeroStiffness) {
   EXPECT_LT(v.head<3>().norm(),
             1e-3);  // … and it stopped on its own  // at rest again (time constant M_d/C_d = 0.15 s)
   EXPECT_LT(arm.state().dq.norm(), 0.02);
+}
+
+namespace {
+
+struct PushRun {
+  StopReason stop = StopReason::kNone;
+  double max_speed_fraction = 0.0;  // of any joint, |q̇| / dq_max
+  double max_tcp_speed_m_per_s = 0.0;
+  control::PassivityMonitor passivity;
+};
+
+// The released arm (K_d = 0, x_d = x) pushed across its reach at home, where the TCP's motion along y is
+// joint 1's: 28 N against the damping floor's 20 N·s/m would carry it at 1.4 m/s, 2.8 rad/s of joint 1
+// (dq_max 2.175).
+PushRun pushTheReleasedArm(bool hard_limits) {
+  control::ControllerParams p;
+  p.hard_joint_limits = hard_limits;
+  control::ImpedanceController ctrl(p, model().limits());
+  testsupport::ArmSimulation arm(model(), home());
+  const control::JointLimits& l = model().limits();
+  PushRun r;
+  double work_J = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    control::ImpedanceReference ref = holding(arm.terms(), arm.state().q);
+    ref.stiffness_scale = 0.0;
+    const core::Vector6d f_e =
+        k < 1000 ? (core::Vector6d() << 0, 28.0, 0, 0, 0, 0).finished() : core::Vector6d::Zero();
+    control::RobotState s = arm.state();
+    s.time_s = k * kDt;
+    s.wrench_ext_base = f_e;
+    r.stop = ctrl.step(s, arm.terms(), ref);
+    if (r.stop != StopReason::kNone) break;
+    r.passivity.observe(s.time_s, plantSample(arm, ref, ctrl.output(), work_J));
+    r.max_speed_fraction = std::max(r.max_speed_fraction, s.dq.cwiseAbs().cwiseQuotient(l.dq_max).maxCoeff());
+    r.max_tcp_speed_m_per_s =
+        std::max(r.max_tcp_speed_m_per_s, (arm.terms().jacobian * s.dq).head<3>().norm());
+    const control::RobotTerms before = arm.terms();
+    arm.step(ctrl.output().tau_full_Nm, f_e, kDt);
+    work_J += f_e.dot(moved(arm.terms(), before));
+  }
+  return r;
+}
+
+}  // namespace
+
+// Without the bounds the push drives joint 1 past the safety's speed and the arm stops; with them every joint
+// stays under joint_speed_fraction (plus what one 10-ms servo lag lets through) and the arm yields slower
+// instead: the bounds do work against the push, which leaves the loop passive.
+TEST(ImpedanceController, AHardPushCarriesTheArmNoFasterThanTheJointSpeedBounds) {
+  const PushRun off = pushTheReleasedArm(false);
+  EXPECT_EQ(off.stop, StopReason::kJointVelocity);
+  const PushRun on = pushTheReleasedArm(true);
+  RecordProperty("max_speed_fraction", ::testing::PrintToString(on.max_speed_fraction));
+  RecordProperty("max_tcp_speed_m_per_s", ::testing::PrintToString(on.max_tcp_speed_m_per_s));
+  ASSERT_EQ(on.stop, StopReason::kNone) << control::stopReasonName(on.stop);
+  const control::ControllerParams p;
+  EXPECT_LT(on.max_speed_fraction, p.joint_speed_fraction + 0.02);
+  EXPECT_GT(on.max_speed_fraction, p.joint_speed_fraction - 0.05);  // the push did reach the bound
+  EXPECT_GE(on.passivity.marginJ(), -1e-9);
 }
 
 // The energy tank between navigation's stiffness scale and the law (energy_tank.hpp): a jump to full

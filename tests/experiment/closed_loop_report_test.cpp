@@ -76,6 +76,22 @@ TEST(ClosedLoopReport, WhatNeverHappenedIsNullNotANumber) {
   EXPECT_FALSE(loss["recovered"].get<bool>());
 }
 
+// The F/T bias estimate against the truth: the largest error over the run, the last, and the largest true
+// bias.
+TEST(ClosedLoopReport, TheBiasEstimateIsComparedWithTheTruth) {
+  auto run = handMadeRun();
+  for (std::size_t k = 0; k < run.cycles.size(); ++k) {
+    run.cycles[k].force_bias_true_N = Eigen::Vector3d(0.0, 1e-3 * static_cast<double>(k), 0.0);
+    run.cycles[k].wrench_bias[1] = 1e-3 * static_cast<double>(k) - (k == 100 ? 0.375 : 0.125);
+  }
+  const auto j = experiment::summaryJson(run, experiment::ClosedLoopOptions{}, control::ControllerParams{});
+  const auto& b = j["wrench_bias"];
+  EXPECT_TRUE(b["estimated"].get<bool>());
+  EXPECT_NEAR(b["max_error_N"].get<double>(), 0.375, 1e-12);
+  EXPECT_NEAR(b["final_error_N"].get<double>(), 0.125, 1e-12);
+  EXPECT_NEAR(b["max_true_N"].get<double>(), 1e-3 * static_cast<double>(run.cycles.size() - 1), 1e-12);
+}
+
 TEST(ClosedLoopReport, SummaryHasTheFiguresOfTheRun) {
   experiment::ClosedLoopOptions o;
   o.scenario.name = "hand_made";
@@ -120,6 +136,7 @@ TEST(ClosedLoopReport, CycleCsvRowsMatchTheHeader) {
   cycles[1].stiffness[5] = 22.5;
   cycles[1].damping[0] = 42.0;
   cycles[1].wrench[3] = -0.125;
+  cycles[1].wrench_bias[1] = 0.0625;
   const std::string path = ::testing::TempDir() + "/cycle_log_test.csv";
   system::writeCycleCsv(path, cycles);
   std::ifstream in(path);
@@ -147,6 +164,7 @@ TEST(ClosedLoopReport, CycleCsvRowsMatchTheHeader) {
   EXPECT_EQ(std::stod(at("kd_rz_Nm_per_rad")), 22.5);
   EXPECT_EQ(std::stod(at("cd_x_Ns_per_m")), 42.0);
   EXPECT_EQ(std::stod(at("fe_rx_Nm")), -0.125);
-  EXPECT_EQ(rows[0].size(), 71u);  // docs/simulation.md lists them
+  EXPECT_EQ(std::stod(at("fb_y_N")), 0.0625);
+  EXPECT_EQ(rows[0].size(), 77u);  // docs/simulation.md lists them
   std::remove(path.c_str());
 }

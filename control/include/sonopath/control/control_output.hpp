@@ -52,7 +52,8 @@ inline constexpr std::uint8_t kTorqueRateLimited = 1 << 1;  // a torque step was
 inline constexpr std::uint8_t kSingularityDamped = 1 << 2;  // J⁺ was damped (σ_min below the threshold)
 inline constexpr std::uint8_t kWrenchHeld = 1 << 3;   // the F/T sample was implausible: the last one was used
 inline constexpr std::uint8_t kTankLimited = 1 << 4;  // the energy tank applied less stiffness than asked
-inline constexpr std::uint8_t kJointBounded = 1 << 5;  // a joint was held at its bound, the task redone
+inline constexpr std::uint8_t kJointBounded = 1 << 5;    // a joint was held at its bound, the task redone
+inline constexpr std::uint8_t kWrenchBiasHeld = 1 << 6;  // the F/T bias estimate reached its bound
 
 struct ControlOutput {
   core::JointVector tau_full_Nm = core::JointVector::Zero();       // u of eq_controller, gravity included

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "sonopath/control/energy_tank.hpp"
+#include "sonopath/control/wrench_bias_observer.hpp"
 #include "sonopath/core/config_schema.hpp"
 #include "sonopath/core/config_tree.hpp"
 #include "sonopath/core/vector6d.hpp"
@@ -47,10 +48,14 @@ struct ControllerParams {
   bool hard_joint_limits = true;
   double joint_limit_guard_rad = 0.05;  // > safety.joint_position_margin_rad
   double joint_limit_braking_rad_per_s2 = 5.0;
+  // … and each joint's speed below this fraction of dq_max (a push that carries the arm, the others
+  // re-solving the task around a bounded joint near a singularity), under safety.joint_velocity_fraction.
+  double joint_speed_fraction = 0.8;
   double singular_value_threshold = 0.05;    // σ_min(J) below this: damped J⁺
   double max_pseudo_inverse_damping = 0.05;  // λ at σ_min = 0
   SafetyLimits safety;
   EnergyTankParams energy_tank;  // passivity for K_d(t), K_dn(t) and the moving reference (energy_tank.hpp)
+  WrenchBiasParams wrench_bias;  // the F/T sensor's drift (wrench_bias_observer.hpp)
 
   static ControllerParams fromConfig(const core::ConfigTree& tree);  // throws ConfigError
   static core::ConfigSchema configSchema();                          // section control

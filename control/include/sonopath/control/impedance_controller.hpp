@@ -46,11 +46,11 @@ class ImpedanceController {
   [[nodiscard]] bool checkSafety(const RobotState& state) noexcept;
   // The null-space acceleration that pushes joints out of the buffer before their limits.
   core::JointVector jointLimitAcceleration(const core::JointVector& q) const noexcept;
-  // The hard joint bounds: if `qdd` leaves them, the worst joint is fixed at its bound and the task
-  // acceleration redone by the free joints (their null-space part kept), until none is outside. Returns
-  // whether any joint was bounded.
-  bool boundJoints(const RobotState& state, const Jacobian& j, const core::Vector6d& task_accel,
-                   const core::JointVector& nullspace_accel, core::JointVector& qdd) const noexcept;
+  // The hard joint bounds (position and speed): if `qdd` leaves them, the worst joint is fixed at its bound
+  // and the task acceleration redone by the free joints (their null-space part kept), until none is
+  // outside. Returns the flags it raised: kJointBounded, and kSingularityDamped if a re-solve was damped.
+  std::uint8_t boundJoints(const RobotState& state, const Jacobian& j, const core::Vector6d& task_accel,
+                           const core::JointVector& nullspace_accel, core::JointVector& qdd) const noexcept;
   void finish(const RobotState& state, const RobotTerms* terms, const core::JointVector& tau_full) noexcept;
 
   ControllerParams p_;

@@ -65,6 +65,9 @@ class ScanWorld {
 
   // What the robot reports: q, q̇ and f_e (the wrist sensor's estimate, at the TCP, base frame) at time_s.
   control::RobotState robotState(double time_s);
+  // The force the sensor's configured bias (sensor.force_bias_N, flange frame) adds to robotState's f_e,
+  // base frame, in the present pose.
+  Eigen::Vector3d sensorForceBias() const;
   const WorldTruth& truth() const { return truth_; }
   core::JointVector jointPositions() const;  // the arm's q, exact (no sensor model)
   Eigen::Vector3d gripPoint() const;         // world

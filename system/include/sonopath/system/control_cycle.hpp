@@ -1,7 +1,7 @@
 #pragma once
 // The whole 1 kHz cycle: newest perception message from the wait-free buffer → robot model at (q, q̇) →
 // navigation (reference, modes, stiffness scale) → impedance controller (torques, safety); the wrist wrench
-// passes the WrenchGuard first. Construct it, and
+// passes the WrenchGuard first, then loses the bias the WrenchBiasObserver estimates. Construct it, and
 // the buffer, at set-up (they are large: keep them off the real-time stack); step() is noexcept, lock-free
 // and allocation-free.
 
@@ -10,6 +10,7 @@
 #include "sonopath/control/latest_value_buffer.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/control/robot_state.hpp"
+#include "sonopath/control/wrench_bias_observer.hpp"
 #include "sonopath/control/wrench_guard.hpp"
 #include "sonopath/navigation/navigator.hpp"
 #include "sonopath/navigation/trajectory_update.hpp"
@@ -21,7 +22,8 @@ using TrajectoryBuffer = control::LatestValueBuffer<navigation::TrajectoryUpdate
 struct CycleOutput {
   navigation::NavigationOutput navigation;
   control::ControlOutput control;
-  control::RobotTerms terms;  // the model at this cycle's state (x = TCP pose)
+  control::RobotTerms terms;                            // the model at this cycle's state (x = TCP pose)
+  core::Vector6d wrench_bias = core::Vector6d::Zero();  // the F/T bias estimate taken off the sensor's wrench
 };
 
 class ControlCycle {
@@ -41,6 +43,7 @@ class ControlCycle {
   void resetStop() noexcept {
     controller_.reset();
     guard_.reset();
+    bias_.reset();
   }
   const CycleOutput& output() const noexcept { return out_; }
   control::StopReason stopReason() const noexcept { return controller_.stopReason(); }
@@ -53,6 +56,7 @@ class ControlCycle {
   navigation::Navigator navigator_;
   control::ImpedanceController controller_;
   control::WrenchGuard guard_;
+  control::WrenchBiasObserver bias_;
   TrajectoryBuffer& perception_;
   CycleOutput out_;
 };

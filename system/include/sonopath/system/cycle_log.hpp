@@ -25,7 +25,8 @@ struct CycleLog {
   core::Vector6d stiffness = core::Vector6d::Zero(), damping = core::Vector6d::Zero();
   double stiffness_scale = 0;
   core::Vector6d wrench = core::Vector6d::Zero();
-  double w_d_rad_per_s = 0;  // ‖ω_d‖: how fast the reference turns
+  core::Vector6d wrench_bias = core::Vector6d::Zero();  // the F/T bias estimate f_e was corrected by
+  double w_d_rad_per_s = 0;                             // ‖ω_d‖: how fast the reference turns
   Eigen::Vector3d x_d = Eigen::Vector3d::Zero(), x = Eigen::Vector3d::Zero();  // base frame
   double fz_N = 0;  // ᴱf_z as the controller sees it (the wrist sensor)
   core::JointVector tau_Nm = core::JointVector::Zero(), q = core::JointVector::Zero();
@@ -40,7 +41,8 @@ struct CycleLog {
   bool touching = false;
   double contact_force_N = 0;  // |tissue force|
   bool grabbed = false;
-  double grip_gap_m = 0;  // hand to grip point while held
+  double grip_gap_m = 0;                                        // hand to grip point while held
+  Eigen::Vector3d force_bias_true_N = Eigen::Vector3d::Zero();  // the F/T sensor's force bias, base frame
 };
 
 // The log line of one control cycle; t_s is the state's time. The truth stays at its defaults.

@@ -65,6 +65,8 @@ struct SensorFaults {
   int patient_body_id = 1;                    // whose joints jump and whose skeleton a walker copies
 
   bool cameraDark(double t_s) const;
+  // The wrist sensor's force bias the drifts have added by t_s (base frame).
+  Eigen::Vector3d forceBiasAt(double t_s) const;
   // When a result due at `due_s` reaches the controller.
   double deliveredAt(double due_s) const;
   // The robot's report at t_s as the faulty sensors give it.
@@ -84,5 +86,8 @@ struct SensorFaults {
 // "START:DURATION" in seconds, both finite, START ≥ 0, DURATION > 0, as [START, START + DURATION). Throws
 // UsageError naming `option` and the text.
 core::Interval parseFaultWindow(const std::string& text, const std::string& option);
+// "START:DURATION:X,Y,Z": the window as above and the drift's rate, N/s, base frame (finite). Throws
+// UsageError naming `option` and the text.
+BiasDrift parseBiasDrift(const std::string& text, const std::string& option);
 
 }  // namespace sonopath::system
