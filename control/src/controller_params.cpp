@@ -67,7 +67,7 @@ const core::ConfigSection<P>& section() {
           .number(
               "control.safety.wrench_spike_step_N",
               [](P& p) -> double& { return p.safety.wrench_spike_step_N; }, R::positive(),
-              "over the limit and this far from the last good sample: a spike")
+              "over the limit and this far from the last confirmed sample: a spike")
           .number(
               "control.safety.wrench_spike_step_Nm",
               [](P& p) -> double& { return p.safety.wrench_spike_step_Nm; }, R::positive(), "")

@@ -77,3 +77,24 @@ TEST(WrenchGuard, ZeroHoldCyclesPassesEverything) {
   EXPECT_EQ(guard.filter(force(31.0), out), WrenchGuard::Status::kPassed);
   EXPECT_EQ(out, force(31.0));
 }
+
+// Campaign --seed 1, episode 33: a 2-cycle +20 N spike on a 10-N contact whose first sample read 29.9 N, just
+// under the 30-N limit. Judged against that sample the second (30.06 N) was a 0.16-N climb and stopped the
+// arm; judged against the confirmed 10 N it is a spike, held at 10 N, and the contact goes on.
+TEST(WrenchGuard, ASpikeWhoseFirstSampleIsUnderTheLimitIsStillASpike) {
+  WrenchGuard guard{control::SafetyLimits{}};  // 30 N, 5 N spike step
+  core::Vector6d out;
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(guard.filter(force(10.0), out), WrenchGuard::Status::kPassed);
+  EXPECT_EQ(guard.filter(force(29.9), out), WrenchGuard::Status::kPassed);  // under the limit: used
+  EXPECT_EQ(out, force(29.9));
+  EXPECT_EQ(guard.filter(force(30.06), out), WrenchGuard::Status::kHeld);
+  EXPECT_EQ(out, force(10.0));  // the confirmed sample, not the jump
+  EXPECT_EQ(guard.filter(force(10.1), out), WrenchGuard::Status::kPassed);
+  EXPECT_EQ(out, force(10.1));
+  // A step under the limit that stays is confirmed by its second sample and is then the reference: a climb
+  // from there through the limit is passed at once.
+  EXPECT_EQ(guard.filter(force(27.0), out), WrenchGuard::Status::kPassed);
+  EXPECT_EQ(guard.filter(force(27.5), out), WrenchGuard::Status::kPassed);
+  EXPECT_EQ(guard.filter(force(31.0), out), WrenchGuard::Status::kPassed);
+  EXPECT_EQ(out, force(31.0));
+}

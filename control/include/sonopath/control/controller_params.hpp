@@ -21,8 +21,8 @@ struct SafetyLimits {
   double stop_damping_Nms_per_rad = 5.0;     // joint damping that brings the arm to rest after a stop
   int wrench_hold_cycles =
       3;  // a non-finite F/T sample, or an over-limit spike, is held over this long (wrench_guard.hpp)
-  // An over-limit sample is a spike only if it jumped further than this from the last plausible one in one
-  // cycle: a force that climbs through the limit is real, and stops the arm at once (wrench_guard.hpp).
+  // An over-limit sample is a spike only if it is further than this from the last confirmed one: a force
+  // that climbs through the limit is real, and stops the arm at once (wrench_guard.hpp).
   double wrench_spike_step_N = 5.0;
   double wrench_spike_step_Nm = 0.5;
 };
