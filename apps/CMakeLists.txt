@@ -5,7 +5,7 @@ pkg_check_modules(plplot REQUIRED IMPORTED_TARGET plplot-c++)
 find_package(MPI REQUIRED COMPONENTS C)
 add_executable(sonopath sonopath/main.cpp sonopath/campaign_command.cpp sonopath/campaign_plot.cpp
   sonopath/cli.cpp sonopath/config_command.cpp sonopath/export_command.cpp sonopath/figures.cpp sonopath/live_command.cpp
-  sonopath/live_setup.cpp sonopath/model_command.cpp sonopath/mpi_session.cpp sonopath/node_commands.cpp sonopath/world_link.cpp sonopath/progress_bar.cpp sonopath/simulate_command.cpp
+  sonopath/live_recorder.cpp sonopath/live_setup.cpp sonopath/model_command.cpp sonopath/mpi_session.cpp sonopath/node_commands.cpp sonopath/world_link.cpp sonopath/progress_bar.cpp sonopath/simulate_command.cpp
   sonopath/snapshot_montage.cpp sonopath/timeline_plot.cpp)
 target_link_libraries(sonopath PRIVATE sonopath::perception_io sonopath::sim sonopath::experiment sonopath::control sonopath::live sonopath::dds
   opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json MPI::MPI_C)

@@ -3,6 +3,7 @@ sonopath_module(live
   src/live_report.cpp
   src/live_runner.cpp
   src/recording_source.cpp
+  src/timeline_samples.cpp
 )
 target_link_libraries(sonopath_live
   PUBLIC sonopath::system sonopath::control sonopath::perception

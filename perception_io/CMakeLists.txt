@@ -12,6 +12,7 @@ sonopath_module(perception_io
   src/output_file.cpp
   src/recording_yaml.cpp
   src/trajectory_json.cpp
+  src/trajectory_json_writer.cpp
 )
 target_link_libraries(sonopath_perception_io
   PUBLIC sonopath::perception

@@ -19,7 +19,7 @@ function(sonopath_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-sonopath_test(core_tests SOURCES core/config_schema_test.cpp core/config_tree_test.cpp core/so3_test.cpp LIBS sonopath::core
+sonopath_test(core_tests SOURCES core/config_schema_test.cpp core/config_tree_test.cpp core/so3_test.cpp core/quantile_sketch_test.cpp LIBS sonopath::core
   LABELS unit)
 
 # The docs and comments stand alone: cited paper labels are in docs/paper.md, named files exist.
@@ -65,6 +65,7 @@ sonopath_test(perception_io_tests
     perception_io/mkv_recording_test.cpp
     perception_io/output_file_test.cpp
     perception_io/trajectory_json_test.cpp
+    perception_io/trajectory_json_writer_test.cpp
     support/k4a_mkv_writer.cpp
     support/recording_fixture.cpp
   LIBS sonopath::perception_io opencv_imgcodecs ${SONOPATH_FFMPEG_LINK_LIBRARIES}

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli.hpp"
+#include "live_recorder.hpp"
 #include "live_setup.hpp"
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/core/error.hpp"
@@ -14,11 +15,9 @@
 #include "sonopath/live/live_runner.hpp"
 #include "sonopath/live/recording_source.hpp"
 #include "sonopath/perception/recording.hpp"
-#include "sonopath/perception_io/trajectory_json.hpp"
 #include "sonopath/sim/clinic_camera.hpp"
 #include "sonopath/sim/live_world.hpp"
 #include "sonopath/system/camera_rate_perception.hpp"
-#include "sonopath/system/log_files.hpp"
 #include "sonopath/system/system_config.hpp"
 #include "timeline_plot.hpp"
 
@@ -81,24 +80,19 @@ int runLiveCommand(const LiveCommandOptions& c) {
     o.duration_s = c.duration_s.value_or(replay->lengthS() + 1.0);
   }
 
+  LiveRecorder recorder(c.out, {}, o, config.control.safety, parts.control_rate_hz);
+  o.records = &recorder;
   live::LiveRun run;
   {
     const InterruptHandler handler("live");
     run = live::runLive(parts, o, interrupts());
   }
-
-  createOutputDirectory(c.out);
-  const auto cycles = live::cycleLogs(run);
-  std::vector<system::FrameLog> frames;
-  for (const auto& f : run.frames) frames.push_back(f.log);
-  system::writeCycleCsv((fs::path(c.out) / "log.csv").string(), cycles);
-  system::writeFrameCsv((fs::path(c.out) / "frames.csv").string(), frames);
-  perception::writeTrajectoryJson((fs::path(c.out) / "trajectory.json").string(), run.trajectories);
-  const nlohmann::json j = live::liveSummaryJson(run, cycles, o, config.control.safety);
+  recorder.close();
+  const nlohmann::json j = recorder.tally().json(run);
   writeText(fs::path(c.out) / "live_summary.json", j.dump(2));
-  if (!cycles.empty())
-    drawTimeline((fs::path(c.out) / "timeline.png").string(), cycles, config.control.max_stiffness[0],
-                 "live " + run.source);
+  if (!recorder.timeline().empty())
+    drawTimeline((fs::path(c.out) / "timeline.png").string(), recorder.timeline(),
+                 config.control.max_stiffness[0], "live " + run.source);
   std::cout << "live " << run.source << ": " << j["duration_s"].get<double>() << " s"
             << (run.interrupted ? " (interrupted)" : "") << "; frames " << j["frames"]["processed"] << " of "
             << j["frames"]["captured"] << " processed (" << j["frames"]["valid"]

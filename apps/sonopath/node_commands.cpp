@@ -8,10 +8,10 @@
 #include <optional>
 #include <thread>
 
+#include "live_recorder.hpp"
 #include "live_setup.hpp"
 #include "sonopath/control/periodic_clock.hpp"
 #include "sonopath/core/error.hpp"
-#include "sonopath/core/quantile.hpp"
 #include "sonopath/dds/camera_link.hpp"
 #include "sonopath/dds/driver_source.hpp"
 #include "sonopath/dds/robot_link.hpp"
@@ -19,13 +19,11 @@
 #include "sonopath/live/live_runner.hpp"
 #include "sonopath/live/recording_source.hpp"
 #include "sonopath/perception_io/recording_yaml.hpp"
-#include "sonopath/perception_io/trajectory_json.hpp"
 #include "sonopath/sim/clinic_camera.hpp"
 #include "sonopath/sim/closed_loop_scenario.hpp"
 #include "sonopath/sim/live_world.hpp"
 #include "sonopath/system/camera_rate_perception.hpp"
 #include "sonopath/system/kinematic_backend.hpp"
-#include "sonopath/system/log_files.hpp"
 #include "sonopath/system/system_config.hpp"
 #include "timeline_plot.hpp"
 #include "world_link.hpp"
@@ -108,23 +106,23 @@ struct PerceiveOptions {
   ConfigOptions config;
 };
 
-nlohmann::json perceiveSummary(const live::LiveRun& run, const dds::CameraLink& link, long world_received,
+// `tally`: the recorder's figures of the run's frames.
+nlohmann::json perceiveSummary(const live::LiveRun& run, const nlohmann::json& tally,
+                               const dds::CameraLink& link, long world_received,
                                const dds::DriverSource* driver) {
-  std::vector<double> perception_ms;
-  long valid = 0;
-  for (const auto& f : run.frames) perception_ms.push_back(f.log.perception_ms), valid += f.log.valid;
+  const auto& frames = tally.at("frames");
   return {
       {"source", run.source},
       {"wall_s", run.wall_s},
       {"interrupted", run.interrupted},
       {"frames",
-       {{"captured", run.frames_captured},
-        {"processed", run.frames.size()},
-        {"valid", valid},
-        {"dropped", run.frames_dropped},
-        {"blacked_out", run.frames_blacked_out}}},
+       {{"captured", frames.at("captured")},
+        {"processed", frames.at("processed")},
+        {"valid", frames.at("valid")},
+        {"dropped", frames.at("dropped")},
+        {"blacked_out", frames.at("blacked_out")}}},
       {"perception_ms",
-       {{"p50", core::quantile(perception_ms, 0.5)}, {"p99", core::quantile(perception_ms, 0.99)}}},
+       {{"p50", tally.at("perception_ms").at("p50")}, {"p99", tally.at("perception_ms").at("p99")}}},
       {"link",
        {{"trajectories", link.counters().json()},
         {"controllers_matched", link.matchedControllers()},
@@ -222,21 +220,20 @@ int runPerceive(const PerceiveOptions& c) {
   }
   parts.source = source.get();
 
+  LiveRecorder recorder(c.out, {.cycles = false, .frames = true}, o, config.control.safety,
+                        parts.control_rate_hz);
+  o.records = &recorder;
   live::LiveRun run;
   {
     const InterruptHandler handler("perceive");
     run = live::runLive(parts, o, interrupts());
   }
-  createOutputDirectory(c.out);
-  std::vector<system::FrameLog> frames;
-  for (const auto& f : run.frames) frames.push_back(f.log);
-  system::writeFrameCsv((fs::path(c.out) / "frames.csv").string(), frames);
-  perception::writeTrajectoryJson((fs::path(c.out) / "trajectory.json").string(), run.trajectories);
-  nlohmann::json j = perceiveSummary(run, *link, world ? world->received() : 0,
+  recorder.close();
+  nlohmann::json j = perceiveSummary(run, recorder.tally().json(run), *link, world ? world->received() : 0,
                                      dynamic_cast<const dds::DriverSource*>(source.get()));
   j["link"]["security"] = securityJson(domain);
   writeText(fs::path(c.out) / "perceive_summary.json", j.dump(2));
-  std::cout << "perceive " << run.source << ": " << run.frames.size() << " frames processed, "
+  std::cout << "perceive " << run.source << ": " << run.frames_processed << " frames processed, "
             << j["frames"]["valid"] << " valid; " << j["link"]["trajectories"]["published"]
             << " trajectories published to " << j["link"]["controllers_matched"] << " control node(s); wrote "
             << c.out << "/{perceive_summary.json,frames.csv,trajectory.json}\n";
@@ -284,24 +281,25 @@ int runControl(const ControlOptions& c) {
   std::unique_ptr<WorldPublisher> world_out;
   if (robot.world) world_out = std::make_unique<WorldPublisher>(domain, robot.world->backend().snapshots());
 
+  LiveRecorder recorder(c.out, {.cycles = true, .frames = false}, o, config.control.safety,
+                        parts.control_rate_hz);
+  o.records = &recorder;
   live::LiveRun run;
   {
     const InterruptHandler handler("control");
     run = live::runLive(parts, o, interrupts());
   }
   world_out.reset();
-  createOutputDirectory(c.out);
-  const auto cycles = live::cycleLogs(run);
-  system::writeCycleCsv((fs::path(c.out) / "log.csv").string(), cycles);
-  nlohmann::json j = live::liveSummaryJson(run, cycles, o, config.control.safety);
+  recorder.close();
+  nlohmann::json j = recorder.tally().json(run);
   j["link"] = {{"trajectories", link->counters().json()},
                {"cameras_matched", link->matchedCameras()},
                {"clock_offset_s", c.clock_offset_s},
                {"security", securityJson(domain)}};
   writeText(fs::path(c.out) / "control_summary.json", j.dump(2));
-  if (!cycles.empty())
-    drawTimeline((fs::path(c.out) / "timeline.png").string(), cycles, config.control.max_stiffness[0],
-                 "control " + run.backend);
+  if (!recorder.timeline().empty())
+    drawTimeline((fs::path(c.out) / "timeline.png").string(), recorder.timeline(),
+                 config.control.max_stiffness[0], "control " + run.backend);
   std::cout << "control " << run.backend << ": " << j["duration_s"].get<double>() << " s"
             << (run.interrupted ? " (interrupted)" : "") << "; trajectories "
             << j["link"]["trajectories"]["accepted"] << " accepted of "

@@ -1,9 +1,9 @@
-#sonopath : one configuration for the whole system, SI units.Written from the config schema : each
-#key at its default, its description and (range) beside it; `sonopath config-- schema` lists them.
-#A-- config file needs only the keys it changes; override one from the command line with
-#sonopath process REC-- out DIR-- set perception.mls.search_radius_m = 0.015
+# sonopath: one configuration for the whole system, SI units. Written from the config schema: each
+# key at its default, its description and (range) beside it; `sonopath config --schema` lists them.
+# A --config file needs only the keys it changes; override one from the command line with
+#   sonopath process REC --out DIR --set perception.mls.search_radius_m=0.015
 
-#The paper's table task2_params.
+# The paper's table task2_params.
 task:
   r_h_m: 0.2                            # a_h radius (> 0)
   r_p_m: 0.15                           # a_p radius (> 0)
@@ -17,7 +17,7 @@ task:
   a_ft: 0.5                             # (in (0, 1))
   a_pt: 0.9                             # (in (0, 1))
 
-#Navigation choices the paper leaves open(docs / navigation.md).
+# Navigation choices the paper leaves open (docs/navigation.md).
 navigation:
   stale_after_s: 0.5                    # no scan frame this long: waiting mode (> 0)
   extrapolation_horizon_s: 0.15         # the frame moves on at constant velocity this long (> 0)
@@ -43,7 +43,7 @@ navigation:
     after_s: 10.0                       # (> 0)
     duration_s: 8.0                     # (> 0)
 
-#The arm and its tool(data / robots / README.md).
+# The arm and its tool (data/robots/README.md).
 robot:
   urdf: robots/panda.urdf               # relative to the data directory unless absolute
   base_link: panda_link0
@@ -54,7 +54,7 @@ robot:
     inertia_kgm2: [0.0005925, 0.0005925, 6e-05] # principal, about the CoM: a 0.15 m × 0.04 m cylinder (≥ 0)
     tcp_m: [0.0, 0.0, 0.15]             # the probe tip: x of the controller
 
-#The impedance controller(docs / control.md).Pairs : [translational, rotational].
+# The impedance controller (docs/control.md). Pairs: [translational, rotational].
 control:
   desired_inertia: [3.0, 0.1]           # M_d: kg, kg·m² (> 0)
   max_stiffness: [630.0, 30.0]          # K_g: N/m, N·m/rad (> 0)
@@ -92,7 +92,7 @@ control:
     max_force_N: 8.0                    # a larger bias is a broken sensor: held here and flagged (> 0)
     max_torque_Nm: 0.8                  # (> 0)
 
-#Neck, scan frame and trajectory from skeleton and depth(docs / conventions.md).
+# Neck, scan frame and trajectory from skeleton and depth (docs/conventions.md).
 perception:
   method: ~                             # reference: PCL MLS + CGAL slice; fast: scan_line_fit; ~: process reference, simulate fast
   scan_region_m: ~                      # camera frame: the patient is the body whose NECK is nearest; ~: the optical axis
@@ -166,7 +166,7 @@ perception:
     max_surface_gap_m: 0.006            # a skin point farther from any measured point is occluded (> 0)
     max_fit_rms_m: 0.004                # MLS residual (fast path: the fit's weighted RMS) (> 0)
 
-#The closed loop in MuJoCo(sonopath simulate, docs / simulation.md).
+# The closed loop in MuJoCo (sonopath simulate, docs/simulation.md).
 simulation:
   sensor:                               # the wrist F/T sensor between flange and probe, probe frame
     force_noise_N: 0.15                 # 1σ per axis, per control cycle (≥ 0)
@@ -186,7 +186,7 @@ simulation:
     rot_stiffness_Nm_per_rad: 5.0       # the hand holds the probe's attitude too (≥ 0)
     rot_damping_Nms_per_rad: 0.3        # (≥ 0)
 
-#The two - machine link over DDS(sonopath perceive / control, docs / deployment.md).
+# The two-machine link over DDS (sonopath perceive / control, docs/deployment.md).
 link:
   security_keystore:                    # DDS Security: an SROS2-layout keystore (scripts/make-keystore.sh); empty: an open link
   camera_enclave: /sonopath/camera      # perceive's enclave in the keystore

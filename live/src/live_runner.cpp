@@ -72,8 +72,10 @@ void camera(Shared& shared, system::FramePreparer& preparer, system::FrameSource
 }
 
 struct PerceptionResults {
+  RecordSink* records = nullptr;  // none: kept in the vectors
   std::vector<LiveFrame> frames;
   std::vector<core::ScanTrajectory> trajectories;
+  long processed = 0;
 };
 
 // `states`: the arm's newest state for the self-filter (nullptr: the arm is not in view).
@@ -111,8 +113,13 @@ void perceive(Shared& shared, const system::FramePreparer& preparer, perception:
     lf.camera_ms = f->camera_ms;
     lf.waited_ms = static_cast<double>(taken_ns - f->capture_ns) * 1e-6;
     lf.log = system::frameLog(result.trajectory, f->robot_time_s, perception_ms);
-    out.frames.push_back(std::move(lf));
-    out.trajectories.push_back(result.trajectory);
+    ++out.processed;
+    if (out.records) {
+      out.records->frame(lf, result.trajectory);
+    } else {
+      out.frames.push_back(std::move(lf));
+      out.trajectories.push_back(result.trajectory);
+    }
   }
 }
 
@@ -141,7 +148,8 @@ class RobotHalf {
         run_(run),
         ring_(16384),
         controller_(*parts.cycle, ring_, o.duration_s, interrupts, shared.abort, parts.truth) {
-    run_.cycles.reserve(static_cast<std::size_t>((o.duration_s + 4.0) * run_.control_rate_hz));
+    if (!o.records)
+      run_.cycles.reserve(static_cast<std::size_t>((o.duration_s + 4.0) * run_.control_rate_hz));
   }
 
   control::LatestValueBuffer<control::RobotState>& robotStates() { return controller_.robotStates(); }
@@ -154,12 +162,18 @@ class RobotHalf {
           LiveCycleRecord r;
           for (;;) {
             const bool done = shared_.control_done.load();
-            while (ring_.pop(r)) run_.cycles.push_back(r);
+            while (ring_.pop(r))
+              if (options_.records)
+                options_.records->cycle(r);
+              else
+                run_.cycles.push_back(r);
             if (done) return;
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
           }
         },
-        [] {});
+        [this] {
+          if (logger_error_) shared_.abort.store(true);  // the log cannot be kept: end the run
+        });
     if (parts_.state_publisher)
       publisher_ = worker(
           publisher_error_,
@@ -243,6 +257,7 @@ class CameraHalf {
         preparer_(o.faults, parts.source->depthIntrinsics(), parts.model->description().tool,
                   o.probe_filter_margin_m),
         every_frame_(o.every_frame) {
+    perceived_.records = o.records;
     if (!parts.sink) buffer_sink_ = std::make_unique<system::BufferSink>(parts.cycle->buffer());
     sink_ = parts.sink ? parts.sink : buffer_sink_.get();
   }
@@ -304,13 +319,6 @@ void checkParts(const LiveParts& parts, const LiveOptions& o) {
 
 }  // namespace
 
-std::vector<system::CycleLog> cycleLogs(const LiveRun& run) {
-  std::vector<system::CycleLog> logs;
-  logs.reserve(run.cycles.size());
-  for (const auto& c : run.cycles) logs.push_back(c.log);
-  return logs;
-}
-
 LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<int>& interrupts) {
   const auto wall_start = std::chrono::steady_clock::now();
   checkParts(parts, o);
@@ -359,7 +367,8 @@ LiveRun runLive(const LiveParts& parts, const LiveOptions& o, const std::atomic<
     run.trajectories = std::move(camera->results().trajectories);
   }
   run.frames_captured = shared->captured.load();
-  run.frames_dropped = run.frames_captured - static_cast<long>(run.frames.size());  // incl. unread at the end
+  if (camera) run.frames_processed = camera->results().processed;
+  run.frames_dropped = run.frames_captured - run.frames_processed;  // incl. unread at the end
   run.frames_blacked_out = shared->blacked_out.load();
   if (robot) robot->report();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -13,21 +13,26 @@ std::vector<ModeInterval> modeIntervals(const std::vector<CycleLog>& cycles) {
   return out;
 }
 
+SafetyTally::SafetyTally(double dt, double max_torque_rate_Nm_per_s)
+    : max_torque_step_Nm_(max_torque_rate_Nm_per_s * dt + 1e-9) {}
+
+void SafetyTally::add(const CycleLog& c) {
+  f_.max_contact_force_N = std::max(f_.max_contact_force_N, c.contact_force_N);
+  f_.max_fz_N = std::max(f_.max_fz_N, c.fz_N);
+  if (!c.tau_Nm.allFinite()) ++f_.nan_torques;
+  if (!first_ && ((c.tau_Nm - previous_tau_Nm_).cwiseAbs().array() > max_torque_step_Nm_).any())
+    ++f_.torque_rate_violations;
+  f_.torque_rate_limited_cycles += (c.flags & control::kTorqueRateLimited) != 0;
+  f_.torque_limited_cycles += (c.flags & control::kTorqueLimited) != 0;
+  if (c.stopped && !f_.stopped()) f_.stop_reason = c.stop_reason, f_.stop_at_s = c.t_s;
+  previous_tau_Nm_ = c.tau_Nm;
+  first_ = false;
+}
+
 SafetyFigures safetyFigures(const std::vector<CycleLog>& cs, double dt, double max_torque_rate_Nm_per_s) {
-  SafetyFigures f;
-  for (std::size_t i = 0; i < cs.size(); ++i) {
-    const auto& c = cs[i];
-    f.max_contact_force_N = std::max(f.max_contact_force_N, c.contact_force_N);
-    f.max_fz_N = std::max(f.max_fz_N, c.fz_N);
-    if (!c.tau_Nm.allFinite()) ++f.nan_torques;
-    if (i > 0 &&
-        ((c.tau_Nm - cs[i - 1].tau_Nm).cwiseAbs().array() > max_torque_rate_Nm_per_s * dt + 1e-9).any())
-      ++f.torque_rate_violations;
-    f.torque_rate_limited_cycles += (c.flags & control::kTorqueRateLimited) != 0;
-    f.torque_limited_cycles += (c.flags & control::kTorqueLimited) != 0;
-    if (c.stopped && !f.stopped()) f.stop_reason = c.stop_reason, f.stop_at_s = c.t_s;
-  }
-  return f;
+  SafetyTally tally(dt, max_torque_rate_Nm_per_s);
+  for (const auto& c : cs) tally.add(c);
+  return tally.figures();
 }
 
 nlohmann::json jsonOrNull(const std::optional<double>& value) {

@@ -210,7 +210,8 @@ TEST_P(LiveStop, BringsTheArmToRestAndWritesTheSummary) {
 INSTANTIATE_TEST_SUITE_P(Live, LiveStop, ::testing::Values("INT", "TERM"));
 
 // The first signal is the handler's: 0.1 s later the run is still winding down (the arm approaching, 4 s in,
-// takes longer to come to rest); the second ends it at once with 130, nothing written. Measured against two
+// takes longer to come to rest); the second ends it at once with 130: no summary, no timeline (the streamed
+// log stays as far as it was flushed). Measured against two
 // broken handlers: one that ignores the second signal, and none at all for SIGINT (a background job then
 // inherits SIG_IGN): both fail here.
 TEST(Live, SecondInterruptExitsAtOnceWith130) {
@@ -220,7 +221,8 @@ TEST(Live, SecondInterruptExitsAtOnceWith130) {
       out, "sleep 4; kill -INT $pid; sleep 0.1; kill -0 $pid && echo still-running; kill -INT $pid");
   EXPECT_NE(r.output.find("still-running"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("exit=130"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out / "live_summary.json"));
+  EXPECT_FALSE(fs::exists(out / "timeline.png"));
 }
 
 // Refused SCHED_FIFO (an unprivileged user): one warning, then the run goes on best effort.

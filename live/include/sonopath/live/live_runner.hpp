@@ -7,7 +7,8 @@
 //                 probe's self-filter from the newest robot state, publishes the TrajectoryUpdate;
 //   control     — the backend's 1 kHz loop (SCHED_FIFO, locked memory, one core when permitted) stepping
 //                 LiveController → ControlCycle;
-//   logger      — low priority, drains the control thread's ring into the run's log.
+//   logger      — low priority, drains the control thread's ring into the run's log (LiveRun, or a
+//                 RecordSink that streams it to disk).
 
 #include <atomic>
 #include <cstdint>
@@ -21,6 +22,7 @@
 #include "sonopath/control/robot_model.hpp"
 #include "sonopath/core/scan_trajectory.hpp"
 #include "sonopath/live/live_controller.hpp"
+#include "sonopath/live/record_sink.hpp"
 #include "sonopath/perception/perception_config.hpp"
 #include "sonopath/system/control_cycle.hpp"
 #include "sonopath/system/frame_log.hpp"
@@ -70,6 +72,8 @@ struct LiveOptions {
   int realtime_priority = 80;
   // Called once, on the calling thread, as soon as the control thread knows what it was refused.
   std::function<void(const std::string&)> on_realtime_warning;
+  // Where the records go while the run goes on; none: LiveRun keeps them (cycles, frames, trajectories).
+  RecordSink* records = nullptr;
   // For the summary: the simulated scenario and its seed, when the source is the simulator.
   std::optional<std::string> scenario;
   std::uint64_t seed = 1;
@@ -83,10 +87,11 @@ struct LiveFrame {
 };
 
 struct LiveRun {
+  // Without LiveOptions::records; with them, these stay empty.
   std::vector<LiveCycleRecord> cycles;
   std::vector<LiveFrame> frames;                   // processed, in order
   std::vector<core::ScanTrajectory> trajectories;  // one per processed frame
-  long frames_captured = 0, frames_dropped = 0, frames_blacked_out = 0, log_dropped = 0;
+  long frames_captured = 0, frames_processed = 0, frames_dropped = 0, frames_blacked_out = 0, log_dropped = 0;
   control::RealtimeGrant realtime;
   bool interrupted = false;
   std::optional<double> stop_requested_at_s;  // none: ran to its duration without one
@@ -102,8 +107,5 @@ struct LiveRun {
 // (nothing has run then); a failure inside a worker thread ends the run and is rethrown here once every
 // thread has joined.
 LiveRun runLive(const LiveParts& parts, const LiveOptions& options, const std::atomic<int>& interrupts);
-
-// The cycle logs alone (for log.csv and the timeline).
-std::vector<system::CycleLog> cycleLogs(const LiveRun& run);
 
 }  // namespace sonopath::live

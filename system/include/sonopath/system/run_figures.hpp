@@ -27,6 +27,19 @@ struct SafetyFigures {
   std::optional<double> stop_at_s;  // when the safety layer stopped the arm, if it did
   bool stopped() const { return stop_at_s.has_value(); }
 };
+// The same figures a cycle at a time, in fixed memory (a live run streams its cycles to disk).
+class SafetyTally {
+ public:
+  SafetyTally(double dt, double max_torque_rate_Nm_per_s);
+  void add(const CycleLog& c);
+  const SafetyFigures& figures() const { return f_; }
+
+ private:
+  double max_torque_step_Nm_;
+  SafetyFigures f_;
+  core::JointVector previous_tau_Nm_ = core::JointVector::Zero();
+  bool first_ = true;
+};
 SafetyFigures safetyFigures(const std::vector<CycleLog>& cycles, double dt, double max_torque_rate_Nm_per_s);
 // The figures as summary.json and live_summary.json hold them, with the force limit they were held to.
 nlohmann::json safetyJson(const SafetyFigures& safety, const control::SafetyLimits& limits);
