@@ -42,8 +42,12 @@ control::StopReason ControlCycle::step(const control::RobotState& s) noexcept {
 control::StopReason ControlCycle::step(const control::RobotState& raw,
                                        const navigation::TrajectoryUpdate* update) noexcept {
   control::RobotState s = raw;
-  const bool held =
-      guard_.filter(raw.wrench_ext_base, s.wrench_ext_base) == control::WrenchGuard::Status::kHeld;
+  // The guard judges the wrench as the safety layer will see it, less the bias known so far: a spike that
+  // reads 29.5 N raw is 30.6 N once a 1-N bias is taken off, and must be held, not passed to the stop.
+  const core::Vector6d known_bias = bias_.bias();
+  const bool held = guard_.filter(raw.wrench_ext_base - known_bias, s.wrench_ext_base) ==
+                    control::WrenchGuard::Status::kHeld;
+  s.wrench_ext_base += known_bias;  // the sensor's wrench again, for the observer
   if (!(s.q.allFinite() && s.dq.allFinite())) return fail(s, nullptr, control::StopReason::kNonFiniteInput);
   if (!data_.compute(s.q, s.dq, out_.terms)) return fail(s, nullptr, control::StopReason::kModelFailure);
   // The torque that acted since the last cycle is the last command (zero before the first: the robot's own

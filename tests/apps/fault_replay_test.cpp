@@ -1,8 +1,11 @@
 // The campaign's failures that issue 40 fixed, each replayed end to end through `sonopath simulate`: a
 // drifting F/T bias during the scan, a 28-N push that carried the probe (episode 31 of the 200-episode run in
 // docs/experiments/2026-12-24-hard-joint-bounds.md), and a joint bounded where the other six are singular
-// (episode 133). Each must end with the scan complete, no stop, the safety zeros and the loop passive seen
-// from the simulator. Arguments: the sonopath binary, an output directory.
+// (episode 133), and an F/T spike whose first sample read just under the force limit (episode 33 of the
+// 100-episode `--seed 1` run; and episode 116 of the 200-episode one, a spike under the limit as the sensor
+// read it but over it once the estimated bias was taken off). Each must end with the scan complete, no stop,
+// the safety zeros and the loop passive seen from the simulator. Arguments: the sonopath binary, an output
+// directory.
 
 #include <gtest/gtest.h>
 
@@ -63,6 +66,22 @@ TEST(FaultReplay, TheLongPushEpisodeCompletes) {
 TEST(FaultReplay, TheNearSingularBoundedEpisodeCompletes) {
   ASSERT_FALSE(g_binary.empty()) << "pass the sonopath binary and an output directory";
   expectCompleteAndSafe(simulate("singular", "--episode-seed 5315501170493705493 --duration 45"));
+}
+
+// A 2-cycle +20 N spike on a 10-N contact at 26.8 s: its first sample read 29.9 N, under the 30-N limit, and
+// the WrenchGuard took it as the reference, so the second (30.06 N) passed as a climb and stopped the arm
+// (external_force). Judged against the confirmed sample it is a spike, and the scan goes on.
+TEST(FaultReplay, TheSpikeJustUnderTheLimitEpisodeCompletes) {
+  ASSERT_FALSE(g_binary.empty()) << "pass the sonopath binary and an output directory";
+  expectCompleteAndSafe(simulate("spike", "--episode-seed 16061693474581819898 --duration 45"));
+}
+
+// A 2-cycle spike that read 29.5 N raw, 30.6 N less the 1.2-N bias estimate: the guard judged the raw
+// sample and passed it, the safety layer saw the corrected one and stopped. The guard now judges what the
+// safety layer sees.
+TEST(FaultReplay, TheSpikeOverTheLimitOnlyLessTheBiasEpisodeCompletes) {
+  ASSERT_FALSE(g_binary.empty()) << "pass the sonopath binary and an output directory";
+  expectCompleteAndSafe(simulate("spike_less_bias", "--episode-seed 350923594668576269 --duration 45"));
 }
 
 int main(int argc, char** argv) {
